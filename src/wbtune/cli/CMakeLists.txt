@@ -1,0 +1,16 @@
+# The executable: the CLI plus every command and benchmark file (they register themselves).
+file(GLOB WBTUNE_COMMAND_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/src/wbtune/cli/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/wbtune/bench/*.cpp)
+add_executable(wbtune ${WBTUNE_COMMAND_SOURCES})
+target_include_directories(wbtune PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# Link every module library that exists; a command uses what it needs.
+set(WBTUNE_CLI_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json wbtune_common)
+foreach(module IN ITEMS model trajectory qp control simulation cost bo optim scenario report)
+  if(TARGET wbtune_${module})
+    list(APPEND WBTUNE_CLI_DEPS wbtune_${module})
+  endif()
+endforeach()
+target_link_libraries(wbtune PRIVATE ${WBTUNE_CLI_DEPS})
+target_compile_definitions(wbtune PRIVATE WBTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(wbtune PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,42 @@
+// wbtune command line: `wbtune <command> ...`; every command registers itself (command_registry.hpp).
+#include "wbtune/cli/command_registry.hpp"
+#include "wbtune/common/error.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <map>
+
+namespace wbtune::cli {
+std::vector<CommandSpec>& command_registry() {
+  static std::vector<CommandSpec> registry;
+  return registry;
+}
+}  // namespace wbtune::cli
+
+int main(int argc, char** argv) {
+  using namespace wbtune::cli;
+  CLI::App app{"wbtune: Bayesian optimisation of whole-body-control task trajectories"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "wbtune 0.1.0");
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print measured figures (--json: one JSON object on the last line)");
+  bench->require_subcommand(1);
+  std::map<std::string, CLI::App*> parents{{"", &app}, {"bench", bench}};
+  for (const CommandSpec& spec : command_registry()) {
+    CLI::App* sub = parents.at(spec.parent)->add_subcommand(spec.name, spec.description);
+    spec.setup(*sub);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const wbtune::Error& e) {
+    std::cerr << "wbtune: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "wbtune: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

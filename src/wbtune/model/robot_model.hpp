@@ -1,0 +1,116 @@
+#pragma once
+// Robot model layer over MuJoCo, in the Pinocchio style: a constant RobotModel (the mjModel
+// plus what the controller needs to know about it) and a mutable RobotData workspace (the
+// mjData plus cached dense quantities). Algorithms are free functions (kinematics.hpp,
+// dynamics.hpp) taking (const RobotModel&, RobotData&).
+//
+// Conventions used everywhere in wbtune:
+//  * Generalised coordinates are MuJoCo's (qpos nq, qvel nv). A floating base is a free
+//    joint on the root body: its 6 velocity dofs come first (linear world, angular local).
+//  * A 6-D frame Jacobian has rows 0-2 = linear velocity of the point (world axes),
+//    rows 3-5 = angular velocity (world axes).
+//  * The controller's model is a robot alone, contacts disabled; the simulation uses a
+//    scene that contains the robot (simulation/), mapped by joint names.
+#include "wbtune/common/error.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace wbtune::model {
+
+enum class FrameKind { Body, Site };
+
+// A named point-and-orientation on the robot (a MuJoCo body or site).
+struct Frame {
+  FrameKind kind = FrameKind::Body;
+  int id = -1;       // body id or site id
+  int body_id = -1;  // the body that carries it
+  std::string name;
+};
+
+// Robot description: which frames play which role, and which actuator drives which joint.
+// Loaded from a short YAML file (robot_description.hpp) or filled by defaults for iCub.
+struct RobotDescription {
+  std::string model_file;  // MJCF or URDF, absolute after loading
+  std::string root_frame;
+  std::string left_hand_frame, right_hand_frame;
+  std::string left_sole_frame, right_sole_frame;
+  std::string torso_frame;
+  // joint name -> actuator name; empty means "every actuator's own transmission".
+  std::vector<std::pair<std::string, std::string>> joint_actuators;
+};
+
+class RobotModel {
+ public:
+  // Loads an MJCF or URDF robot file; throws Error naming the file and MuJoCo's message.
+  static RobotModel load(const std::string& model_file);
+  // Loads the YAML robot description, then its model file (path relative to the YAML file).
+  static RobotModel load_description(const std::string& yaml_file);
+
+  const mjModel* mj() const { return model_.get(); }
+  const RobotDescription& description() const { return description_; }
+
+  int nq() const;
+  int nv() const;
+  int nu() const;  // number of actuated joints (columns of the actuation selection)
+  bool floating_base() const { return floating_base_; }
+  int base_dofs() const { return floating_base_ ? 6 : 0; }
+
+  // Finds a body or site by name; an unknown name throws Error listing the nearest names.
+  Frame frame(std::string_view name) const;
+  // Index of a hinge/slide joint's dof in qvel, and of its coordinate in qpos.
+  int joint_dof(std::string_view joint_name) const;
+  int joint_qpos(std::string_view joint_name) const;
+  const std::vector<std::string>& actuated_joint_names() const { return actuated_joint_names_; }
+
+  // nv x nu: generalised force = S * tau for actuator torques tau.
+  const Eigen::MatrixXd& actuation_selection() const { return selection_; }
+  // Per actuator (nu): torque limits (from forcerange; +-inf when unlimited).
+  const Eigen::VectorXd& torque_lower() const { return torque_lower_; }
+  const Eigen::VectorXd& torque_upper() const { return torque_upper_; }
+  // Per dof (nv): position limits for limited hinge/slide dofs (+-inf otherwise and on the base).
+  const Eigen::VectorXd& position_lower() const { return position_lower_; }
+  const Eigen::VectorXd& position_upper() const { return position_upper_; }
+  // Per dof (nv): velocity limits (+inf where the model states none).
+  const Eigen::VectorXd& velocity_limit() const { return velocity_limit_; }
+  // Keyframe qpos by name (throws Error listing keyframes when unknown); qpos0 when name empty.
+  Eigen::VectorXd keyframe_qpos(std::string_view name = {}) const;
+
+ private:
+  struct MjModelDeleter {
+    void operator()(mjModel* m) const { mj_deleteModel(m); }
+  };
+  std::shared_ptr<mjModel> model_;
+  RobotDescription description_;
+  bool floating_base_ = false;
+  std::vector<std::string> actuated_joint_names_;
+  Eigen::MatrixXd selection_;
+  Eigen::VectorXd torque_lower_, torque_upper_;
+  Eigen::VectorXd position_lower_, position_upper_, velocity_limit_;
+};
+
+// Mutable workspace for one RobotModel: the mjData and the dense quantities of the last update.
+class RobotData {
+ public:
+  explicit RobotData(const RobotModel& model);
+  mjData* mj() { return data_.get(); }
+  const mjData* mj() const { return data_.get(); }
+
+  Eigen::MatrixXd mass_matrix;     // nv x nv, dense M(q)
+  Eigen::VectorXd bias_forces;     // nv, h = C(q, qd) qd + g(q)  (MuJoCo qfrc_bias)
+  Eigen::VectorXd passive_forces;  // nv, damping/springs (MuJoCo qfrc_passive)
+
+ private:
+  struct MjDataDeleter {
+    void operator()(mjData* d) const { mj_deleteData(d); }
+  };
+  std::unique_ptr<mjData, MjDataDeleter> data_;
+};
+
+}  // namespace wbtune::model
