@@ -1,0 +1,4 @@
+wbtune_add_test(test_icub_models
+  SOURCES test_icub_models.cpp
+  DEPS mujoco::mujoco Eigen3::Eigen
+  TIMEOUT 120)

@@ -1,0 +1,7 @@
+wbtune_add_test(test_trajectory
+  SOURCES
+    test_waypoint_trajectory.cpp
+    test_orientation_trajectory.cpp
+    test_optimisable_trajectory.cpp
+  DEPS wbtune_trajectory
+  TIMEOUT 60)
