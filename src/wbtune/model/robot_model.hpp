@@ -44,6 +44,8 @@ struct RobotDescription {
   std::string torso_frame;
   // joint name -> actuator name; empty means "every actuator's own transmission".
   std::vector<std::pair<std::string, std::string>> joint_actuators;
+  // joint name -> velocity limit (rad/s or m/s, > 0); MuJoCo models carry none.
+  std::vector<std::pair<std::string, double>> joint_velocity_limits;
 };
 
 class RobotModel {
@@ -68,10 +70,15 @@ class RobotModel {
   int joint_dof(std::string_view joint_name) const;
   int joint_qpos(std::string_view joint_name) const;
   const std::vector<std::string>& actuated_joint_names() const { return actuated_joint_names_; }
+  // Per column of the actuation selection: the MuJoCo actuator id and the qvel index it drives.
+  const std::vector<int>& actuator_ids() const { return actuator_ids_; }
+  const std::vector<int>& actuated_dofs() const { return actuated_dofs_; }
 
-  // nv x nu: generalised force = S * tau for actuator torques tau.
+  // nv x nu: generalised force = S * tau for actuator torques tau. S is a 0/1 selection: tau is
+  // the joint torque (N m) or force (N), i.e. MuJoCo's actuator force times its gear.
   const Eigen::MatrixXd& actuation_selection() const { return selection_; }
-  // Per actuator (nu): torque limits (from forcerange; +-inf when unlimited).
+  // Per actuator (nu): torque limits (gear * forcerange; else gear * gain * ctrlrange for a
+  // ctrl-limited motor-like actuator; +-inf when unlimited).
   const Eigen::VectorXd& torque_lower() const { return torque_lower_; }
   const Eigen::VectorXd& torque_upper() const { return torque_upper_; }
   // Per dof (nv): position limits for limited hinge/slide dofs (+-inf otherwise and on the base).
@@ -86,10 +93,16 @@ class RobotModel {
   struct MjModelDeleter {
     void operator()(mjModel* m) const { mj_deleteModel(m); }
   };
+  // Loads description.model_file and checks every name in the description; `source` names
+  // where the description came from (the YAML file or the model file) for error messages.
+  static RobotModel build(RobotDescription description, const std::string& source);
+  std::vector<std::string> frame_names() const;
+  std::vector<std::string> joint_names() const;
   std::shared_ptr<mjModel> model_;
   RobotDescription description_;
   bool floating_base_ = false;
   std::vector<std::string> actuated_joint_names_;
+  std::vector<int> actuator_ids_, actuated_dofs_;
   Eigen::MatrixXd selection_;
   Eigen::VectorXd torque_lower_, torque_upper_;
   Eigen::VectorXd position_lower_, position_upper_, velocity_limit_;
@@ -105,6 +118,10 @@ class RobotData {
   Eigen::MatrixXd mass_matrix;     // nv x nv, dense M(q)
   Eigen::VectorXd bias_forces;     // nv, h = C(q, qd) qd + g(q)  (MuJoCo qfrc_bias)
   Eigen::VectorXd passive_forces;  // nv, damping/springs (MuJoCo qfrc_passive)
+  // 6 x nbody: each body's spatial acceleration when qddot = 0 and gravity is off, in MuJoCo's
+  // com-based convention ([angular; linear] at subtree_com of the body's root, like cacc).
+  // The drift terms Jdot*qdot are read from it.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> velocity_product_acceleration;
 
  private:
   struct MjDataDeleter {

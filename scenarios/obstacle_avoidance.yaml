@@ -1,0 +1,71 @@
+# Obstacle avoidance (paper Sec. IV-A). The fixed-base robot raises its right hand 25 cm
+# straight up in 2.5 s; at t = 1.0 s a 1 cm plate appears above the hand's path, 12 cm above
+# the start. The robot knows nothing of the plate: it only sees the cost of its executions.
+# omega = [z', t'], the value and time of an optimisation waypoint inserted at t' = 1.25 s.
+name: obstacle_avoidance
+description: Right hand raised 25 cm past a plate that appears above it at t = 1.0 s (fixed base).
+
+robot:
+  model: ../models/icub_fixed.xml        # what the controller knows
+  scene: ../models/scene_obstacle.xml    # what is simulated (robot + plate)
+  keyframe: home
+
+control:
+  period: 0.01                           # 100 Hz, the paper's rate (physics at 1 ms)
+
+tasks:
+  - name: right_hand
+    type: position
+    frame: r_hand
+    offset: [0.05, 0.0, 0.0]             # the point 5 cm ahead of the hand frame
+    axes: xyz
+    kp: 20
+    weight: [1.0, 1.0, 1.0]
+    weight_modulation: {axis: z, min: 0.01}   # the authors' variance-modulated z weight
+    trajectory:
+      frame: start                       # waypoints relative to the point at t = 0
+      waypoints: [[0, 0, 0], [0, 0, 0.25]]
+      times: [0.0, 2.5]
+  - name: posture
+    type: posture
+    kp: 5
+    weight: 1.0e-4
+  - name: torso
+    type: joint_posture
+    joints: [torso_pitch, torso_roll, torso_yaw]
+    reference: [0, 0, 0]
+    kp: 30
+    weight: 0.01
+
+optimisation:
+  task: right_hand
+  insert_waypoints: [1.25]               # eq. 16: t' = the middle of the movement
+  variables:
+    - {waypoint: 1, coordinates: [z], time: true}
+  bounds:                                # eq. 17; the authors' code kept t' in [0.25, 2.4] s
+    rule: min_max
+    time_margin_start: 0.25
+    time_margin_end: 0.1
+  grid: {position: 0.03, time_steps: 20} # 3 cm and t_n / 20
+  optimizer: bo
+  preset: paper
+  max_trials: 30
+  seed: 1
+  bo:                                    # the authors scaled their data-driven length scales per
+    data_driven: {factor: 4}             # scenario; 4 is measured here (see docs/results.md)
+
+disturbances:
+  - type: obstacle
+    body: obstacle
+    time: 1.0
+    relative_to_task: right_hand
+    offset: [0.0, 0.0, 0.12]             # plate centre 12 cm above the hand's start
+
+termination:
+  goal_tolerance: 0.03
+  time_limit: 10.0
+
+report:
+  snapshot_times: [0.5, 1.0, 1.5, 2.5]
+  camera: {lookat: [0.15, -0.1, 0.55], distance: 1.3, azimuth: 215, elevation: -12}
+  surrogate_dims: [1, 0]                 # t' across, z' up, as the paper's Fig. 3

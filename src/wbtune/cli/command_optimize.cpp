@@ -1,0 +1,52 @@
+// `wbtune optimize SCENARIO --out DIR`: the paper's Algorithm 1 on a scenario, then the report.
+#include "wbtune/cli/command_registry.hpp"
+#include "wbtune/common/error.hpp"
+#include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/scenario/scenario_loader.hpp"
+
+#include <iostream>
+#include <optional>
+
+namespace {
+
+struct OptimizeArgs {
+  std::string scenario, out, preset, optimizer;
+  int max_trials = 0;
+  long long seed = -1;
+  bool no_report = false;
+};
+
+const wbtune::cli::RegisterCommand optimize_command{{
+    "", "optimize", "Optimise a scenario's trajectory waypoints until the task succeeds (paper Algorithm 1)",
+    [](CLI::App& app) {
+      static OptimizeArgs args;
+      app.add_option("scenario", args.scenario, "Scenario YAML file")->required();
+      app.add_option("--out", args.out, "Output directory (trials.jsonl, CSV logs, figures, report.html)")->required();
+      app.add_option("--preset", args.preset, "BO preset: paper or default (overrides the scenario)")
+          ->check(CLI::IsMember({"paper", "default"}));
+      app.add_option("--optimizer", args.optimizer, "Optimiser: bo or random (overrides the scenario)")
+          ->check(CLI::IsMember({"bo", "random"}));
+      app.add_option("--max-trials", args.max_trials, "Maximum optimisation trials after the nominal one")
+          ->check(CLI::PositiveNumber);
+      app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")->check(CLI::NonNegativeNumber);
+      app.add_flag("--no-report", args.no_report, "Do not write the figures and report.html");
+      app.callback([] {
+        const wbtune::scenario::TrialRunner runner(wbtune::scenario::load_scenario(args.scenario));
+        wbtune::optim::TaskOptimizationOptions options;
+        options.out_dir = args.out;
+        if (!args.preset.empty()) options.preset = args.preset;
+        if (!args.optimizer.empty()) options.optimizer = args.optimizer;
+        if (args.max_trials > 0) options.max_trials = args.max_trials;
+        if (args.seed >= 0) options.seed = static_cast<std::uint64_t>(args.seed);
+        options.progress = &std::cout;
+        const nlohmann::json summary = wbtune::optim::optimize_task(runner, options);
+        std::cout << "optimize: " << summary["stop_reason"].get<std::string>() << "; nominal "
+                  << (summary["nominal"]["success"].get<bool>() ? "succeeded" : "failed") << ", optimised "
+                  << (summary["optimized"]["success"].get<bool>() ? "succeeded" : "failed") << " (goal error "
+                  << summary["optimized"]["goal_error_m"].get<double>() << " m) after " << summary["trials"] << " trials, "
+                  << summary["wall_s"].get<double>() << " s\n";
+        std::cout << "optimize: results in " << args.out << "\n";
+      });
+    }}};
+
+}  // namespace

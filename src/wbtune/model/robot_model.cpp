@@ -1,0 +1,291 @@
+#include "wbtune/model/robot_model.hpp"
+
+#include "wbtune/model/name_suggestions.hpp"
+#include "wbtune/model/robot_description.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <tuple>
+
+namespace wbtune::model {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::vector<std::string> names_of(const mjModel* m, mjtObj type, int count) {
+  std::vector<std::string> names;
+  for (int i = 0; i < count; ++i)
+    if (const char* name = mj_id2name(m, type, i)) names.emplace_back(name);
+  return names;
+}
+
+// "#id" for unnamed objects (built by append: GCC 12 warns falsely on "#" + to_string).
+std::string name_or_id(const char* name, int id) {
+  if (name) return name;
+  std::string text = "#";
+  text.append(std::to_string(id));
+  return text;
+}
+
+std::string joint_name(const mjModel* m, int joint) {
+  return name_or_id(mj_id2name(m, mjOBJ_JOINT, joint), joint);
+}
+
+std::string actuator_name(const mjModel* m, int actuator) {
+  return name_or_id(mj_id2name(m, mjOBJ_ACTUATOR, actuator), actuator);
+}
+
+std::string body_name(const mjModel* m, int body) {
+  return name_or_id(mj_id2name(m, mjOBJ_BODY, body), body);
+}
+
+bool is_urdf(const std::string& file) {
+  std::string ext = std::filesystem::path(file).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".urdf";
+}
+
+mjModel* load_mujoco_model(const std::string& file) {
+  if (!std::filesystem::is_regular_file(file))
+    throw Error("robot model file '" + file + "' does not exist or is not a file");
+  std::array<char, 1024> message{};
+  mjModel* m = mj_loadXML(file.c_str(), nullptr, message.data(), static_cast<int>(message.size()));
+  if (!m) throw Error("cannot load robot model '" + file + "': MuJoCo says: " + std::string(message.data()));
+  return m;
+}
+
+// Joint torque bounds of an actuator, in joint units (see robot_model.hpp).
+std::pair<double, double> torque_bounds(const mjModel* m, int actuator) {
+  const double gear = m->actuator_gear[6 * actuator];
+  double lower = -kInf, upper = kInf;
+  if (m->actuator_forcelimited[actuator]) {
+    lower = gear * m->actuator_forcerange[2 * actuator];
+    upper = gear * m->actuator_forcerange[2 * actuator + 1];
+  } else if (m->actuator_ctrllimited[actuator] && m->actuator_gaintype[actuator] == mjGAIN_FIXED &&
+             m->actuator_biastype[actuator] == mjBIAS_NONE && m->actuator_dyntype[actuator] == mjDYN_NONE) {
+    // A motor: force = gain * ctrl, so the ctrl range bounds the force.
+    const double scale = gear * m->actuator_gainprm[mjNGAIN * actuator];
+    lower = scale * m->actuator_ctrlrange[2 * actuator];
+    upper = scale * m->actuator_ctrlrange[2 * actuator + 1];
+  }
+  if (lower > upper) std::swap(lower, upper);  // negative gear
+  return {lower, upper};
+}
+
+}  // namespace
+
+int RobotModel::nq() const { return model_->nq; }
+int RobotModel::nv() const { return model_->nv; }
+int RobotModel::nu() const { return static_cast<int>(actuator_ids_.size()); }
+
+RobotModel RobotModel::load(const std::string& model_file) {
+  RobotDescription description;
+  description.model_file = std::filesystem::absolute(model_file).lexically_normal().string();
+  return build(std::move(description), "robot model '" + model_file + "'");
+}
+
+RobotModel RobotModel::load_description(const std::string& yaml_file) {
+  return build(read_robot_description(yaml_file), "robot description '" + yaml_file + "'");
+}
+
+RobotModel RobotModel::build(RobotDescription description, const std::string& source) {
+  RobotModel robot;
+  const bool from_yaml = source.rfind("robot description", 0) == 0;
+  try {
+    robot.model_ = std::shared_ptr<mjModel>(load_mujoco_model(description.model_file), MjModelDeleter{});
+  } catch (const Error& e) {
+    if (!from_yaml) throw;
+    throw Error(source + ": model = '" + description.model_file + "': " + e.what());
+  }
+  mjModel* m = robot.model_.get();
+  // A robot-only copy used for dynamics: contacts are the simulation's business.
+  m->opt.disableflags |= mjDSBL_CONTACT;
+  robot.description_ = std::move(description);
+  RobotDescription& desc = robot.description_;
+  const std::string model_file = desc.model_file;
+
+  if (m->nbody < 2) throw Error(source + ": model '" + model_file + "' has no body besides the world");
+  if (m->body_subtreemass[0] <= 0.0) throw Error(source + ": model '" + model_file + "' has zero total mass");
+
+  // Free joints: only the robot's root may have one, as the first joint (dofs 0-5).
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] != mjJNT_FREE) continue;
+    const int body = m->jnt_bodyid[j];
+    if (m->body_parentid[body] != 0 || m->jnt_dofadr[j] != 0)
+      throw Error(source + ": free joint '" + joint_name(m, j) + "' on body '" + body_name(m, body) +
+                  "' of model '" + model_file + "': only the robot's root body may be free, as the first joint");
+    robot.floating_base_ = true;
+  }
+
+  // Frames: the root defaults to the first body; the others to iCub's names when present.
+  auto check_frame = [&](const std::string& key, const std::string& name) {
+    if (name.empty()) return;
+    const std::vector<std::string> candidates = robot.frame_names();
+    if (std::find(candidates.begin(), candidates.end(), name) != candidates.end()) return;
+    std::string hint;
+    if (is_urdf(model_file))
+      hint = " (a URDF's fixed-joint links are fused into their parent unless the URDF sets "
+             "<mujoco><compiler fusestatic=\"false\"/></mujoco>)";
+    throw Error(source + ": " + key + " = '" + name + "' is not a body or site of model '" + model_file +
+                "'; nearest names: " + format_nearest_names(name, candidates) + hint);
+  };
+  if (desc.root_frame.empty()) desc.root_frame = body_name(m, 1);
+  check_frame("root", desc.root_frame);
+  const std::vector<std::pair<std::string, std::string*>> frames{
+      {"frames.left_hand", &desc.left_hand_frame},   {"frames.right_hand", &desc.right_hand_frame},
+      {"frames.left_sole", &desc.left_sole_frame},   {"frames.right_sole", &desc.right_sole_frame},
+      {"frames.torso", &desc.torso_frame}};
+  const std::array<std::vector<std::string>, 5> icub_defaults{
+      {{"l_hand"}, {"r_hand"}, {"l_sole"}, {"r_sole"}, {"torso", "chest"}}};
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    std::string& name = *frames[k].second;
+    if (name.empty() && !from_yaml) {
+      const std::vector<std::string> candidates = robot.frame_names();
+      for (const std::string& fallback : icub_defaults[k])
+        if (name.empty() && std::find(candidates.begin(), candidates.end(), fallback) != candidates.end())
+          name = fallback;
+    }
+    check_frame(frames[k].first, name);
+  }
+
+  // Actuation: which actuator drives which hinge/slide dof.
+  std::vector<std::pair<int, int>> joint_actuator;  // (joint id, actuator id)
+  if (desc.joint_actuators.empty()) {
+    for (int a = 0; a < m->nu; ++a) {
+      if (m->actuator_trntype[a] != mjTRN_JOINT)
+        throw Error(source + ": actuator '" + actuator_name(m, a) + "' of model '" + model_file +
+                    "' does not act on a joint (only joint transmissions are supported)");
+      joint_actuator.emplace_back(m->actuator_trnid[2 * a], a);
+    }
+  } else {
+    const std::vector<std::string> joints = robot.joint_names();
+    const std::vector<std::string> actuators = names_of(m, mjOBJ_ACTUATOR, m->nu);
+    for (const auto& [joint, actuator] : desc.joint_actuators) {
+      const int j = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
+      if (j < 0)
+        throw Error(source + ": joint_actuators: joint '" + joint + "' is not a joint of model '" + model_file +
+                    "'; nearest names: " + format_nearest_names(joint, joints));
+      const int a = mj_name2id(m, mjOBJ_ACTUATOR, actuator.c_str());
+      if (a < 0)
+        throw Error(source + ": joint_actuators." + joint + " = '" + actuator + "' is not an actuator of model '" +
+                    model_file + "'; nearest names: " + format_nearest_names(actuator, actuators));
+      if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != j)
+        throw Error(source + ": joint_actuators." + joint + " = '" + actuator + "': that actuator of model '" +
+                    model_file + "' does not drive joint '" + joint + "'");
+      joint_actuator.emplace_back(j, a);
+    }
+  }
+  std::map<int, int> driven;  // joint -> actuator, to reject two actuators on one joint
+  for (const auto& [j, a] : joint_actuator) {
+    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
+      throw Error(source + ": actuator '" + actuator_name(m, a) + "' drives joint '" + joint_name(m, j) +
+                  "' which is not a hinge or slide joint");
+    if (auto [it, inserted] = driven.emplace(j, a); !inserted)
+      throw Error(source + ": joint '" + joint_name(m, j) + "' is driven by two actuators, '" +
+                  actuator_name(m, it->second) + "' and '" + actuator_name(m, a) + "'");
+  }
+  const int nv = m->nv;
+  const int nu = static_cast<int>(joint_actuator.size());
+  robot.selection_ = Eigen::MatrixXd::Zero(nv, nu);
+  robot.torque_lower_.resize(nu);
+  robot.torque_upper_.resize(nu);
+  for (int c = 0; c < nu; ++c) {
+    const auto [j, a] = joint_actuator[static_cast<std::size_t>(c)];
+    const int dof = m->jnt_dofadr[j];
+    robot.selection_(dof, c) = 1.0;
+    robot.actuator_ids_.push_back(a);
+    robot.actuated_dofs_.push_back(dof);
+    robot.actuated_joint_names_.push_back(joint_name(m, j));
+    std::tie(robot.torque_lower_[c], robot.torque_upper_[c]) = torque_bounds(m, a);
+  }
+
+  // Position limits of limited hinge/slide joints; velocity limits only from the description.
+  robot.position_lower_ = Eigen::VectorXd::Constant(nv, -kInf);
+  robot.position_upper_ = Eigen::VectorXd::Constant(nv, kInf);
+  robot.velocity_limit_ = Eigen::VectorXd::Constant(nv, kInf);
+  for (int j = 0; j < m->njnt; ++j) {
+    const bool scalar = m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE;
+    if (scalar && m->jnt_limited[j]) {
+      robot.position_lower_[m->jnt_dofadr[j]] = m->jnt_range[2 * j];
+      robot.position_upper_[m->jnt_dofadr[j]] = m->jnt_range[2 * j + 1];
+    }
+  }
+  for (const auto& [joint, limit] : desc.joint_velocity_limits) {
+    if (!(limit > 0.0) || !std::isfinite(limit))
+      throw Error(source + ": velocity_limits." + joint + " = " + std::to_string(limit) +
+                  ": expected a positive finite number");
+    int dof = -1;
+    try {
+      dof = robot.joint_dof(joint);
+    } catch (const Error& e) {
+      throw Error(source + ": velocity_limits." + joint + ": " + e.what());
+    }
+    robot.velocity_limit_[dof] = limit;
+  }
+  return robot;
+}
+
+std::vector<std::string> RobotModel::frame_names() const {
+  std::vector<std::string> names = names_of(model_.get(), mjOBJ_BODY, model_->nbody);
+  const std::vector<std::string> sites = names_of(model_.get(), mjOBJ_SITE, model_->nsite);
+  names.insert(names.end(), sites.begin(), sites.end());
+  return names;
+}
+
+std::vector<std::string> RobotModel::joint_names() const { return names_of(model_.get(), mjOBJ_JOINT, model_->njnt); }
+
+Frame RobotModel::frame(std::string_view name) const {
+  const std::string key(name);
+  const mjModel* m = model_.get();
+  if (const int body = mj_name2id(m, mjOBJ_BODY, key.c_str()); body >= 0)
+    return Frame{FrameKind::Body, body, body, key};
+  if (const int site = mj_name2id(m, mjOBJ_SITE, key.c_str()); site >= 0)
+    return Frame{FrameKind::Site, site, m->site_bodyid[site], key};
+  throw Error("unknown frame '" + key + "' in robot model '" + description_.model_file +
+              "' (frames are bodies and sites); nearest names: " + format_nearest_names(key, frame_names()));
+}
+
+int RobotModel::joint_dof(std::string_view joint_name_view) const {
+  const std::string key(joint_name_view);
+  const mjModel* m = model_.get();
+  const int j = mj_name2id(m, mjOBJ_JOINT, key.c_str());
+  if (j < 0)
+    throw Error("unknown joint '" + key + "' in robot model '" + description_.model_file +
+                "'; nearest names: " + format_nearest_names(key, joint_names()));
+  if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
+    throw Error("joint '" + key + "' in robot model '" + description_.model_file +
+                "' is a free or ball joint; expected a hinge or slide joint");
+  return m->jnt_dofadr[j];
+}
+
+int RobotModel::joint_qpos(std::string_view joint_name_view) const {
+  const int dof = joint_dof(joint_name_view);  // checks name and type
+  return model_->jnt_qposadr[model_->dof_jntid[dof]];
+}
+
+Eigen::VectorXd RobotModel::keyframe_qpos(std::string_view name) const {
+  const mjModel* m = model_.get();
+  if (name.empty()) return Eigen::Map<const Eigen::VectorXd>(m->qpos0, m->nq);
+  const std::string key(name);
+  const int k = mj_name2id(m, mjOBJ_KEY, key.c_str());
+  if (k < 0)
+    throw Error("unknown keyframe '" + key + "' in robot model '" + description_.model_file +
+                "'; keyframes: " + format_nearest_names(key, names_of(m, mjOBJ_KEY, m->nkey), 1000));
+  return Eigen::Map<const Eigen::VectorXd>(m->key_qpos + static_cast<std::ptrdiff_t>(k) * m->nq, m->nq);
+}
+
+RobotData::RobotData(const RobotModel& model) : data_(mj_makeData(model.mj())) {
+  if (!data_) throw Error("cannot allocate MuJoCo data for robot model '" + model.description().model_file + "'");
+  const int nv = model.nv();
+  mass_matrix = Eigen::MatrixXd::Zero(nv, nv);
+  bias_forces = Eigen::VectorXd::Zero(nv);
+  passive_forces = Eigen::VectorXd::Zero(nv);
+  velocity_product_acceleration = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, model.mj()->nbody);
+}
+
+}  // namespace wbtune::model

@@ -1,0 +1,88 @@
+#include "wbtune/optim/optimizer.hpp"
+
+#include "wbtune/bo/bayesian_optimizer.hpp"
+#include "wbtune/bo/random.hpp"
+#include "wbtune/common/error.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace wbtune::optim {
+
+namespace {
+
+// Bayesian optimisation (bo/): the paper's Algorithm 1 or our default preset.
+class BoOptimizer final : public Optimizer {
+ public:
+  BoOptimizer(const OptimizerRequest& r, bo::Settings settings)
+      : bo_(bo::SearchSpace(r.lower, r.upper), std::move(settings), r.default_point) {}
+  std::string name() const override { return "bo-" + bo_.settings().preset; }
+  Eigen::VectorXd suggest() override { return bo_.suggest(); }
+  void observe(const Eigen::VectorXd& omega, double cost) override { bo_.observe(omega, cost); }
+  std::string stop_reason() const override { return bo_.stop_reason(); }
+  std::optional<double> confidence() const override {
+    if (!bo_.last_bo_suggestion()) return std::nullopt;
+    return bo_.confidence();
+  }
+  Eigen::VectorXd recommendation() const override { return bo_.recommendation(); }
+  bool predict(const Eigen::MatrixXd& points, Eigen::VectorXd& mean, Eigen::VectorXd& variance) const override {
+    bo_.predict(points, mean, variance);
+    return true;
+  }
+
+ private:
+  bo::BayesianOptimizer bo_;
+};
+
+// Uniform random search within the bounds: the simplest baseline.
+class RandomSearch final : public Optimizer {
+ public:
+  explicit RandomSearch(const OptimizerRequest& r) : lower_(r.lower), upper_(r.upper), random_(r.seed) {}
+  std::string name() const override { return "random"; }
+  Eigen::VectorXd suggest() override {
+    if (!pending_) {
+      Eigen::VectorXd x(lower_.size());
+      for (Eigen::Index i = 0; i < x.size(); ++i) x(i) = random_.uniform(lower_(i), upper_(i));
+      pending_ = x;
+    }
+    return *pending_;
+  }
+  void observe(const Eigen::VectorXd& omega, double cost) override {
+    pending_.reset();
+    if (cost < best_cost_) {
+      best_cost_ = cost;
+      best_ = omega;
+    }
+  }
+  Eigen::VectorXd recommendation() const override {
+    if (best_.size() == 0) throw Error("random search: nothing observed yet");
+    return best_;
+  }
+
+ private:
+  Eigen::VectorXd lower_, upper_;
+  bo::Random random_;
+  std::optional<Eigen::VectorXd> pending_;
+  Eigen::VectorXd best_;
+  double best_cost_ = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace
+
+std::unique_ptr<Optimizer> make_optimizer(const OptimizerRequest& r) {
+  if (r.kind == "random") return std::make_unique<RandomSearch>(r);
+  if (r.kind != "bo") throw Error("unknown optimizer '" + r.kind + "' (expected bo or random)");
+  nlohmann::json j = r.bo_overrides.is_null() ? nlohmann::json::object() : r.bo_overrides;
+  bo::Settings settings = bo::settings_from_json(j, bo::preset_settings(r.preset));
+  settings.preset = r.preset;
+  settings.seed = r.seed;
+  if (settings.search == bo::AcquisitionSearch::grid && settings.grid_steps.empty() && r.grid_steps.size()) {
+    // The paper's grid: a resolution per variable kind (3 cm, t_n / n_g), both bounds included.
+    for (Eigen::Index i = 0; i < r.grid_steps.size(); ++i)
+      settings.grid_steps.push_back(
+          std::max(2, static_cast<int>(std::lround((r.upper(i) - r.lower(i)) / r.grid_steps(i))) + 1));
+  }
+  return std::make_unique<BoOptimizer>(r, std::move(settings));
+}
+
+}  // namespace wbtune::optim

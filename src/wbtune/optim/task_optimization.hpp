@@ -1,0 +1,38 @@
+#pragma once
+// The paper's Algorithm 1 around a scenario: run the nominal trial; if it failed, let the
+// optimiser propose omegas and run them until it is confident (or out of trials); then settle
+// on its recommendation. Everything is written to the output directory as it happens:
+//   trials.jsonl           one JSON object per finished trial, appended and flushed
+//   trial_NNNN.csv         the trial's time series (reference, actual, torques, task errors)
+//   trial_NNNN_qpos.csv    the scene's qpos per control step (for rendering snapshots)
+//   surrogate.json         the surrogate mean/std on a 2-D grid (BO only)
+//   summary.json           the outcome (written last)
+#include "wbtune/scenario/trial_runner.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace wbtune::optim {
+
+struct TaskOptimizationOptions {
+  std::string out_dir;
+  std::optional<std::string> optimizer;  // overrides the scenario's choice
+  std::optional<std::string> preset;
+  std::optional<int> max_trials;
+  std::optional<std::uint64_t> seed;
+  std::ostream* progress = nullptr;      // one line per trial
+};
+
+// Returns the summary (also written as summary.json). Throws Error for bad options or an
+// unwritable output directory; failing trials are results, not errors.
+nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options);
+
+// One trial at a given omega (the default one when empty), logged like an optimisation trial.
+nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::optional<Eigen::VectorXd>& omega,
+                            const std::string& out_dir, std::ostream* progress);
+
+}  // namespace wbtune::optim

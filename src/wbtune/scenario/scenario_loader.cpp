@@ -1,0 +1,291 @@
+#include "wbtune/scenario/scenario_loader.hpp"
+
+#include "wbtune/scenario/yaml_reader.hpp"
+
+#include <filesystem>
+#include <set>
+
+namespace wbtune::scenario {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string resolve_file(const YamlMap& map, const std::string& key, const fs::path& base) {
+  const std::string value = map.text(key);
+  fs::path path(value);
+  if (path.is_relative()) path = base / path;
+  path = path.lexically_normal();
+  if (!fs::is_regular_file(path)) map.fail(key, "file '" + value + "' not found (looked for " + path.string() + ")");
+  return path.string();
+}
+
+nlohmann::json to_json(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& item : node) out[item.first.as<std::string>()] = to_json(item.second);
+    return out;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& item : node) out.push_back(to_json(item));
+    return out;
+  }
+  if (node.IsNull()) return nullptr;
+  const std::string text = node.Scalar();
+  if (node.Tag() == "!") return text;  // quoted: keep as text
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used == text.size()) {
+      if (text.find_first_of(".eE") == std::string::npos) return static_cast<long long>(value);
+      return value;
+    }
+  } catch (const std::exception&) {
+  }
+  if (text == "true") return true;
+  if (text == "false") return false;
+  return text;
+}
+
+TrajectorySpec read_trajectory(const YamlMap& map) {
+  TrajectorySpec spec;
+  spec.points = map.matrix("waypoints", 3);
+  if (spec.points.rows() < 2) map.fail("waypoints", "needs at least 2 waypoints");
+  if (map.has("times")) {
+    spec.times = map.vector("times", static_cast<int>(spec.points.rows()));
+    for (Eigen::Index i = 1; i < spec.times.size(); ++i)
+      if (!(spec.times(i) > spec.times(i - 1)))
+        map.fail("times", "must increase strictly, but time " + std::to_string(i) + " (" + std::to_string(spec.times(i)) +
+                              ") is not after time " + std::to_string(i - 1) + " (" + std::to_string(spec.times(i - 1)) + ")");
+  }
+  spec.max_velocity = map.positive_or("max_velocity", spec.max_velocity);
+  spec.absolute = map.choice_or("frame", {"start", "world"}, "start") == "world";
+  map.reject_unknown_keys();
+  return spec;
+}
+
+int axis_index(const YamlMap& map, const std::string& key) {
+  const std::string axis = map.choice(key, {"x", "y", "z"});
+  return axis[0] - 'x';
+}
+
+TaskSpec read_task(const YamlMap& map) {
+  TaskSpec task;
+  task.name = map.text("name");
+  const std::string type = map.choice("type", {"position", "orientation", "com", "posture", "joint_posture"});
+  task.kp = map.positive("kp");
+  task.kd = map.has("kd") ? map.number("kd") : -1.0;
+  if (map.has("kd") && task.kd < 0) map.fail("kd", "must be >= 0");
+  task.weights = map.has("weight") ? map.vector("weight") : Eigen::VectorXd::Ones(1);
+  for (Eigen::Index i = 0; i < task.weights.size(); ++i)
+    if (task.weights(i) < 0) map.fail("weight", "weights must be >= 0, got " + std::to_string(task.weights(i)));
+  if (type == "position" || type == "orientation") {
+    task.type = type == "position" ? TaskType::Position : TaskType::Orientation;
+    task.frame = map.text("frame");
+    task.axes = map.text_or("axes", "xyz");
+    if (type == "position") {
+      if (map.has("offset")) task.offset = map.vector("offset", 3);
+      if (auto trajectory = map.map_if("trajectory")) task.trajectory = read_trajectory(*trajectory);
+      if (auto modulation = map.map_if("weight_modulation")) {
+        WeightModulation m;
+        m.axis = axis_index(*modulation, "axis");
+        m.min = modulation->number("min");
+        if (m.min < 0 || m.min > 1) modulation->fail("min", "must lie in [0, 1], got " + std::to_string(m.min));
+        modulation->reject_unknown_keys();
+        task.weight_modulation = m;
+      }
+    }
+  } else if (type == "com") {
+    task.type = TaskType::Com;
+    task.axes = map.text_or("axes", "xy");
+  } else if (type == "posture") {
+    task.type = TaskType::Posture;
+    if (map.has("joint_weights")) task.joint_weights = map.named_numbers("joint_weights");
+  } else {
+    task.type = TaskType::JointPosture;
+    task.joints = map.texts("joints");
+    if (map.has("reference")) task.joint_reference = map.vector("reference", static_cast<int>(task.joints.size()));
+  }
+  map.reject_unknown_keys();
+  return task;
+}
+
+OptimisationSpec read_optimisation(const YamlMap& map) {
+  OptimisationSpec spec;
+  spec.task = map.text("task");
+  if (map.has("insert_waypoints")) {
+    const Eigen::VectorXd times = map.vector("insert_waypoints");
+    spec.insert_times.assign(times.data(), times.data() + times.size());
+  }
+  for (const YamlMap& variable : map.maps("variables")) {
+    VariableSelection selection;
+    selection.waypoint = variable.integer("waypoint");
+    if (selection.waypoint < 0) variable.fail("waypoint", "must be >= 0");
+    if (variable.has("coordinates")) selection.coordinates = variable.texts("coordinates");
+    for (const auto& c : selection.coordinates)
+      if (c != "x" && c != "y" && c != "z") variable.fail("coordinates", "unknown coordinate '" + c + "' (expected x, y or z)");
+    selection.time = variable.boolean_or("time", false);
+    if (selection.coordinates.empty() && !selection.time) variable.fail("", "selects nothing: give coordinates or time: true");
+    variable.reject_unknown_keys();
+    spec.variables.push_back(selection);
+  }
+  if (spec.variables.empty()) map.fail("variables", "must select at least one variable");
+  const YamlMap bounds = map.map("bounds");
+  const std::string rule = bounds.choice("rule", {"min_max", "box"});
+  if (rule == "min_max") {
+    spec.bounds = OptimisationSpec::Bounds::MinMax;
+    spec.min_max.time_margin_start = bounds.number_or("time_margin_start", 0.0);
+    spec.min_max.time_margin_end = bounds.number_or("time_margin_end", 0.0);
+  } else {
+    spec.bounds = OptimisationSpec::Bounds::Box;
+    spec.half_widths = bounds.vector("half_widths");
+    for (Eigen::Index i = 0; i < spec.half_widths.size(); ++i)
+      if (!(spec.half_widths(i) > 0)) bounds.fail("half_widths", "every half width must be > 0");
+  }
+  bounds.reject_unknown_keys();
+  if (auto grid = map.map_if("grid")) {
+    spec.grid.position = grid->positive_or("position", spec.grid.position);
+    spec.grid.joint = grid->positive_or("joint", spec.grid.joint);
+    spec.grid.time_steps = grid->integer_or("time_steps", spec.grid.time_steps);
+    if (spec.grid.time_steps < 2) grid->fail("time_steps", "must be >= 2");
+    grid->reject_unknown_keys();
+  }
+  spec.optimizer = map.choice_or("optimizer", {"bo", "random"}, spec.optimizer);
+  spec.preset = map.choice_or("preset", {"paper", "default"}, spec.preset);
+  spec.max_trials = map.integer_or("max_trials", spec.max_trials);
+  if (spec.max_trials < 1) map.fail("max_trials", "must be >= 1");
+  const int seed = map.integer_or("seed", 1);
+  if (seed < 0) map.fail("seed", "must be >= 0");
+  spec.seed = static_cast<std::uint64_t>(seed);
+  // Passed to bo::settings_from_json, which rejects unknown settings itself.
+  if (map.has("bo")) spec.bo_overrides = to_json(map.map("bo").node());
+  map.reject_unknown_keys();
+  return spec;
+}
+
+}  // namespace
+
+const TaskSpec& Scenario::task(const std::string& task_name) const {
+  std::string names;
+  for (const TaskSpec& t : tasks) {
+    if (t.name == task_name) return t;
+    names += (names.empty() ? "" : ", ") + t.name;
+  }
+  throw Error(file + ": no task named '" + task_name + "' (tasks: " + names + ")");
+}
+
+Scenario load_scenario(const std::string& path) {
+  const YamlMap root = YamlMap::load_file(path);
+  const fs::path base = fs::absolute(fs::path(path)).parent_path();
+  Scenario s;
+  s.file = fs::absolute(fs::path(path)).lexically_normal().string();
+  s.name = root.text("name");
+  s.description = root.text_or("description", "");
+
+  const YamlMap robot = root.map("robot");
+  s.robot_model = resolve_file(robot, "model", base);
+  s.scene = resolve_file(robot, "scene", base);
+  s.keyframe = robot.text_or("keyframe", "");
+  s.contacts = robot.choice_or("contacts", {"none", "soles"}, "none") == "soles";
+  s.friction = robot.positive_or("friction", s.friction);
+  if (robot.has("torque_limit")) s.torque_limit = robot.positive("torque_limit");
+  robot.reject_unknown_keys();
+
+  if (auto control = root.map_if("control")) {
+    s.control_period = control->positive_or("period", s.control_period);
+    control->reject_unknown_keys();
+  }
+
+  std::set<std::string> names;
+  for (const YamlMap& task : root.maps("tasks")) {
+    TaskSpec spec = read_task(task);
+    if (!names.insert(spec.name).second) task.fail("name", "task name '" + spec.name + "' is used twice");
+    s.tasks.push_back(std::move(spec));
+  }
+
+  const YamlMap optimisation = root.map("optimisation");
+  s.optimisation = read_optimisation(optimisation);
+  const auto require_trajectory_task = [&](const YamlMap& where, const std::string& key, const std::string& name) {
+    for (const TaskSpec& t : s.tasks)
+      if (t.name == name) {
+        if (t.type != TaskType::Position || !t.trajectory)
+          where.fail(key, "task '" + name + "' must be a position task with a trajectory");
+        return;
+      }
+    where.fail(key, "no task named '" + name + "'");
+  };
+  require_trajectory_task(optimisation, "task", s.optimisation.task);
+
+  if (root.has("disturbances")) {
+    for (const YamlMap& d : root.maps("disturbances")) {
+      const std::string type = d.choice("type", {"obstacle", "payload"});
+      if (type == "obstacle") {
+        ObstacleSpec o;
+        o.body = d.text("body");
+        o.time = d.number("time");
+        if (o.time < 0) d.fail("time", "must be >= 0");
+        o.task = d.text("relative_to_task");
+        require_trajectory_task(d, "relative_to_task", o.task);
+        o.offset = d.vector("offset", 3);
+        s.obstacles.push_back(o);
+      } else {
+        PayloadSpec p;
+        p.body = d.text("body");
+        p.mass = d.positive("mass");
+        s.payloads.push_back(p);
+      }
+      d.reject_unknown_keys();
+    }
+  }
+
+  const YamlMap termination = root.map("termination");
+  s.termination.task = termination.text_or("task", s.optimisation.task);
+  require_trajectory_task(termination, "task", s.termination.task);
+  s.termination.goal_tolerance = termination.positive_or("goal_tolerance", s.termination.goal_tolerance);
+  s.termination.time_limit = termination.positive("time_limit");
+  s.termination.fall_height = termination.positive_or("fall_height", s.termination.fall_height);
+  s.termination.fall_tilt = termination.positive_or("fall_tilt", s.termination.fall_tilt);
+  s.termination.failure_cost = termination.positive_or("failure_cost", s.termination.failure_cost);
+  termination.reject_unknown_keys();
+
+  if (auto cost = root.map_if("cost")) {
+    if (auto weights = cost->map_if("weights")) {
+      s.cost.weights.tracking = weights->number_or("tracking", 1.0);
+      s.cost.weights.goal = weights->number_or("goal", 1.0);
+      s.cost.weights.energy = weights->number_or("energy", 1.0);
+      weights->reject_unknown_keys();
+    }
+    s.cost.averaging = cost->choice_or("averaging", {"paper_sum", "integral"}, "paper_sum") == "integral"
+                           ? cost::TimeAveraging::Integral
+                           : cost::TimeAveraging::PaperSum;
+    cost->reject_unknown_keys();
+  }
+
+  if (auto report = root.map_if("report")) {
+    if (report->has("snapshot_times")) {
+      const Eigen::VectorXd t = report->vector("snapshot_times");
+      s.report.snapshot_times.assign(t.data(), t.data() + t.size());
+    }
+    if (report->has("camera")) {
+      const YamlMap camera = report->map("camera");
+      if (camera.has("lookat")) {
+        const Eigen::VectorXd lookat = camera.vector("lookat", 3);
+        s.report.camera["lookat"] = std::vector<double>(lookat.data(), lookat.data() + 3);
+      }
+      if (camera.has("distance")) s.report.camera["distance"] = camera.positive("distance");
+      if (camera.has("azimuth")) s.report.camera["azimuth"] = camera.number("azimuth");
+      if (camera.has("elevation")) s.report.camera["elevation"] = camera.number("elevation");
+      camera.reject_unknown_keys();
+    }
+    if (report->has("surrogate_dims")) {
+      const Eigen::VectorXd dims = report->vector("surrogate_dims", 2);
+      s.report.surrogate_dims = {static_cast<int>(dims(0)), static_cast<int>(dims(1))};
+    }
+    report->reject_unknown_keys();
+  }
+  root.reject_unknown_keys();
+  return s;
+}
+
+}  // namespace wbtune::scenario

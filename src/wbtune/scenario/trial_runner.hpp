@@ -1,0 +1,64 @@
+#pragma once
+// Runs one trial of a scenario for a given omega: builds the controller and the simulation
+// from the scenario, drives the task references from the waypoint trajectories, places the
+// disturbances, scores the execution (cost/) and decides success. Every trial starts from the
+// same scene keyframe, so the same omega always gives the same trial.
+#include "wbtune/cost/cost_accumulator.hpp"
+#include "wbtune/model/robot_model.hpp"
+#include "wbtune/scenario/scenario.hpp"
+#include "wbtune/trajectory/optimisable_trajectory.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace wbtune::scenario {
+
+struct TrialOutcome {
+  Eigen::VectorXd omega;
+  cost::CostSums sums;        // raw component sums (energy unscaled)
+  bool success = false;       // goal reached within tolerance, nothing failed
+  double goal_error = 0.0;    // m: distance of the task point to the goal at the end
+  bool fell = false;
+  std::string failure;        // empty, or why the trial ended abnormally
+  double sim_time = 0.0;      // s simulated
+  double wall_time = 0.0;     // s of wall clock for the rollout
+  int degraded_steps = 0;     // control steps that used a controller fallback
+};
+
+// Where to stream a trial's time series (empty = not written); see report/ for the columns.
+struct TrialLogFiles {
+  std::string series_csv;
+  std::string qpos_csv;
+};
+
+class TrialRunner {
+ public:
+  explicit TrialRunner(Scenario scenario);
+
+  const Scenario& scenario() const { return scenario_; }
+  const model::RobotModel& robot() const { return robot_; }
+  // The optimised task's trajectory with the optimisation waypoints inserted and omega selected.
+  const trajectory::OptimisableTrajectory& default_trajectory() const { return default_trajectory_; }
+  Eigen::VectorXd default_omega() const { return default_trajectory_.omega(); }
+  const trajectory::SearchBounds& bounds() const { return default_trajectory_.bounds(); }
+  Eigen::VectorXd grid_steps() const;
+  std::vector<std::string> variable_names() const;
+  std::vector<std::string> variable_units() const;
+
+  // Throws Error for an omega of the wrong size, outside the bounds or with unordered times;
+  // a failing simulation is an outcome, not an exception.
+  TrialOutcome run(const Eigen::VectorXd& omega, const TrialLogFiles& logs = {}) const;
+
+ private:
+  Scenario scenario_;
+  model::RobotModel robot_;
+  trajectory::OptimisableTrajectory default_trajectory_;
+};
+
+// The trajectory of a task spec in trial coordinates (relative to the task's start point unless
+// the spec says world), with the spec's times or times from its maximum velocity.
+trajectory::WaypointTrajectory make_trajectory(const TrajectorySpec& spec, const std::string& task_name);
+
+}  // namespace wbtune::scenario
