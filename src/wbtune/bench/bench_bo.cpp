@@ -1,0 +1,117 @@
+// `wbtune bench bo`: cost of one BO iteration on the paper's grids and without a grid in 20-D,
+// peak memory of the 160,000-point grid, and the default preset's regret on Branin and
+// Hartmann-6 (10 seeds, 10 initial + 40 BO evaluations).
+#include "wbtune/bo/bayesian_optimizer.hpp"
+#include "wbtune/bo/benchmark_functions.hpp"
+#include "wbtune/cli/bench_output.hpp"
+#include "wbtune/cli/command_registry.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using wbtune::bo::BayesianOptimizer;
+using wbtune::bo::Random;
+using wbtune::bo::SearchSpace;
+using wbtune::bo::Settings;
+using Clock = std::chrono::steady_clock;
+
+double elapsed_ms(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Peak resident set (VmHWM) in MB, from /proc/self/status.
+double peak_rss_mb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0.0;
+}
+
+// Median time of observe(n-th sample) + suggest() with n - 1 samples already in the model.
+double iteration_ms(const Settings& settings, int dimension, int samples, int repeats) {
+  const SearchSpace space(Eigen::VectorXd::Zero(dimension), Eigen::VectorXd::Ones(dimension));
+  auto cost = [](const Eigen::VectorXd& x) {
+    double sum = 0.1 * std::sin(10.0 * x[0]);
+    for (Eigen::Index d = 0; d < x.size(); ++d) sum += (x[d] - 0.3) * (x[d] - 0.3);
+    return sum;
+  };
+  Random random(17);
+  BayesianOptimizer base(space, settings);
+  for (int i = 0; i < samples - 1; ++i) {
+    Eigen::VectorXd x(dimension);
+    for (int d = 0; d < dimension; ++d) x[d] = random.uniform();
+    base.observe(x, cost(x));
+  }
+  std::vector<double> times;
+  for (int r = 0; r < repeats; ++r) {
+    BayesianOptimizer bo = base;
+    Eigen::VectorXd x(dimension);
+    for (int d = 0; d < dimension; ++d) x[d] = random.uniform();
+    const auto start = Clock::now();
+    bo.observe(x, cost(x));
+    bo.suggest();
+    times.push_back(elapsed_ms(start));
+  }
+  return wbtune::cli::quantile(times, 0.5);
+}
+
+struct RegretResult {
+  double median_regret;
+  double median_ms_per_iteration;
+};
+
+RegretResult regret_protocol(const wbtune::bo::BenchmarkFunction& f, int seeds, int initial, int iterations) {
+  std::vector<double> regrets, times;
+  for (int s = 0; s < seeds; ++s) {
+    Settings settings = wbtune::bo::default_settings();
+    settings.seed = 100 + static_cast<std::uint64_t>(s);
+    settings.initial_points = initial;
+    BayesianOptimizer bo(SearchSpace(f.lower, f.upper), settings);
+    for (int i = 0; i < initial + iterations; ++i) {
+      const auto start = Clock::now();
+      const Eigen::VectorXd x = bo.suggest();
+      const double ms = elapsed_ms(start);
+      if (i >= initial) times.push_back(ms);
+      bo.observe(x, f.f(x));
+    }
+    regrets.push_back(bo.best().y - f.minimum);
+  }
+  return {wbtune::cli::quantile(regrets, 0.5), wbtune::cli::quantile(times, 0.5)};
+}
+
+void run(bool json) {
+  nlohmann::json figures;
+  Settings paper = wbtune::bo::paper_settings();
+  paper.stopping.max_iterations = 0;
+  // The big grid first, so the peak-RSS growth is the grid search's own.
+  const double rss_before = peak_rss_mb();
+  figures["iter_ms_grid160000_n30"] = iteration_ms(paper, 4, 30, 7);
+  figures["peak_mb_grid160000"] = peak_rss_mb() - rss_before;
+  figures["iter_ms_grid400_n10"] = iteration_ms(paper, 2, 10, 51);
+  Settings continuous = wbtune::bo::default_settings();
+  figures["iter_ms_cont_d20_n100"] = iteration_ms(continuous, 20, 100, 5);
+  const RegretResult branin = regret_protocol(wbtune::bo::branin(), 10, 10, 40);
+  figures["branin_median_regret"] = branin.median_regret;
+  figures["branin_median_ms_per_iter"] = branin.median_ms_per_iteration;
+  const RegretResult hartmann6 = regret_protocol(wbtune::bo::hartmann6(), 10, 10, 40);
+  figures["hartmann6_median_regret"] = hartmann6.median_regret;
+  figures["hartmann6_median_ms_per_iter"] = hartmann6.median_ms_per_iteration;
+  wbtune::cli::print_bench_result(figures, json);
+}
+
+const wbtune::cli::RegisterCommand reg{
+    {"bench", "bo", "BO iteration cost (paper grids, continuous 20-D), grid memory, regret on Branin/Hartmann-6",
+     [](CLI::App& app) {
+       static bool json = false;
+       app.add_flag("--json", json, "print the figures as one JSON object on the last line");
+       app.callback([] { run(json); });
+     }}};
+
+}  // namespace

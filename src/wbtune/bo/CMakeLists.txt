@@ -1,0 +1,25 @@
+# Bayesian optimisation engine: knows nothing of robots, only of a bounded box and a cost.
+# find_package(NLopt) may resolve to the C library's config (NLopt::nlopt) instead of the
+# C++ build's (NLopt::nlopt_cxx); <nlopt.hpp> is a header-only wrapper, so either works.
+if(TARGET NLopt::nlopt_cxx)
+  set(WBTUNE_BO_NLOPT NLopt::nlopt_cxx)
+else()
+  set(WBTUNE_BO_NLOPT NLopt::nlopt)
+endif()
+wbtune_add_module(bo
+  SOURCES
+    search_space.cpp
+    grid.cpp
+    sobol_sequence.cpp
+    initial_design.cpp
+    kernel.cpp
+    incremental_cholesky.cpp
+    gaussian_process.cpp
+    marginal_likelihood.cpp
+    hyperparameter_policy.cpp
+    acquisition.cpp
+    acquisition_search.cpp
+    stopping_criteria.cpp
+    settings.cpp
+    bayesian_optimizer.cpp
+  DEPS wbtune_common Eigen3::Eigen ${WBTUNE_BO_NLOPT} nlohmann_json::nlohmann_json)

@@ -1,0 +1,172 @@
+#include "wbtune/bo/acquisition_search.hpp"
+
+#include "wbtune/common/error.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+namespace wbtune::bo {
+
+std::string to_string(ContinuousMethod method) { return method == ContinuousMethod::lbfgs ? "lbfgs" : "direct_l"; }
+
+ContinuousMethod continuous_method_from_string(const std::string& name) {
+  if (name == "lbfgs") return ContinuousMethod::lbfgs;
+  if (name == "direct_l") return ContinuousMethod::direct_l;
+  throw Error("bo: continuous acquisition search '" + name + "' is unknown; expected lbfgs or direct_l");
+}
+
+void check_settings(const ContinuousSearchSettings& settings) {
+  if (settings.candidates < 1) throw Error("bo: continuous search needs at least 1 candidate");
+  if (settings.local_candidates < 0) throw Error("bo: continuous search local_candidates must be >= 0");
+  if (settings.local_starts < 1) throw Error("bo: continuous search needs at least 1 local start");
+  if (settings.max_evaluations < 1) throw Error("bo: continuous search needs max_evaluations >= 1");
+}
+
+AcquisitionMinimum minimize_on_grid(const GaussianProcess& gp, const Acquisition& acquisition, const Grid& grid) {
+  if (grid.dimension() != gp.dimension()) throw Error("bo: grid dimension differs from the GP dimension");
+  const Eigen::Index chunk = GaussianProcess::chunk_rows;
+  Eigen::MatrixXd points(chunk, grid.dimension());
+  Eigen::VectorXd mean(chunk), variance(chunk);
+  AcquisitionMinimum best;
+  best.value = std::numeric_limits<double>::infinity();
+  for (std::int64_t first = 0; first < grid.size(); first += chunk) {
+    const auto rows = static_cast<Eigen::Index>(std::min<std::int64_t>(chunk, grid.size() - first));
+    grid.unit_points(first, rows, points);
+    gp.predict(points.topRows(rows), mean.head(rows), variance.head(rows));
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      const double value = acquisition.value(mean[r], variance[r]);
+      if (value < best.value) {  // strict: ties keep the lowest grid index
+        best.value = value;
+        best.mean = mean[r];
+        best.variance = variance[r];
+        best.grid_index = first + r;
+      }
+    }
+  }
+  if (best.grid_index < 0) throw Error("bo: acquisition is not finite anywhere on the grid");
+  best.unit_point = grid.unit_point(best.grid_index);
+  return best;
+}
+
+namespace {
+
+struct LocalProblem {
+  const GaussianProcess* gp;
+  const Acquisition* acquisition;
+};
+
+double acquisition_objective(unsigned count, const double* x, double* grad, void* data) {
+  const auto& problem = *static_cast<LocalProblem*>(data);
+  const Eigen::Map<const Eigen::VectorXd> point(x, count);
+  double mean, variance;
+  Eigen::VectorXd mean_gradient, variance_gradient;
+  problem.gp->predict_with_gradient(point, mean, variance, mean_gradient, variance_gradient);
+  double d_mean, d_variance;
+  const double value = problem.acquisition->value(mean, variance, d_mean, d_variance);
+  if (grad) {
+    Eigen::Map<Eigen::VectorXd> g(grad, count);
+    g = d_mean * mean_gradient + d_variance * variance_gradient;
+  }
+  return value;
+}
+
+// Runs one NLopt search from x (in place); failures of the line search keep the last point.
+void run_search(nlopt::algorithm algorithm, std::vector<double>& x, int max_evaluations, LocalProblem& problem) {
+  const auto n = static_cast<unsigned>(x.size());
+  nlopt::opt optimizer(algorithm, n);
+  optimizer.set_lower_bounds(std::vector<double>(n, 0.0));
+  optimizer.set_upper_bounds(std::vector<double>(n, 1.0));
+  optimizer.set_min_objective(acquisition_objective, &problem);
+  optimizer.set_maxeval(max_evaluations);
+  if (algorithm == nlopt::LD_LBFGS) {
+    optimizer.set_ftol_rel(1e-12);
+    optimizer.set_xtol_rel(1e-9);
+  }
+  const std::vector<double> start = x;
+  double value = 0.0;
+  try {
+    optimizer.optimize(x, value);
+  } catch (const std::exception&) {
+    for (double v : x)
+      if (!std::isfinite(v)) {
+        x = start;
+        break;
+      }
+  }
+}
+
+}  // namespace
+
+AcquisitionMinimum minimize_continuous(const GaussianProcess& gp, const Acquisition& acquisition,
+                                       const ContinuousSearchSettings& settings, Random& random) {
+  check_settings(settings);
+  const int dim = gp.dimension();
+  const Eigen::Index n = gp.sample_count();
+
+  // Perturb the best samples at two scales: the minimum is often just beside them.
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::sort(order.begin(), order.end(),
+            [&](Eigen::Index a, Eigen::Index b) { return gp.targets()[a] < gp.targets()[b]; });
+  const Eigen::Index anchors = std::min<Eigen::Index>(n, 5);
+  const Eigen::Index total = settings.candidates + anchors * settings.local_candidates;
+  Eigen::MatrixXd candidates(total, dim);
+  for (Eigen::Index i = 0; i < settings.candidates; ++i)
+    for (int d = 0; d < dim; ++d) candidates(i, d) = random.uniform();
+  Eigen::Index row = settings.candidates;
+  for (Eigen::Index a = 0; a < anchors; ++a) {
+    for (int c = 0; c < settings.local_candidates; ++c, ++row) {
+      const double scale = c % 2 == 0 ? 0.02 : 0.1;
+      for (int d = 0; d < dim; ++d)
+        candidates(row, d) = std::clamp(gp.inputs()(order[static_cast<std::size_t>(a)], d) + scale * random.normal(), 0.0, 1.0);
+    }
+  }
+
+  Eigen::VectorXd mean(total), variance(total), score(total);
+  gp.predict(candidates, mean, variance);
+  for (Eigen::Index i = 0; i < total; ++i) score[i] = acquisition.value(mean[i], variance[i]);
+  std::vector<Eigen::Index> ranked(static_cast<std::size_t>(total));
+  std::iota(ranked.begin(), ranked.end(), Eigen::Index{0});
+  const auto starts = std::min<std::size_t>(static_cast<std::size_t>(settings.local_starts), ranked.size());
+  std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(starts), ranked.end(),
+                    [&](Eigen::Index a, Eigen::Index b) { return score[a] < score[b] || (score[a] == score[b] && a < b); });
+
+  LocalProblem problem{&gp, &acquisition};
+  AcquisitionMinimum best;
+  best.value = std::numeric_limits<double>::infinity();
+  auto consider = [&](const std::vector<double>& x) {
+    const Eigen::Map<const Eigen::VectorXd> point(x.data(), dim);
+    double m, v;
+    Eigen::VectorXd gm, gv;
+    gp.predict_with_gradient(point, m, v, gm, gv);
+    const double value = acquisition.value(m, v);
+    if (value < best.value) {
+      best.value = value;
+      best.mean = m;
+      best.variance = v;
+      best.unit_point = point;
+    }
+  };
+  if (settings.method == ContinuousMethod::direct_l) {
+    std::vector<double> x(static_cast<std::size_t>(dim), 0.5);
+    run_search(nlopt::GN_DIRECT_L, x, settings.max_evaluations, problem);
+    run_search(nlopt::LD_LBFGS, x, settings.max_evaluations, problem);
+    consider(x);
+  }
+  for (std::size_t s = 0; s < starts; ++s) {
+    const Eigen::Index i = ranked[s];
+    std::vector<double> x(static_cast<std::size_t>(dim));
+    for (int d = 0; d < dim; ++d) x[static_cast<std::size_t>(d)] = candidates(i, d);
+    consider(x);  // the candidate itself, in case the local search does not improve on it
+    run_search(nlopt::LD_LBFGS, x, settings.max_evaluations, problem);
+    consider(x);
+  }
+  if (!std::isfinite(best.value)) throw Error("bo: acquisition is not finite at any candidate");
+  return best;
+}
+
+}  // namespace wbtune::bo

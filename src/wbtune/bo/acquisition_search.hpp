@@ -1,0 +1,47 @@
+#pragma once
+// Finding the acquisition minimum in the unit cube:
+//  on a grid   - exhaustive argmin over every grid point (the paper), walked in chunks;
+//  continuous  - no grid: score many random candidates (plus perturbations of the best
+//                samples, where the optimum usually is) in one vectorised batch, then polish
+//                the best few with bounded L-BFGS on the analytic acquisition gradient, or run
+//                DIRECT-L (derivative free, global) followed by the same polish.
+#include "wbtune/bo/acquisition.hpp"
+#include "wbtune/bo/gaussian_process.hpp"
+#include "wbtune/bo/grid.hpp"
+#include "wbtune/bo/random.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+
+namespace wbtune::bo {
+
+struct AcquisitionMinimum {
+  Eigen::VectorXd unit_point;
+  double value = 0.0;
+  double mean = 0.0;      // GP posterior at the point
+  double variance = 0.0;
+  std::int64_t grid_index = -1;  // -1 for a continuous search
+};
+
+AcquisitionMinimum minimize_on_grid(const GaussianProcess& gp, const Acquisition& acquisition, const Grid& grid);
+
+enum class ContinuousMethod { lbfgs, direct_l };
+std::string to_string(ContinuousMethod method);
+ContinuousMethod continuous_method_from_string(const std::string& name);
+
+struct ContinuousSearchSettings {
+  ContinuousMethod method = ContinuousMethod::lbfgs;
+  int candidates = 2000;      // uniform random candidates scored in one batch
+  int local_candidates = 20;  // Gaussian perturbations around each of the best samples
+  int local_starts = 4;       // best candidates polished by L-BFGS
+  int max_evaluations = 150;  // per local search (and for DIRECT-L)
+};
+
+void check_settings(const ContinuousSearchSettings& settings);
+
+AcquisitionMinimum minimize_continuous(const GaussianProcess& gp, const Acquisition& acquisition,
+                                       const ContinuousSearchSettings& settings, Random& random);
+
+}  // namespace wbtune::bo

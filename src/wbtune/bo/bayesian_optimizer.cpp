@@ -1,0 +1,320 @@
+#include "wbtune/bo/bayesian_optimizer.hpp"
+
+#include "wbtune/bo/acquisition.hpp"
+#include "wbtune/bo/hyperparameter_policy.hpp"
+#include "wbtune/bo/initial_design.hpp"
+#include "wbtune/common/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace wbtune::bo {
+namespace {
+
+Kernel initial_kernel(const Settings& s, int dimension) {
+  const Eigen::Index count = s.ard ? dimension : 1;
+  return Kernel(s.kernel, Eigen::VectorXd::Constant(count, s.length_scale), s.signal_variance);
+}
+
+std::vector<int> grid_steps(const Settings& s, int dimension) {
+  if (!s.grid_steps.empty()) return s.grid_steps;
+  return std::vector<int>(static_cast<std::size_t>(dimension), s.grid_steps_per_dimension);
+}
+
+nlohmann::json vector_to_json(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+Eigen::VectorXd vector_from_json(const nlohmann::json& j, Eigen::Index size, const std::string& field) {
+  const auto values = j.get<std::vector<double>>();
+  if (size >= 0 && static_cast<Eigen::Index>(values.size()) != size) {
+    std::ostringstream msg;
+    msg << "bo state: " << field << " has " << values.size() << " entries; expected " << size;
+    throw Error(msg.str());
+  }
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+Settings checked(Settings settings, int dimension) {
+  check_settings(settings, dimension);
+  return settings;
+}
+
+}  // namespace
+
+BayesianOptimizer::BayesianOptimizer(SearchSpace space, Settings settings, std::optional<Eigen::VectorXd> default_point)
+    : space_(std::move(space)),
+      settings_(checked(std::move(settings), space_.dimension())),
+      default_point_(std::move(default_point)),
+      gp_(space_.dimension(), initial_kernel(settings_, space_.dimension()),
+          settings_.noise_variance, 0.0, settings_.jitter),
+      random_(settings_.seed) {
+  const int d = space_.dimension();
+  if (settings_.hyperparameters == HyperparameterPolicy::data_driven_length_scales && !settings_.ard)
+    throw Error("bo settings: hyperparameters data_driven_length_scales gives one length scale per dimension; set ard = true");
+  if (default_point_) space_.check_point(*default_point_, "default point");
+  const Eigen::MatrixXd extra = make_initial_design(settings_.initial_design, settings_.initial_points, d, random_);
+  const Eigen::Index first = default_point_ ? 1 : 0;
+  design_.resize(first + extra.rows(), d);
+  if (default_point_) design_.row(0) = space_.to_unit(*default_point_).transpose();
+  design_.bottomRows(extra.rows()) = extra;
+  if (settings_.search == AcquisitionSearch::grid) grid_.emplace(grid_steps(settings_, d));
+}
+
+int BayesianOptimizer::initial_count() const {
+  // The first sample is always "initial": a model needs one before BO can start.
+  return std::max<int>(1, static_cast<int>(design_.rows()));
+}
+
+int BayesianOptimizer::iteration_count() const {
+  return std::max(0, static_cast<int>(ys_.size()) - initial_count());
+}
+
+Eigen::VectorXd BayesianOptimizer::gp_targets() const {
+  Eigen::VectorXd t(static_cast<Eigen::Index>(ys_.size()));
+  for (std::size_t i = 0; i < ys_.size(); ++i) t[static_cast<Eigen::Index>(i)] = (ys_[i] - output_offset_) / output_scale_;
+  return t;
+}
+
+void BayesianOptimizer::update_output_transform() {
+  const auto n = static_cast<double>(ys_.size());
+  double offset = 0.0;
+  if (settings_.mean == MeanType::constant) offset = settings_.mean_value;
+  if (settings_.mean == MeanType::data_mean && !ys_.empty()) {
+    double sum = 0.0;
+    for (double y : ys_) sum += y;
+    offset = sum / n;
+  }
+  double scale = 1.0;
+  if (settings_.standardize_outputs && ys_.size() >= 2) {
+    double mean = 0.0;
+    for (double y : ys_) mean += y;
+    mean /= n;
+    double sum_squares = 0.0;
+    for (double y : ys_) sum_squares += (y - mean) * (y - mean);
+    const double std_dev = std::sqrt(sum_squares / (n - 1.0));
+    if (std_dev > 1e-12 * std::max(1.0, std::abs(mean))) scale = std_dev;  // all equal: keep units
+  }
+  if (offset != output_offset_ || scale != output_scale_) {
+    output_offset_ = offset;
+    output_scale_ = scale;
+    gp_.set_targets(gp_targets(), 0.0);
+  }
+}
+
+void BayesianOptimizer::observe(const Eigen::VectorXd& x, double y) {
+  space_.check_point(x, "observed x");
+  if (!std::isfinite(y)) {
+    std::ostringstream msg;
+    msg << "bo: observed y is " << y << "; expected a finite cost";
+    throw Error(msg.str());
+  }
+  observations_.push_back({x, y});
+  ys_.push_back(y);
+  gp_.add_sample(space_.to_unit(x), (y - output_offset_) / output_scale_);
+  update_output_transform();
+  pending_.reset();
+}
+
+void BayesianOptimizer::update_hyperparameters() {
+  const Eigen::Index n = gp_.sample_count();
+  switch (settings_.hyperparameters) {
+    case HyperparameterPolicy::fixed: return;
+    case HyperparameterPolicy::data_driven_length_scales:
+      gp_.set_hyperparameters(
+          Kernel(settings_.kernel, data_driven_length_scales(gp_.inputs(), settings_.data_driven), settings_.signal_variance),
+          settings_.noise_variance);
+      return;
+    case HyperparameterPolicy::maximum_likelihood: {
+      if (n < 2) return;
+      if (samples_at_last_fit_ >= 0 && n - samples_at_last_fit_ < settings_.likelihood.refit_every) return;
+      const double noise = settings_.likelihood.learn_noise ? gp_.noise_variance() : settings_.noise_variance;
+      const FittedHyperparameters fit = fit_maximum_likelihood(gp_.kernel(), noise, gp_.inputs(), gp_.targets(),
+                                                               settings_.jitter, settings_.likelihood, random_);
+      gp_.set_hyperparameters(fit.kernel, settings_.likelihood.learn_noise ? fit.noise_variance : settings_.noise_variance);
+      samples_at_last_fit_ = static_cast<long>(n);
+      return;
+    }
+  }
+}
+
+double BayesianOptimizer::incumbent() const {
+  if (gp_.sample_count() == 0) return 0.0;
+  Eigen::VectorXd mean(gp_.sample_count()), variance(gp_.sample_count());
+  gp_.predict(gp_.inputs(), mean, variance);
+  return mean.minCoeff();
+}
+
+Eigen::VectorXd BayesianOptimizer::suggest() {
+  if (pending_) return *pending_;
+  const auto n = static_cast<Eigen::Index>(ys_.size());
+  if (n < design_.rows()) {
+    pending_ = (n == 0 && default_point_) ? *default_point_ : space_.from_unit(design_.row(n).transpose());
+    return *pending_;
+  }
+  update_hyperparameters();
+  const int iteration = std::max(1, static_cast<int>(n) - initial_count() + 1);
+  const bool needs_incumbent = settings_.acquisition.type == AcquisitionType::expected_improvement ||
+                               settings_.acquisition.type == AcquisitionType::probability_of_improvement;
+  const Acquisition acquisition(settings_.acquisition, iteration, dimension(), needs_incumbent ? incumbent() : 0.0);
+  const AcquisitionMinimum minimum = grid_ ? minimize_on_grid(gp_, acquisition, *grid_)
+                                           : minimize_continuous(gp_, acquisition, settings_.continuous, random_);
+  // Rounding in from_unit may step a hair outside the box; the point is ours, so pin it.
+  Eigen::VectorXd x = space_.from_unit(minimum.unit_point).cwiseMax(space_.lower()).cwiseMin(space_.upper());
+  BoSuggestion s;
+  s.x = x;
+  s.confidence = (1.0 - minimum.variance / gp_.prior_variance()) * 100.0;
+  s.mean = output_offset_ + output_scale_ * minimum.mean;
+  s.variance = output_scale_ * output_scale_ * minimum.variance;
+  s.acquisition = minimum.value;
+  s.kappa = acquisition.kappa();
+  s.iteration = iteration;
+  last_bo_ = s;
+  pending_ = x;
+  return x;
+}
+
+Observation BayesianOptimizer::best() const {
+  if (ys_.empty()) throw Error("bo: best() needs at least one observation");
+  const auto it = std::min_element(ys_.begin(), ys_.end());
+  return observations_[static_cast<std::size_t>(it - ys_.begin())];
+}
+
+Eigen::VectorXd BayesianOptimizer::recommendation() const {
+  if (ys_.empty()) throw Error("bo: recommendation() needs at least one observation");
+  switch (settings_.recommendation) {
+    case RecommendationType::best_observed: return best().x;
+    case RecommendationType::acquisition_argmin: return last_bo_ ? last_bo_->x : best().x;
+    case RecommendationType::posterior_mean_at_samples: {
+      Eigen::VectorXd mean(gp_.sample_count()), variance(gp_.sample_count());
+      gp_.predict(gp_.inputs(), mean, variance);
+      Eigen::Index index = 0;
+      mean.minCoeff(&index);
+      return observations_[static_cast<std::size_t>(index)].x;
+    }
+  }
+  return best().x;
+}
+
+double BayesianOptimizer::confidence() const { return last_bo_ ? last_bo_->confidence : 0.0; }
+
+std::string BayesianOptimizer::stop_reason() const {
+  StoppingState state;
+  state.has_suggestion = last_bo_.has_value();
+  state.confidence = confidence();
+  state.iterations = iteration_count();
+  const int n = static_cast<int>(ys_.size());
+  if (n > initial_count()) {
+    const int best_index = static_cast<int>(std::min_element(ys_.begin(), ys_.end()) - ys_.begin());
+    state.iterations_since_improvement = n - 1 - std::max(best_index, initial_count() - 1);
+  }
+  return bo::stop_reason(settings_.stopping, state);
+}
+
+void BayesianOptimizer::predict(const Eigen::MatrixXd& points, Eigen::VectorXd& mean, Eigen::VectorXd& variance) const {
+  if (points.cols() != dimension()) {
+    std::ostringstream msg;
+    msg << "bo: prediction points have " << points.cols() << " columns; expected " << dimension();
+    throw Error(msg.str());
+  }
+  const Eigen::RowVectorXd lower = space_.lower().transpose();
+  const Eigen::RowVectorXd range = (space_.upper() - space_.lower()).transpose();
+  const Eigen::MatrixXd unit = ((points.rowwise() - lower).array().rowwise() / range.array()).matrix();
+  mean.resize(points.rows());
+  variance.resize(points.rows());
+  gp_.predict(unit, mean, variance);
+  mean = (output_offset_ + output_scale_ * mean.array()).matrix();
+  variance *= output_scale_ * output_scale_;
+}
+
+nlohmann::json BayesianOptimizer::to_json() const {
+  nlohmann::json j;
+  j["format"] = "wbtune.bo.optimizer";
+  j["version"] = 1;
+  j["settings"] = settings_to_json(settings_);
+  j["lower"] = vector_to_json(space_.lower());
+  j["upper"] = vector_to_json(space_.upper());
+  j["default_point"] = default_point_ ? vector_to_json(*default_point_) : nlohmann::json(nullptr);
+  nlohmann::json design = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < design_.rows(); ++i) design.push_back(vector_to_json(design_.row(i).transpose()));
+  j["design"] = design;
+  nlohmann::json xs = nlohmann::json::array();
+  for (const auto& o : observations_) xs.push_back(vector_to_json(o.x));
+  j["samples"] = {{"x", xs}, {"y", ys_}};
+  j["hyperparameters"] = {{"length_scales", vector_to_json(gp_.kernel().length_scales())},
+                          {"signal_variance", gp_.kernel().signal_variance()},
+                          {"noise_variance", gp_.noise_variance()},
+                          {"jitter", gp_.jitter()}};  // informative; rebuilt deterministically
+  j["samples_at_last_fit"] = samples_at_last_fit_;
+  j["random_state"] = random_.state();
+  j["pending"] = pending_ ? vector_to_json(*pending_) : nlohmann::json(nullptr);
+  if (last_bo_) {
+    j["last_bo"] = {{"x", vector_to_json(last_bo_->x)},     {"confidence", last_bo_->confidence},
+                    {"mean", last_bo_->mean},               {"variance", last_bo_->variance},
+                    {"acquisition", last_bo_->acquisition}, {"kappa", last_bo_->kappa},
+                    {"iteration", last_bo_->iteration}};
+  } else {
+    j["last_bo"] = nullptr;
+  }
+  return j;
+}
+
+BayesianOptimizer BayesianOptimizer::from_json(const nlohmann::json& state) {
+  try {
+    if (!state.is_object() || state.value("format", "") != "wbtune.bo.optimizer")
+      throw Error("bo state: not a wbtune.bo.optimizer JSON object");
+    if (state.at("version").get<int>() != 1) throw Error("bo state: unsupported version (expected 1)");
+    const Settings settings = settings_from_json(state.at("settings"));
+    SearchSpace space(vector_from_json(state.at("lower"), -1, "lower"), vector_from_json(state.at("upper"), -1, "upper"));
+    const int d = space.dimension();
+    std::optional<Eigen::VectorXd> default_point;
+    if (!state.at("default_point").is_null()) default_point = vector_from_json(state.at("default_point"), d, "default_point");
+    BayesianOptimizer bo(space, settings, default_point);
+
+    const auto& design = state.at("design");
+    bo.design_.resize(static_cast<Eigen::Index>(design.size()), d);
+    for (std::size_t i = 0; i < design.size(); ++i)
+      bo.design_.row(static_cast<Eigen::Index>(i)) = vector_from_json(design[i], d, "design row").transpose();
+    bo.random_.set_state(state.at("random_state").get<std::string>());
+
+    const auto& xs = state.at("samples").at("x");
+    const auto ys = state.at("samples").at("y").get<std::vector<double>>();
+    if (xs.size() != ys.size()) throw Error("bo state: samples.x and samples.y differ in length");
+    Eigen::MatrixXd unit(static_cast<Eigen::Index>(ys.size()), d);
+    for (std::size_t i = 0; i < ys.size(); ++i) {
+      const Eigen::VectorXd x = vector_from_json(xs[i], d, "samples.x row");
+      space.check_point(x, "saved sample x");
+      if (!std::isfinite(ys[i])) throw Error("bo state: a saved sample y is not finite");
+      bo.observations_.push_back({x, ys[i]});
+      bo.ys_.push_back(ys[i]);
+      unit.row(static_cast<Eigen::Index>(i)) = space.to_unit(x).transpose();
+    }
+    const auto& h = state.at("hyperparameters");
+    const Kernel kernel(settings.kernel, vector_from_json(h.at("length_scales"), -1, "length_scales"),
+                        h.at("signal_variance").get<double>());
+    bo.gp_ = GaussianProcess(d, kernel, h.at("noise_variance").get<double>(), 0.0, settings.jitter);
+    // Same transform and same row-by-row factorisation as the original's history.
+    bo.output_offset_ = 0.0;
+    bo.output_scale_ = 1.0;
+    bo.gp_.set_samples(unit, bo.gp_targets());
+    bo.update_output_transform();
+    bo.samples_at_last_fit_ = state.at("samples_at_last_fit").get<long>();
+    if (!state.at("pending").is_null()) bo.pending_ = vector_from_json(state.at("pending"), d, "pending");
+    if (!state.at("last_bo").is_null()) {
+      const auto& l = state.at("last_bo");
+      BoSuggestion s;
+      s.x = vector_from_json(l.at("x"), d, "last_bo.x");
+      s.confidence = l.at("confidence").get<double>();
+      s.mean = l.at("mean").get<double>();
+      s.variance = l.at("variance").get<double>();
+      s.acquisition = l.at("acquisition").get<double>();
+      s.kappa = l.at("kappa").get<double>();
+      s.iteration = l.at("iteration").get<int>();
+      bo.last_bo_ = s;
+    }
+    return bo;
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("bo state: malformed JSON (") + e.what() + ")");
+  }
+}
+
+}  // namespace wbtune::bo

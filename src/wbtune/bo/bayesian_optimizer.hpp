@@ -1,0 +1,99 @@
+#pragma once
+// Ask-tell Bayesian optimisation of a user cost over a box (minimisation):
+//   BayesianOptimizer bo(space, paper_settings(), default_point);
+//   bo.observe(default_point, cost);           // or let suggest() hand out the design points
+//   while (!bo.should_stop()) { x = bo.suggest(); bo.observe(x, cost(x)); }
+//   result = bo.recommendation();
+// suggest() is idempotent until the next observe(). The full state (settings, samples,
+// hyperparameters, random-number state, counters) saves to JSON, and a restored optimiser
+// produces exactly the suggestions the original would have produced.
+#include "wbtune/bo/acquisition_search.hpp"
+#include "wbtune/bo/gaussian_process.hpp"
+#include "wbtune/bo/grid.hpp"
+#include "wbtune/bo/random.hpp"
+#include "wbtune/bo/search_space.hpp"
+#include "wbtune/bo/settings.hpp"
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wbtune::bo {
+
+struct Observation {
+  Eigen::VectorXd x;  // real units
+  double y;
+};
+
+// What the last BO step (not a design point) decided.
+struct BoSuggestion {
+  Eigen::VectorXd x;          // real units
+  double confidence = 0.0;    // percent, (1 - variance / prior variance) x 100
+  double mean = 0.0;          // posterior at x, caller's output units
+  double variance = 0.0;      // latent posterior variance, caller's output units squared
+  double acquisition = 0.0;   // in GP units
+  double kappa = 0.0;
+  int iteration = 0;          // the i used in the kappa schedule
+};
+
+class BayesianOptimizer {
+ public:
+  // Throws wbtune::Error for invalid settings or a default point outside the space.
+  BayesianOptimizer(SearchSpace space, Settings settings, std::optional<Eigen::VectorXd> default_point = std::nullopt);
+
+  const SearchSpace& space() const { return space_; }
+  const Settings& settings() const { return settings_; }
+  int dimension() const { return space_.dimension(); }
+
+  // Next point to evaluate (real units): first the initial design (default point, then the
+  // quasi-random points) until that many samples exist, then the acquisition minimum.
+  Eigen::VectorXd suggest();
+  // Adds a sample. Throws for x of the wrong size, outside the box or non-finite, or a
+  // non-finite y.
+  void observe(const Eigen::VectorXd& x, double y);
+
+  std::size_t evaluation_count() const { return ys_.size(); }
+  int iteration_count() const;  // observations after the initial design
+  const std::vector<Observation>& observations() const { return observations_; }
+  Observation best() const;                // throws if nothing was observed
+  Eigen::VectorXd recommendation() const;  // per settings.recommendation; throws if nothing was observed
+  double confidence() const;               // of the last BO suggestion, percent; 0 before any
+  const std::optional<BoSuggestion>& last_bo_suggestion() const { return last_bo_; }
+  bool should_stop() const { return !stop_reason().empty(); }
+  std::string stop_reason() const;  // empty while running
+
+  // Posterior at points given as rows in real units, in the caller's output units.
+  void predict(const Eigen::MatrixXd& points, Eigen::VectorXd& mean, Eigen::VectorXd& variance) const;
+  const GaussianProcess& model() const { return gp_; }
+  const std::optional<Grid>& grid() const { return grid_; }
+
+  nlohmann::json to_json() const;
+  static BayesianOptimizer from_json(const nlohmann::json& state);
+
+ private:
+  int initial_count() const;
+  void update_output_transform();
+  void update_hyperparameters();
+  double incumbent() const;
+  Eigen::VectorXd gp_targets() const;
+
+  SearchSpace space_;
+  Settings settings_;
+  std::optional<Eigen::VectorXd> default_point_;
+  Eigen::MatrixXd design_;  // unit-cube rows: default point first, then quasi-random points
+  std::vector<Observation> observations_;
+  std::vector<double> ys_;
+  GaussianProcess gp_;
+  Random random_;
+  std::optional<Grid> grid_;
+  double output_offset_ = 0.0;  // GP targets are (y - offset) / scale, prior mean 0 in those units
+  double output_scale_ = 1.0;
+  long samples_at_last_fit_ = -1;
+  std::optional<Eigen::VectorXd> pending_;
+  std::optional<BoSuggestion> last_bo_;
+};
+
+}  // namespace wbtune::bo

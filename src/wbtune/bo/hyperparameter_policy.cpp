@@ -1,0 +1,174 @@
+#include "wbtune/bo/hyperparameter_policy.hpp"
+
+#include "wbtune/common/error.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace wbtune::bo {
+
+std::string to_string(HyperparameterPolicy policy) {
+  switch (policy) {
+    case HyperparameterPolicy::fixed: return "fixed";
+    case HyperparameterPolicy::data_driven_length_scales: return "data_driven_length_scales";
+    case HyperparameterPolicy::maximum_likelihood: return "maximum_likelihood";
+  }
+  return "?";
+}
+
+HyperparameterPolicy hyperparameter_policy_from_string(const std::string& name) {
+  for (auto policy : {HyperparameterPolicy::fixed, HyperparameterPolicy::data_driven_length_scales,
+                      HyperparameterPolicy::maximum_likelihood})
+    if (to_string(policy) == name) return policy;
+  throw Error("bo: hyperparameter policy '" + name +
+              "' is unknown; expected fixed, data_driven_length_scales or maximum_likelihood");
+}
+
+namespace {
+void require_positive_range(double low, double high, const char* field) {
+  if (!std::isfinite(low) || !std::isfinite(high) || !(low > 0.0) || !(low <= high)) {
+    std::ostringstream msg;
+    msg << "bo: likelihood fit " << field << " bounds are [" << low << ", " << high
+        << "]; expected finite 0 < min <= max";
+    throw Error(msg.str());
+  }
+}
+}  // namespace
+
+void check_settings(const DataDrivenLengthScaleSettings& settings) {
+  if (!std::isfinite(settings.factor) || !(settings.factor > 0.0)) {
+    std::ostringstream msg;
+    msg << "bo: data-driven length-scale factor is " << settings.factor << "; expected a finite value > 0";
+    throw Error(msg.str());
+  }
+  if (!std::isfinite(settings.degenerate_length_scale) || !(settings.degenerate_length_scale > 0.0)) {
+    std::ostringstream msg;
+    msg << "bo: data-driven degenerate length scale is " << settings.degenerate_length_scale
+        << "; expected a finite value > 0";
+    throw Error(msg.str());
+  }
+  if (!std::isfinite(settings.min_length_scale) || !(settings.min_length_scale > 0.0)) {
+    std::ostringstream msg;
+    msg << "bo: data-driven minimum length scale is " << settings.min_length_scale << "; expected a finite value > 0";
+    throw Error(msg.str());
+  }
+}
+
+void check_settings(const LikelihoodFitSettings& settings) {
+  if (settings.starts < 1) throw Error("bo: likelihood fit needs at least 1 start");
+  if (settings.max_evaluations < 1) throw Error("bo: likelihood fit needs max_evaluations >= 1");
+  if (settings.refit_every < 1) throw Error("bo: likelihood fit refit_every must be >= 1");
+  require_positive_range(settings.min_length_scale, settings.max_length_scale, "length-scale");
+  require_positive_range(settings.min_signal_variance, settings.max_signal_variance, "signal-variance");
+  require_positive_range(settings.min_noise_variance, settings.max_noise_variance, "noise-variance");
+}
+
+Eigen::VectorXd data_driven_length_scales(const Eigen::MatrixXd& unit_inputs, const DataDrivenLengthScaleSettings& settings) {
+  check_settings(settings);
+  const Eigen::Index n = unit_inputs.rows();
+  Eigen::VectorXd scales = Eigen::VectorXd::Constant(unit_inputs.cols(), settings.degenerate_length_scale);
+  if (n < 2) return scales;
+  for (Eigen::Index d = 0; d < unit_inputs.cols(); ++d) {
+    const double mean = unit_inputs.col(d).mean();
+    const double variance = (unit_inputs.col(d).array() - mean).square().sum() / static_cast<double>(n - 1);
+    if (variance > 0.0) scales[d] = std::max(settings.factor * variance, settings.min_length_scale);
+  }
+  return scales;
+}
+
+namespace {
+
+struct FitProblem {
+  LikelihoodModel model;
+  const Eigen::MatrixXd* inputs;
+  const Eigen::VectorXd* residual;
+  Eigen::VectorXd full;            // all parameters; the free ones are overwritten
+  std::vector<int> free_index;     // positions of the optimised parameters in `full`
+  double best_value = -std::numeric_limits<double>::infinity();
+  Eigen::VectorXd best;
+};
+
+double negative_log_likelihood(unsigned count, const double* x, double* grad, void* data) {
+  auto& problem = *static_cast<FitProblem*>(data);
+  for (unsigned i = 0; i < count; ++i) problem.full[problem.free_index[i]] = x[i];
+  Eigen::VectorXd gradient;
+  const double value = log_marginal_likelihood(problem.model, *problem.inputs, *problem.residual, problem.full,
+                                               grad ? &gradient : nullptr);
+  if (!std::isfinite(value)) {
+    if (grad) std::fill(grad, grad + count, 0.0);
+    return 1e300;  // infeasible region: tell the optimiser it is very bad
+  }
+  if (value > problem.best_value) {
+    problem.best_value = value;
+    problem.best = problem.full;
+  }
+  if (grad)
+    for (unsigned i = 0; i < count; ++i) grad[i] = -gradient[problem.free_index[i]];
+  return -value;
+}
+
+}  // namespace
+
+FittedHyperparameters fit_maximum_likelihood(const Kernel& start_kernel, double start_noise_variance,
+                                             const Eigen::MatrixXd& unit_inputs, const Eigen::VectorXd& residual,
+                                             double base_jitter, const LikelihoodFitSettings& settings, Random& random) {
+  check_settings(settings);
+  const int m = static_cast<int>(start_kernel.length_scales().size());
+  FitProblem problem;
+  problem.model = {start_kernel.type(), m, base_jitter};
+  problem.inputs = &unit_inputs;
+  problem.residual = &residual;
+  problem.full.resize(m + 2);
+  problem.full.head(m + 1) = start_kernel.log_parameters();
+  problem.full[m + 1] = std::log(std::max(start_noise_variance, 1e-300));
+
+  std::vector<double> lower, upper;
+  for (int i = 0; i < m; ++i) {
+    problem.free_index.push_back(i);
+    lower.push_back(std::log(settings.min_length_scale));
+    upper.push_back(std::log(settings.max_length_scale));
+  }
+  problem.free_index.push_back(m);
+  lower.push_back(std::log(settings.min_signal_variance));
+  upper.push_back(std::log(settings.max_signal_variance));
+  if (settings.learn_noise) {
+    problem.free_index.push_back(m + 1);
+    lower.push_back(std::log(settings.min_noise_variance));
+    upper.push_back(std::log(settings.max_noise_variance));
+  }
+  const auto count = static_cast<unsigned>(problem.free_index.size());
+
+  for (int start = 0; start < settings.starts; ++start) {
+    std::vector<double> x(count);
+    for (unsigned i = 0; i < count; ++i) {
+      // Start 0 warm-starts from the current hyperparameters (moved into the box if needed).
+      x[i] = start == 0 ? std::clamp(problem.full[problem.free_index[i]], lower[i], upper[i])
+                        : random.uniform(lower[i], upper[i]);
+    }
+    if (start == 0)  // `full` must hold the fixed entries only; reset free ones from x
+      for (unsigned i = 0; i < count; ++i) problem.full[problem.free_index[i]] = x[i];
+    nlopt::opt optimizer(nlopt::LD_LBFGS, count);
+    optimizer.set_lower_bounds(lower);
+    optimizer.set_upper_bounds(upper);
+    optimizer.set_min_objective(negative_log_likelihood, &problem);
+    optimizer.set_maxeval(settings.max_evaluations);
+    optimizer.set_ftol_rel(1e-10);
+    optimizer.set_xtol_rel(1e-7);
+    double value = 0.0;
+    try {
+      optimizer.optimize(x, value);
+    } catch (const std::exception&) {
+      // Round-off or line-search failures still leave the best point seen in `problem.best`.
+    }
+  }
+  if (problem.best.size() == 0) throw Error("bo: maximum-likelihood fit found no hyperparameters with a finite likelihood");
+  const Eigen::VectorXd& best = problem.best;
+  return {start_kernel.with_log_parameters(best.head(m + 1)), std::exp(best[m + 1]), problem.best_value};
+}
+
+}  // namespace wbtune::bo

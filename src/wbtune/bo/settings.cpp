@@ -1,0 +1,292 @@
+#include "wbtune/bo/settings.hpp"
+
+#include "wbtune/common/error.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace wbtune::bo {
+
+Settings paper_settings() {
+  Settings s;
+  s.preset = "paper";
+  s.kernel = KernelType::squared_exponential;
+  s.ard = true;  // one data-driven length scale per dimension
+  s.mean = MeanType::zero;
+  s.standardize_outputs = false;
+  s.signal_variance = 1.0;
+  s.noise_variance = 0.0;
+  s.hyperparameters = HyperparameterPolicy::data_driven_length_scales;
+  s.acquisition.type = AcquisitionType::lcb_variance;
+  s.acquisition.kappa_schedule = KappaSchedule::paper_text;
+  s.search = AcquisitionSearch::grid;
+  s.grid_steps_per_dimension = 20;
+  s.initial_design = InitialDesignType::none;
+  s.initial_points = 0;
+  s.stopping.confidence_threshold = 99.0;
+  s.stopping.max_iterations = 30;
+  s.stopping.no_improvement_iterations = 0;
+  s.recommendation = RecommendationType::acquisition_argmin;
+  return s;
+}
+
+Settings default_settings() { return Settings{}; }
+
+Settings preset_settings(const std::string& name) {
+  if (name == "paper") return paper_settings();
+  if (name == "default") return default_settings();
+  throw Error("bo: preset '" + name + "' is unknown; expected paper or default");
+}
+
+namespace {
+
+void fail(const std::string& field, const std::string& expected, double value) {
+  std::ostringstream msg;
+  msg << "bo settings: " << field << " is " << value << "; expected " << expected;
+  throw Error(msg.str());
+}
+
+}  // namespace
+
+void check_settings(const Settings& s, int dimension) {
+  if (!std::isfinite(s.mean_value)) fail("mean_value", "a finite value", s.mean_value);
+  if (!std::isfinite(s.length_scale) || !(s.length_scale > 0.0)) fail("length_scale", "a finite value > 0", s.length_scale);
+  if (!std::isfinite(s.signal_variance) || !(s.signal_variance > 0.0))
+    fail("signal_variance", "a finite value > 0", s.signal_variance);
+  if (!std::isfinite(s.noise_variance) || s.noise_variance < 0.0)
+    fail("noise_variance", "a finite value >= 0", s.noise_variance);
+  if (!std::isfinite(s.jitter) || s.jitter < 0.0 || s.jitter > 1e-2) fail("jitter", "a value in [0, 1e-2]", s.jitter);
+  check_settings(s.data_driven);
+  check_settings(s.likelihood);
+  check_settings(s.acquisition);
+  check_settings(s.continuous);
+  check_settings(s.stopping);
+  if (s.search == AcquisitionSearch::grid) {
+    if (!s.grid_steps.empty() && static_cast<int>(s.grid_steps.size()) != dimension) {
+      std::ostringstream msg;
+      msg << "bo settings: grid_steps has " << s.grid_steps.size() << " entries; expected " << dimension
+          << " (one per dimension) or none";
+      throw Error(msg.str());
+    }
+    for (int steps : s.grid_steps)
+      if (steps < 2) fail("grid_steps entry", "an integer >= 2 (steps include both bounds)", steps);
+    if (s.grid_steps.empty() && s.grid_steps_per_dimension < 2)
+      fail("grid_steps_per_dimension", "an integer >= 2 (steps include both bounds)", s.grid_steps_per_dimension);
+  }
+  if (s.initial_points < 0) fail("initial_points", "an integer >= 0", s.initial_points);
+  if (s.initial_design == InitialDesignType::sobol && s.initial_points > 0 && dimension > 21)
+    fail("initial_design sobol dimension", "at most 21 (use latin_hypercube)", dimension);
+}
+
+std::string to_string(MeanType type) {
+  switch (type) {
+    case MeanType::zero: return "zero";
+    case MeanType::constant: return "constant";
+    case MeanType::data_mean: return "data_mean";
+  }
+  return "?";
+}
+
+std::string to_string(AcquisitionSearch search) { return search == AcquisitionSearch::grid ? "grid" : "continuous"; }
+
+std::string to_string(RecommendationType type) {
+  switch (type) {
+    case RecommendationType::best_observed: return "best_observed";
+    case RecommendationType::posterior_mean_at_samples: return "posterior_mean_at_samples";
+    case RecommendationType::acquisition_argmin: return "acquisition_argmin";
+  }
+  return "?";
+}
+
+namespace {
+
+MeanType mean_type_from_string(const std::string& name) {
+  for (auto t : {MeanType::zero, MeanType::constant, MeanType::data_mean})
+    if (to_string(t) == name) return t;
+  throw Error("bo settings: mean '" + name + "' is unknown; expected zero, constant or data_mean");
+}
+
+AcquisitionSearch search_from_string(const std::string& name) {
+  if (name == "grid") return AcquisitionSearch::grid;
+  if (name == "continuous") return AcquisitionSearch::continuous;
+  throw Error("bo settings: search '" + name + "' is unknown; expected grid or continuous");
+}
+
+RecommendationType recommendation_from_string(const std::string& name) {
+  for (auto t : {RecommendationType::best_observed, RecommendationType::posterior_mean_at_samples,
+                 RecommendationType::acquisition_argmin})
+    if (to_string(t) == name) return t;
+  throw Error("bo settings: recommendation '" + name +
+              "' is unknown; expected best_observed, posterior_mean_at_samples or acquisition_argmin");
+}
+
+// Reads the keys of one JSON object, rejecting keys nobody asked for.
+class Reader {
+ public:
+  Reader(const nlohmann::json& j, std::string context) : j_(j), context_(std::move(context)) {
+    if (!j_.is_object()) throw Error("bo settings: " + context_ + " must be a JSON object");
+  }
+  ~Reader() noexcept(false) {
+    if (std::uncaught_exceptions() > 0) return;
+    for (const auto& [key, value] : j_.items())
+      if (!known_.count(key)) throw Error("bo settings: unknown key '" + key + "' in " + context_);
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  template <class T>
+  void read(const char* key, T& out) {
+    known_.insert(key);
+    if (!j_.contains(key)) return;
+    try {
+      out = j_.at(key).get<T>();
+    } catch (const nlohmann::json::exception& e) {
+      throw Error("bo settings: " + context_ + "." + key + " has the wrong type (" + e.what() + ")");
+    }
+  }
+  template <class E, class FromString>
+  void read_enum(const char* key, E& out, FromString from_string) {
+    std::string name;
+    known_.insert(key);
+    if (!j_.contains(key)) return;
+    read(key, name);
+    out = from_string(name);
+  }
+  const nlohmann::json* section(const char* key) {
+    known_.insert(key);
+    return j_.contains(key) ? &j_.at(key) : nullptr;
+  }
+  void ignore(const char* key) { known_.insert(key); }
+
+ private:
+  const nlohmann::json& j_;
+  std::string context_;
+  std::set<std::string> known_;
+};
+
+}  // namespace
+
+nlohmann::json settings_to_json(const Settings& s) {
+  nlohmann::json j;
+  j["preset"] = s.preset;
+  j["kernel"] = to_string(s.kernel);
+  j["ard"] = s.ard;
+  j["mean"] = to_string(s.mean);
+  j["mean_value"] = s.mean_value;
+  j["standardize_outputs"] = s.standardize_outputs;
+  j["length_scale"] = s.length_scale;
+  j["signal_variance"] = s.signal_variance;
+  j["noise_variance"] = s.noise_variance;
+  j["jitter"] = s.jitter;
+  j["hyperparameters"] = to_string(s.hyperparameters);
+  j["data_driven"] = {{"factor", s.data_driven.factor},
+                      {"degenerate_length_scale", s.data_driven.degenerate_length_scale},
+                      {"min_length_scale", s.data_driven.min_length_scale}};
+  const auto& l = s.likelihood;
+  j["likelihood"] = {{"starts", l.starts},
+                     {"max_evaluations", l.max_evaluations},
+                     {"min_length_scale", l.min_length_scale},
+                     {"max_length_scale", l.max_length_scale},
+                     {"min_signal_variance", l.min_signal_variance},
+                     {"max_signal_variance", l.max_signal_variance},
+                     {"learn_noise", l.learn_noise},
+                     {"min_noise_variance", l.min_noise_variance},
+                     {"max_noise_variance", l.max_noise_variance},
+                     {"refit_every", l.refit_every}};
+  const auto& a = s.acquisition;
+  j["acquisition"] = {{"type", to_string(a.type)},
+                      {"kappa_schedule", to_string(a.kappa_schedule)},
+                      {"kappa", a.kappa},
+                      {"delta", a.delta},
+                      {"xi", a.xi}};
+  j["search"] = to_string(s.search);
+  j["grid_steps"] = s.grid_steps;
+  j["grid_steps_per_dimension"] = s.grid_steps_per_dimension;
+  const auto& c = s.continuous;
+  j["continuous"] = {{"method", to_string(c.method)},
+                     {"candidates", c.candidates},
+                     {"local_candidates", c.local_candidates},
+                     {"local_starts", c.local_starts},
+                     {"max_evaluations", c.max_evaluations}};
+  j["initial_design"] = to_string(s.initial_design);
+  j["initial_points"] = s.initial_points;
+  j["stopping"] = {{"confidence_threshold", s.stopping.confidence_threshold},
+                   {"max_iterations", s.stopping.max_iterations},
+                   {"no_improvement_iterations", s.stopping.no_improvement_iterations}};
+  j["recommendation"] = to_string(s.recommendation);
+  j["seed"] = s.seed;
+  return j;
+}
+
+Settings settings_from_json(const nlohmann::json& j, const Settings& base) {
+  if (!j.is_object()) throw Error("bo settings: expected a JSON object");
+  Settings s = base;
+  if (j.contains("preset")) {
+    if (!j.at("preset").is_string()) throw Error("bo settings: preset must be a string");
+    s = preset_settings(j.at("preset").get<std::string>());
+  }
+  Reader r(j, "settings");
+  r.ignore("preset");
+  r.read_enum("kernel", s.kernel, kernel_type_from_string);
+  r.read("ard", s.ard);
+  r.read_enum("mean", s.mean, mean_type_from_string);
+  r.read("mean_value", s.mean_value);
+  r.read("standardize_outputs", s.standardize_outputs);
+  r.read("length_scale", s.length_scale);
+  r.read("signal_variance", s.signal_variance);
+  r.read("noise_variance", s.noise_variance);
+  r.read("jitter", s.jitter);
+  r.read_enum("hyperparameters", s.hyperparameters, hyperparameter_policy_from_string);
+  if (const auto* d = r.section("data_driven")) {
+    Reader rd(*d, "settings.data_driven");
+    rd.read("factor", s.data_driven.factor);
+    rd.read("degenerate_length_scale", s.data_driven.degenerate_length_scale);
+    rd.read("min_length_scale", s.data_driven.min_length_scale);
+  }
+  if (const auto* l = r.section("likelihood")) {
+    Reader rl(*l, "settings.likelihood");
+    rl.read("starts", s.likelihood.starts);
+    rl.read("max_evaluations", s.likelihood.max_evaluations);
+    rl.read("min_length_scale", s.likelihood.min_length_scale);
+    rl.read("max_length_scale", s.likelihood.max_length_scale);
+    rl.read("min_signal_variance", s.likelihood.min_signal_variance);
+    rl.read("max_signal_variance", s.likelihood.max_signal_variance);
+    rl.read("learn_noise", s.likelihood.learn_noise);
+    rl.read("min_noise_variance", s.likelihood.min_noise_variance);
+    rl.read("max_noise_variance", s.likelihood.max_noise_variance);
+    rl.read("refit_every", s.likelihood.refit_every);
+  }
+  if (const auto* a = r.section("acquisition")) {
+    Reader ra(*a, "settings.acquisition");
+    ra.read_enum("type", s.acquisition.type, acquisition_type_from_string);
+    ra.read_enum("kappa_schedule", s.acquisition.kappa_schedule, kappa_schedule_from_string);
+    ra.read("kappa", s.acquisition.kappa);
+    ra.read("delta", s.acquisition.delta);
+    ra.read("xi", s.acquisition.xi);
+  }
+  r.read_enum("search", s.search, search_from_string);
+  r.read("grid_steps", s.grid_steps);
+  r.read("grid_steps_per_dimension", s.grid_steps_per_dimension);
+  if (const auto* c = r.section("continuous")) {
+    Reader rc(*c, "settings.continuous");
+    rc.read_enum("method", s.continuous.method, continuous_method_from_string);
+    rc.read("candidates", s.continuous.candidates);
+    rc.read("local_candidates", s.continuous.local_candidates);
+    rc.read("local_starts", s.continuous.local_starts);
+    rc.read("max_evaluations", s.continuous.max_evaluations);
+  }
+  r.read_enum("initial_design", s.initial_design, initial_design_type_from_string);
+  r.read("initial_points", s.initial_points);
+  if (const auto* st = r.section("stopping")) {
+    Reader rs(*st, "settings.stopping");
+    rs.read("confidence_threshold", s.stopping.confidence_threshold);
+    rs.read("max_iterations", s.stopping.max_iterations);
+    rs.read("no_improvement_iterations", s.stopping.no_improvement_iterations);
+  }
+  r.read_enum("recommendation", s.recommendation, recommendation_from_string);
+  r.read("seed", s.seed);
+  return s;
+}
+
+}  // namespace wbtune::bo

@@ -1,0 +1,85 @@
+#pragma once
+// Every choice the optimiser makes, in one struct, with two presets:
+//  paper_settings()   - Algorithm 1 of Lober et al. 2016 as published: zero mean, squared
+//                       exponential kernel, prior variance 1, no noise, length scales by the
+//                       authors' data-driven rule, 20-step grid per dimension, LCB with the
+//                       variance and the paper's kappa, one initial sample (the caller's
+//                       default point), stop at C >= 99 % or 30 iterations, result = the LCB
+//                       argmin grid point. Costs are normalised by the first cost by the caller.
+//  default_settings() - our best general setting: ARD Matern 5/2, data-mean, standardised
+//                       outputs, maximum-likelihood hyperparameters with learned noise, EI
+//                       optimised continuously (no grid), Sobol initial points plus the
+//                       caller's default point, and a plain iteration budget.
+// Settings convert to and from JSON; reading accepts a partial object on top of a preset
+// (key "preset": "paper" | "default") and rejects unknown keys.
+#include "wbtune/bo/acquisition.hpp"
+#include "wbtune/bo/acquisition_search.hpp"
+#include "wbtune/bo/hyperparameter_policy.hpp"
+#include "wbtune/bo/initial_design.hpp"
+#include "wbtune/bo/kernel.hpp"
+#include "wbtune/bo/stopping_criteria.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wbtune::bo {
+
+enum class MeanType { zero, constant, data_mean };
+enum class AcquisitionSearch { grid, continuous };
+enum class RecommendationType {
+  best_observed,              // the sample with the lowest observed value
+  posterior_mean_at_samples,  // the sample whose posterior mean is lowest (robust to noise)
+  acquisition_argmin,         // the last BO suggestion (the paper's result)
+};
+
+struct Settings {
+  std::string preset = "default";  // informative only: which preset these started from
+
+  KernelType kernel = KernelType::matern52;
+  bool ard = true;  // one length scale per dimension (else one shared)
+  MeanType mean = MeanType::data_mean;
+  double mean_value = 0.0;          // for MeanType::constant, in the caller's output units
+  bool standardize_outputs = true;  // divide outputs by their sample standard deviation
+  double length_scale = 0.3;        // fixed or starting value (unit-cube units)
+  double signal_variance = 1.0;     // fixed or starting value (GP output units)
+  double noise_variance = 1e-6;     // fixed or starting value (GP output units)
+  double jitter = 1e-10;            // diagonal safety term, relative to the signal variance
+
+  HyperparameterPolicy hyperparameters = HyperparameterPolicy::maximum_likelihood;
+  DataDrivenLengthScaleSettings data_driven;
+  LikelihoodFitSettings likelihood;
+
+  AcquisitionSettings acquisition;
+  AcquisitionSearch search = AcquisitionSearch::continuous;
+  std::vector<int> grid_steps;       // per dimension; empty = grid_steps_per_dimension for all
+  int grid_steps_per_dimension = 20;
+  ContinuousSearchSettings continuous;
+
+  InitialDesignType initial_design = InitialDesignType::sobol;
+  int initial_points = 5;  // in addition to the caller's default point, if one is given
+
+  StoppingSettings stopping;
+  RecommendationType recommendation = RecommendationType::posterior_mean_at_samples;
+  std::uint64_t seed = 0;
+};
+
+Settings paper_settings();
+Settings default_settings();
+// "paper" or "default"; throws wbtune::Error otherwise.
+Settings preset_settings(const std::string& name);
+
+// Throws wbtune::Error naming the field for any inconsistent value.
+void check_settings(const Settings& settings, int dimension);
+
+std::string to_string(MeanType type);
+std::string to_string(AcquisitionSearch search);
+std::string to_string(RecommendationType type);
+
+nlohmann::json settings_to_json(const Settings& settings);
+// Fields not present keep the value from `j["preset"]` if given, else from `base`.
+Settings settings_from_json(const nlohmann::json& j, const Settings& base = default_settings());
+
+}  // namespace wbtune::bo

@@ -1,0 +1,13 @@
+wbtune_add_test(test_bo
+  SOURCES
+    test_gaussian_process.cpp
+    test_marginal_likelihood.cpp
+    test_acquisition.cpp
+    test_search_space.cpp
+    test_initial_design.cpp
+    test_optimizer_paper.cpp
+    test_optimizer_default.cpp
+    test_optimizer_state.cpp
+    test_bad_input.cpp
+  DEPS wbtune_bo
+  TIMEOUT 120)
