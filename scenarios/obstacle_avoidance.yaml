@@ -67,5 +67,5 @@ termination:
 
 report:
   snapshot_times: [0.5, 1.0, 1.5, 2.5]
-  camera: {lookat: [0.15, -0.1, 0.55], distance: 1.3, azimuth: 215, elevation: -12}
+  camera: {lookat: [0.15, -0.1, 0.62], distance: 1.6, azimuth: 215, elevation: -12}
   surrogate_dims: [1, 0]                 # t' across, z' up, as the paper's Fig. 3

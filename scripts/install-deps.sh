@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libalglib-dev                       # reference QP solver, linked into the tests only
   libosmesa6-dev libegl-dev libgl-dev libpng-dev   # headless off-screen rendering and PNG output
+  gnuplot-nox                         # report figures (pngcairo terminal, run as a subprocess)
 )
 
 missing=()

@@ -2,6 +2,7 @@
 #include "wbtune/cli/command_registry.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/report/write_report.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 
 #include <iostream>
@@ -45,6 +46,16 @@ const wbtune::cli::RegisterCommand optimize_command{{
                   << (summary["optimized"]["success"].get<bool>() ? "succeeded" : "failed") << " (goal error "
                   << summary["optimized"]["goal_error_m"].get<double>() << " m) after " << summary["trials"] << " trials, "
                   << summary["wall_s"].get<double>() << " s\n";
+        if (!args.no_report) {
+          // The trials are already safe on disk: a report that cannot be made is a warning, not a failure.
+          try {
+            const wbtune::report::ReportResult report = wbtune::report::write_report(args.out);
+            for (const std::string& warning : report.warnings) std::cerr << "optimize: report warning: " << warning << "\n";
+            std::cout << "optimize: report " << report.html.string() << "\n";
+          } catch (const wbtune::Error& e) {
+            std::cerr << "optimize: the report could not be written: " << e.what() << "\n";
+          }
+        }
         std::cout << "optimize: results in " << args.out << "\n";
       });
     }}};

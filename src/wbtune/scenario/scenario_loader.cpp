@@ -1,5 +1,6 @@
 #include "wbtune/scenario/scenario_loader.hpp"
 
+#include "wbtune/bo/settings.hpp"
 #include "wbtune/scenario/yaml_reader.hpp"
 
 #include <filesystem>
@@ -158,8 +159,15 @@ OptimisationSpec read_optimisation(const YamlMap& map) {
   const int seed = map.integer_or("seed", 1);
   if (seed < 0) map.fail("seed", "must be >= 0");
   spec.seed = static_cast<std::uint64_t>(seed);
-  // Passed to bo::settings_from_json, which rejects unknown settings itself.
-  if (map.has("bo")) spec.bo_overrides = to_json(map.map("bo").node());
+  // Checked now by bo::settings_from_json (unknown settings, bad values), used by the optimiser.
+  if (map.has("bo")) {
+    spec.bo_overrides = to_json(map.map("bo").node());
+    try {
+      bo::settings_from_json(spec.bo_overrides, bo::preset_settings(spec.preset));
+    } catch (const Error& e) {
+      map.fail("bo", e.what());
+    }
+  }
   map.reject_unknown_keys();
   return spec;
 }

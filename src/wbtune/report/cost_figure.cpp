@@ -1,0 +1,104 @@
+#include "wbtune/report/cost_figure.hpp"
+
+#include "wbtune/common/error.hpp"
+#include "wbtune/report/gnuplot.hpp"
+#include "wbtune/report/text_file.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace wbtune::report {
+
+namespace {
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", x);
+  return buffer;
+}
+
+}  // namespace
+
+Figure write_cost_figure(const FigureContext& context, const Summary& summary, const TrialLog& log) {
+  // Plot the normalised cost when every trial has it (the optimiser's objective), else j_T.
+  const bool normalised = std::all_of(log.trials.begin(), log.trials.end(),
+                                      [](const TrialRecord& r) { return r.cost.j_T_normalised.has_value(); });
+  const auto cost_of = [&](const TrialRecord& r) { return normalised ? r.cost.j_T_normalised : r.cost.j_T; };
+
+  std::ostringstream success, failure, fallen, best, optimum;
+  double best_so_far = std::numeric_limits<double>::infinity();
+  int plotted = 0, successes = 0, failures = 0, falls = 0;
+  bool positive = true;
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const TrialRecord& r : log.trials) {
+    const std::optional<double> cost = cost_of(r);
+    if (!cost) continue;  // a trial that produced no cost (e.g. rejected before the rollout)
+    ++plotted;
+    const std::string point = std::to_string(r.trial) + ' ' + number(*cost) + '\n';
+    if (r.success) {
+      success << point;
+      ++successes;
+    } else if (r.fell) {
+      fallen << point;
+      ++falls;
+    } else {
+      failure << point;
+      ++failures;
+    }
+    if (r.trial == summary.optimized.trial) optimum << point;
+    best_so_far = std::min(best_so_far, *cost);
+    best << r.trial << ' ' << number(best_so_far) << '\n';
+    positive = positive && *cost > 0.0;
+    low = std::min(low, *cost);
+    high = std::max(high, *cost);
+  }
+  if (plotted == 0) throw Error("trials.jsonl has no trial with a cost: no cost figure");
+  write_text_file(context.work_dir / "cost_success.dat", success.str());
+  write_text_file(context.work_dir / "cost_failure.dat", failure.str());
+  write_text_file(context.work_dir / "cost_fallen.dat", fallen.str());
+  write_text_file(context.work_dir / "cost_best.dat", best.str());
+  write_text_file(context.work_dir / "cost_optimum.dat", optimum.str());
+
+  const std::string cost_name = normalised ? "normalised cost j_T" : "cost j_T";
+  // Costs spanning decades (a fall next to a good trial) are unreadable on a linear axis.
+  const bool log_scale = positive && high > 50.0 * low;
+  std::ostringstream s;
+  s << "# Cost figure; re-run with: gnuplot cost.gp\n"
+    << "set terminal pngcairo size " << context.width << "," << context.height << " noenhanced font 'Sans,13'\n"
+    << "set output " << gnuplot_quote((context.dir / "cost.png").string()) << "\n"
+    << "set title " << gnuplot_quote(cost_name + " per trial (" + summary.optimizer + ", " + summary.scenario + ")")
+    << "\nset xlabel 'trial'\nset ylabel " << gnuplot_quote(cost_name) << "\n"
+    << "set grid\nset key outside right top box\nset offsets 0.5, 0.5, 0, 0\nset xtics 1\n"
+    << "set xrange [" << log.trials.front().trial - 0.5 << ":" << log.trials.back().trial + 0.5 << "]\n";
+  if (log.trials.size() > 30) s << "set xtics autofreq\n";
+  if (log_scale) s << "set logscale y\n";
+  std::vector<std::string> plots;
+  plots.push_back("'cost_best.dat' using 1:2 with steps lw 2 lc rgb '#555555' title 'best so far'");
+  if (successes)
+    plots.push_back("'cost_success.dat' using 1:2 with points pt 7 ps 1.6 lc rgb '#1a9641' title 'success'");
+  if (failures)
+    plots.push_back("'cost_failure.dat' using 1:2 with points pt 6 ps 1.6 lw 2 lc rgb '#d7301f' title 'goal not reached'");
+  if (falls) plots.push_back("'cost_fallen.dat' using 1:2 with points pt 2 ps 1.8 lw 2 lc rgb '#7b3294' title 'fell'");
+  if (!optimum.str().empty())
+    plots.push_back("'cost_optimum.dat' using 1:2 with points pt 6 ps 3.2 lw 2 lc rgb '#1f4ed8' title 'optimised'");
+  s << "plot ";
+  for (std::size_t k = 0; k < plots.size(); ++k) s << (k ? ", \\\n     " : "") << plots[k];
+  s << "\n";
+  const auto script_file = context.work_dir / "cost.gp";
+  write_text_file(script_file, s.str());
+  run_gnuplot(context.gnuplot, script_file, context.dir / "cost.png");
+
+  Figure figure;
+  figure.file = "cost.png";
+  figure.title = "Cost per trial";
+  figure.caption = "The " + cost_name + " of each of the " + std::to_string(plotted) +
+                   " trials in order: green dots reached the goal, red circles did not" +
+                   std::string(falls ? ", purple crosses fell" : "") +
+                   "; the grey line is the best cost so far and the blue ring marks the optimised trial " +
+                   std::to_string(summary.optimized.trial) + (log_scale ? " (logarithmic cost axis)." : ".");
+  return figure;
+}
+
+}  // namespace wbtune::report

@@ -1,0 +1,171 @@
+#include "wbtune/report/html_report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include <sstream>
+
+namespace wbtune::report {
+
+namespace {
+
+std::string fixed(double x, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, x);
+  return buffer;
+}
+
+std::string general(double x) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.4g", x);
+  return buffer;
+}
+
+std::string optional_number(const std::optional<double>& x, const std::string& unit = "") {
+  return x ? general(*x) + unit : "&ndash;";
+}
+
+std::string yes_no(bool value) { return value ? "<span class=ok>yes</span>" : "<span class=bad>no</span>"; }
+
+std::string omega_text(const std::vector<double>& omega, const Summary& summary) {
+  std::string out;
+  for (std::size_t i = 0; i < omega.size(); ++i) {
+    if (i) out += ", ";
+    if (i < summary.omega_names.size()) out += html_escape(summary.omega_names[i]) + " = ";
+    out += general(omega[i]);
+    if (i < summary.omega_units.size() && !summary.omega_units[i].empty()) {
+      out += ' ';
+      out += html_escape(summary.omega_units[i]);
+    }
+  }
+  return out;
+}
+
+const char* kStyle = R"(
+body { font-family: sans-serif; margin: 2em auto; max-width: 1300px; color: #222; padding: 0 1em; }
+h1 { font-size: 1.6em; } h2 { border-bottom: 1px solid #ccc; padding-bottom: 0.2em; margin-top: 1.6em; }
+table { border-collapse: collapse; margin: 0.5em 0; font-size: 0.92em; }
+th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: left; vertical-align: top; }
+th { background: #f0f0f0; } td.num { text-align: right; font-variant-numeric: tabular-nums; }
+tr.success td { background: #eef8ee; } tr.optimized td { font-weight: bold; }
+.ok { color: #1a7f37; font-weight: bold; } .bad { color: #c62828; font-weight: bold; }
+figure { margin: 1em 0 2em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
+figcaption { color: #444; font-size: 0.92em; margin-top: 0.3em; max-width: 1100px; }
+.warning { background: #fff4e5; border-left: 4px solid #f0a030; padding: 0.4em 0.8em; margin: 0.3em 0; }
+dl { display: grid; grid-template-columns: max-content auto; gap: 0.2em 1em; } dt { font-weight: bold; } dd { margin: 0; }
+)";
+
+}  // namespace
+
+std::string html_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string render_html(const Summary& s, const TrialLog& log, const std::vector<Figure>& figures,
+                        const std::vector<std::string>& warnings) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=en>\n<head>\n<meta charset=utf-8>\n<title>wbtune report: "
+    << html_escape(s.scenario) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
+  h << "<h1>wbtune report: " << html_escape(s.scenario) << "</h1>\n<dl>\n"
+    << "<dt>scenario</dt><dd>" << html_escape(s.scenario) << "</dd>\n";
+  if (!s.scenario_file.empty()) h << "<dt>scenario file</dt><dd><code>" << html_escape(s.scenario_file) << "</code></dd>\n";
+  if (!s.scene_model.empty()) h << "<dt>scene model</dt><dd><code>" << html_escape(s.scene_model) << "</code></dd>\n";
+  h << "<dt>preset</dt><dd>" << html_escape(s.preset.empty() ? "-" : s.preset) << "</dd>\n"
+    << "<dt>optimizer</dt><dd>" << html_escape(s.optimizer.empty() ? "-" : s.optimizer) << "</dd>\n";
+  if (s.seed) h << "<dt>seed</dt><dd>" << *s.seed << "</dd>\n";
+  h << "<dt>parameters</dt><dd>";
+  for (std::size_t i = 0; i < s.omega_names.size(); ++i) {
+    h << (i ? ", " : "") << html_escape(s.omega_names[i]);
+    if (!s.omega_units[i].empty()) h << " [" << html_escape(s.omega_units[i]) << "]";
+    if (!s.lower.empty()) h << " in [" << general(s.lower[i]) << ", " << general(s.upper[i]) << "]";
+  }
+  h << "</dd>\n</dl>\n";
+
+  for (const std::string& w : warnings) h << "<p class=warning>" << html_escape(w) << "</p>\n";
+
+  h << "<h2>Outcome</h2>\n<table>\n<tr><th></th><th>trial</th><th>success</th><th>goal error</th><th>omega</th></tr>\n";
+  for (const auto& [label, o] : {std::pair{"nominal", &s.nominal}, std::pair{"optimised", &s.optimized}})
+    h << "<tr><th>" << label << "</th><td class=num>" << o->trial << "</td><td>" << yes_no(o->success)
+      << "</td><td class=num>" << fixed(o->goal_error_m * 1000.0, 1) << " mm</td><td>" << omega_text(o->omega, s)
+      << "</td></tr>\n";
+  h << "</table>\n<dl>\n";
+  if (s.trials) h << "<dt>trials</dt><dd>" << *s.trials << "</dd>\n";
+  h << "<dt>trials to success</dt><dd>"
+    << (s.trials_to_success ? std::to_string(*s.trials_to_success) : std::string("none succeeded")) << "</dd>\n";
+  if (s.converged) h << "<dt>converged</dt><dd>" << yes_no(*s.converged) << "</dd>\n";
+  if (s.confidence) h << "<dt>confidence</dt><dd>" << fixed(*s.confidence, 1) << " %</dd>\n";
+  h << "</dl>\n";
+
+  h << "<h2>Figures</h2>\n";
+  if (figures.empty()) h << "<p>No figures were produced.</p>\n";
+  for (const Figure& f : figures)
+    h << "<figure id=\"" << html_escape(f.file) << "\">\n<h3>" << html_escape(f.title) << "</h3>\n<a href=\""
+      << html_escape(f.file) << "\"><img src=\"" << html_escape(f.file) << "\" alt=\"" << html_escape(f.title)
+      << "\"></a>\n<figcaption>" << html_escape(f.caption) << "</figcaption>\n</figure>\n";
+
+  h << "<h2>Trials</h2>\n";
+  if (log.trials.empty()) {
+    h << "<p>No trials recorded.</p>\n";
+  } else {
+    h << "<table>\n<tr><th>trial</th><th>omega</th><th>j_T (normalised)</th><th>j_T</th><th>tracking</th>"
+         "<th>goal</th><th>energy</th><th>success</th><th>goal error</th><th>fell</th><th>failure</th>"
+         "<th>sim time</th><th>rollout wall</th><th>BO update</th><th>confidence</th></tr>\n";
+    for (const TrialRecord& r : log.trials) {
+      const bool optimized = r.trial == s.optimized.trial;
+      h << "<tr class=\"" << (r.success ? "success" : "") << (optimized ? " optimized" : "") << "\" id=\"trial-"
+        << r.trial << "\"><td class=num>" << r.trial << "</td><td>" << omega_text(r.omega, s) << "</td><td class=num>"
+        << optional_number(r.cost.j_T_normalised) << "</td><td class=num>" << optional_number(r.cost.j_T)
+        << "</td><td class=num>" << optional_number(r.cost.tracking) << "</td><td class=num>"
+        << optional_number(r.cost.goal) << "</td><td class=num>" << optional_number(r.cost.energy) << "</td><td>"
+        << yes_no(r.success) << "</td><td class=num>"
+        << (r.goal_error_m ? fixed(*r.goal_error_m * 1000.0, 1) + " mm" : "&ndash;") << "</td><td>"
+        << (r.fell ? "<span class=bad>fell</span>" : "no") << "</td><td>"
+        << (r.failure ? html_escape(*r.failure) : "") << "</td><td class=num>" << optional_number(r.sim_s, " s")
+        << "</td><td class=num>" << optional_number(r.rollout_wall_s, " s") << "</td><td class=num>"
+        << optional_number(r.bo_update_s, " s") << "</td><td class=num>"
+        << (r.confidence ? fixed(*r.confidence, 1) + " %" : "&ndash;") << "</td></tr>\n";
+    }
+    h << "</table>\n";
+  }
+
+  h << "<h2>Timings</h2>\n<dl>\n";
+  if (s.wall_s) h << "<dt>wall time</dt><dd>" << fixed(*s.wall_s, 1) << " s</dd>\n";
+  if (s.rollout_realtime_factor)
+    h << "<dt>rollout realtime factor</dt><dd>" << general(*s.rollout_realtime_factor)
+      << " (simulated seconds per wall-clock second)</dd>\n";
+  const auto total = [&](auto member) {
+    std::vector<double> v;
+    for (const TrialRecord& r : log.trials)
+      if (r.*member) v.push_back(*(r.*member));
+    return v;
+  };
+  const std::vector<double> sim = total(&TrialRecord::sim_s);
+  const std::vector<double> rollout = total(&TrialRecord::rollout_wall_s);
+  const std::vector<double> bo = total(&TrialRecord::bo_update_s);
+  const auto sum = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); };
+  if (!sim.empty()) h << "<dt>simulated time</dt><dd>" << fixed(sum(sim), 2) << " s in " << sim.size() << " rollouts</dd>\n";
+  if (!rollout.empty())
+    h << "<dt>rollout wall time</dt><dd>" << fixed(sum(rollout), 2) << " s total, "
+      << fixed(sum(rollout) / static_cast<double>(rollout.size()), 3) << " s per rollout</dd>\n";
+  if (!bo.empty())
+    h << "<dt>BO update time</dt><dd>" << fixed(sum(bo), 3) << " s total, mean "
+      << fixed(sum(bo) / static_cast<double>(bo.size()) * 1000.0, 1) << " ms, max "
+      << fixed(*std::max_element(bo.begin(), bo.end()) * 1000.0, 1) << " ms over " << bo.size() << " updates</dd>\n";
+  h << "</dl>\n<p style=\"color:#888;font-size:0.8em\">Generated by wbtune report. Figures are drawn by gnuplot "
+       "from the scripts and data in report_files/.</p>\n</body>\n</html>\n";
+  return h.str();
+}
+
+}  // namespace wbtune::report

@@ -1,0 +1,83 @@
+#pragma once
+// In-memory form of an optimisation results directory (summary.json, trials.jsonl,
+// surrogate.json). Field meanings follow the results-directory contract written by the
+// optimisation command.
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wbtune::report {
+
+struct TrialOutcome {
+  int trial = 0;
+  bool success = false;
+  double goal_error_m = 0.0;
+  std::vector<double> omega;
+};
+
+struct CameraView {
+  std::array<double, 3> lookat{0.0, 0.0, 0.8};
+  double distance = 2.0;
+  double azimuth = 150.0;   // degrees
+  double elevation = -15.0; // degrees
+};
+
+struct Summary {
+  std::string scenario;
+  std::string scenario_file;
+  std::string scene_model;  // absolute, or relative to the results directory
+  std::string preset;
+  std::string optimizer;
+  std::optional<int> seed;
+  std::vector<std::string> omega_names;
+  std::vector<std::string> omega_units;  // same length as omega_names ("" when absent)
+  std::vector<double> lower, upper;      // empty when absent
+  TrialOutcome nominal;
+  TrialOutcome optimized;
+  std::optional<int> trials;
+  std::optional<int> trials_to_success;
+  std::optional<bool> converged;
+  std::optional<double> confidence;
+  std::optional<double> wall_s;
+  std::optional<double> rollout_realtime_factor;
+  std::vector<double> snapshot_times;
+  std::optional<CameraView> camera;
+  std::optional<std::array<double, 3>> goal;  // optional: the task's goal point in world coordinates
+};
+
+struct TrialCost {
+  std::optional<double> tracking, goal, energy, j_T, j_T_normalised;
+};
+
+struct TrialRecord {
+  int trial = 0;
+  std::vector<double> omega;
+  TrialCost cost;
+  bool success = false;
+  std::optional<double> goal_error_m;
+  bool fell = false;
+  std::optional<std::string> failure;
+  std::optional<double> sim_s, rollout_wall_s, bo_update_s, confidence;
+};
+
+struct TrialLog {
+  std::vector<TrialRecord> trials;
+  std::vector<std::string> warnings;  // e.g. a half-written last line that was skipped
+};
+
+struct SurrogateGrid {
+  std::array<int, 2> dims{0, 1};
+  std::array<std::string, 2> names;
+  std::vector<double> x, y;
+  std::vector<std::vector<double>> mean;  // mean[j][i] at (x[i], y[j])
+  std::vector<std::vector<double>> std;   // empty when absent
+  std::vector<std::vector<double>> samples;
+  std::vector<double> costs;
+  std::vector<double> optimum;
+  std::map<int, double> slice_fixed;  // omega index -> value, for > 2-D omegas
+};
+
+}  // namespace wbtune::report

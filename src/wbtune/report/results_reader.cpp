@@ -1,0 +1,220 @@
+#include "wbtune/report/results_reader.hpp"
+
+#include "wbtune/common/error.hpp"
+#include "wbtune/report/json_fields.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace wbtune::report {
+namespace fs = std::filesystem;
+
+namespace {
+
+TrialOutcome read_outcome(const JsonFields& fields) {
+  TrialOutcome outcome;
+  outcome.trial = fields.integer("trial");
+  outcome.success = fields.boolean("success");
+  outcome.goal_error_m = fields.number("goal_error_m");
+  outcome.omega = fields.numbers("omega");
+  return outcome;
+}
+
+void require_size(const JsonFields& fields, const std::string& key, std::size_t got, std::size_t expected) {
+  if (got != expected)
+    throw Error(fields.where() + ": field '" + fields.field_name(key) + "' has " + std::to_string(got) +
+                " entries, expected " + std::to_string(expected) + " (one per omega_names entry)");
+}
+
+std::string trial_file_stem(int trial) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "trial_%04d", trial);
+  return buffer;
+}
+
+}  // namespace
+
+fs::path trial_csv_path(const fs::path& dir, int trial) { return dir / (trial_file_stem(trial) + ".csv"); }
+fs::path trial_qpos_csv_path(const fs::path& dir, int trial) { return dir / (trial_file_stem(trial) + "_qpos.csv"); }
+
+Summary read_summary(const fs::path& dir) {
+  const fs::path file = dir / "summary.json";
+  if (!fs::exists(file)) throw Error("no summary.json in results directory " + dir.string());
+  const nlohmann::json json = read_json_file(file);
+  const JsonFields f(json, file.string());
+
+  Summary s;
+  s.scenario = f.string("scenario");
+  s.scenario_file = f.optional_string("scenario_file").value_or("");
+  s.scene_model = f.optional_string("scene_model").value_or("");
+  s.preset = f.optional_string("preset").value_or("");
+  s.optimizer = f.optional_string("optimizer").value_or("");
+  s.seed = f.optional_integer("seed");
+  s.omega_names = f.strings("omega_names");
+  const std::size_t n = s.omega_names.size();
+  s.omega_units = f.has("omega_units") ? f.strings("omega_units") : std::vector<std::string>(n);
+  require_size(f, "omega_units", s.omega_units.size(), n);
+  if (const auto bounds = f.optional_object("bounds")) {
+    s.lower = bounds->numbers("lower");
+    s.upper = bounds->numbers("upper");
+    require_size(*bounds, "lower", s.lower.size(), n);
+    require_size(*bounds, "upper", s.upper.size(), n);
+  }
+  const JsonFields nominal = f.object("nominal");
+  const JsonFields optimized = f.object("optimized");
+  s.nominal = read_outcome(nominal);
+  s.optimized = read_outcome(optimized);
+  require_size(nominal, "omega", s.nominal.omega.size(), n);
+  require_size(optimized, "omega", s.optimized.omega.size(), n);
+  s.trials = f.optional_integer("trials");
+  s.trials_to_success = f.optional_integer("trials_to_success");
+  s.converged = f.optional_boolean("converged");
+  s.confidence = f.optional_number("confidence");
+  s.wall_s = f.optional_number("wall_s");
+  s.rollout_realtime_factor = f.optional_number("rollout_realtime_factor");
+  if (f.has("snapshot_times")) s.snapshot_times = f.numbers("snapshot_times");
+  if (const auto camera = f.optional_object("camera")) {
+    CameraView view;
+    const std::vector<double> lookat = camera->numbers("lookat");
+    if (lookat.size() != 3) require_size(*camera, "lookat", lookat.size(), 3);
+    view.lookat = {lookat[0], lookat[1], lookat[2]};
+    view.distance = camera->number("distance");
+    if (view.distance <= 0.0)
+      throw Error(file.string() + ": field 'camera.distance' must be positive, got " + std::to_string(view.distance));
+    view.azimuth = camera->number("azimuth");
+    view.elevation = camera->number("elevation");
+    s.camera = view;
+  }
+  if (f.has("goal")) {
+    const std::vector<double> goal = f.numbers("goal");
+    if (goal.size() != 3)
+      throw Error(file.string() + ": field 'goal' must have 3 entries (x, y, z), got " + std::to_string(goal.size()));
+    s.goal = std::array<double, 3>{goal[0], goal[1], goal[2]};
+  }
+  return s;
+}
+
+TrialLog read_trials(const fs::path& dir) {
+  TrialLog log;
+  const fs::path file = dir / "trials.jsonl";
+  std::ifstream in(file);
+  if (!in) {
+    log.warnings.push_back("no trials.jsonl in " + dir.string() + ": trials table and cost figure omitted");
+    return log;
+  }
+  std::vector<std::pair<int, std::string>> lines;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number)
+    if (line.find_first_not_of(" \t\r") != std::string::npos) lines.emplace_back(number, line);
+
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const auto& [number, text] = lines[i];
+    const std::string where = file.string() + " line " + std::to_string(number);
+    nlohmann::json json;
+    try {
+      json = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+      if (i + 1 == lines.size()) {  // a run killed while writing leaves a half line at the end
+        log.warnings.push_back(where + " does not parse (half-written last line?) and was skipped");
+        break;
+      }
+      throw Error(where + ": malformed JSON: " + e.what());
+    }
+    const JsonFields f(json, where);
+    TrialRecord r;
+    r.trial = f.integer("trial");
+    r.omega = f.numbers("omega");
+    if (const auto cost = f.optional_object("cost")) {
+      r.cost.tracking = cost->optional_number("tracking");
+      r.cost.goal = cost->optional_number("goal");
+      r.cost.energy = cost->optional_number("energy");
+      r.cost.j_T = cost->optional_number("j_T");
+      r.cost.j_T_normalised = cost->optional_number("j_T_normalised");
+    }
+    r.success = f.boolean("success");
+    r.goal_error_m = f.optional_number("goal_error_m");
+    r.fell = f.optional_boolean("fell").value_or(false);
+    r.failure = f.optional_string("failure");
+    r.sim_s = f.optional_number("sim_s");
+    r.rollout_wall_s = f.optional_number("rollout_wall_s");
+    r.bo_update_s = f.optional_number("bo_update_s");
+    r.confidence = f.optional_number("confidence");
+    log.trials.push_back(std::move(r));
+  }
+  return log;
+}
+
+std::optional<SurrogateGrid> read_surrogate(const fs::path& dir) {
+  const fs::path file = dir / "surrogate.json";
+  if (!fs::exists(file)) return std::nullopt;
+  const nlohmann::json json = read_json_file(file);
+  const JsonFields f(json, file.string());
+  SurrogateGrid g;
+  const std::vector<double> dims = f.numbers("dims");
+  if (dims.size() != 2) throw Error(file.string() + ": field 'dims' must have 2 entries, got " + std::to_string(dims.size()));
+  for (int k = 0; k < 2; ++k) {
+    if (!(dims[k] >= 0.0 && dims[k] <= 1000.0) || dims[k] != std::floor(dims[k]))
+      throw Error(file.string() + ": field 'dims' must hold omega indices (integers >= 0), got " + json["dims"].dump());
+    g.dims[k] = static_cast<int>(dims[k]);
+  }
+  if (f.has("names")) {
+    const std::vector<std::string> names = f.strings("names");
+    if (names.size() != 2) throw Error(file.string() + ": field 'names' must have 2 entries");
+    g.names = {names[0], names[1]};
+  }
+  g.x = f.numbers("x");
+  g.y = f.numbers("y");
+  if (g.x.size() < 2 || g.y.size() < 2)
+    throw Error(file.string() + ": fields 'x' and 'y' need at least 2 grid values each, got " +
+                std::to_string(g.x.size()) + " and " + std::to_string(g.y.size()));
+  g.mean = f.matrix("mean");
+  const auto check_shape = [&](const std::vector<std::vector<double>>& m, const char* key) {
+    if (m.size() != g.y.size() || m.front().size() != g.x.size())
+      throw Error(file.string() + ": field '" + key + "' is " + std::to_string(m.size()) + " x " +
+                  std::to_string(m.front().size()) + ", expected len(y) x len(x) = " + std::to_string(g.y.size()) +
+                  " x " + std::to_string(g.x.size()));
+  };
+  check_shape(g.mean, "mean");
+  if (f.has("std")) {
+    g.std = f.matrix("std");
+    check_shape(g.std, "std");
+  }
+  if (f.has("samples")) {
+    const nlohmann::json& samples = json["samples"];
+    if (!samples.is_array()) throw Error(file.string() + ": field 'samples' must be an array of omega arrays");
+    if (!samples.empty()) g.samples = f.matrix("samples");
+  }
+  if (f.has("costs")) g.costs = f.numbers("costs");
+  if (!g.costs.empty() && g.costs.size() != g.samples.size())
+    throw Error(file.string() + ": field 'costs' has " + std::to_string(g.costs.size()) + " entries but 'samples' has " +
+                std::to_string(g.samples.size()));
+  if (f.has("optimum")) g.optimum = f.numbers("optimum");
+  const auto max_dim = static_cast<std::size_t>(std::max(g.dims[0], g.dims[1]));
+  const auto check_dim = [&](const std::vector<double>& omega, const std::string& what) {
+    if (omega.size() <= max_dim)
+      throw Error(file.string() + ": " + what + " has " + std::to_string(omega.size()) +
+                  " components, but 'dims' refers to component " + std::to_string(max_dim));
+  };
+  for (std::size_t i = 0; i < g.samples.size(); ++i) check_dim(g.samples[i], "samples[" + std::to_string(i) + "]");
+  if (!g.optimum.empty()) check_dim(g.optimum, "optimum");
+  if (const auto slice = f.optional_object("slice")) {
+    const JsonFields fixed = slice->object("fixed");
+    for (const auto& [key, value] : fixed.json().items()) {
+      int index = -1;
+      try {
+        std::size_t used = 0;
+        index = std::stoi(key, &used);
+        if (used != key.size()) index = -1;
+      } catch (const std::exception&) {
+      }
+      if (index < 0) throw Error(file.string() + ": field 'slice.fixed' has key '" + key + "', expected an omega index");
+      g.slice_fixed[index] = fixed.number(key);
+    }
+  }
+  return g;
+}
+
+}  // namespace wbtune::report

@@ -1,0 +1,25 @@
+#pragma once
+// Reads the JSON files of a results directory into results_data.hpp structures. A file that
+// exists but is malformed throws wbtune::Error naming file, line and field.
+#include "wbtune/report/results_data.hpp"
+
+#include <filesystem>
+#include <optional>
+
+namespace wbtune::report {
+
+// DIR/summary.json (required).
+Summary read_summary(const std::filesystem::path& dir);
+
+// DIR/trials.jsonl; empty log with a warning when the file is absent. A last line that does
+// not parse (a run killed while writing) is skipped with a warning; any other bad line throws.
+TrialLog read_trials(const std::filesystem::path& dir);
+
+// DIR/surrogate.json, or nullopt when absent.
+std::optional<SurrogateGrid> read_surrogate(const std::filesystem::path& dir);
+
+// Path of DIR/trial_NNNN.csv and DIR/trial_NNNN_qpos.csv.
+std::filesystem::path trial_csv_path(const std::filesystem::path& dir, int trial);
+std::filesystem::path trial_qpos_csv_path(const std::filesystem::path& dir, int trial);
+
+}  // namespace wbtune::report

@@ -1,0 +1,70 @@
+#include "wbtune/report/snapshot_strip.hpp"
+
+#include "wbtune/common/error.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string_view>
+
+namespace wbtune::report {
+
+QposColumns map_qpos_columns(const mjModel& model, const CsvTable& table) {
+  QposColumns columns;
+  columns.time = table.column("t");
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    if (c == columns.time) continue;
+    const std::string_view name = table.columns[c];
+    if (name.starts_with("mocap_") && name.size() > 8 && name[name.size() - 2] == '_' &&
+        std::string_view("xyz").find(name.back()) != std::string_view::npos) {
+      const std::string body(name.substr(6, name.size() - 8));
+      const int id = mj_name2id(&model, mjOBJ_BODY, body.c_str());
+      if (id < 0)
+        throw Error(table.file.string() + ": column '" + std::string(name) + "' names body '" + body +
+                    "', which the scene model does not have");
+      if (model.body_mocapid[id] < 0)
+        throw Error(table.file.string() + ": column '" + std::string(name) + "' names body '" + body +
+                    "', which is not a mocap body in the scene model");
+      columns.mocap.push_back({c, model.body_mocapid[id], static_cast<int>(name.back() - 'x')});
+    } else {
+      columns.qpos.push_back(c);
+    }
+  }
+  if (columns.qpos.size() != static_cast<std::size_t>(model.nq))
+    throw Error(table.file.string() + ": " + std::to_string(columns.qpos.size()) +
+                " qpos columns, but the scene model has nq = " + std::to_string(model.nq));
+  if (table.rows.empty()) throw Error(table.file.string() + ": no data rows");
+  return columns;
+}
+
+std::size_t nearest_row(const CsvTable& table, const QposColumns& columns, double t) {
+  std::size_t best = 0;
+  for (std::size_t r = 1; r < table.rows.size(); ++r)
+    if (std::abs(table.rows[r][columns.time] - t) < std::abs(table.rows[best][columns.time] - t)) best = r;
+  return best;
+}
+
+void apply_row(const mjModel& model, mjData& data, const QposColumns& columns, const std::vector<double>& row) {
+  for (int i = 0; i < model.nq; ++i) data.qpos[i] = row[columns.qpos[static_cast<std::size_t>(i)]];
+  for (const auto& m : columns.mocap) data.mocap_pos[3 * m.mocap_id + m.axis] = row[m.column];
+  mj_forward(&model, &data);
+}
+
+RgbImage render_snapshot_strip(OffscreenRenderer& renderer, const mjModel& model, mjData& data,
+                               const CsvTable& table, const std::vector<double>& times, const CameraView& camera,
+                               const std::string& title) {
+  if (times.empty()) throw Error("no snapshot times given for " + table.file.string());
+  const QposColumns columns = map_qpos_columns(model, table);
+  const int gap = 4;
+  const int n = static_cast<int>(times.size());
+  RgbImage strip(n * renderer.width() + (n - 1) * gap, renderer.height(), 40);
+  for (int k = 0; k < n; ++k) {
+    const std::vector<double>& row = table.rows[nearest_row(table, columns, times[static_cast<std::size_t>(k)])];
+    apply_row(model, data, columns, row);
+    char label[64];
+    std::snprintf(label, sizeof label, "t = %.2f s", row[columns.time]);
+    strip.paste(renderer.render(data, camera, k == 0 ? title : "", label), k * (renderer.width() + gap), 0);
+  }
+  return strip;
+}
+
+}  // namespace wbtune::report

@@ -1,0 +1,121 @@
+#include "wbtune/report/trajectory_figure.hpp"
+
+#include "wbtune/common/error.hpp"
+#include "wbtune/report/gnuplot.hpp"
+#include "wbtune/report/text_file.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <sstream>
+
+namespace wbtune::report {
+
+namespace {
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", x);
+  return buffer;
+}
+
+const std::array<std::string, 3> kAxes{"x", "y", "z"};
+
+// t, ref_x, ref_y, ref_z, act_x, act_y, act_z, goal_err of one trial, for gnuplot.
+void write_trial_data(const std::filesystem::path& file, const CsvTable& table) {
+  std::vector<std::size_t> columns{table.column("t")};
+  for (const char* prefix : {"ref_", "act_"})
+    for (const std::string& axis : kAxes) columns.push_back(table.column(prefix + axis));
+  columns.push_back(table.column("goal_err"));
+  std::ostringstream out;
+  out << "# t ref_x ref_y ref_z act_x act_y act_z goal_err (from " << table.file.filename().string() << ")\n";
+  for (const auto& row : table.rows) {
+    for (std::size_t k = 0; k < columns.size(); ++k) out << (k ? " " : "") << number(row[columns[k]]);
+    out << '\n';
+  }
+  write_text_file(file, out.str());
+}
+
+double range(const CsvTable& table, const std::string& column) {
+  const std::vector<double> v = table.values(column);
+  if (v.empty()) return 0.0;
+  const auto [low, high] = std::minmax_element(v.begin(), v.end());
+  return *high - *low;
+}
+
+}  // namespace
+
+Figure write_trajectory_figure(const FigureContext& context, const Summary& summary, const CsvTable& nominal,
+                               const CsvTable& optimized) {
+  for (const CsvTable* table : {&nominal, &optimized})
+    if (table->rows.empty()) throw Error(table->file.string() + ": no data rows");
+  write_trial_data(context.work_dir / "trajectory_nominal.dat", nominal);
+  write_trial_data(context.work_dir / "trajectory_optimized.dat", optimized);
+
+  // The optimised coordinates are those whose reference moves (a waypoint the optimiser shapes);
+  // a coordinate held still carries no information.
+  std::vector<int> shown;
+  for (int k = 0; k < 3; ++k)
+    if (std::max(range(nominal, "ref_" + kAxes[k]), range(optimized, "ref_" + kAxes[k])) > 1e-3) shown.push_back(k);
+  if (shown.empty()) shown = {0, 1, 2};
+
+  std::array<double, 3> goal{};
+  const bool goal_given = summary.goal.has_value();
+  if (goal_given) {
+    goal = *summary.goal;
+  } else {
+    const auto& last = optimized.rows.back();
+    for (int k = 0; k < 3; ++k) goal[static_cast<std::size_t>(k)] = last[optimized.column("ref_" + kAxes[k])];
+  }
+
+  const int panels = static_cast<int>(shown.size()) + 1;
+  std::ostringstream s;
+  s << "# Trajectory figure; re-run with: gnuplot trajectory.gp\n"
+    << "set terminal pngcairo size " << context.width << "," << std::max(context.height, 260 * panels)
+    << " noenhanced font 'Sans,13'\n"
+    << "set output " << gnuplot_quote((context.dir / "trajectory.png").string()) << "\n"
+    << "set multiplot layout " << panels << ",1 title "
+    << gnuplot_quote("Task point of " + summary.scenario + ": reference vs actual, nominal (trial " +
+                     std::to_string(summary.nominal.trial) + ") and optimised (trial " +
+                     std::to_string(summary.optimized.trial) + ")")
+    << " font 'Sans,14'\n"
+    << "set grid\nset key outside right top\nset lmargin 12\nset rmargin 30\n"
+    // Keep the goal line and the curves off the frame border.
+    << "set offsets 0, 0, graph 0.06, graph 0.06\n";
+  for (const int k : shown) {
+    const int ref = 2 + k, act = 5 + k;
+    s << "set ylabel " << gnuplot_quote(kAxes[static_cast<std::size_t>(k)] + " [m]") << "\nunset xlabel\n"
+      << "plot 'trajectory_nominal.dat' using 1:" << ref
+      << " with lines dt 2 lw 2 lc rgb '#2166ac' title " << gnuplot_quote(kAxes[k] + "_ref nominal") << ", \\\n"
+      << "     'trajectory_nominal.dat' using 1:" << act
+      << " with lines lw 2 lc rgb '#2166ac' title " << gnuplot_quote(kAxes[k] + "_real nominal") << ", \\\n"
+      << "     'trajectory_optimized.dat' using 1:" << ref
+      << " with lines dt 2 lw 2 lc rgb '#d6604d' title " << gnuplot_quote(kAxes[k] + "_ref optimised") << ", \\\n"
+      << "     'trajectory_optimized.dat' using 1:" << act
+      << " with lines lw 2 lc rgb '#d6604d' title " << gnuplot_quote(kAxes[k] + "_real optimised") << ", \\\n"
+      << "     " << number(goal[static_cast<std::size_t>(k)]) << " with lines dt 3 lw 1.5 lc rgb '#1a9641' title "
+      << gnuplot_quote("goal " + kAxes[k]) << "\n";
+  }
+  s << "set xlabel 't [s]'\nset ylabel 'goal error [m]'\n"
+    << "plot 'trajectory_nominal.dat' using 1:8 with lines lw 2 lc rgb '#2166ac' title 'nominal', \\\n"
+    << "     'trajectory_optimized.dat' using 1:8 with lines lw 2 lc rgb '#d6604d' title 'optimised'\n"
+    << "unset multiplot\n";
+  const auto script_file = context.work_dir / "trajectory.gp";
+  write_text_file(script_file, s.str());
+  run_gnuplot(context.gnuplot, script_file, context.dir / "trajectory.png");
+
+  std::string coordinates;
+  for (const int k : shown) coordinates += (coordinates.empty() ? "" : ", ") + kAxes[static_cast<std::size_t>(k)];
+  Figure figure;
+  figure.file = "trajectory.png";
+  figure.title = "Task trajectory";
+  figure.caption = "Reference (dashed) and actual (solid) world " + coordinates +
+                   " of the optimised task point against time, for the nominal trial " +
+                   std::to_string(summary.nominal.trial) + " (blue) and the optimised trial " +
+                   std::to_string(summary.optimized.trial) + " (red); dotted green: the goal (" +
+                   (goal_given ? "from summary.json" : "the optimised reference's final point") +
+                   "). Bottom: distance to the goal.";
+  return figure;
+}
+
+}  // namespace wbtune::report

@@ -1,0 +1,152 @@
+// The off-screen renderer really draws the scene: the robot and the plate are in the pixels.
+#include "png_check.hpp"
+#include "results_fixture.hpp"
+#include "wbtune/common/error.hpp"
+#include "wbtune/report/camera_view.hpp"
+#include "wbtune/report/csv_table.hpp"
+#include "wbtune/report/offscreen_renderer.hpp"
+#include "wbtune/report/results_reader.hpp"
+#include "wbtune/report/snapshot_strip.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace wbtune::report {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+struct Scene {
+  std::unique_ptr<mjModel, void (*)(mjModel*)> model{nullptr, mj_deleteModel};
+  std::unique_ptr<mjData, void (*)(mjData*)> data{nullptr, mj_deleteData};
+};
+
+Scene load_scene() {
+  Scene scene;
+  char error[1000] = "";
+  scene.model.reset(mj_loadXML(testing::scene_model_path().c_str(), nullptr, error, sizeof error));
+  if (!scene.model) throw std::runtime_error(error);
+  scene.data.reset(mj_makeData(scene.model.get()));
+  const int key = mj_name2id(scene.model.get(), mjOBJ_KEY, "home");
+  if (key >= 0) mj_resetDataKeyframe(scene.model.get(), scene.data.get(), key);
+  return scene;
+}
+
+// Pixels whose colour differs by more than `threshold` in some channel.
+int differing_pixels(const RgbImage& a, const RgbImage& b, int threshold = 24) {
+  int count = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); i += 3) {
+    bool differs = false;
+    for (int c = 0; c < 3; ++c) differs = differs || std::abs(a.pixels[i + c] - b.pixels[i + c]) > threshold;
+    count += differs;
+  }
+  return count;
+}
+
+// The plate's yellow (rgba 0.95 0.8 0.1) under any lighting: red and green well above blue.
+int yellow_pixels(const RgbImage& image) {
+  int count = 0;
+  for (std::size_t i = 0; i < image.pixels.size(); i += 3) {
+    const int r = image.pixels[i], g = image.pixels[i + 1], b = image.pixels[i + 2];
+    count += r > 120 && g > 90 && b < 0.5 * g && r > b + 70;
+  }
+  return count;
+}
+
+// Moves every robot geom (not the world's, not the mocap plate's) into group 5 and hides it.
+void hide_robot(mjModel& model, mjvOption& option) {
+  for (int g = 0; g < model.ngeom; ++g) {
+    const int body = model.geom_bodyid[g];
+    if (body > 0 && model.body_mocapid[body] < 0) model.geom_group[g] = 5;
+  }
+  option.geomgroup[5] = 0;
+}
+
+TEST(OffscreenRenderer, TheRobotCoversTheMiddleOfTheFrameAndDiffersFromTheBackground) {
+  Scene scene = load_scene();
+  mj_forward(scene.model.get(), scene.data.get());
+  OffscreenRenderer renderer(*scene.model, 240, 320);
+  const CameraView camera = default_camera(*scene.model, *scene.data);
+  const RgbImage with_robot = renderer.render(*scene.data, camera);
+  hide_robot(*scene.model, renderer.options());
+  const RgbImage without_robot = renderer.render(*scene.data, camera);
+  ASSERT_EQ(with_robot.width, 240);
+  ASSERT_EQ(with_robot.height, 320);
+  EXPECT_GT(testing::grey_variance(without_robot), 1.0);  // floor and sky are not blank either
+
+  const int total = with_robot.width * with_robot.height;
+  const int changed = differing_pixels(with_robot, without_robot);
+  // The default camera frames the robot: it fills a good part of the frame, not all of it.
+  EXPECT_GT(changed, total / 20);
+  EXPECT_LT(changed, total * 3 / 4);
+  // ...and sits in the middle: the centre pixel column crosses the robot.
+  int centre_changed = 0;
+  for (int y = 0; y < with_robot.height; ++y) {
+    const std::uint8_t* a = with_robot.at(with_robot.width / 2, y);
+    const std::uint8_t* b = without_robot.at(with_robot.width / 2, y);
+    centre_changed += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 40;
+  }
+  EXPECT_GT(centre_changed, with_robot.height / 4);
+}
+
+TEST(OffscreenRenderer, ThePlateAppearsOnceTheQposFileMovesItInFront) {
+  const fs::path dir = testing::make_results_dir("plate", {.surrogate = false, .trial_csv = false});
+  Scene scene = load_scene();
+  const CsvTable table = read_csv(trial_qpos_csv_path(dir, 0));
+  const QposColumns columns = map_qpos_columns(*scene.model, table);
+  ASSERT_EQ(columns.mocap.size(), 3u);
+  OffscreenRenderer renderer(*scene.model, 240, 320);
+  const CameraView camera{{0.0, -0.1, 0.75}, 1.7, 150.0, -15.0};
+
+  apply_row(*scene.model, *scene.data, columns, table.rows[nearest_row(table, columns, 0.5)]);
+  const int before = yellow_pixels(renderer.render(*scene.data, camera));
+  apply_row(*scene.model, *scene.data, columns, table.rows[nearest_row(table, columns, 1.5)]);
+  EXPECT_NEAR(scene.data->mocap_pos[2], table.rows[nearest_row(table, columns, 1.5)][table.column("mocap_obstacle_z")], 1e-12);
+  const int after = yellow_pixels(renderer.render(*scene.data, camera));
+  EXPECT_EQ(before, 0);  // parked 5 m to the left, out of view
+  EXPECT_GT(after, 500);
+}
+
+TEST(SnapshotStrip, FramesSitSideBySideAndShowDifferentPoses) {
+  const fs::path dir = testing::make_results_dir("strip", {.surrogate = false, .trial_csv = false});
+  Scene scene = load_scene();
+  const CsvTable table = read_csv(trial_qpos_csv_path(dir, 7));
+  OffscreenRenderer renderer(*scene.model, 160, 200);
+  const CameraView camera{{0.0, -0.1, 0.75}, 1.7, 150.0, -15.0};
+  const RgbImage strip =
+      render_snapshot_strip(renderer, *scene.model, *scene.data, table, {0.0, 2.0}, camera, "");
+  ASSERT_EQ(strip.width, 2 * 160 + 4);
+  ASSERT_EQ(strip.height, 200);
+  RgbImage first(160, 200), second(160, 200);
+  first.paste(strip, 0, 0);
+  second.paste(strip, -(160 + 4), 0);
+  // The arm has risen between the two times: a visible part of the frame changed.
+  EXPECT_GT(differing_pixels(first, second), 300);
+}
+
+TEST(SnapshotStrip, QposColumnsThatDoNotMatchTheModelAreReported) {
+  Scene scene = load_scene();
+  const fs::path file = fs::temp_directory_path() / "wbtune_report_short_qpos.csv";
+  std::ofstream(file) << "t, a, b\n0, 1, 2\n";
+  const CsvTable table = read_csv(file);
+  try {
+    map_qpos_columns(*scene.model, table);
+    FAIL() << "expected wbtune::Error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr(file.string()), HasSubstr("2 qpos columns"),
+                                HasSubstr("nq = " + std::to_string(scene.model->nq))));
+  }
+  std::ofstream(file) << "t, mocap_floor_x\n0, 1\n";
+  try {
+    map_qpos_columns(*scene.model, read_csv(file));
+    FAIL() << "expected wbtune::Error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("body 'floor'"));
+  }
+}
+
+}  // namespace
+}  // namespace wbtune::report

@@ -1,0 +1,4 @@
+wbtune_add_test(test_scenario
+  SOURCES test_scenario_loader.cpp test_obstacle_scenario.cpp
+  DEPS wbtune_scenario wbtune_optim
+  TIMEOUT 600)

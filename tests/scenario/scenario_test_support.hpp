@@ -1,0 +1,54 @@
+#pragma once
+// Scenario variants for tests: the shipped obstacle scenario with one edit, written to a
+// temporary file whose model paths point into the source tree.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace wbtune::scenario::testing {
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline std::string obstacle_yaml() {
+  std::string text = read_text(std::string(WBTUNE_SOURCE_DIR) + "/scenarios/obstacle_avoidance.yaml");
+  const std::string relative = "../models/";
+  const std::string absolute = std::string(WBTUNE_SOURCE_DIR) + "/models/";
+  for (std::size_t at = text.find(relative); at != std::string::npos; at = text.find(relative, at + absolute.size()))
+    text.replace(at, relative.size(), absolute);
+  return text;
+}
+
+// Replaces the first occurrence of `from` (which must exist) by `to`.
+inline std::string edited(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test bug: '" << from << "' not in the scenario";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+inline std::string write_temp(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "wbtune-scenario-tests";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+// A fresh path below the tests' temporary folder (which exists afterwards); nothing is at it.
+inline std::string temp_dir(const std::string& name) {
+  const auto root = std::filesystem::temp_directory_path() / "wbtune-scenario-tests";
+  std::filesystem::create_directories(root);
+  const auto dir = root / name;
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+}  // namespace wbtune::scenario::testing
