@@ -77,6 +77,17 @@ TEST(ObstacleScenario, SameOmegaGivesTheSameTrial) {
   EXPECT_EQ(a.goal_error, b.goal_error);
 }
 
+TEST(ObstacleScenario, GoalReachedFromTheStartEndsAfterOneControlPeriod) {
+  const std::string yaml = edited(obstacle_yaml(), "  goal_tolerance: 0.03\n", "  goal_tolerance: 0.5\n");
+  const TrialRunner runner(load_scenario(write_temp("goal_at_start.yaml", yaml)));
+  optim::TaskOptimizationOptions options;
+  options.out_dir = temp_dir("goal_at_start");
+  const nlohmann::json summary = optim::optimize_task(runner, options);
+  EXPECT_TRUE(summary["nominal"]["success"].get<bool>());
+  EXPECT_EQ(summary["trials"].get<int>(), 1);
+  EXPECT_NEAR(summary["sim_s"].get<double>(), runner.scenario().control_period, 1e-9);
+}
+
 TEST(ObstacleScenario, OmegaOutsideTheBoundsIsRejected) {
   const TrialRunner runner(load_scenario(shipped()));
   EXPECT_THROW(runner.run(Eigen::Vector2d(0.3, 1.0)), Error);

@@ -336,7 +336,9 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
       series << "\n";
     }
     if (report.status != simulation::StepStatus::Ok) return false;
-    reached = outcome.goal_error <= s.termination.goal_tolerance;
+    // A trial lasts at least one control period, so that eq. 11's time average exists even when
+    // the goal is within tolerance from the start.
+    reached = outcome.goal_error <= s.termination.goal_tolerance && accumulator.sums().duration > 0.0;
     return !reached;
   };
 

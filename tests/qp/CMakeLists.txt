@@ -1,0 +1,15 @@
+# QP solver tests. ALGLIB (GPL) is the reference solver here and is never linked into the library.
+add_library(wbtune_qp_test_support STATIC qp_test_support.cpp)
+target_include_directories(wbtune_qp_test_support PUBLIC /usr/include/libalglib ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wbtune_qp_test_support PUBLIC wbtune_qp alglib)
+
+wbtune_add_test(test_qp
+  SOURCES test_qp_random.cpp test_qp_degenerate.cpp test_qp_failures.cpp test_qp_warm_start.cpp
+          test_qp_io.cpp test_qp_recorded.cpp
+  DEPS wbtune_qp_test_support
+  TIMEOUT 120)
+
+# Writes the controller-structured problems of tests/qp/data (run by hand, not a test).
+add_executable(qp_make_recorded_problems make_recorded_problems.cpp)
+target_link_libraries(qp_make_recorded_problems PRIVATE wbtune_qp_test_support)
+target_compile_definitions(qp_make_recorded_problems PRIVATE WBTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
