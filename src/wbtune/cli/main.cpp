@@ -3,6 +3,7 @@
 #include "wbtune/common/error.hpp"
 
 #include <CLI/CLI.hpp>
+#include <mujoco/mujoco.h>
 
 #include <exception>
 #include <iostream>
@@ -17,6 +18,9 @@ std::vector<CommandSpec>& command_registry() {
 
 int main(int argc, char** argv) {
   using namespace wbtune::cli;
+  // MuJoCo would append its warnings to MUJOCO_LOG.TXT in the user's working directory; the
+  // simulator already turns them into trial failures, so they only need to be visible here.
+  mju_user_warning = [](const char* message) { std::cerr << "mujoco: warning: " << message << "\n"; };
   CLI::App app{"wbtune: Bayesian optimisation of whole-body-control task trajectories"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "wbtune 0.1.0");

@@ -1,0 +1,55 @@
+#include "wbtune/control/orientation_task.hpp"
+
+#include "wbtune/common/error.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace wbtune::control {
+
+Eigen::Vector3d rotation_log(const Eigen::Matrix3d& rotation) {
+  const Eigen::AngleAxisd angle_axis(rotation);
+  return angle_axis.angle() * angle_axis.axis();
+}
+
+OrientationTask::OrientationTask(const model::RobotModel& model, std::string name, const std::string& frame,
+                                 const std::string& axes, double kp, double kd)
+    : Task(name, static_cast<int>(parse_axes(axes, "orientation task '" + name + "'").size()), model.nv(), kp, kd),
+      frame_(model.frame(frame)),
+      axes_(parse_axes(axes, "orientation task '" + name + "'")) {
+  jacobian_.resize(6, model.nv());
+  selected_reference_acceleration_.resize(dimension());
+  selected_drift_.resize(dimension());
+}
+
+void OrientationTask::set_reference(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& angular_velocity,
+                                    const Eigen::Vector3d& angular_acceleration) {
+  if (!rotation.allFinite() || !angular_velocity.allFinite() || !angular_acceleration.allFinite())
+    throw Error("orientation task '" + name() + "': reference must be finite");
+  if (!(rotation.transpose() * rotation).isApprox(Eigen::Matrix3d::Identity(), 1e-6) || rotation.determinant() < 0.0)
+    throw Error("orientation task '" + name() + "': reference is not a rotation matrix");
+  reference_rotation_ = rotation;
+  reference_velocity_ = angular_velocity;
+  reference_acceleration_ = angular_acceleration;
+}
+
+void OrientationTask::update(const model::RobotModel& model, const model::RobotData& data) {
+  rotation_ = model::frame_pose(model, data, frame_).rotation;
+  const Eigen::Vector3d error = rotation_log(reference_rotation_ * rotation_.transpose());
+  const model::Vector6 velocity = model::frame_velocity(model, data, frame_);
+  const model::Vector6 drift = model::frame_drift(model, data, frame_);
+  model::frame_jacobian(model, data, frame_, Eigen::Vector3d::Zero(), jacobian_);
+  for (std::size_t row = 0; row < axes_.size(); ++row) {
+    const int axis = axes_[row];
+    const auto r = static_cast<Eigen::Index>(row);
+    A_.row(r) = jacobian_.row(3 + axis);
+    error_[r] = error[axis];
+    error_rate_[r] = reference_velocity_[axis] - velocity[3 + axis];
+    selected_reference_acceleration_[r] = reference_acceleration_[axis];
+    selected_drift_[r] = drift[3 + axis];
+  }
+  apply_law(selected_reference_acceleration_, selected_drift_);
+}
+
+}  // namespace wbtune::control

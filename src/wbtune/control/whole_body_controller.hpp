@@ -1,0 +1,142 @@
+#pragma once
+// Torque-level whole-body controller (paper Sec. II-A): every control step, the tasks and
+// contacts are evaluated at the measured state, stacked into one QP (whole_body_formulation),
+// solved, and the actuator torques read off the solution.
+//
+// Failure handling: the output is never NaN and never outside the torque limits.
+//  1. QP not Optimal (e.g. joint-limit braking impossible within the torque limits): the QP
+//     is solved again with contact accelerations as stiff penalties and no joint-limit bounds
+//     (always feasible: f = 0 and the forward dynamics of any admissible torque satisfy it).
+//  2. That fails too: gravity compensation minus joint damping, clamped to the limits.
+// The mode and the first QP's status are reported in ControlOutput.
+#include "wbtune/control/controller_settings.hpp"
+#include "wbtune/control/sole_contact.hpp"
+#include "wbtune/control/task.hpp"
+#include "wbtune/control/whole_body_formulation.hpp"
+#include "wbtune/qp/active_set_solver.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace wbtune::control {
+
+struct RobotState {
+  Eigen::VectorXd qpos;  // nq of the controller's robot model
+  Eigen::VectorXd qvel;  // nv
+};
+
+enum class ControlMode {
+  Optimal,       // the full QP was solved
+  Softened,      // the softened QP was solved (fallback 1)
+  SafeFallback,  // gravity compensation + damping (fallback 2)
+};
+std::string to_string(ControlMode mode);
+
+struct TaskReport {
+  std::string name;
+  Eigen::VectorXd error, error_rate;  // reference minus current
+};
+
+struct ControlTimings {  // microseconds
+  double model = 0.0;    // model::update + tasks + contacts
+  double build = 0.0;    // QP assembly
+  double qp = 0.0;       // solver (both solves when the fallback ran)
+  double total = 0.0;
+  double cpu_total = 0.0;  // thread CPU time of the whole step: unaffected by other processes
+};
+
+struct ControlOutput {
+  double time = 0.0;
+  Eigen::VectorXd tau;             // nu, actuator order of the robot model, within limits
+  Eigen::VectorXd qdd;             // nv, planned accelerations (zero in SafeFallback)
+  Eigen::VectorXd contact_forces;  // 3 per active contact point, world axes, contact order
+  std::vector<TaskReport> tasks;   // same order as WholeBodyController::tasks()
+  ControlMode mode = ControlMode::Optimal;
+  qp::QpStatus qp_status = qp::QpStatus::Optimal;  // status of the first (full) QP
+  Variant formulation = Variant::Reduced;           // variant of the QP that produced tau
+  int qp_iterations = 0;                            // of the solve that produced tau
+  std::string message;  // why a fallback was used
+  ControlTimings timings;
+};
+
+class WholeBodyController {
+ public:
+  explicit WholeBodyController(const model::RobotModel& model, ControllerSettings settings = {});
+
+  // Adds a task and returns it typed, so the caller can keep a reference to set references
+  // and weights; task names must be unique.
+  template <class T>
+  T& add_task(std::unique_ptr<T> task) {
+    T& ref = *task;
+    add_task_impl(std::move(task));
+    return ref;
+  }
+  Task& task(const std::string& name);
+  const std::vector<std::unique_ptr<Task>>& tasks() const { return tasks_; }
+
+  SoleContact& add_contact(std::string name, const std::string& frame,
+                           std::vector<Eigen::Vector3d> points = default_sole_points(), ContactParameters parameters = {});
+  // Both soles of the robot description, named "left_sole" and "right_sole".
+  void add_sole_contacts(ContactParameters parameters = {});
+  void set_contact_active(const std::string& name, bool active);
+  const std::vector<std::unique_ptr<SoleContact>>& contacts() const { return contacts_; }
+
+  // A force the robot model does not contain but the controller should compensate, applied
+  // at a point fixed on a frame, in world axes (e.g. the weight of a carried payload at its
+  // centre of mass). Setting an existing name replaces it; a zero force removes its effect.
+  void set_known_force(const std::string& name, const std::string& frame, const Eigen::Vector3d& offset,
+                       const Eigen::Vector3d& force);
+  // The weight of a payload of `mass` kg whose centre of mass is at `offset` in `frame`.
+  void set_payload(const std::string& frame, const Eigen::Vector3d& offset, double mass);
+
+  // Replaces the model's torque limits (e.g. the reference implementation's +-24 N m);
+  // lower <= 0 <= upper is required so that zero torque is always admissible.
+  void set_torque_limits(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
+  const Eigen::VectorXd& torque_lower() const { return torque_lower_; }
+  const Eigen::VectorXd& torque_upper() const { return torque_upper_; }
+
+  // One control step. Throws Error for a state of the wrong size or with NaN/inf.
+  const ControlOutput& compute(const RobotState& state, double time);
+  const ControlOutput& output() const { return output_; }
+
+  const model::RobotModel& model() const { return model_; }
+  const model::RobotData& data() const { return data_; }
+  const ControllerSettings& settings() const { return settings_; }
+  // The first QP of the last compute() (e.g. to record it as test data).
+  const qp::QpProblem& last_problem() const { return *last_problem_; }
+
+ private:
+  struct KnownForce {
+    std::string name;
+    model::Frame frame;
+    Eigen::Vector3d offset, force;
+  };
+  void add_task_impl(std::unique_ptr<Task> task);
+  void refresh_contact_set();
+  static bool solution_usable(const qp::QpResult& result, const qp::QpProblem& problem);
+  void safe_fallback(const RobotState& state);
+
+  const model::RobotModel& model_;
+  model::RobotData data_;
+  ControllerSettings settings_;
+  std::vector<std::unique_ptr<Task>> tasks_;
+  std::vector<std::unique_ptr<SoleContact>> contacts_;
+  std::vector<const SoleContact*> active_contacts_;
+  bool contact_set_dirty_ = true;
+  Eigen::VectorXd torque_lower_, torque_upper_;
+  std::vector<KnownForce> known_forces_;
+  Eigen::VectorXd known_generalised_force_;  // nv, sum of J' F over known_forces_
+  model::Matrix6X known_force_jacobian_;
+  // One formulation, problem and solver (with its own warm start) per variant.
+  struct Stage {
+    WholeBodyFormulation formulation;
+    qp::QpProblem problem;
+    qp::ActiveSetSolver solver;
+  };
+  Stage reduced_, explicit_, softened_;
+  const qp::QpProblem* last_problem_ = nullptr;
+  ControlOutput output_;
+};
+
+}  // namespace wbtune::control

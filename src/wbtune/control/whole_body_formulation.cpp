@@ -1,0 +1,337 @@
+#include "wbtune/control/whole_body_formulation.hpp"
+
+#include "wbtune/common/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wbtune::control {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Below this reciprocal condition number a leg block is treated as singular (straight knee).
+constexpr double kMinLegConditioning = 1e-6;
+
+int cone_row_count(const std::vector<const SoleContact*>& contacts) {
+  int rows = 0;
+  for (const SoleContact* c : contacts) rows += c->point_count() * (c->parameters().faces + 1);
+  return rows;
+}
+}  // namespace
+
+WholeBodyFormulation::WholeBodyFormulation(const model::RobotModel& model, Variant variant)
+    : variant_(variant), nv_(model.nv()), nu_(model.nu()) {
+  const Eigen::MatrixXd& S = model.actuation_selection();
+  if (S.rows() != nv_ || S.cols() != nu_)
+    throw Error("whole-body controller: actuation selection is " + std::to_string(S.rows()) + " x " +
+                std::to_string(S.cols()) + ", expected nv x nu = " + std::to_string(nv_) + " x " + std::to_string(nu_));
+  std::vector<int> actuators_on_dof(static_cast<std::size_t>(nv_), 0);
+  gears_.resize(nu_);
+  for (int j = 0; j < nu_; ++j) {
+    int dof = -1;
+    for (int i = 0; i < nv_; ++i) {
+      if (S(i, j) == 0.0) continue;
+      if (dof >= 0)
+        throw Error("whole-body controller: actuator " + std::to_string(j) +
+                    " drives more than one dof; only one-joint transmissions are supported");
+      dof = i;
+    }
+    if (dof < 0) throw Error("whole-body controller: actuator " + std::to_string(j) + " drives no dof");
+    if (++actuators_on_dof[static_cast<std::size_t>(dof)] > 1)
+      throw Error("whole-body controller: dof " + std::to_string(dof) + " is driven by several actuators");
+    actuated_dofs_.push_back(dof);
+    gears_[j] = S(dof, j);
+  }
+  for (int i = 0; i < nv_; ++i)
+    if (actuators_on_dof[static_cast<std::size_t>(i)] == 0) unactuated_dofs_.push_back(i);
+
+  const mjModel* m = model.mj();
+  dof_qpos_.assign(static_cast<std::size_t>(nv_), -1);
+  for (int j = 0; j < m->njnt; ++j)
+    if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE)
+      dof_qpos_[static_cast<std::size_t>(m->jnt_dofadr[j])] = m->jnt_qposadr[j];
+  dof_body_.assign(m->dof_bodyid, m->dof_bodyid + nv_);
+  position_lower_ = model.position_lower();
+  position_upper_ = model.position_upper();
+  velocity_limit_ = model.velocity_limit();
+}
+
+void WholeBodyFormulation::resize(const model::RobotModel& model, const std::vector<const SoleContact*>& active_contacts,
+                                  const ControllerSettings& settings, qp::QpProblem& problem) {
+  const mjModel* m = model.mj();
+  forces_ = 0;
+  for (const SoleContact* c : active_contacts) forces_ += 3 * c->point_count();
+
+  // Which contacts fix a 6-joint chain (Reduced), which stay equality rows.
+  eliminations_.clear();
+  equality_contacts_.clear();
+  std::vector<bool> is_eliminated(static_cast<std::size_t>(nv_), false);
+  for (int ci = 0; ci < static_cast<int>(active_contacts.size()); ++ci) {
+    if (variant_ == Variant::Softened) continue;
+    bool eliminate = false;
+    std::vector<int> chain;
+    if (variant_ == Variant::Reduced) {
+      for (int body = active_contacts[static_cast<std::size_t>(ci)]->frame().body_id; body > 0; body = m->body_parentid[body])
+        for (int k = 0; k < m->body_dofnum[body]; ++k) {
+          const int dof = m->body_dofadr[body] + k;
+          if (std::find(unactuated_dofs_.begin(), unactuated_dofs_.end(), dof) == unactuated_dofs_.end())
+            chain.push_back(dof);
+        }
+      eliminate = chain.size() == 6 && std::none_of(chain.begin(), chain.end(), [&](int d) { return is_eliminated[static_cast<std::size_t>(d)]; });
+    }
+    if (eliminate) {
+      std::sort(chain.begin(), chain.end());
+      Elimination e;
+      e.contact = ci;
+      e.dofs = chain;
+      for (int d : chain) is_eliminated[static_cast<std::size_t>(d)] = true;
+      eliminations_.push_back(std::move(e));
+    } else {
+      equality_contacts_.push_back(ci);
+    }
+  }
+  kept_.clear();
+  eliminated_.clear();
+  for (Elimination& e : eliminations_) {
+    e.first_row = static_cast<int>(eliminated_.size());
+    eliminated_.insert(eliminated_.end(), e.dofs.begin(), e.dofs.end());
+  }
+  for (int d = 0; d < nv_; ++d)
+    if (!is_eliminated[static_cast<std::size_t>(d)]) kept_.push_back(d);
+
+  const int nk = static_cast<int>(kept_.size()), nd = static_cast<int>(eliminated_.size());
+  const int n = nk + forces_;
+  const int equalities = static_cast<int>(unactuated_dofs_.size()) + 6 * static_cast<int>(equality_contacts_.size());
+  limit_rows_ = settings.joint_limits && variant_ != Variant::Softened ? nd : 0;
+  const int rows = (settings.torque_limits ? nu_ : 0) + cone_row_count(active_contacts) + limit_rows_;
+  problem.H.setZero(n, n);
+  problem.g.setZero(n);
+  problem.A_eq.setZero(equalities, n);
+  problem.b_eq.setZero(equalities);
+  problem.C.setZero(rows, n);
+  problem.c_lower.setZero(rows);
+  problem.c_upper.setZero(rows);
+  problem.x_lower.setConstant(n, -kInf);
+  problem.x_upper.setConstant(n, kInf);
+  contact_jacobian_.setZero(forces_, nv_);
+  H_full_.setZero(nv_, nv_);
+  g_full_.setZero(nv_);
+  G_.setZero(nd, nk);
+  d0_.setZero(nd);
+  HG_.setZero(nk, nk);
+  HddG_.setZero(nd, nk);
+  block6_.setZero(6, nk);
+  torque_q_.setZero(nu_, nv_);
+  torque_map_.setZero(nu_, n);
+  torque_offset_.setZero(nu_);
+  full_rhs_.setZero(nv_);
+}
+
+bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector<std::unique_ptr<Task>>& tasks,
+                                 const std::vector<const SoleContact*>& active_contacts,
+                                 const ControllerSettings& settings, const Eigen::VectorXd& torque_lower,
+                                 const Eigen::VectorXd& torque_upper, const Eigen::VectorXd& known_force,
+                                 qp::QpProblem& problem) {
+  const int nk = static_cast<int>(kept_.size()), nd = static_cast<int>(eliminated_.size());
+  const int n = nk + forces_;
+  {
+    int points = 0;
+    for (const SoleContact* c : active_contacts) points += c->point_count();
+    if (problem.variables() != n || 3 * points != forces_)
+      throw Error("whole-body formulation: build() called with a contact set it was not resized for");
+  }
+  const Eigen::MatrixXd& M = data.mass_matrix;
+  const Eigen::VectorXd& h = data.bias_forces;
+  const Eigen::VectorXd& passive = data.passive_forces;
+
+  // 1. Eliminated accelerations: qdd_elim = G qdd_kept + d0 (zero rows unless Reduced).
+  for (const Elimination& e : eliminations_) {
+    const SoleContact& c = *active_contacts[static_cast<std::size_t>(e.contact)];
+    Eigen::Matrix<double, 6, 6> leg;
+    for (int k = 0; k < 6; ++k) leg.col(k) = c.frame_jacobian().col(e.dofs[static_cast<std::size_t>(k)]);
+    const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(leg);
+    if (!(lu.rcond() > kMinLegConditioning)) return false;
+    for (int k = 0; k < nk; ++k) block6_.col(k) = c.frame_jacobian().col(kept_[static_cast<std::size_t>(k)]);
+    // In-place LU solve, so the hot path does not allocate.
+    block6_ = lu.permutationP() * block6_;
+    lu.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(block6_);
+    lu.matrixLU().triangularView<Eigen::Upper>().solveInPlace(block6_);
+    G_.middleRows(e.first_row, 6) = -block6_;
+    const model::Vector6 target = -c.frame_drift() - settings.contact_velocity_gain * c.frame_velocity();
+    d0_.segment<6>(e.first_row) = lu.solve(target);
+  }
+  // A row r over all nv accelerations, written over the kept ones: r_kept + r_elim G; the
+  // constant part r_elim d0 is returned.
+  const auto reduce_row = [&](const auto& full_row, auto&& out) {
+    for (int k = 0; k < nk; ++k) out[k] = full_row[kept_[static_cast<std::size_t>(k)]];
+    double constant = 0.0;
+    for (int i = 0; i < nd; ++i) {
+      const double w = full_row[eliminated_[static_cast<std::size_t>(i)]];
+      if (w == 0.0) continue;
+      out += w * G_.row(i);
+      constant += w * d0_[i];
+    }
+    return constant;
+  };
+
+  // 2. Contact point Jacobians, stacked in the order of the force variables.
+  {
+    int row = 0;
+    for (const SoleContact* c : active_contacts) {
+      contact_jacobian_.middleRows(row, 3 * c->point_count()) = c->point_jacobians();
+      row += 3 * c->point_count();
+    }
+  }
+
+  // 3. Cost over all accelerations, then expressed over the kept ones.
+  H_full_.setZero();
+  g_full_.setZero();
+  for (const auto& task : tasks) task->accumulate(H_full_, g_full_);
+  H_full_.diagonal().array() += settings.acceleration_regularisation;
+  if (variant_ == Variant::Softened) {
+    for (const SoleContact* c : active_contacts) {
+      const model::Vector6 target = -c->frame_drift() - settings.contact_velocity_gain * c->frame_velocity();
+      H_full_.noalias() += settings.softened_contact_weight * (c->frame_jacobian().transpose() * c->frame_jacobian());
+      g_full_.noalias() -= settings.softened_contact_weight * (c->frame_jacobian().transpose() * target);
+    }
+  }
+  problem.H.setZero();
+  problem.g.setZero();
+  auto H_y = problem.H.topLeftCorner(nk, nk);
+  auto g_y = problem.g.head(nk);
+  for (int a = 0; a < nk; ++a)
+    for (int b = 0; b < nk; ++b) H_y(a, b) = H_full_(kept_[static_cast<std::size_t>(a)], kept_[static_cast<std::size_t>(b)]);
+  full_rhs_ = g_full_;
+  if (nd > 0) {
+    // P' H P with P = [I; G] (kept rows, eliminated rows): H_kk + H_kd G + G' H_dk + G' H_dd G.
+    HG_.setZero();
+    for (int i = 0; i < nd; ++i) {
+      const int di = eliminated_[static_cast<std::size_t>(i)];
+      for (int a = 0; a < nk; ++a) HG_.row(a) += H_full_(kept_[static_cast<std::size_t>(a)], di) * G_.row(i);
+      full_rhs_ += H_full_.col(di) * d0_[i];
+    }
+    H_y += HG_ + HG_.transpose();
+    for (int i = 0; i < nd; ++i) {
+      HddG_.row(i).setZero();
+      for (int j = 0; j < nd; ++j)
+        HddG_.row(i) += H_full_(eliminated_[static_cast<std::size_t>(i)], eliminated_[static_cast<std::size_t>(j)]) * G_.row(j);
+    }
+    H_y.noalias() += G_.transpose() * HddG_;
+  }
+  for (int k = 0; k < nk; ++k) g_y[k] = full_rhs_[kept_[static_cast<std::size_t>(k)]];
+  for (int i = 0; i < nd; ++i) g_y.noalias() += full_rhs_[eliminated_[static_cast<std::size_t>(i)]] * G_.row(i).transpose();
+
+  // 4. Torques as an affine function of x: actuated rows of  M qdd + h - passive - Jc' f.
+  for (int j = 0; j < nu_; ++j) {
+    const int dof = actuated_dofs_[static_cast<std::size_t>(j)];
+    const double inv_gear = 1.0 / gears_[j];
+    const double constant = reduce_row(M.row(dof), torque_map_.row(j).head(nk));
+    torque_map_.row(j).head(nk) *= inv_gear;
+    if (forces_ > 0) torque_map_.row(j).tail(forces_) = -inv_gear * contact_jacobian_.col(dof).transpose();
+    torque_offset_[j] = inv_gear * (h[dof] - passive[dof] - known_force[dof] + constant);
+  }
+  if (settings.torque_regularisation > 0.0) {
+    problem.H.noalias() += settings.torque_regularisation * (torque_map_.transpose() * torque_map_);
+    problem.g.noalias() += settings.torque_regularisation * (torque_map_.transpose() * torque_offset_);
+  }
+  if (forces_ > 0) problem.H.diagonal().tail(forces_).array() += settings.force_regularisation;
+
+  // 5. Equalities: unactuated dynamics rows  M_u qdd - Jc_u' f = passive_u - h_u, then the
+  //    sole accelerations of the contacts that were not eliminated.
+  int eq = 0;
+  for (const int dof : unactuated_dofs_) {
+    const double constant = reduce_row(M.row(dof), problem.A_eq.row(eq).head(nk));
+    if (forces_ > 0) problem.A_eq.row(eq).tail(forces_) = -contact_jacobian_.col(dof).transpose();
+    problem.b_eq[eq] = passive[dof] + known_force[dof] - h[dof] - constant;
+    ++eq;
+  }
+  for (const int ci : equality_contacts_) {
+    const SoleContact& c = *active_contacts[static_cast<std::size_t>(ci)];
+    const model::Vector6 target = -c.frame_drift() - settings.contact_velocity_gain * c.frame_velocity();
+    for (int r = 0; r < 6; ++r) {
+      const double constant = reduce_row(c.frame_jacobian().row(r), problem.A_eq.row(eq).head(nk));
+      problem.b_eq[eq] = target[r] - constant;
+      ++eq;
+    }
+  }
+
+  // 6. Inequality rows: torque limits, friction cones, limits of eliminated joints.
+  int row = 0;
+  if (settings.torque_limits) {
+    problem.C.topRows(nu_) = torque_map_;
+    problem.c_lower.head(nu_) = torque_lower - torque_offset_;
+    problem.c_upper.head(nu_) = torque_upper - torque_offset_;
+    row = nu_;
+  }
+  int force = nk;
+  for (const SoleContact* c : active_contacts) {
+    const int faces = c->parameters().faces;
+    for (int p = 0; p < c->point_count(); ++p) {
+      problem.C.block(row, force, faces + 1, 3) = c->cone_rows();
+      problem.c_lower.segment(row, faces).setConstant(-kInf);
+      problem.c_upper.segment(row, faces).setZero();
+      problem.c_lower[row + faces] = c->parameters().min_normal_force;
+      problem.c_upper[row + faces] = kInf;
+      row += faces + 1;
+      force += 3;
+    }
+  }
+
+  // 7. Joint limits as acceleration bounds over the horizon: variable bounds on kept dofs,
+  //    rows on eliminated ones.
+  problem.x_lower.setConstant(-kInf);
+  problem.x_upper.setConstant(kInf);
+  if (!settings.joint_limits || variant_ == Variant::Softened) return true;
+  // A joint may approach a limit no faster than exponentially with time constant tau: its
+  // velocity is steered towards (limit - q) / tau within tau / 4. Critically damped (no
+  // overshoot, unlike the bound  q + qd h + qdd h^2 / 2 <= limit, which lets the joint arrive
+  // with speed and measurably overshot by 1 degree at 100 Hz), and robust to the zero-order
+  // hold as long as the control period is below tau / 4.
+  const double tau = settings.limit_horizon, response = 0.25 * settings.limit_horizon;
+  const mjData* d = data.mj();
+  const auto bounds = [&](int dof, double& lower, double& upper) {
+    lower = -kInf;
+    upper = kInf;
+    const int qadr = dof_qpos_[static_cast<std::size_t>(dof)];
+    if (qadr < 0) return;
+    const double q = d->qpos[qadr], v = d->qvel[dof];
+    if (std::isfinite(position_lower_[dof])) lower = ((position_lower_[dof] - q) / tau - v) / response;
+    if (std::isfinite(position_upper_[dof])) upper = ((position_upper_[dof] - q) / tau - v) / response;
+    const double vmax = velocity_limit_[dof];
+    if (std::isfinite(vmax)) {
+      const double vel_lower = (-vmax - v) / response, vel_upper = (vmax - v) / response;
+      // The two limits conflict only when already past one of them; the position limit is
+      // the one that protects the hardware, so it wins.
+      if (std::max(lower, vel_lower) <= std::min(upper, vel_upper)) {
+        lower = std::max(lower, vel_lower);
+        upper = std::min(upper, vel_upper);
+      }
+    }
+  };
+  for (int k = 0; k < nk; ++k) bounds(kept_[static_cast<std::size_t>(k)], problem.x_lower[k], problem.x_upper[k]);
+  for (int i = 0; i < limit_rows_; ++i) {
+    double lower = 0.0, upper = 0.0;
+    bounds(eliminated_[static_cast<std::size_t>(i)], lower, upper);
+    problem.C.row(row).head(nk) = G_.row(i);
+    problem.c_lower[row] = lower - d0_[i];
+    problem.c_upper[row] = upper - d0_[i];
+    ++row;
+  }
+  return true;
+}
+
+void WholeBodyFormulation::unpack(const Eigen::VectorXd& x, Eigen::VectorXd& qdd, Eigen::VectorXd& forces,
+                                  Eigen::VectorXd& tau) const {
+  const int nk = static_cast<int>(kept_.size());
+  for (int k = 0; k < nk; ++k) qdd[kept_[static_cast<std::size_t>(k)]] = x[k];
+  for (std::size_t i = 0; i < eliminated_.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    qdd[eliminated_[i]] = G_.row(r).dot(x.head(nk)) + d0_[r];
+  }
+  forces = x.tail(forces_);
+  tau.noalias() = torque_map_ * x;
+  tau += torque_offset_;
+}
+
+}  // namespace wbtune::control

@@ -1,0 +1,105 @@
+#pragma once
+// Stacks tasks and constraints into one QP per control step.
+//
+// Torques are not decision variables: they are eliminated through the actuated rows of the
+// dynamics, tau = (M qdd + h - passive - Jc' f) on each actuated dof divided by its gear,
+// which leaves only the unactuated (floating-base) rows as equalities.
+//
+//   minimise    sum_tasks |A qdd - b|^2_W + reg_a |qdd|^2 + reg_tau |tau|^2 + reg_f |f|^2
+//   subject to  unactuated rows of the dynamics            (equalities)
+//               J_sole qdd + Jdot_sole qd = -k v_sole       (6 per active sole)
+//               tau_min <= tau(x) <= tau_max                 (rows)
+//               f in linearised friction cone, f_n >= f_min  (rows)
+//               joint-limit acceleration bounds on qdd (approach limits exponentially)
+//
+// Three variants of the same problem (Variant):
+//  * Explicit: x = [qdd (nv); f (3 per contact point, world axes)], sole accelerations as
+//    equalities (62 variables, 18 equalities for the standing iCub).
+//  * Reduced (default): a sole whose chain from the floating base has exactly 6 joints (an
+//    iCub leg) fixes those 6 accelerations given the others: qdd_leg = -J_leg^-1 (J_rest
+//    qdd_rest + drift). Substituting this removes 12 variables and 12 equalities (50 / 6 for
+//    the standing iCub), which is what makes the solve fast; the optimum is the same. When a
+//    leg is near singular (straight knee) build() reports it and the controller uses Explicit.
+//  * Softened (fallback): sole accelerations become stiff penalties and joint-limit bounds
+//    are dropped, so the problem is always feasible.
+#include "wbtune/control/controller_settings.hpp"
+#include "wbtune/control/sole_contact.hpp"
+#include "wbtune/control/task.hpp"
+#include "wbtune/qp/qp_problem.hpp"
+
+#include <Eigen/LU>
+
+#include <memory>
+#include <vector>
+
+namespace wbtune::control {
+
+enum class Variant { Explicit, Reduced, Softened };
+
+class WholeBodyFormulation {
+ public:
+  // Reads the actuation structure (one dof per actuator) from the model; throws Error otherwise.
+  WholeBodyFormulation(const model::RobotModel& model, Variant variant);
+
+  // Sizes `problem` for the active contacts; allocates, so call it when the contact set changes.
+  void resize(const model::RobotModel& model, const std::vector<const SoleContact*>& active_contacts,
+              const ControllerSettings& settings, qp::QpProblem& problem);
+
+  // Fills `problem` for the state in `data` (model::update done, tasks and contacts updated).
+  // No allocation. Returns false (problem unusable) only for Reduced when a leg block is near
+  // singular.
+  // `known_force` (nv) is a generalised force the robot model does not contain but the
+  // controller knows of (e.g. a carried payload's weight): it joins S tau + Jc' f.
+  bool build(const model::RobotData& data, const std::vector<std::unique_ptr<Task>>& tasks,
+             const std::vector<const SoleContact*>& active_contacts, const ControllerSettings& settings,
+             const Eigen::VectorXd& torque_lower, const Eigen::VectorXd& torque_upper,
+             const Eigen::VectorXd& known_force, qp::QpProblem& problem);
+
+  // Accelerations (nv), contact forces and actuator torques of a solution x of the last built problem.
+  void unpack(const Eigen::VectorXd& x, Eigen::VectorXd& qdd, Eigen::VectorXd& forces, Eigen::VectorXd& tau) const;
+
+  Variant variant() const { return variant_; }
+  int nv() const { return nv_; }
+  int nu() const { return nu_; }
+  int eliminated_dofs() const { return static_cast<int>(eliminated_.size()); }
+  const std::vector<int>& actuated_dofs() const { return actuated_dofs_; }
+  const Eigen::VectorXd& actuator_gears() const { return gears_; }
+
+ private:
+  struct Elimination {
+    int contact = -1;             // index in active_contacts
+    std::vector<int> dofs;        // the 6 chain dofs, eliminated
+    int first_row = 0;            // their position in eliminated_
+  };
+
+  Variant variant_;
+  int nv_ = 0, nu_ = 0;
+  std::vector<int> actuated_dofs_, unactuated_dofs_;
+  Eigen::VectorXd gears_;
+  std::vector<int> dof_qpos_;  // qpos address of each hinge/slide dof, -1 for others
+  std::vector<int> dof_body_;  // body of each dof
+  Eigen::VectorXd position_lower_, position_upper_, velocity_limit_;
+
+  // Layout for the current contact set (resize()).
+  int forces_ = 0;
+  std::vector<int> kept_, eliminated_;  // dof indices; qdd_kept are the acceleration variables
+  std::vector<Elimination> eliminations_;
+  std::vector<int> equality_contacts_;  // active contacts written as equality rows
+  int limit_rows_ = 0;                  // joint-limit rows for eliminated dofs
+
+  // Scratch, sized in resize().
+  Eigen::MatrixXd contact_jacobian_;  // (3 P) x nv
+  Eigen::MatrixXd H_full_;            // nv x nv
+  Eigen::VectorXd g_full_;            // nv
+  Eigen::MatrixXd G_;                 // eliminated x kept: qdd_elim = G qdd_kept + d0
+  Eigen::VectorXd d0_;
+  Eigen::MatrixXd HG_;                // kept x kept scratch
+  Eigen::MatrixXd HddG_;              // eliminated x kept scratch
+  Eigen::MatrixXd block6_;            // 6 x kept scratch
+  Eigen::MatrixXd torque_q_;          // nu x nv: d tau / d qdd
+  Eigen::MatrixXd torque_map_;        // nu x n
+  Eigen::VectorXd torque_offset_;     // nu
+  Eigen::VectorXd full_rhs_;          // nv scratch
+};
+
+}  // namespace wbtune::control

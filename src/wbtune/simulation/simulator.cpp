@@ -1,0 +1,233 @@
+#include "wbtune/simulation/simulator.hpp"
+
+#include "wbtune/common/error.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace wbtune::simulation {
+
+namespace {
+int joint_qpos_size(int type) { return type == mjJNT_FREE ? 7 : type == mjJNT_BALL ? 4 : 1; }
+int joint_dof_size(int type) { return type == mjJNT_FREE ? 6 : type == mjJNT_BALL ? 3 : 1; }
+}  // namespace
+
+std::string to_string(StepStatus status) {
+  switch (status) {
+    case StepStatus::Ok: return "ok";
+    case StepStatus::MujocoWarning: return "mujoco_warning";
+    case StepStatus::NonFiniteState: return "non_finite_state";
+    case StepStatus::Fallen: return "fallen";
+    case StepStatus::ControllerFailure: return "controller_failure";
+  }
+  return "unknown";
+}
+
+Simulator::Simulator(const std::string& scene_file, control::WholeBodyController& controller, SimulatorSettings settings)
+    : controller_(controller), settings_(settings) {
+  char error[1000] = "";
+  model_.reset(mj_loadXML(scene_file.c_str(), nullptr, error, sizeof(error)));
+  if (!model_) throw Error("scene '" + scene_file + "': MuJoCo could not load it: " + error);
+  data_.reset(mj_makeData(model_.get()));
+
+  const double dt = model_->opt.timestep;
+  const double ratio = settings_.control_period / dt;
+  if (!(settings_.control_period > 0.0) || std::abs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1.0)
+    throw Error("simulator: control_period " + std::to_string(settings_.control_period) +
+                " s must be a positive multiple of the scene's timestep " + std::to_string(dt) + " s");
+  steps_per_control_ = static_cast<int>(std::round(ratio));
+  control_period_ = steps_per_control_ * dt;
+  if (!(settings_.fall_height >= 0.0) || !(settings_.fall_tilt > 0.0))
+    throw Error("simulator: fall_height must be >= 0 and fall_tilt > 0");
+
+  // Joints by name.
+  const model::RobotModel& robot = controller.model();
+  const mjModel* rm = robot.mj();
+  for (int j = 0; j < rm->njnt; ++j) {
+    const char* name = mj_id2name(rm, mjOBJ_JOINT, j);
+    if (name == nullptr) throw Error("simulator: robot joint " + std::to_string(j) + " has no name");
+    const int sj = mj_name2id(model_.get(), mjOBJ_JOINT, name);
+    if (sj < 0) throw Error("scene '" + scene_file + "' has no joint '" + name + "' of the robot model");
+    if (model_->jnt_type[sj] != rm->jnt_type[j])
+      throw Error("scene '" + scene_file + "': joint '" + name + "' has another type than in the robot model");
+    qpos_map_.push_back({rm->jnt_qposadr[j], model_->jnt_qposadr[sj], joint_qpos_size(rm->jnt_type[j])});
+    qvel_map_.push_back({rm->jnt_dofadr[j], model_->jnt_dofadr[sj], joint_dof_size(rm->jnt_type[j])});
+    if (rm->jnt_type[j] == mjJNT_FREE) root_body_ = model_->jnt_bodyid[sj];
+  }
+  if (!robot.floating_base()) root_body_ = -1;
+
+  // Actuators: robot actuator column j drives robot dof d with gear S(d, j); the scene motor on
+  // the same joint gets the ctrl that produces the same generalised force.
+  const Eigen::MatrixXd& S = robot.actuation_selection();
+  for (int j = 0; j < robot.nu(); ++j) {
+    int robot_dof = -1;
+    for (int i = 0; i < robot.nv(); ++i)
+      if (S(i, j) != 0.0) robot_dof = i;
+    const int robot_joint = rm->dof_jntid[robot_dof];
+    const char* joint_name = mj_id2name(rm, mjOBJ_JOINT, robot_joint);
+    const int scene_joint = mj_name2id(model_.get(), mjOBJ_JOINT, joint_name);
+    int found = -1;
+    for (int a = 0; a < model_->nu; ++a)
+      if (model_->actuator_trntype[a] == mjTRN_JOINT && model_->actuator_trnid[2 * a] == scene_joint) found = a;
+    if (found < 0) throw Error("scene '" + scene_file + "' has no actuator on joint '" + joint_name + "'");
+    if (model_->actuator_gaintype[found] != mjGAIN_FIXED || model_->actuator_biastype[found] != mjBIAS_NONE ||
+        model_->actuator_dyntype[found] != mjDYN_NONE)
+      throw Error("scene '" + scene_file + "': actuator on joint '" + joint_name +
+                  "' is not a plain torque motor (fixed gain, no bias, no dynamics)");
+    const double force_per_ctrl = model_->actuator_gainprm[found * mjNGAIN] * model_->actuator_gear[6 * found];
+    if (force_per_ctrl == 0.0) throw Error("scene '" + scene_file + "': actuator on '" + joint_name + "' has zero gain");
+    actuator_map_.push_back({found, S(robot_dof, j) / force_per_ctrl});
+  }
+  state_.qpos = Eigen::VectorXd::Zero(robot.nq());
+  state_.qvel = Eigen::VectorXd::Zero(robot.nv());
+  reset();
+}
+
+int Simulator::scene_body(const std::string& name) const {
+  const int id = mj_name2id(model_.get(), mjOBJ_BODY, name.c_str());
+  if (id < 0) throw Error("simulator: the scene has no body '" + name + "'");
+  return id;
+}
+
+void Simulator::reset(const std::string& scene_keyframe) {
+  if (scene_keyframe.empty()) {
+    mj_resetData(model_.get(), data_.get());
+  } else {
+    const int key = mj_name2id(model_.get(), mjOBJ_KEY, scene_keyframe.c_str());
+    if (key < 0) throw Error("simulator: the scene has no keyframe '" + scene_keyframe + "'");
+    mj_resetDataKeyframe(model_.get(), data_.get(), key);
+  }
+  mj_forward(model_.get(), data_.get());
+  for (int i = 0; i < mjNWARNING; ++i) warning_counts_[i] = data_->warning[i].number;
+  finished_ = false;
+  report_ = StepReport{};
+  report_.time = data_->time;
+}
+
+void Simulator::set_robot_state(const control::RobotState& state) {
+  const model::RobotModel& robot = controller_.model();
+  if (state.qpos.size() != robot.nq() || state.qvel.size() != robot.nv())
+    throw Error("simulator: robot state has " + std::to_string(state.qpos.size()) + "/" +
+                std::to_string(state.qvel.size()) + " coordinates, expected nq/nv = " + std::to_string(robot.nq()) +
+                "/" + std::to_string(robot.nv()));
+  if (!state.qpos.allFinite() || !state.qvel.allFinite()) throw Error("simulator: robot state is not finite");
+  for (const Range& r : qpos_map_)
+    for (int k = 0; k < r.size; ++k) data_->qpos[r.scene + k] = state.qpos[r.robot + k];
+  for (const Range& r : qvel_map_)
+    for (int k = 0; k < r.size; ++k) data_->qvel[r.scene + k] = state.qvel[r.robot + k];
+  mj_forward(model_.get(), data_.get());
+}
+
+const control::RobotState& Simulator::robot_state() {
+  for (const Range& r : qpos_map_)
+    for (int k = 0; k < r.size; ++k) state_.qpos[r.robot + k] = data_->qpos[r.scene + k];
+  for (const Range& r : qvel_map_)
+    for (int k = 0; k < r.size; ++k) state_.qvel[r.robot + k] = data_->qvel[r.scene + k];
+  return state_;
+}
+
+void Simulator::add_push(Push push) {
+  if (!push.force.allFinite() || !push.torque.allFinite() || !std::isfinite(push.start) || !(push.duration >= 0.0))
+    throw Error("simulator: push on '" + push.body + "' needs finite force/torque/start and duration >= 0");
+  push_bodies_.push_back(scene_body(push.body));
+  pushes_.push_back(std::move(push));
+}
+
+void Simulator::apply_pushes(double t) {
+  for (std::size_t i = 0; i < pushes_.size(); ++i) {
+    mjtNum* wrench = data_->xfrc_applied + 6 * push_bodies_[i];
+    for (int k = 0; k < 6; ++k) wrench[k] = 0.0;
+  }
+  for (std::size_t i = 0; i < pushes_.size(); ++i) {
+    const Push& p = pushes_[i];
+    if (t < p.start || t >= p.start + p.duration) continue;
+    mjtNum* wrench = data_->xfrc_applied + 6 * push_bodies_[i];
+    for (int k = 0; k < 3; ++k) {
+      wrench[k] += p.force[k];
+      wrench[3 + k] += p.torque[k];
+    }
+  }
+}
+
+void Simulator::fail(StepStatus status, std::string message) {
+  report_.status = status;
+  report_.message = std::move(message);
+  finished_ = true;
+}
+
+void Simulator::check_fall() {
+  if (root_body_ < 0) return;
+  const double height = data_->xpos[3 * root_body_ + 2];
+  const double cos_tilt = std::clamp(data_->xmat[9 * root_body_ + 8], -1.0, 1.0);
+  if (height < settings_.fall_height)
+    fail(StepStatus::Fallen, "root height " + std::to_string(height) + " m below " + std::to_string(settings_.fall_height));
+  else if (std::acos(cos_tilt) > settings_.fall_tilt)
+    fail(StepStatus::Fallen, "root tilted " + std::to_string(std::acos(cos_tilt)) + " rad past " +
+                                 std::to_string(settings_.fall_tilt));
+}
+
+const StepReport& Simulator::step() {
+  if (finished_) throw Error("simulator: the trial has ended (" + to_string(report_.status) + ": " + report_.message + ")");
+  report_.status = StepStatus::Ok;
+  report_.message.clear();
+  report_.physics_steps = 0;
+  report_.physics_us = 0.0;
+
+  const control::RobotState& state = robot_state();
+  if (!state.qpos.allFinite() || !state.qvel.allFinite()) {
+    fail(StepStatus::NonFiniteState, "robot state is not finite at t = " + std::to_string(data_->time));
+    return report_;
+  }
+  try {
+    const control::ControlOutput& out = controller_.compute(state, data_->time);
+    report_.control = &out;
+    for (std::size_t j = 0; j < actuator_map_.size(); ++j)
+      data_->ctrl[actuator_map_[j].scene_actuator] = out.tau[static_cast<Eigen::Index>(j)] * actuator_map_[j].ctrl_per_torque;
+  } catch (const std::exception& e) {
+    fail(StepStatus::ControllerFailure, std::string("controller: ") + e.what());
+    return report_;
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps_per_control_; ++s) {
+    const double before = data_->time;
+    apply_pushes(before);
+    mj_step(model_.get(), data_.get());
+    ++report_.physics_steps;
+    for (int i = 0; i < mjNWARNING; ++i) {
+      if (data_->warning[i].number == warning_counts_[i]) continue;
+      warning_counts_[i] = data_->warning[i].number;
+      fail(StepStatus::MujocoWarning, "MuJoCo warning " + std::to_string(i) + " (info " +
+                                          std::to_string(data_->warning[i].lastinfo) + ") at t = " + std::to_string(before));
+    }
+    // MuJoCo resets the state (time back to 0) after a bad acceleration.
+    if (!finished_ && data_->time <= before) fail(StepStatus::MujocoWarning, "MuJoCo reset the simulation state");
+    if (finished_) break;
+    bool finite = true;
+    for (int i = 0; i < model_->nq && finite; ++i) finite = std::isfinite(data_->qpos[i]);
+    for (int i = 0; i < model_->nv && finite; ++i) finite = std::isfinite(data_->qvel[i]);
+    if (!finite) {
+      fail(StepStatus::NonFiniteState, "scene state is not finite at t = " + std::to_string(data_->time));
+      break;
+    }
+  }
+  report_.physics_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  report_.time = data_->time;
+  if (!finished_) check_fall();
+  return report_;
+}
+
+const StepReport& Simulator::run(double duration, const std::function<void(double)>& before_control,
+                                 const std::function<bool(const StepReport&)>& after_step) {
+  if (!(duration >= 0.0)) throw Error("simulator: run duration must be >= 0");
+  const double end = data_->time + duration - 0.5 * model_->opt.timestep;
+  while (data_->time < end && !finished_) {
+    if (before_control) before_control(data_->time);
+    const StepReport& r = step();
+    if (after_step && !after_step(r)) break;
+  }
+  return report_;
+}
+
+}  // namespace wbtune::simulation

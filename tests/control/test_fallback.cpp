@@ -1,0 +1,95 @@
+// Failure handling: a QP that cannot be solved must still give a finite, admissible torque and
+// say so; bad inputs are errors, not NaN.
+#include "test_helpers.hpp"
+#include "wbtune/common/error.hpp"
+#include "wbtune/control/position_task.hpp"
+#include "wbtune/control/posture_task.hpp"
+#include "wbtune/control/whole_body_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace wbtune::control {
+namespace {
+
+using testing::model_path;
+
+// The right shoulder pitch rushes towards its upper limit while its motor may give only 0.2 N m:
+// stopping before the limit needs far more deceleration than that torque can produce.
+RobotState rushing_elbow(const model::RobotModel& model) {
+  RobotState state{model.keyframe_qpos("home"), Eigen::VectorXd::Zero(model.nv())};
+  const int dof = model.joint_dof("r_shoulder_pitch");
+  state.qpos[model.joint_qpos("r_shoulder_pitch")] = model.position_upper()[dof] - 0.01;
+  state.qvel[dof] = 10.0;
+  return state;
+}
+
+void limit_torques(const model::RobotModel& model, WholeBodyController& controller, double limit) {
+  controller.set_torque_limits(Eigen::VectorXd::Constant(model.nu(), -limit), Eigen::VectorXd::Constant(model.nu(), limit));
+}
+
+void expect_admissible(const WholeBodyController& controller, const ControlOutput& out) {
+  ASSERT_TRUE(out.tau.allFinite());
+  ASSERT_TRUE(out.qdd.allFinite());
+  for (int j = 0; j < out.tau.size(); ++j) {
+    EXPECT_GE(out.tau[j], controller.torque_lower()[j]);
+    EXPECT_LE(out.tau[j], controller.torque_upper()[j]);
+  }
+}
+
+TEST(Fallback, InfeasibleQpIsSolvedSoftened) {
+  const model::RobotModel model = model::RobotModel::load(model_path("icub_fixed.xml"));
+  WholeBodyController controller(model);
+  controller.add_task(make_full_posture_task(model, 5.0)).set_weight(1e-4);
+  limit_torques(model, controller, 0.2);
+  const ControlOutput& out = controller.compute(rushing_elbow(model), 0.0);
+  EXPECT_NE(out.qp_status, qp::QpStatus::Optimal);
+  EXPECT_EQ(out.mode, ControlMode::Softened) << out.message;
+  EXPECT_FALSE(out.message.empty());
+  expect_admissible(controller, out);
+  // The same state with the real limits is fine.
+  limit_torques(model, controller, 1e6);
+  EXPECT_EQ(controller.compute(rushing_elbow(model), 0.0).mode, ControlMode::Optimal);
+}
+
+TEST(Fallback, SolverFailureGivesClampedGravityCompensation) {
+  const model::RobotModel model = model::RobotModel::load(model_path("icub_fixed.xml"));
+  ControllerSettings settings;
+  settings.qp.max_iterations = 1;  // the solver cannot finish either problem
+  WholeBodyController controller(model, settings);
+  controller.add_task(make_full_posture_task(model, 5.0)).set_weight(1e-4);
+  limit_torques(model, controller, 0.2);
+  const RobotState state = rushing_elbow(model);
+  const ControlOutput& out = controller.compute(state, 0.0);
+  EXPECT_NE(out.qp_status, qp::QpStatus::Optimal);
+  EXPECT_EQ(out.mode, ControlMode::SafeFallback) << out.message;
+  expect_admissible(controller, out);
+  // The joint is moving at 10 rad/s: the damping term brakes it, saturated at the limit.
+  const int dof = model.joint_dof("r_shoulder_pitch");
+  int actuator = -1;
+  for (int j = 0; j < model.nu(); ++j)
+    if (model.actuation_selection()(dof, j) != 0.0) actuator = j;
+  ASSERT_GE(actuator, 0);
+  EXPECT_DOUBLE_EQ(out.tau[actuator], -0.2);
+}
+
+TEST(Fallback, BadInputsAreErrors) {
+  const model::RobotModel model = model::RobotModel::load(model_path("icub_fixed.xml"));
+  WholeBodyController controller(model);
+  controller.add_task(make_full_posture_task(model, 5.0));
+  EXPECT_THROW(controller.add_task(make_full_posture_task(model, 5.0)), Error);  // duplicate name
+  RobotState state{model.keyframe_qpos("home"), Eigen::VectorXd::Zero(model.nv())};
+  state.qvel[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(controller.compute(state, 0.0), Error);
+  EXPECT_THROW(controller.set_torque_limits(Eigen::VectorXd::Constant(model.nu(), 1.0),
+                                            Eigen::VectorXd::Constant(model.nu(), 2.0)),
+               Error);
+  EXPECT_THROW(controller.task("nothing"), Error);
+  ControllerSettings bad;
+  bad.limit_horizon = 0.0;
+  EXPECT_THROW(WholeBodyController(model, bad), Error);
+}
+
+}  // namespace
+}  // namespace wbtune::control

@@ -1,0 +1,4 @@
+wbtune_add_test(test_simulation
+  SOURCES test_simulator.cpp test_closed_loop.cpp
+  DEPS wbtune_simulation wbtune_control wbtune_model
+  TIMEOUT 300)
