@@ -22,7 +22,6 @@ class ComTask : public Task {
   Eigen::Vector3d reference_acceleration_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
   model::Matrix3X jacobian_;
-  Eigen::VectorXd selected_reference_acceleration_, selected_drift_;
 };
 
 }  // namespace wbtune::control

@@ -19,8 +19,6 @@ OrientationTask::OrientationTask(const model::RobotModel& model, std::string nam
       frame_(model.frame(frame)),
       axes_(parse_axes(axes, "orientation task '" + name + "'")) {
   jacobian_.resize(6, model.nv());
-  selected_reference_acceleration_.resize(dimension());
-  selected_drift_.resize(dimension());
 }
 
 void OrientationTask::set_reference(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& angular_velocity,
@@ -40,16 +38,8 @@ void OrientationTask::update(const model::RobotModel& model, const model::RobotD
   const model::Vector6 velocity = model::frame_velocity(model, data, frame_);
   const model::Vector6 drift = model::frame_drift(model, data, frame_);
   model::frame_jacobian(model, data, frame_, Eigen::Vector3d::Zero(), jacobian_);
-  for (std::size_t row = 0; row < axes_.size(); ++row) {
-    const int axis = axes_[row];
-    const auto r = static_cast<Eigen::Index>(row);
-    A_.row(r) = jacobian_.row(3 + axis);
-    error_[r] = error[axis];
-    error_rate_[r] = reference_velocity_[axis] - velocity[3 + axis];
-    selected_reference_acceleration_[r] = reference_acceleration_[axis];
-    selected_drift_[r] = drift[3 + axis];
-  }
-  apply_law(selected_reference_acceleration_, selected_drift_);
+  apply_law_on_axes(axes_, jacobian_.bottomRows<3>(), error, reference_velocity_ - velocity.tail<3>(),
+                    reference_acceleration_, drift.tail<3>());
 }
 
 }  // namespace wbtune::control

@@ -30,7 +30,6 @@ class OrientationTask : public Task {
   Eigen::Vector3d reference_acceleration_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
   model::Matrix6X jacobian_;
-  Eigen::VectorXd selected_reference_acceleration_, selected_drift_;
 };
 
 }  // namespace wbtune::control

@@ -14,8 +14,6 @@ PositionTask::PositionTask(const model::RobotModel& model, std::string name, con
       axes_(parse_axes(axes, "position task '" + name + "'")) {
   if (!offset.allFinite()) throw Error("position task '" + name + "': offset must be finite");
   jacobian_.resize(6, model.nv());
-  selected_reference_acceleration_.resize(dimension());
-  selected_drift_.resize(dimension());
 }
 
 void PositionTask::set_reference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
@@ -38,16 +36,8 @@ void PositionTask::update(const model::RobotModel& model, const model::RobotData
   const model::Vector6 velocity = model::frame_velocity(model, data, frame_, offset_);
   const model::Vector6 drift = model::frame_drift(model, data, frame_, offset_);
   model::frame_jacobian(model, data, frame_, offset_, jacobian_);
-  for (std::size_t row = 0; row < axes_.size(); ++row) {
-    const int axis = axes_[row];
-    const auto r = static_cast<Eigen::Index>(row);
-    A_.row(r) = jacobian_.row(axis);
-    error_[r] = reference_position_[axis] - position_[axis];
-    error_rate_[r] = reference_velocity_[axis] - velocity[axis];
-    selected_reference_acceleration_[r] = reference_acceleration_[axis];
-    selected_drift_[r] = drift[axis];
-  }
-  apply_law(selected_reference_acceleration_, selected_drift_);
+  apply_law_on_axes(axes_, jacobian_.topRows<3>(), reference_position_ - position_,
+                    reference_velocity_ - velocity.head<3>(), reference_acceleration_, drift.head<3>());
 }
 
 std::unique_ptr<PositionTask> make_torso_position_task(const model::RobotModel& model, const std::string& axes,

@@ -34,7 +34,6 @@ class PositionTask : public Task {
   Eigen::Vector3d reference_acceleration_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
   model::Matrix6X jacobian_;
-  Eigen::VectorXd selected_reference_acceleration_, selected_drift_;
 };
 
 // Position task on the robot description's torso frame (the paper's "torso Cartesian" task).

@@ -62,6 +62,19 @@ void Task::set_gains(double kp, double kd) {
   kd_ = kd;
 }
 
+void Task::apply_law_on_axes(const std::vector<int>& axes, const Eigen::Ref<const Eigen::MatrixXd>& jacobian,
+                             const Eigen::Vector3d& error, const Eigen::Vector3d& error_rate,
+                             const Eigen::Vector3d& reference_acceleration, const Eigen::Vector3d& drift) {
+  for (std::size_t row = 0; row < axes.size(); ++row) {
+    const int axis = axes[row];
+    const auto r = static_cast<Eigen::Index>(row);
+    A_.row(r) = jacobian.row(axis);
+    error_[r] = error[axis];
+    error_rate_[r] = error_rate[axis];
+    b_[r] = reference_acceleration[axis] + kp_ * error[axis] + kd_ * error_rate[axis] - drift[axis];
+  }
+}
+
 void Task::apply_law(const Eigen::Ref<const Eigen::VectorXd>& reference_acceleration,
                      const Eigen::Ref<const Eigen::VectorXd>& drift) {
   b_ = reference_acceleration + kp_ * error_ + kd_ * error_rate_ - drift;

@@ -51,6 +51,12 @@ class Task {
 
  protected:
   // b = a_ref + Kp e + Kd de - drift, with e/de already in error_/error_rate_.
+  // The same law on chosen world axes of a 3-D task quantity (position, CoM, rotation): row i
+  // of the task is axis axes[i] of the 3 x nv `jacobian`, of the errors, of the reference
+  // acceleration and of the drift.
+  void apply_law_on_axes(const std::vector<int>& axes, const Eigen::Ref<const Eigen::MatrixXd>& jacobian,
+                         const Eigen::Vector3d& error, const Eigen::Vector3d& error_rate,
+                         const Eigen::Vector3d& reference_acceleration, const Eigen::Vector3d& drift);
   void apply_law(const Eigen::Ref<const Eigen::VectorXd>& reference_acceleration,
                  const Eigen::Ref<const Eigen::VectorXd>& drift);
 

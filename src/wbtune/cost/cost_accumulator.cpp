@@ -1,6 +1,7 @@
 #include "wbtune/cost/cost_accumulator.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/cost/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,18 +11,11 @@
 namespace wbtune::cost {
 namespace {
 
-std::string text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
-
 void require_finite(const Eigen::VectorXd& v, const char* what, double t) {
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v(i))) {
-      throw Error(std::string("cost: ") + what + " entry " + std::to_string(i) + " is " + text(v(i)) +
-                  " at t = " + text(t) + " s, expected a finite number");
+      throw Error(std::string("cost: ") + what + " entry " + std::to_string(i) + " is " + number_text(v(i)) +
+                  " at t = " + number_text(t) + " s, expected a finite number");
     }
   }
 }
@@ -30,7 +24,7 @@ void require_finite(const Eigen::VectorXd& v, const char* what, double t) {
 
 CostAccumulator::CostAccumulator(double goal_time) : goal_time_(goal_time) {
   if (!std::isfinite(goal_time) || !(goal_time > 0.0)) {
-    throw Error("cost: goal time t_n (last waypoint time) is " + text(goal_time) + " s, expected a finite value > 0");
+    throw Error("cost: goal time t_n (last waypoint time) is " + number_text(goal_time) + " s, expected a finite value > 0");
   }
 }
 
@@ -40,7 +34,7 @@ void CostAccumulator::add_step(double t, const Eigen::VectorXd& reference, const
                                const Eigen::VectorXd& goal, const Eigen::VectorXd& tau) {
   if (reference.size() != actual.size() || goal.size() != actual.size()) {
     throw Error("cost: reference, actual and goal have sizes " + std::to_string(reference.size()) + ", " +
-                std::to_string(actual.size()) + " and " + std::to_string(goal.size()) + " at t = " + text(t) +
+                std::to_string(actual.size()) + " and " + std::to_string(goal.size()) + " at t = " + number_text(t) +
                 " s; expected one size (the task's coordinates)");
   }
   require_finite(reference, "reference", t);
@@ -52,10 +46,10 @@ void CostAccumulator::add_step(double t, const Eigen::VectorXd& reference, const
 void CostAccumulator::add_errors(double t, const Eigen::VectorXd& tracking_error, const Eigen::VectorXd& goal_error,
                                  const Eigen::VectorXd& tau) {
   if (!std::isfinite(t) || t < 0.0) {
-    throw Error("cost: step time " + text(t) + " s, expected a finite time >= 0 on the trial clock");
+    throw Error("cost: step time " + number_text(t) + " s, expected a finite time >= 0 on the trial clock");
   }
   if (sums_.steps > 0 && !(t > sums_.duration)) {
-    throw Error("cost: step time " + text(t) + " s is not after the previous step at " + text(sums_.duration) +
+    throw Error("cost: step time " + number_text(t) + " s is not after the previous step at " + number_text(sums_.duration) +
                 " s; steps must be fed in strictly increasing time");
   }
   require_finite(tracking_error, "tracking error", t);

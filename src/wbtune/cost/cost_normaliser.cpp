@@ -1,6 +1,7 @@
 #include "wbtune/cost/cost_normaliser.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/cost/number_text.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -9,16 +10,9 @@
 namespace wbtune::cost {
 namespace {
 
-std::string text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
-
 void require_weight(double weight, const char* name) {
   if (!std::isfinite(weight) || weight < 0.0) {
-    throw Error(std::string("cost: ") + name + " weight is " + text(weight) + ", expected a finite value >= 0");
+    throw Error(std::string("cost: ") + name + " weight is " + number_text(weight) + ", expected a finite value >= 0");
   }
 }
 
@@ -40,11 +34,11 @@ CostScalings CostNormaliser::scalings() const {
 
 void CostNormaliser::restore(const CostScalings& scalings) {
   if (!std::isfinite(scalings.first_trial_max_energy) || !(scalings.first_trial_max_energy > 0.0)) {
-    throw Error("cost: restored first-trial maximum energy is " + text(scalings.first_trial_max_energy) +
+    throw Error("cost: restored first-trial maximum energy is " + number_text(scalings.first_trial_max_energy) +
                 ", expected a finite value > 0");
   }
   if (!std::isfinite(scalings.first_trial_total) || !(scalings.first_trial_total > 0.0)) {
-    throw Error("cost: restored first-trial j_T is " + text(scalings.first_trial_total) +
+    throw Error("cost: restored first-trial j_T is " + number_text(scalings.first_trial_total) +
                 ", expected a finite value > 0");
   }
   scalings_ = scalings;
@@ -52,13 +46,13 @@ void CostNormaliser::restore(const CostScalings& scalings) {
 
 TrialCost CostNormaliser::score(const CostSums& trial) {
   if (trial.steps < 1 || !(trial.duration > 0.0)) {
-    throw Error("cost: trial has " + std::to_string(trial.steps) + " steps over " + text(trial.duration) +
+    throw Error("cost: trial has " + std::to_string(trial.steps) + " steps over " + number_text(trial.duration) +
                 " s; j_T (eq. 11) needs at least one step after t = 0");
   }
   const bool first = !scalings_.has_value();
   const double energy_scale = first ? trial.max_energy : scalings_->first_trial_max_energy;
   if (!(energy_scale > 0.0)) {
-    throw Error("cost: the first trial's maximum instantaneous energy ||tau||^2 is " + text(energy_scale) +
+    throw Error("cost: the first trial's maximum instantaneous energy ||tau||^2 is " + number_text(energy_scale) +
                 "; eq. 10 cannot scale the energy cost by it (were any torques fed?)");
   }
 
@@ -74,7 +68,7 @@ TrialCost CostNormaliser::score(const CostSums& trial) {
 
   const double total_scale = first ? cost.total : scalings_->first_trial_total;
   if (!(total_scale > 0.0)) {
-    throw Error("cost: the first trial's j_T is " + text(total_scale) +
+    throw Error("cost: the first trial's j_T is " + number_text(total_scale) +
                 "; eq. 12 cannot normalise later trials by it (perfect tracking, goal and zero weighted energy)");
   }
   cost.normalised = cost.total / total_scale;

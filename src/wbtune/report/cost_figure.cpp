@@ -11,16 +11,6 @@
 
 namespace wbtune::report {
 
-namespace {
-
-std::string number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", x);
-  return buffer;
-}
-
-}  // namespace
-
 Figure write_cost_figure(const FigureContext& context, const Summary& summary, const TrialLog& log) {
   // Plot the normalised cost when every trial has it (the optimiser's objective), else j_T.
   const bool normalised = std::all_of(log.trials.begin(), log.trials.end(),
@@ -36,7 +26,7 @@ Figure write_cost_figure(const FigureContext& context, const Summary& summary, c
     const std::optional<double> cost = cost_of(r);
     if (!cost) continue;  // a trial that produced no cost (e.g. rejected before the rollout)
     ++plotted;
-    const std::string point = std::to_string(r.trial) + ' ' + number(*cost) + '\n';
+    const std::string point = std::to_string(r.trial) + ' ' + gnuplot_number(*cost) + '\n';
     if (r.success) {
       success << point;
       ++successes;
@@ -49,7 +39,7 @@ Figure write_cost_figure(const FigureContext& context, const Summary& summary, c
     }
     if (r.trial == summary.optimized.trial) optimum << point;
     best_so_far = std::min(best_so_far, *cost);
-    best << r.trial << ' ' << number(best_so_far) << '\n';
+    best << r.trial << ' ' << gnuplot_number(best_so_far) << '\n';
     positive = positive && *cost > 0.0;
     low = std::min(low, *cost);
     high = std::max(high, *cost);

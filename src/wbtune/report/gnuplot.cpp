@@ -1,5 +1,7 @@
 #include "wbtune/report/gnuplot.hpp"
 
+#include <cstdio>
+
 #include "wbtune/common/error.hpp"
 
 #include <fcntl.h>
@@ -78,6 +80,12 @@ void run_gnuplot(const std::string& executable, const fs::path& script, const fs
   }
   if (!fs::exists(expected_output) || fs::file_size(expected_output) == 0)
     throw Error("gnuplot ran " + script.string() + " but wrote no " + expected_output.string() + ":\n" + output());
+}
+
+std::string gnuplot_number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", x);
+  return buffer;
 }
 
 }  // namespace wbtune::report

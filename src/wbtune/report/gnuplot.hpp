@@ -16,6 +16,9 @@ void run_gnuplot(const std::string& executable, const std::filesystem::path& scr
 // so names such as "z'" or "j_T" print as written.
 std::string gnuplot_quote(std::string_view text);
 
+// A number as gnuplot data or script text: 10 significant digits, no locale.
+std::string gnuplot_number(double x);
+
 // The axis label "name [unit]" (just "name" without a unit).
 std::string axis_label(const std::string& name, const std::string& unit);
 

@@ -12,12 +12,6 @@ namespace wbtune::report {
 
 namespace {
 
-std::string number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", x);
-  return buffer;
-}
-
 std::string omega_name(const Summary& summary, int index) {
   if (index >= 0 && static_cast<std::size_t>(index) < summary.omega_names.size())
     return summary.omega_names[static_cast<std::size_t>(index)];
@@ -60,8 +54,8 @@ Figure write_surrogate_figure(const FigureContext& context, const Summary& summa
   std::ostringstream data;
   for (std::size_t j = 0; j < grid.y.size(); ++j) {
     for (std::size_t i = 0; i < grid.x.size(); ++i) {
-      data << number(grid.x[i]) << ' ' << number(grid.y[j]) << ' ' << number(grid.mean[j][i]);
-      if (!grid.std.empty()) data << ' ' << number(grid.std[j][i]);
+      data << gnuplot_number(grid.x[i]) << ' ' << gnuplot_number(grid.y[j]) << ' ' << gnuplot_number(grid.mean[j][i]);
+      if (!grid.std.empty()) data << ' ' << gnuplot_number(grid.std[j][i]);
       data << '\n';
     }
     data << '\n';  // gnuplot: a blank line ends one scan of the grid
@@ -69,7 +63,7 @@ Figure write_surrogate_figure(const FigureContext& context, const Summary& summa
   write_text_file(context.work_dir / "surrogate_grid.dat", data.str());
 
   const auto project = [&](const std::vector<double>& omega) {
-    return number(omega[static_cast<std::size_t>(dx)]) + ' ' + number(omega[static_cast<std::size_t>(dy)]) + '\n';
+    return gnuplot_number(omega[static_cast<std::size_t>(dx)]) + ' ' + gnuplot_number(omega[static_cast<std::size_t>(dy)]) + '\n';
   };
   std::string samples;
   for (const auto& omega : grid.samples) samples += project(omega);
@@ -80,7 +74,7 @@ Figure write_surrogate_figure(const FigureContext& context, const Summary& summa
 
   std::string slice_text;
   for (const auto& [index, value] : grid.slice_fixed) {
-    slice_text += (slice_text.empty() ? "" : ", ") + omega_name(summary, index) + " = " + number(value);
+    slice_text += (slice_text.empty() ? "" : ", ") + omega_name(summary, index) + " = " + gnuplot_number(value);
     const std::string unit = omega_unit(summary, index);
     if (!unit.empty()) slice_text += " " + unit;
   }
@@ -102,8 +96,8 @@ Figure write_surrogate_figure(const FigureContext& context, const Summary& summa
          << "set view map\nset pm3d map interpolate 2,2\n"
          // Light-to-dark orange: green samples and a blue optimum stay visible on any value.
          << "set palette defined (0 '#fff5eb', 0.35 '#fdbe85', 0.7 '#f16913', 1 '#7f2704')\n"
-         << "set xrange [" << number(grid.x.front()) << ":" << number(grid.x.back()) << "]\n"
-         << "set yrange [" << number(grid.y.front()) << ":" << number(grid.y.back()) << "]\n"
+         << "set xrange [" << gnuplot_number(grid.x.front()) << ":" << gnuplot_number(grid.x.back()) << "]\n"
+         << "set yrange [" << gnuplot_number(grid.y.front()) << ":" << gnuplot_number(grid.y.back()) << "]\n"
          << "set xlabel " << gnuplot_quote(axis_label(x_name, omega_unit(summary, dx))) << "\n"
          << "set ylabel " << gnuplot_quote(axis_label(y_name, omega_unit(summary, dy))) << "\n"
          << "set bmargin 6\n"

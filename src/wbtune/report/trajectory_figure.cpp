@@ -13,12 +13,6 @@ namespace wbtune::report {
 
 namespace {
 
-std::string number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", x);
-  return buffer;
-}
-
 const std::array<std::string, 3> kAxes{"x", "y", "z"};
 
 // t, ref_x, ref_y, ref_z, act_x, act_y, act_z, goal_err of one trial, for gnuplot.
@@ -30,7 +24,7 @@ void write_trial_data(const std::filesystem::path& file, const CsvTable& table) 
   std::ostringstream out;
   out << "# t ref_x ref_y ref_z act_x act_y act_z goal_err (from " << table.file.filename().string() << ")\n";
   for (const auto& row : table.rows) {
-    for (std::size_t k = 0; k < columns.size(); ++k) out << (k ? " " : "") << number(row[columns[k]]);
+    for (std::size_t k = 0; k < columns.size(); ++k) out << (k ? " " : "") << gnuplot_number(row[columns[k]]);
     out << '\n';
   }
   write_text_file(file, out.str());
@@ -93,7 +87,7 @@ Figure write_trajectory_figure(const FigureContext& context, const Summary& summ
       << " with lines dt 2 lw 2 lc rgb '#d6604d' title " << gnuplot_quote(kAxes[k] + "_ref optimised") << ", \\\n"
       << "     'trajectory_optimized.dat' using 1:" << act
       << " with lines lw 2 lc rgb '#d6604d' title " << gnuplot_quote(kAxes[k] + "_real optimised") << ", \\\n"
-      << "     " << number(goal[static_cast<std::size_t>(k)]) << " with lines dt 3 lw 1.5 lc rgb '#1a9641' title "
+      << "     " << gnuplot_number(goal[static_cast<std::size_t>(k)]) << " with lines dt 3 lw 1.5 lc rgb '#1a9641' title "
       << gnuplot_quote("goal " + kAxes[k]) << "\n";
   }
   s << "set xlabel 't [s]'\nset ylabel 'goal error [m]'\n"
