@@ -83,6 +83,11 @@ struct ObstacleSpec {
 struct PayloadSpec {
   std::string body;    // scene body whose mass is set (inertia scaled with it)
   double mass = 1.0;   // kg
+  // The controller's robot model lacks the payload; when it is told, it compensates the
+  // payload's weight, applied at `offset` (its centre of mass) in the robot frame `frame`.
+  bool known_to_controller = false;
+  std::string frame;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
 };
 
 struct TerminationSpec {

@@ -241,6 +241,14 @@ Scenario load_scenario(const std::string& path) {
         PayloadSpec p;
         p.body = d.text("body");
         p.mass = d.positive("mass");
+        p.known_to_controller = d.boolean_or("known_to_controller", false);
+        if (p.known_to_controller) {
+          p.frame = d.text("frame");
+          p.offset = d.vector("offset", 3);
+        } else {
+          for (const char* key : {"frame", "offset"})
+            if (d.has(key)) d.fail(key, "only applies with known_to_controller: true");
+        }
         s.payloads.push_back(p);
       }
       d.reject_unknown_keys();

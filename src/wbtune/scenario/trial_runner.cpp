@@ -161,6 +161,13 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
     const double scale = p.mass / scene->body_mass[body];
     scene->body_mass[body] = p.mass;
     for (int k = 0; k < 3; ++k) scene->body_inertia[3 * body + k] *= scale;
+    if (p.known_to_controller)
+      in_scenario(s, "disturbances: payload '" + p.body + "'", [&] {
+        // One known force per payload body, so that several payloads add up.
+        const mjtNum* g = robot_.mj()->opt.gravity;
+        controller.set_known_force("payload " + p.body, p.frame, p.offset, p.mass * Eigen::Vector3d(g[0], g[1], g[2]));
+        return 0;
+      });
   }
   in_scenario(s, "robot.keyframe", [&] {
     sim.reset(s.keyframe);
