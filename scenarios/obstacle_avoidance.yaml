@@ -51,8 +51,11 @@ optimisation:
   preset: paper
   max_trials: 30
   seed: 1
-  bo:                                    # the authors scaled their data-driven length scales per
-    data_driven: {factor: 4}             # scenario; 4 is measured here (see docs/results.md)
+  # The authors scaled their data-driven length scales by a per-scenario factor. Measured on
+  # this scenario with the paper preset: factor 1 does not reach 99 % confidence in 30 trials,
+  # 2 stops after 15 trials, 4 after 6, 8 after 5.
+  bo:
+    data_driven: {factor: 4}
 
 disturbances:
   - type: obstacle
