@@ -271,8 +271,12 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
     placements.push_back({mocap, origin + o.offset, o.time, false, o.body});
   }
 
-  const Eigen::VectorXd goal_relative = goal_task->trajectory.points().bottomRows(1).transpose();
-  const Eigen::Vector3d goal = goal_task->origin + goal_relative;
+  // Goals: the last waypoint of the task that decides success, and of the task that is scored.
+  const auto final_point = [](const Driven& d) -> Eigen::Vector3d {
+    return d.origin + Eigen::Vector3d(d.trajectory.points().bottomRows(1).transpose());
+  };
+  const Eigen::Vector3d goal = final_point(*goal_task);
+  const Eigen::Vector3d scored_goal = final_point(*scored);
   const double goal_time = scored->trajectory.end_time();
   cost::CostAccumulator accumulator(goal_time);
 
@@ -330,7 +334,6 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
     const std::vector<int>& axes = scored->task->axes();
     const Eigen::Vector3d actual = scored->task->position();
     const Eigen::Vector3d reference = scored->task->reference_position();
-    const Eigen::Vector3d scored_goal = scored->origin + Eigen::Vector3d(scored->trajectory.points().bottomRows(1).transpose());
     accumulator.add_step(t, select_axes(reference, axes), select_axes(actual, axes), select_axes(scored_goal, axes), c.tau);
     const Eigen::Vector3d goal_actual = goal_task->task->position();
     outcome.goal_error = select_axes(goal - goal_actual, goal_task->task->axes()).norm();
