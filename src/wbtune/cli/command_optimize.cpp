@@ -5,6 +5,7 @@
 #include "wbtune/report/write_report.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 
+#include <csignal>
 #include <iostream>
 #include <optional>
 
@@ -15,7 +16,14 @@ struct OptimizeArgs {
   int max_trials = 0;
   long long seed = -1;
   bool no_report = false;
+  bool resume = false;
 };
+
+// First Ctrl-C: finish the trial under way, write the summary, stop. A second one kills.
+extern "C" void on_interrupt(int) {
+  wbtune::optim::request_stop();
+  std::signal(SIGINT, SIG_DFL);
+}
 
 const wbtune::cli::RegisterCommand optimize_command{{
     "", "optimize", "Optimise a scenario's trajectory waypoints until the task succeeds (paper Algorithm 1)",
@@ -31,6 +39,8 @@ const wbtune::cli::RegisterCommand optimize_command{{
           ->check(CLI::PositiveNumber);
       app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")->check(CLI::NonNegativeNumber);
       app.add_flag("--no-report", args.no_report, "Do not write the figures and report.html");
+      app.add_flag("--resume", args.resume,
+                   "Continue the interrupted run in --out from its trials.jsonl (same scenario, optimizer, preset, seed)");
       app.callback([] {
         const wbtune::scenario::TrialRunner runner(wbtune::scenario::load_scenario(args.scenario));
         wbtune::optim::TaskOptimizationOptions options;
@@ -40,6 +50,8 @@ const wbtune::cli::RegisterCommand optimize_command{{
         if (args.max_trials > 0) options.max_trials = args.max_trials;
         if (args.seed >= 0) options.seed = static_cast<std::uint64_t>(args.seed);
         options.progress = &std::cout;
+        options.resume = args.resume;
+        std::signal(SIGINT, on_interrupt);
         const nlohmann::json summary = wbtune::optim::optimize_task(runner, options);
         std::cout << "optimize: " << summary["stop_reason"].get<std::string>() << "; nominal "
                   << (summary["nominal"]["success"].get<bool>() ? "succeeded" : "failed") << ", optimised "

@@ -5,6 +5,7 @@
 #include "wbtune/optim/optimizer.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +21,8 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+std::atomic<bool> stop_flag{false};
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -44,10 +47,14 @@ std::string trial_stem(const std::string& dir, int index) {
 }
 
 // Appends one line per trial and flushes it, so a killed run loses at most the trial under way.
+// Opened for a resumed run, it first rewrites the lines that were read back intact.
 class TrialLog {
  public:
-  explicit TrialLog(const std::string& dir) : path_((fs::path(dir) / "trials.jsonl").string()), out_(path_, std::ios::trunc) {
+  TrialLog(const std::string& dir, const std::vector<std::string>& kept_lines = {})
+      : path_((fs::path(dir) / "trials.jsonl").string()), out_(path_, std::ios::trunc) {
     if (!out_) throw Error(path_ + ": cannot write");
+    for (const std::string& line : kept_lines) out_ << line << "\n";
+    out_.flush();
   }
   void append(const nlohmann::json& line) {
     out_ << line.dump() << "\n";
@@ -87,7 +94,80 @@ nlohmann::json trial_json(const ScoredTrial& t, const std::vector<std::string>& 
   j["bo_update_s"] = t.bo_update_s;
   j["confidence"] = t.confidence ? nlohmann::json(*t.confidence) : nlohmann::json(nullptr);
   j["replay"] = t.replay;
+  j["cost_scalings"] = {{"first_trial_max_energy", t.cost.scalings.first_trial_max_energy},
+                        {"first_trial_total", t.cost.scalings.first_trial_total}};
   return j;
+}
+
+// A finished trial read back from its trials.jsonl line (for --resume).
+ScoredTrial trial_from_json(const nlohmann::json& j) {
+  ScoredTrial t;
+  t.index = j.at("trial").get<int>();
+  const std::vector<double> omega = j.at("omega").get<std::vector<double>>();
+  t.outcome.omega = Eigen::Map<const Eigen::VectorXd>(omega.data(), static_cast<Eigen::Index>(omega.size()));
+  const nlohmann::json& c = j.at("cost");
+  t.cost.tracking = c.at("tracking").get<double>();
+  t.cost.goal = c.at("goal").get<double>();
+  t.cost.energy = c.at("energy").get<double>();
+  t.cost.total = c.at("j_T").get<double>();
+  t.cost.normalised = c.at("j_T_normalised").get<double>();
+  t.objective = c.at("objective").get<double>();
+  t.cost.scalings.first_trial_max_energy = j.at("cost_scalings").at("first_trial_max_energy").get<double>();
+  t.cost.scalings.first_trial_total = j.at("cost_scalings").at("first_trial_total").get<double>();
+  t.outcome.success = j.at("success").get<bool>();
+  t.outcome.goal_error = j.at("goal_error_m").get<double>();
+  t.outcome.fell = j.at("fell").get<bool>();
+  t.outcome.failure = j.at("failure").is_null() ? "" : j.at("failure").get<std::string>();
+  t.outcome.degraded_steps = j.at("degraded_control_steps").get<int>();
+  t.outcome.sim_time = j.at("sim_s").get<double>();
+  t.outcome.wall_time = j.at("rollout_wall_s").get<double>();
+  t.bo_update_s = j.at("bo_update_s").get<double>();
+  if (!j.at("confidence").is_null()) t.confidence = j.at("confidence").get<double>();
+  t.replay = j.at("replay").get<bool>();
+  return t;
+}
+
+struct FinishedTrials {
+  std::vector<ScoredTrial> trials;
+  std::vector<std::string> lines;  // as read, to be written back
+};
+
+// Reads back trials.jsonl. The last line may be half-written (the run was killed while writing
+// it): it is dropped. Any other unreadable line means a corrupt log: an Error naming the line.
+FinishedTrials read_finished_trials(const std::string& dir, std::ostream* progress) {
+  const std::string path = (fs::path(dir) / "trials.jsonl").string();
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot read the log of the run to resume");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) lines.push_back(line);
+  FinishedTrials done;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    try {
+      ScoredTrial t = trial_from_json(nlohmann::json::parse(lines[i]));
+      if (t.index != static_cast<int>(i))
+        throw Error(path + ":" + std::to_string(i + 1) + ": trial " + std::to_string(t.index) + " where trial " +
+                    std::to_string(i) + " was expected");
+      done.trials.push_back(std::move(t));
+      done.lines.push_back(lines[i]);
+    } catch (const nlohmann::json::exception& e) {
+      if (i + 1 == lines.size()) {
+        if (progress) *progress << "resume: dropped the half-written last line " << i + 1 << " of " << path << std::endl;
+        break;
+      }
+      throw Error(path + ":" + std::to_string(i + 1) + ": not a complete trial record (" + e.what() + ")");
+    }
+  }
+  return done;
+}
+
+// What a run was started with; a resumed run must match it.
+nlohmann::json run_identity(const scenario::TrialRunner& runner, const OptimizerRequest& request) {
+  return {{"scenario_file", runner.scenario().file},
+          {"optimizer", request.kind},
+          {"preset", request.preset},
+          {"seed", request.seed},
+          {"omega_names", runner.variable_names()}};
 }
 
 void print_progress(std::ostream* out, const ScoredTrial& t, const std::vector<std::string>& names) {
@@ -227,7 +307,6 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   const auto wall_start = Clock::now();
   const scenario::Scenario& s = runner.scenario();
   prepare_dir(options.out_dir);
-  TrialLog log(options.out_dir);
   const std::vector<std::string> names = runner.variable_names();
 
   OptimizerRequest request;
@@ -243,21 +322,65 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   if (max_trials < 1) throw Error("--max-trials must be >= 1, got " + std::to_string(max_trials));
   std::unique_ptr<Optimizer> optimizer = make_optimizer(request);
 
+  // A resumed run replays its finished trials instead of running them again.
+  const std::string run_file = (fs::path(options.out_dir) / "run.json").string();
+  const nlohmann::json identity = run_identity(runner, request);
+  FinishedTrials finished;
+  if (options.resume) {
+    std::ifstream in(run_file);
+    if (!in) throw Error(run_file + ": not found: " + options.out_dir + " holds no run to resume");
+    nlohmann::json started;
+    try {
+      started = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(run_file + ": unreadable (" + e.what() + ")");
+    }
+    for (const auto& [key, value] : identity.items())
+      if (started.value(key, nlohmann::json()) != value)
+        throw Error(run_file + ": the run was started with " + key + " = " + started.value(key, nlohmann::json()).dump() +
+                    ", this command gives " + value.dump());
+    finished = read_finished_trials(options.out_dir, options.progress);
+    if (static_cast<int>(finished.trials.size()) > max_trials + 2)
+      throw Error(options.out_dir + ": the log holds " + std::to_string(finished.trials.size()) +
+                  " trials, more than --max-trials " + std::to_string(max_trials) + " allows");
+  } else {
+    write_json(run_file, identity);
+  }
+  TrialLog log(options.out_dir, finished.lines);
+
   cost::CostNormaliser normaliser(s.cost);
   std::vector<ScoredTrial> trials;
   double sim_seconds = 0.0, rollout_seconds = 0.0;
-  const auto record = [&](ScoredTrial t) {
+  const auto keep = [&](ScoredTrial t) {
     sim_seconds += t.outcome.sim_time;
     rollout_seconds += t.outcome.wall_time;
+    trials.push_back(std::move(t));
+  };
+  const auto record = [&](ScoredTrial t) {
     log.append(trial_json(t, names));
     print_progress(options.progress, t, names);
-    trials.push_back(std::move(t));
+    keep(std::move(t));
+  };
+  // Trial i from the log when it is there, else run (and log) it.
+  const auto trial = [&](const Eigen::VectorXd& omega, int i) -> std::optional<ScoredTrial> {
+    if (i >= static_cast<int>(finished.trials.size())) return std::nullopt;
+    ScoredTrial t = finished.trials[static_cast<std::size_t>(i)];
+    if ((t.outcome.omega - omega).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + omega.cwiseAbs().maxCoeff()))
+      throw Error(options.out_dir + "/trials.jsonl: trial " + std::to_string(i) +
+                  " does not match what the optimiser proposes now; was the run made with another build or scenario?");
+    return t;
   };
 
   // Algorithm 1, lines 1-3: the nominal trial.
-  record(run_logged(runner, runner.default_omega(), 0, options.out_dir, normaliser));
+  if (std::optional<ScoredTrial> nominal = trial(runner.default_omega(), 0)) {
+    normaliser.restore(nominal->cost.scalings);
+    keep(std::move(*nominal));
+  } else {
+    record(run_logged(runner, runner.default_omega(), 0, options.out_dir, normaliser));
+  }
   std::optional<int> trials_to_success;
   std::string stop_reason;
+  bool interrupted = false;
   if (trials.front().outcome.success) {
     trials_to_success = 0;
     stop_reason = "the nominal trial succeeded: nothing to optimise";
@@ -265,16 +388,27 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
     // Lines 6-12: update the optimiser, ask for omega*, execute it, score it.
     optimizer->observe(trials.front().outcome.omega, trials.front().objective);
     for (int i = 1; i <= max_trials; ++i) {
+      if (stop_requested()) {
+        interrupted = true;
+        stop_reason = "interrupted after trial " + std::to_string(i - 1) + " (continue with --resume)";
+        break;
+      }
       const auto update_start = Clock::now();
       const Eigen::VectorXd omega = optimizer->suggest();
       const double update_s = seconds_since(update_start);
       const std::optional<double> confidence = optimizer->confidence();
-      ScoredTrial t = run_logged(runner, omega, i, options.out_dir, normaliser);
-      t.bo_update_s = update_s;
-      t.confidence = confidence;
-      optimizer->observe(omega, t.objective);
-      if (t.outcome.success && !trials_to_success) trials_to_success = i;
-      record(std::move(t));
+      if (std::optional<ScoredTrial> logged = trial(omega, i)) {
+        optimizer->observe(logged->outcome.omega, logged->objective);
+        if (logged->outcome.success && !trials_to_success) trials_to_success = i;
+        keep(std::move(*logged));
+      } else {
+        ScoredTrial t = run_logged(runner, omega, i, options.out_dir, normaliser);
+        t.bo_update_s = update_s;
+        t.confidence = confidence;
+        optimizer->observe(omega, t.objective);
+        if (t.outcome.success && !trials_to_success) trials_to_success = i;
+        record(std::move(t));
+      }
       stop_reason = optimizer->stop_reason();
       if (!stop_reason.empty()) break;
     }
@@ -283,16 +417,21 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
 
   // Settle on the recommendation; replay it unless that exact omega already ran.
   const ScoredTrial* optimized = &trials.front();
-  if (!trials.front().outcome.success) {
+  if (!trials.front().outcome.success && !interrupted) {
     const Eigen::VectorXd best = optimizer->recommendation();
     const auto same = std::find_if(trials.begin(), trials.end(),
                                    [&](const ScoredTrial& t) { return (t.outcome.omega - best).cwiseAbs().maxCoeff() < 1e-12; });
     if (same != trials.end()) {
       optimized = &*same;
     } else {
-      ScoredTrial replay = run_logged(runner, best, static_cast<int>(trials.size()), options.out_dir, normaliser);
-      replay.replay = true;
-      record(std::move(replay));
+      const int index = static_cast<int>(trials.size());
+      if (std::optional<ScoredTrial> logged = trial(best, index)) {
+        keep(std::move(*logged));
+      } else {
+        ScoredTrial replay = run_logged(runner, best, index, options.out_dir, normaliser);
+        replay.replay = true;
+        record(std::move(replay));
+      }
       optimized = &trials.back();
     }
   }
@@ -309,6 +448,8 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   summary["confidence"] = confidence ? nlohmann::json(*confidence) : nlohmann::json(nullptr);
   summary["converged"] = stop_reason.find("confidence") != std::string::npos || trials.front().outcome.success;
   summary["stop_reason"] = stop_reason;
+  summary["interrupted"] = interrupted;
+  summary["resumed_trials"] = static_cast<int>(finished.trials.size());
   summary["sim_s"] = sim_seconds;
   summary["rollout_wall_s"] = rollout_seconds;
   summary["rollout_realtime_factor"] = rollout_seconds > 0 ? sim_seconds / rollout_seconds : 0.0;
@@ -322,6 +463,10 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   write_json((fs::path(options.out_dir) / "summary.json").string(), summary);
   return summary;
 }
+
+void request_stop() { stop_flag = true; }
+bool stop_requested() { return stop_flag; }
+void testing_clear_stop() { stop_flag = false; }
 
 nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::optional<Eigen::VectorXd>& omega,
                             const std::string& out_dir, std::ostream* progress) {

@@ -6,6 +6,7 @@
 //   trial_NNNN.csv         the trial's time series (reference, actual, torques, task errors)
 //   trial_NNNN_qpos.csv    the scene's qpos per control step (for rendering snapshots)
 //   surrogate.json         the surrogate mean/std on a 2-D grid (BO only)
+//   run.json               what the run was started with (checked on --resume)
 //   summary.json           the outcome (written last)
 #include "wbtune/scenario/trial_runner.hpp"
 
@@ -25,7 +26,18 @@ struct TaskOptimizationOptions {
   std::optional<int> max_trials;
   std::optional<std::uint64_t> seed;
   std::ostream* progress = nullptr;      // one line per trial
+  // Continue the run in out_dir from its trials.jsonl: finished trials are read back (a
+  // half-written last line is dropped), fed to the optimiser again, checked against what it
+  // suggests now, and the run goes on as if it had never stopped.
+  bool resume = false;
 };
+
+// Asks a running optimize_task to stop after the trial under way (e.g. from a SIGINT handler:
+// it only sets an atomic flag). The summary then says the run was interrupted.
+void request_stop();
+bool stop_requested();
+// Clears a stop request; for tests, which run several optimisations in one process.
+void testing_clear_stop();
 
 // Returns the summary (also written as summary.json). Throws Error for bad options or an
 // unwritable output directory; failing trials are results, not errors.
