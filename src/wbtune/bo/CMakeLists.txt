@@ -10,6 +10,7 @@ wbtune_add_module(bo
   SOURCES
     search_space.cpp
     grid.cpp
+    grid_posterior.cpp
     sobol_sequence.cpp
     initial_design.cpp
     kernel.cpp

@@ -1,5 +1,6 @@
 #include "wbtune/bo/acquisition_search.hpp"
 
+#include "wbtune/bo/grid_posterior.hpp"
 #include "wbtune/common/error.hpp"
 
 #include <nlopt.hpp>
@@ -27,16 +28,14 @@ void check_settings(const ContinuousSearchSettings& settings) {
 }
 
 AcquisitionMinimum minimize_on_grid(const GaussianProcess& gp, const Acquisition& acquisition, const Grid& grid) {
-  if (grid.dimension() != gp.dimension()) throw Error("bo: grid dimension differs from the GP dimension");
-  const Eigen::Index chunk = GaussianProcess::chunk_rows;
-  Eigen::MatrixXd points(chunk, grid.dimension());
+  const GridPosterior posterior(gp, grid);  // throws for a dimension mismatch
+  const Eigen::Index chunk = GridPosterior::block_points;
   Eigen::VectorXd mean(chunk), variance(chunk);
   AcquisitionMinimum best;
   best.value = std::numeric_limits<double>::infinity();
   for (std::int64_t first = 0; first < grid.size(); first += chunk) {
     const auto rows = static_cast<Eigen::Index>(std::min<std::int64_t>(chunk, grid.size() - first));
-    grid.unit_points(first, rows, points);
-    gp.predict(points.topRows(rows), mean.head(rows), variance.head(rows));
+    posterior.predict(first, rows, mean.head(rows), variance.head(rows));
     for (Eigen::Index r = 0; r < rows; ++r) {
       const double value = acquisition.value(mean[r], variance[r]);
       if (value < best.value) {  // strict: ties keep the lowest grid index

@@ -1,6 +1,7 @@
 #pragma once
 // Finding the acquisition minimum in the unit cube:
-//  on a grid   - exhaustive argmin over every grid point (the paper), walked in chunks;
+//  on a grid   - exhaustive argmin over every grid point (the paper), walked in blocks by
+//                GridPosterior (per-axis kernel tables for the squared exponential);
 //  continuous  - no grid: score many random candidates (plus perturbations of the best
 //                samples, where the optimum usually is) in one vectorised batch, then polish
 //                the best few with bounded L-BFGS on the analytic acquisition gradient, or run
