@@ -1,6 +1,7 @@
 #include "wbtune/cost/cost_accumulator.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/common/error.hpp"
+#include "../common/expect_error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,19 +18,6 @@ using wbtune::cost::CostSums;
 using wbtune::cost::TimeAveraging;
 
 namespace {
-
-void expect_error_mentioning(const std::function<void()>& call, std::initializer_list<std::string> fragments) {
-  try {
-    call();
-  } catch (const wbtune::Error& error) {
-    const std::string message = error.what();
-    for (const auto& fragment : fragments) {
-      EXPECT_NE(message.find(fragment), std::string::npos) << "message \"" << message << "\" lacks \"" << fragment << "\"";
-    }
-    return;
-  }
-  ADD_FAILURE() << "expected wbtune::Error";
-}
 
 constexpr double kPeriod = 0.01;  // 100 Hz control, as the authors ran it
 constexpr int kSteps = 100;       // t_k = k * 0.01 s, k = 0..100, t_e = 1 s

@@ -1,6 +1,6 @@
 #include "wbtune/trajectory/optimisable_trajectory.hpp"
 
-#include "expect_error.hpp"
+#include "../common/expect_error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "wbtune/trajectory/orientation_trajectory.hpp"
 
-#include "expect_error.hpp"
+#include "../common/expect_error.hpp"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 #include "wbtune/trajectory/waypoint_timing.hpp"
 #include "wbtune/trajectory/waypoint_trajectory.hpp"
 
-#include "expect_error.hpp"
+#include "../common/expect_error.hpp"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
