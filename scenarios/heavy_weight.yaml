@@ -1,20 +1,22 @@
 # Moving a heavy weight (paper Sec. IV-B). The floating-base robot stands on its own feet
-# (not fixed to the floor) and carries a cube welded to its right hand to a target over the
-# table, while a CoM task keeps its balance. The controller's model does not contain the cube:
-# its unmodelled weight makes the hand sag below its reference (the hand task's PD needs an
-# error to carry it), and the nominal trial ends about 7.6 cm short of the goal, standing.
-# The paper's cube weighs 1 kg; our wrist pronosupination motor gives 0.45 N m, the 1 kg cube
-# needs about 0.6 N m, so at 1 kg the wrist gives way, the orientation task pulls the whole
-# body and the nominal trial falls within 1.3 s (also when the controller is told the payload,
-# known_to_controller in scenarios/README.md, unless the orientation weight drops to 1e-3).
-# 0.5 kg needs about 0.3 N m: within the arm's capacity, the hand sags and the robot stands.
+# (not fixed to the floor) and carries the paper's 1 kg cube, welded to its right hand, to a
+# target over the table, while a CoM task keeps its balance. The cube is twice the arm's
+# rated payload (about 0.5 kg, see the paper); the controller is told a payload at the cube's
+# centre but assumes that rated 0.5 kg, so half of the weight is unmodelled: the hand sags
+# below its reference (the hand task's PD needs an error to carry it), the wrist motors
+# (0.45 / 0.65 N m) are near their limits and the robot leans to keep the cube level; the
+# nominal trial ends about 7.6 cm short of the goal at 15 s, standing.
+# With none of the cube modelled the sag is about 11 cm and no middle waypoint within the
+# bounds reaches the goal; with all of it modelled the controller asks the wrist for more
+# torque than it has, the cube tips the hand and the robot leans past the fall threshold;
+# a 0.5 kg cube is reached nominally (tests/scenario/test_heavy_weight_scenario.cpp).
 # Waypoints are in world axes: x forward (towards the table), y to the robot's left. The
 # right hand starts at y = -0.12 m; +0.25 m in y ends at y = +0.13 m, over the table (which
 # spans y = +-0.32 m) in front of the body, where -0.25 m would end beyond the table's edge
 # at the limit of the arm's reach.
 # omega = [x, y, z, t] of the middle waypoint, bounded by omega +- [0.05, 0.05, 0.02, 1.0].
 name: heavy_weight
-description: Floating-base iCub carrying a 0.5 kg cube, unknown to its controller, to a target above the table while balancing.
+description: Floating-base iCub carrying a 1 kg cube, which its controller takes for 0.5 kg, to a target above the table while balancing.
 
 robot:
   model: ../models/icub_floating.xml
@@ -80,13 +82,23 @@ optimisation:
   preset: paper
   max_trials: 30
   seed: 1
+  # The authors scaled their data-driven length scales by a per-scenario factor. Measured on
+  # this scenario with the paper preset (first successful trial / trials until 99 %): factors
+  # 1, 2 and 4 reach the one successful corner of the box (far, high, early) at trial 15; 8 at
+  # trial 2, then 99 % after 8 trials; 16 stops at 99 % after 7 trials without success. The
+  # cost is nearly flat outside the small successful region, so the order in which the paper
+  # preset visits the box decides.
   bo:
-    data_driven: {factor: 4}
+    data_driven: {factor: 8}
 
 disturbances:
-  - type: payload                      # the cube of scene_heavy_weight.xml (1 kg in the file)
+  - type: payload                      # the cube of scene_heavy_weight.xml
     body: payload
-    mass: 0.5
+    mass: 1.0
+    known_to_controller: true
+    modelled_mass: 0.5                 # the arm's rated payload: the controller's estimate
+    frame: r_hand                      # the cube's centre: 4 cm along the palm normal of
+    offset: [-0.057654, -0.045557, 0.013694]   # site r_hand, in the r_hand body frame
 
 termination:
   goal_tolerance: 0.03

@@ -1,13 +1,18 @@
 // The heavy-weight scenario against its physical outcome: the floating robot stands through
-// every trial; the cube's weight, which the controller does not know, makes the hand sag so
-// that the nominal trial ends short of the goal; a middle waypoint moved towards the goal,
-// higher and earlier reaches it; told the payload, the controller reaches it nominally.
+// the nominal trial; the half of the 1 kg cube's weight that the controller does not model
+// makes the hand sag so that the nominal trial ends short of the goal; a middle waypoint moved
+// towards the goal, higher and earlier reaches it; a cube of the estimated mass is reached
+// nominally; modelling all of the cube overloads the wrist, modelling none of it sags the
+// hand beyond what any omega in the bounds makes up for.
 #include "scenario_test_support.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
 #include <gmock/gmock.h>
+
+#include <algorithm>
+#include <vector>
 
 namespace wbtune::scenario {
 namespace {
@@ -26,13 +31,29 @@ std::string heavy_weight_yaml() {
   return text;
 }
 
-const std::string payload_block = "    body: payload\n    mass: 0.5\n";
+const std::string modelled_line = "    modelled_mass: 0.5 ";
+const std::string known_line = "    known_to_controller: true\n";
+const std::string frame_line = "    frame: r_hand                      #";
+const std::string offset_line = "    offset: [-0.057654, -0.045557, 0.013694]";
+
+// The shipped scenario with the payload unknown to the controller, keeping only the keys in
+// `keep` of frame, offset and modelled_mass (turned into comments otherwise).
+std::string without_payload_model(const std::vector<std::string>& keep = {}) {
+  std::string yaml = edited(heavy_weight_yaml(), known_line, "");
+  const auto kept = [&](const std::string& key) { return std::find(keep.begin(), keep.end(), key) != keep.end(); };
+  if (!kept("modelled_mass")) yaml = edited(yaml, modelled_line, "# ");
+  if (!kept("frame")) yaml = edited(yaml, frame_line, "#");
+  if (!kept("offset")) yaml = edited(yaml, offset_line, "#");
+  return yaml;
+}
 
 TEST(HeavyWeightScenario, LoadsAsTheFloatingBaseSetUp) {
   const Scenario s = load_scenario(shipped());
   EXPECT_TRUE(s.contacts);
   ASSERT_EQ(s.payloads.size(), 1u);
-  EXPECT_FALSE(s.payloads[0].known_to_controller);
+  EXPECT_EQ(s.payloads[0].mass, 1.0);  // the paper's cube
+  EXPECT_TRUE(s.payloads[0].known_to_controller);
+  EXPECT_EQ(s.payloads[0].modelled_mass, 0.5);  // the arm's rated payload
   const TrialRunner runner(s);
   // omega = [x, y, z, t] of the middle waypoint: the paper's (0.10, 0.10, 0.05) m at 3.0 s,
   // the time following from the 0.05 m/s maximum velocity (0.15 m / 0.05 m/s).
@@ -60,28 +81,55 @@ TEST(HeavyWeightScenario, NominalTrialEndsShortOfTheGoalStanding) {
 
 TEST(HeavyWeightScenario, WaypointNearerTheGoalHigherAndEarlierReachesIt) {
   const TrialRunner runner(load_scenario(shipped()));
-  const TrialOutcome good = runner.run(Eigen::Vector4d(0.10, 0.15, 0.07, 2.0));
+  const TrialOutcome good = runner.run(Eigen::Vector4d(0.15, 0.15, 0.07, 2.0));
   EXPECT_TRUE(good.success) << "goal error " << good.goal_error << " " << good.failure;
   EXPECT_FALSE(good.fell);
   EXPECT_EQ(good.degraded_steps, 0);
 }
 
-TEST(HeavyWeightScenario, TheUnknownPayloadIsWhatMakesTheNominalTrialFail) {
-  // Told the cube's weight at its centre (4 cm along the palm normal of site r_hand, here in
-  // the r_hand body frame), the controller compensates it and the nominal trial succeeds.
-  const std::string yaml = edited(heavy_weight_yaml(), payload_block,
-                                  payload_block + "    known_to_controller: true\n    frame: r_hand\n"
-                                                  "    offset: [-0.057654, -0.045557, 0.013694]\n");
-  const TrialRunner runner(load_scenario(write_temp("heavy_weight_known.yaml", yaml)));
+TEST(HeavyWeightScenario, TheWeightBeyondTheEstimateIsWhatMakesTheNominalTrialFail) {
+  // A cube of the estimated 0.5 kg is compensated by the controller: the nominal trial succeeds.
+  const std::string yaml = edited(heavy_weight_yaml(), "    mass: 1.0\n", "    mass: 0.5\n");
+  const TrialRunner runner(load_scenario(write_temp("heavy_weight_half.yaml", yaml)));
   const TrialOutcome nominal = runner.run(runner.default_omega());
   EXPECT_TRUE(nominal.success) << "goal error " << nominal.goal_error << " " << nominal.failure;
   EXPECT_EQ(nominal.degraded_steps, 0);
 }
 
-TEST(HeavyWeightScenario, PayloadFrameNeedsKnownToController) {
-  const std::string yaml = edited(heavy_weight_yaml(), payload_block, payload_block + "    frame: r_hand\n");
+TEST(HeavyWeightScenario, ModellingTheWholeCubeAsksTheWristForMoreThanItHas) {
+  // Told the true 1 kg, the controller holds the cube level with more torque than the wrist
+  // motors give (0.45 / 0.65 N m): the cube tips the hand, the orientation task pulls the body
+  // after it and the robot leans past the fall threshold.
+  const std::string yaml = edited(heavy_weight_yaml(), modelled_line, "    modelled_mass: 1.0 ");
+  const TrialRunner runner(load_scenario(write_temp("heavy_weight_known.yaml", yaml)));
+  const TrialOutcome nominal = runner.run(runner.default_omega());
+  EXPECT_FALSE(nominal.success);
+  EXPECT_TRUE(nominal.fell) << "goal error " << nominal.goal_error;
+}
+
+TEST(HeavyWeightScenario, WithTheWholeCubeUnmodelledTheBestWaypointFallsShort) {
+  // The 1 kg cube wholly unknown to the controller sags the hand about 11 cm: the omega that
+  // succeeds with the shipped estimate no longer reaches the goal (the reason the shipped
+  // scenario gives the controller the rated payload).
+  const TrialRunner runner(load_scenario(write_temp("heavy_weight_unknown.yaml", without_payload_model())));
+  const TrialOutcome best = runner.run(Eigen::Vector4d(0.15, 0.15, 0.07, 2.0));
+  EXPECT_FALSE(best.success);
+  EXPECT_GT(best.goal_error, 0.09) << best.failure;
+}
+
+TEST(HeavyWeightScenario, ModelledMassNeedsKnownToController) {
   try {
-    load_scenario(write_temp("heavy_weight_frame_only.yaml", yaml));
+    load_scenario(write_temp("heavy_weight_modelled_only.yaml", without_payload_model({"modelled_mass"})));
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("modelled_mass"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("known_to_controller"));
+  }
+}
+
+TEST(HeavyWeightScenario, PayloadFrameNeedsKnownToController) {
+  try {
+    load_scenario(write_temp("heavy_weight_frame_only.yaml", without_payload_model({"frame"})));
     FAIL() << "expected an Error";
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("frame"));
@@ -90,8 +138,7 @@ TEST(HeavyWeightScenario, PayloadFrameNeedsKnownToController) {
 }
 
 TEST(HeavyWeightScenario, KnownPayloadOnAnUnknownFrameNamesIt) {
-  const std::string yaml = edited(heavy_weight_yaml(), payload_block,
-                                  payload_block + "    known_to_controller: true\n    frame: r_palm_typo\n    offset: [0, 0, 0]\n");
+  const std::string yaml = edited(heavy_weight_yaml(), "    frame: r_hand ", "    frame: r_palm_typo ");
   const TrialRunner runner(load_scenario(write_temp("heavy_weight_bad_frame.yaml", yaml)));
   try {
     runner.run(runner.default_omega());

@@ -86,6 +86,9 @@ struct PayloadSpec {
   // The controller's robot model lacks the payload; when it is told, it compensates the
   // payload's weight, applied at `offset` (its centre of mass) in the robot frame `frame`.
   bool known_to_controller = false;
+  // The mass the controller assumes (kg): a payload whose mass is only estimated, e.g. the
+  // arm's rated payload, leaves the difference unmodelled. Defaults to `mass`.
+  double modelled_mass = 1.0;
   std::string frame;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
 };

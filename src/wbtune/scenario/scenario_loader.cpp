@@ -245,8 +245,9 @@ Scenario load_scenario(const std::string& path) {
         if (p.known_to_controller) {
           p.frame = d.text("frame");
           p.offset = d.vector("offset", 3);
+          p.modelled_mass = d.has("modelled_mass") ? d.positive("modelled_mass") : p.mass;
         } else {
-          for (const char* key : {"frame", "offset"})
+          for (const char* key : {"frame", "offset", "modelled_mass"})
             if (d.has(key)) d.fail(key, "only applies with known_to_controller: true");
         }
         s.payloads.push_back(p);

@@ -165,7 +165,7 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
       in_scenario(s, "disturbances: payload '" + p.body + "'", [&] {
         // One known force per payload body, so that several payloads add up.
         const mjtNum* g = robot_.mj()->opt.gravity;
-        controller.set_known_force("payload " + p.body, p.frame, p.offset, p.mass * Eigen::Vector3d(g[0], g[1], g[2]));
+        controller.set_known_force("payload " + p.body, p.frame, p.offset, p.modelled_mass * Eigen::Vector3d(g[0], g[1], g[2]));
         return 0;
       });
   }
