@@ -107,6 +107,6 @@ termination:
   fall_tilt: 0.5
 
 report:
-  snapshot_times: [0.0, 3.0, 6.3, 9.0]
+  snapshot_times: [0.0, 1.5, 3.0, 6.3]
   camera: {lookat: [0.2, 0.0, 0.55], distance: 1.8, azimuth: 210, elevation: -15}
   surrogate_dims: [3, 0]
