@@ -24,14 +24,21 @@
 // one is active; rows or bounds with lower == upper are equalities. Variable bounds use the
 // unit structure of their normals (J' e_j is a row of J).
 //
-// Warm start: the starting active set is the equalities plus the previous solve's active
-// inequalities (skipping any that became linearly dependent), the restricted optimum is
-// computed directly from the factorisation, constraints with negative multipliers are dropped
-// until the start is dual feasible, and the standard iteration continues. The optimum of a
-// strictly convex QP is unique, so the answer equals a cold solve; the saving is the
-// iterations spent rediscovering the active set. `iterations` counts add/drop steps of the
-// main iteration only (the direct start is not an iteration).
+// Warm start, in two stages. (1) Direct: the QP restricted to the equalities plus the previous
+// solve's active inequalities is solved in one factorisation of those normals (ActiveSetKkt);
+// if its multipliers have the right signs and no other constraint is violated, that is the
+// optimum and the solve ends there. In closed loop consecutive controller QPs nearly always
+// share their active set, and building the dual method's factorisation (the inverse of the
+// Cholesky factor, then one Householder step per active constraint) was most of the cost of
+// a solve. (2) Otherwise the dual method starts from the same set: the constraints are added
+// to its factorisation (skipping any that became linearly dependent), constraints with
+// negative multipliers are dropped until the start is dual feasible, and the standard
+// iteration continues. The optimum of a strictly convex QP is unique, so the answer equals a
+// cold solve; the saving is the iterations spent rediscovering the active set. `iterations`
+// counts add/drop steps of the main iteration only (neither start is an iteration).
 #include "wbtune/qp/active_set_solver.hpp"
+
+#include "wbtune/qp/active_set_kkt.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -49,6 +56,10 @@ struct Workspace {
   Eigen::LLT<Eigen::MatrixXd> llt;
   Eigen::MatrixXd J, R;
   Eigen::VectorXd u, x0, x, d, z, r, Cx, residual, v, w;
+  // Direct warm start: the candidate active set's normals and right-hand sides.
+  ActiveSetKkt kkt;
+  Eigen::MatrixXd normals;
+  Eigen::VectorXd normal_rhs;
 };
 }  // namespace
 
@@ -136,14 +147,15 @@ std::string check_bounds(const char* lower_name, const Eigen::VectorXd& lower,
   for (Eigen::Index i = 0; i < size; ++i) {
     const double lo = lower.size() ? lower[i] : -kInfinity;
     const double hi = upper.size() ? upper[i] : kInfinity;
+    // Valid pairs are the hot path (every solve checks every bound): no stream unless needed.
+    if (lo <= hi && lo != kInfinity && hi != -kInfinity) continue;
     std::ostringstream out;
     if (std::isnan(lo)) out << lower_name << "[" << i << "] is NaN";
     else if (std::isnan(hi)) out << upper_name << "[" << i << "] is NaN";
     else if (lo == kInfinity) out << lower_name << "[" << i << "] is +inf (no point satisfies it)";
     else if (hi == -kInfinity) out << upper_name << "[" << i << "] is -inf (no point satisfies it)";
-    else if (lo > hi)
-      out << lower_name << "[" << i << "] = " << lo << " > " << upper_name << "[" << i << "] = " << hi;
-    if (!out.str().empty()) return out.str();
+    else out << lower_name << "[" << i << "] = " << lo << " > " << upper_name << "[" << i << "] = " << hi;
+    return out.str();
   }
   return {};
 }
@@ -208,7 +220,7 @@ class DualActiveSet {
   DualActiveSet(const QpProblem& problem, const ActiveSetSettings& settings, Workspace& ws)
       : p_(problem), tolerance_(settings.tolerance), n_(problem.variables()), llt_(ws.llt), J_(ws.J), R_(ws.R),
         u_(ws.u), x0_(ws.x0), x_(ws.x), d_(ws.d), z_(ws.z), r_(ws.r), Cx_(ws.Cx), residual_(ws.residual), v_(ws.v),
-        w_(ws.w) {
+        w_(ws.w), kkt_(ws.kkt), normals_(ws.normals), normal_rhs_(ws.normal_rhs) {
     build_sides();
     const int sides = static_cast<int>(sides_.size());
     max_iterations_ = settings.max_iterations > 0 ? settings.max_iterations : 5 * (sides + n_) + 20;
@@ -223,6 +235,11 @@ class DualActiveSet {
     result.y_x = Eigen::VectorXd::Zero(n_);
     if (!factorise(result)) return finish(result, QpStatus::NotConvex);
 
+    if (settings.warm_start && direct_start(warm_keys)) {
+      result.direct_warm_start = true;
+      return finish_optimal(result, active_keys_out);
+    }
+    prepare_dual_factorisation();
     if (!start(result, settings.warm_start ? warm_keys : nullptr)) return finish(result, QpStatus::Infeasible);
 
     int refinements = 0;
@@ -240,6 +257,14 @@ class DualActiveSet {
       const QpStatus status = add_violated(p, result);
       if (status != QpStatus::Optimal) return finish(result, status);
     }
+    return finish_optimal(result, active_keys_out);
+  }
+
+ private:
+  int q() const { return static_cast<int>(active_.size()); }
+
+  // The optimum is x_ with multipliers u_ on active_: copies them into the contract's form.
+  QpResult& finish_optimal(QpResult& result, std::vector<int>* active_keys_out) {
     result.x = x_;
     for (int position = 0; position < q(); ++position) {
       const Side& side = sides_[static_cast<std::size_t>(active_[static_cast<std::size_t>(position)])];
@@ -254,9 +279,6 @@ class DualActiveSet {
     }
     return finish(result, QpStatus::Optimal);
   }
-
- private:
-  int q() const { return static_cast<int>(active_.size()); }
 
   void build_sides() {
     const int m_eq = static_cast<int>(p_.A_eq.rows());
@@ -311,11 +333,16 @@ class DualActiveSet {
       result.message = "H is not positive definite: its Cholesky factorisation failed";
     }
     if (!ok) return false;
-    // J = L^-T, so that J J' = H^-1.
-    J_ = Eigen::MatrixXd::Identity(n_, n_);
+    u_.setZero(n_ + 1);
+    return true;
+  }
+
+  // The dual method's own factorisation, for an empty active set: J = L^-T (J J' = H^-1), R = 0.
+  void prepare_dual_factorisation() {
+    J_.setIdentity(n_, n_);
     llt_.matrixU().solveInPlace(J_);
-    R_ = Eigen::MatrixXd::Zero(n_, n_);
-    u_ = Eigen::VectorXd::Zero(n_ + 1);
+    R_.setZero(n_, n_);
+    u_.setZero(n_ + 1);
     x0_ = -llt_.solve(p_.g);
     x_ = x0_;
     have_iterate_ = true;
@@ -324,7 +351,58 @@ class DualActiveSet {
     r_.resize(n_);
     v_.resize(n_);
     w_.resize(n_);
-    return true;
+  }
+
+  // Fast warm start: solves the QP restricted to the equalities plus the previous solve's
+  // active inequalities in one go (ActiveSetKkt) and accepts it when that is the optimum:
+  // every multiplier of an inequality >= 0 (dual feasible) and no inactive constraint
+  // violated (primal feasible, the same test as the iteration's). Otherwise nothing is kept
+  // and the dual method starts from the same set the usual way, so a wrong guess costs one
+  // extra factorisation of the set, never a different answer.
+  bool direct_start(const std::vector<int>* warm_keys) {
+    for (int s = 0; s < first_inequality_; ++s) active_.push_back(s);
+    if (warm_keys) {
+      for (const int key : *warm_keys) {
+        if (key < 0 || key >= static_cast<int>(side_of_key_.size())) continue;
+        const int s = side_of_key_[static_cast<std::size_t>(key)];
+        if (s < 0 || is_active_[static_cast<std::size_t>(s)]) continue;
+        const int partner = partner_[static_cast<std::size_t>(s)];
+        if (partner >= 0 && is_active_[static_cast<std::size_t>(partner)]) continue;
+        is_active_[static_cast<std::size_t>(s)] = true;
+        active_.push_back(s);
+      }
+    }
+    const int q0 = q();
+    bool accepted = q0 <= n_;
+    if (accepted) {
+      normals_.setZero(n_, q0);
+      normal_rhs_.resize(q0);
+      for (int k = 0; k < q0; ++k) {
+        const Side& side = sides_[static_cast<std::size_t>(active_[static_cast<std::size_t>(k)])];
+        switch (side.source) {
+          case Source::EqualityRow: normals_.col(k) = side.sign * p_.A_eq.row(side.index).transpose(); break;
+          case Source::InequalityRow: normals_.col(k) = side.sign * p_.C.row(side.index).transpose(); break;
+          case Source::VariableBound: normals_(side.index, k) = side.sign; break;
+        }
+        normal_rhs_[k] = side.rhs;
+      }
+      accepted = kkt_.solve(llt_, p_.H, p_.g, normals_, normal_rhs_, kDependenceTolerance);
+    }
+    if (accepted) {
+      for (int k = first_inequality_; k < q0 && accepted; ++k) accepted = kkt_.u()[k] >= 0.0;
+    }
+    if (accepted) {
+      x_ = kkt_.x();
+      have_iterate_ = true;
+      accepted = most_violated() < 0;
+    }
+    if (accepted) {
+      u_.head(q0) = kkt_.u();
+      return true;
+    }
+    for (const int s : active_) is_active_[static_cast<std::size_t>(s)] = false;
+    active_.clear();
+    return false;
   }
 
   // n_s' v
@@ -606,6 +684,9 @@ class DualActiveSet {
   Eigen::LLT<Eigen::MatrixXd>& llt_;
   Eigen::MatrixXd &J_, &R_;
   Eigen::VectorXd &u_, &x0_, &x_, &d_, &z_, &r_, &Cx_, &residual_, &v_, &w_;
+  ActiveSetKkt& kkt_;
+  Eigen::MatrixXd& normals_;
+  Eigen::VectorXd& normal_rhs_;
 };
 
 }  // namespace

@@ -38,6 +38,9 @@ struct QpResult {
   Eigen::VectorXd x;
   double objective = 0.0;
   int iterations = 0;
+  // The warm start's active set was the optimum and was solved in one factorisation
+  // (ActiveSetKkt), without the dual iteration; iterations is then 0.
+  bool direct_warm_start = false;
   // Lagrange multipliers, with stationarity  H x + g + A_eq' y_eq + C' y_in + y_x = 0:
   // y_in[i] >= 0 where the upper bound of row i is active, <= 0 where the lower one is, 0 if
   // inactive (y_x likewise for the variable bounds).
