@@ -152,6 +152,41 @@ TEST(Tasks, ControlLawCombinesReferenceGainsAndDrift) {
   EXPECT_THROW(PositionTask(model, "bad", "no_such_frame", Eigen::Vector3d::Zero(), "x", 1.0), Error);
 }
 
+// The generic accumulate() (rank-1 updates over the rows, skipping zero Jacobian columns)
+// adds A' W A to the lower triangle only and leaves the strictly upper part as it was.
+TEST(Tasks, AccumulateAddsTheWeightedGramMatrixToTheLowerTriangle) {
+  for (const char* file : {"icub_fixed.xml", "icub_floating.xml"}) {
+    SCOPED_TRACE(file);
+    const model::RobotModel model = model::RobotModel::load(model_path(file));
+    model::RobotData data(model);
+    set_at(model, data, random_path(model, 21), 0.0);
+    PositionTask hand(model, "hand", "r_hand", Eigen::Vector3d(0.05, 0.0, 0.0), "xyz", 10.0);
+    ComTask com(model, "xy", 10.0);
+    for (Task* task : std::initializer_list<Task*>{&hand, &com}) {
+      task->update(model, data);
+      Eigen::VectorXd weights = Eigen::VectorXd::LinSpaced(task->dimension(), 0.5, 3.0);
+      weights[0] = 0.0;  // a zero-weight row contributes nothing
+      task->set_weights(weights);
+      std::mt19937 rng(3);
+      const int nv = model.nv();
+      const Eigen::MatrixXd H0 = Eigen::MatrixXd::NullaryExpr(nv, nv, [&] { return std::uniform_real_distribution<double>(-1, 1)(rng); });
+      const Eigen::VectorXd g0 = random_vector(rng, nv, 1.0);
+      Eigen::MatrixXd H = H0;
+      Eigen::VectorXd g = g0;
+      task->accumulate(H, g);
+      const Eigen::MatrixXd& A = task->matrix();
+      const Eigen::MatrixXd expected = H0 + A.transpose() * weights.asDiagonal() * A;
+      const double scale = 1.0 + expected.cwiseAbs().maxCoeff();
+      for (int col = 0; col < nv; ++col)
+        for (int row = 0; row < nv; ++row) {
+          if (row >= col) EXPECT_NEAR(H(row, col), expected(row, col), 1e-12 * scale) << row << ", " << col;
+          else EXPECT_EQ(H(row, col), H0(row, col)) << "upper entry " << row << ", " << col << " was written";
+        }
+      EXPECT_LT((g - (g0 - A.transpose() * weights.asDiagonal() * task->vector())).norm(), 1e-12 * (1.0 + g.norm()));
+    }
+  }
+}
+
 TEST(Tasks, PostureTaskSelectsJointsAndExcludesTheBase) {
   const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
   model::RobotData data(model);
@@ -179,6 +214,9 @@ TEST(Tasks, PostureTaskSelectsJointsAndExcludesTheBase) {
   const Eigen::MatrixXd& A = posture->matrix();
   EXPECT_LT((H - A.transpose() * weights.asDiagonal() * A).norm(), 1e-12);
   EXPECT_LT((g + A.transpose() * weights.asDiagonal() * posture->vector()).norm(), 1e-12);
+
+  // Only the diagonal is touched, which is the lower-triangle contract of accumulate().
+  EXPECT_TRUE(H.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().isZero(0.0));
 
   PostureTask torso(model, "torso_posture", {"torso_pitch", "torso_roll", "torso_yaw"}, 30.0);
   EXPECT_EQ(torso.dimension(), 3);

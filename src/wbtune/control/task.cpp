@@ -1,6 +1,7 @@
 #include "wbtune/control/task.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/control/zero_skipping_products.hpp"
 
 #include <cmath>
 
@@ -17,14 +18,21 @@ Task::Task(std::string name, int dimension, int nv, double kp, double kd) : name
   weights_ = Eigen::VectorXd::Ones(dimension);
   error_ = Eigen::VectorXd::Zero(dimension);
   error_rate_ = Eigen::VectorXd::Zero(dimension);
-  weighted_A_ = Eigen::MatrixXd::Zero(dimension, nv);
+  row_ = Eigen::VectorXd::Zero(nv);
+  nonzeros_.reserve(static_cast<std::size_t>(nv));
   set_gains(kp, kd);
 }
 
 void Task::accumulate(Eigen::Ref<Eigen::MatrixXd> hessian, Eigen::Ref<Eigen::VectorXd> gradient) const {
-  weighted_A_.noalias() = weights_.asDiagonal() * A_;
-  hessian.noalias() += A_.transpose() * weighted_A_;
-  gradient.noalias() -= weighted_A_.transpose() * b_;
+  // One rank-1 update per row (tasks have 1-6 rows), skipping the Jacobian's zero columns
+  // (dofs outside the chain).
+  for (Eigen::Index r = 0; r < A_.rows(); ++r) {
+    const double w = weights_[r];
+    if (w == 0.0) continue;
+    row_ = A_.row(r).transpose();
+    add_weighted_outer_product_lower(hessian, row_, w, nonzeros_);
+    gradient -= (w * b_[r]) * row_;
+  }
 }
 
 void Task::check_weight(double weight) const {

@@ -31,8 +31,9 @@ class Task {
   // Recomputes A, b, e and de for the state last given to model::update().
   virtual void update(const model::RobotModel& model, const model::RobotData& data) = 0;
 
-  // Adds  A' W A  to the (nv x nv) Hessian block and  -A' W b  to the gradient.
-  // Virtual so that sparse tasks (joint posture) can skip the dense product.
+  // Adds  A' W A  to the lower triangle (diagonal included) of the (nv x nv) Hessian block,
+  // leaving its strictly upper part untouched, and  -A' W b  to the gradient. Virtual so that
+  // sparse tasks (joint posture) can skip the dense product.
   virtual void accumulate(Eigen::Ref<Eigen::MatrixXd> hessian, Eigen::Ref<Eigen::VectorXd> gradient) const;
 
   const Eigen::MatrixXd& matrix() const { return A_; }
@@ -69,7 +70,8 @@ class Task {
   void check_weight(double weight) const;
   std::string name_;
   double kp_ = 0.0, kd_ = 0.0;
-  mutable Eigen::MatrixXd weighted_A_;  // scratch for accumulate(), sized once
+  mutable Eigen::VectorXd row_;  // scratch for accumulate(), sized once
+  mutable std::vector<Eigen::Index> nonzeros_;
 };
 
 // Parses an axis subset such as "xy" or "xyz" into world-axis indices (0, 1, 2), in order;

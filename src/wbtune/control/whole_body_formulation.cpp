@@ -1,6 +1,7 @@
 #include "wbtune/control/whole_body_formulation.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/control/zero_skipping_products.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -119,8 +120,16 @@ void WholeBodyFormulation::resize(const model::RobotModel& model, const std::vec
   g_full_.setZero(nv_);
   G_.setZero(nd, nk);
   d0_.setZero(nd);
+  H_kd_.setZero(nk, nd);
+  H_dd_.setZero(nd, nd);
   HG_.setZero(nk, nk);
   HddG_.setZero(nd, nk);
+  HddG_t_.setZero(nk, nd);
+  torque_row_.setZero(n);
+  nonzeros_.reserve(static_cast<std::size_t>(n));
+  MP_.setZero(nv_, nk);
+  M_elim_.setZero(nv_, nd);
+  M_d0_.setZero(nv_);
   block6_.setZero(6, nk);
   torque_q_.setZero(nu_, nv_);
   torque_map_.setZero(nu_, n);
@@ -187,7 +196,7 @@ bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector
   // 3. Cost over all accelerations, then expressed over the kept ones.
   H_full_.setZero();
   g_full_.setZero();
-  for (const auto& task : tasks) task->accumulate(H_full_, g_full_);
+  for (const auto& task : tasks) task->accumulate(H_full_, g_full_);  // lower triangles
   H_full_.diagonal().array() += settings.acceleration_regularisation;
   if (variant_ == Variant::Softened) {
     for (const SoleContact* c : active_contacts) {
@@ -196,54 +205,73 @@ bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector
       g_full_.noalias() -= settings.softened_contact_weight * (c->frame_jacobian().transpose() * target);
     }
   }
-  problem.H.setZero();
+  mirror_lower_triangle(H_full_);
+  // P' H P with P = [I; G] (kept rows, eliminated rows): H_kk + H_kd G + G' H_dk + G' H_dd G.
+  // The blocks are gathered first so that the products run on contiguous columns; G only has
+  // the floating-base columns (a foot's Jacobian involves the base and its own leg only).
   problem.g.setZero();
   auto H_y = problem.H.topLeftCorner(nk, nk);
   auto g_y = problem.g.head(nk);
-  for (int a = 0; a < nk; ++a)
-    for (int b = 0; b < nk; ++b) H_y(a, b) = H_full_(kept_[static_cast<std::size_t>(a)], kept_[static_cast<std::size_t>(b)]);
+  for (int b = 0; b < nk; ++b) {
+    const int kb = kept_[static_cast<std::size_t>(b)];
+    for (int a = 0; a < nk; ++a) H_y(a, b) = H_full_(kept_[static_cast<std::size_t>(a)], kb);
+  }
   full_rhs_ = g_full_;
   if (nd > 0) {
-    // P' H P with P = [I; G] (kept rows, eliminated rows): H_kk + H_kd G + G' H_dk + G' H_dd G.
-    HG_.setZero();
     for (int i = 0; i < nd; ++i) {
       const int di = eliminated_[static_cast<std::size_t>(i)];
-      for (int a = 0; a < nk; ++a) HG_.row(a) += H_full_(kept_[static_cast<std::size_t>(a)], di) * G_.row(i);
+      for (int a = 0; a < nk; ++a) H_kd_(a, i) = H_full_(kept_[static_cast<std::size_t>(a)], di);
+      for (int j = 0; j < nd; ++j) H_dd_(j, i) = H_full_(eliminated_[static_cast<std::size_t>(j)], di);
       full_rhs_ += H_full_.col(di) * d0_[i];
     }
+    HG_.setZero();
+    add_product_skipping_zeros(HG_, H_kd_, G_);
     H_y += HG_ + HG_.transpose();
-    for (int i = 0; i < nd; ++i) {
-      HddG_.row(i).setZero();
-      for (int j = 0; j < nd; ++j)
-        HddG_.row(i) += H_full_(eliminated_[static_cast<std::size_t>(i)], eliminated_[static_cast<std::size_t>(j)]) * G_.row(j);
-    }
-    H_y.noalias() += G_.transpose() * HddG_;
+    HddG_.setZero();
+    add_product_skipping_zeros(HddG_, H_dd_, G_);
+    HddG_t_ = HddG_.transpose();
+    add_product_skipping_zeros(H_y, HddG_t_, G_);  // (H_dd G)' G = G' H_dd G
   }
   for (int k = 0; k < nk; ++k) g_y[k] = full_rhs_[kept_[static_cast<std::size_t>(k)]];
   for (int i = 0; i < nd; ++i) g_y.noalias() += full_rhs_[eliminated_[static_cast<std::size_t>(i)]] * G_.row(i).transpose();
+  problem.H.rightCols(forces_).setZero();
+  problem.H.bottomLeftCorner(forces_, nk).setZero();
 
-  // 4. Torques as an affine function of x: actuated rows of  M qdd + h - passive - Jc' f.
+  // 4. Torques as an affine function of x: actuated rows of  M qdd + h - passive - Jc' f,
+  //    with M qdd = M P y + M_elim d0 (MP = M_kept + M_elim G).
+  for (int k = 0; k < nk; ++k) MP_.col(k) = M.col(kept_[static_cast<std::size_t>(k)]);
+  M_d0_.setZero();
+  if (nd > 0) {
+    for (int i = 0; i < nd; ++i) M_elim_.col(i) = M.col(eliminated_[static_cast<std::size_t>(i)]);
+    add_product_skipping_zeros(MP_, M_elim_, G_);
+    M_d0_.noalias() = M_elim_ * d0_;
+  }
   for (int j = 0; j < nu_; ++j) {
     const int dof = actuated_dofs_[static_cast<std::size_t>(j)];
     const double inv_gear = 1.0 / gears_[j];
-    const double constant = reduce_row(M.row(dof), torque_map_.row(j).head(nk));
-    torque_map_.row(j).head(nk) *= inv_gear;
+    torque_map_.row(j).head(nk) = inv_gear * MP_.row(dof);
     if (forces_ > 0) torque_map_.row(j).tail(forces_) = -inv_gear * contact_jacobian_.col(dof).transpose();
-    torque_offset_[j] = inv_gear * (h[dof] - passive[dof] - known_force[dof] + constant);
+    torque_offset_[j] = inv_gear * (h[dof] - passive[dof] - known_force[dof] + M_d0_[dof]);
   }
   if (settings.torque_regularisation > 0.0) {
-    problem.H.noalias() += settings.torque_regularisation * (torque_map_.transpose() * torque_map_);
+    // T' T over the rows of T, lower triangle only (mirrored below): a torque depends on the
+    // accelerations of its own branch of the tree and the base, so the rows are sparse.
+    for (int j = 0; j < nu_; ++j) {
+      torque_row_ = torque_map_.row(j).transpose();
+      add_weighted_outer_product_lower(problem.H, torque_row_, settings.torque_regularisation, nonzeros_);
+    }
     problem.g.noalias() += settings.torque_regularisation * (torque_map_.transpose() * torque_offset_);
   }
   if (forces_ > 0) problem.H.diagonal().tail(forces_).array() += settings.force_regularisation;
+  mirror_lower_triangle(problem.H);
 
   // 5. Equalities: unactuated dynamics rows  M_u qdd - Jc_u' f = passive_u - h_u, then the
   //    sole accelerations of the contacts that were not eliminated.
   int eq = 0;
   for (const int dof : unactuated_dofs_) {
-    const double constant = reduce_row(M.row(dof), problem.A_eq.row(eq).head(nk));
+    problem.A_eq.row(eq).head(nk) = MP_.row(dof);
     if (forces_ > 0) problem.A_eq.row(eq).tail(forces_) = -contact_jacobian_.col(dof).transpose();
-    problem.b_eq[eq] = passive[dof] + known_force[dof] - h[dof] - constant;
+    problem.b_eq[eq] = passive[dof] + known_force[dof] - h[dof] - M_d0_[dof];
     ++eq;
   }
   for (const int ci : equality_contacts_) {

@@ -93,8 +93,15 @@ class WholeBodyFormulation {
   Eigen::VectorXd g_full_;            // nv
   Eigen::MatrixXd G_;                 // eliminated x kept: qdd_elim = G qdd_kept + d0
   Eigen::VectorXd d0_;
+  Eigen::MatrixXd H_kd_, H_dd_;       // blocks of H_full_: kept x eliminated, eliminated x eliminated
   Eigen::MatrixXd HG_;                // kept x kept scratch
   Eigen::MatrixXd HddG_;              // eliminated x kept scratch
+  Eigen::MatrixXd HddG_t_;            // its transpose
+  Eigen::VectorXd torque_row_;        // n: one row of torque_map_, contiguous
+  std::vector<Eigen::Index> nonzeros_;  // scratch of add_weighted_outer_product_lower
+  Eigen::MatrixXd MP_;                // nv x kept: M P, the mass matrix over the kept accelerations
+  Eigen::MatrixXd M_elim_;            // nv x eliminated: columns of M
+  Eigen::VectorXd M_d0_;              // nv: M_elim d0
   Eigen::MatrixXd block6_;            // 6 x kept scratch
   Eigen::MatrixXd torque_q_;          // nu x nv: d tau / d qdd
   Eigen::MatrixXd torque_map_;        // nu x n

@@ -10,7 +10,12 @@ bool ActiveSetKkt::solve(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::Ma
   if (q > n) return false;
   V_ = N;
   if (q > 0) {
-    llt.matrixL().solveInPlace(V_);
+    // Column by column: for the few columns of a warm start the blocked matrix solve spends
+    // more on packing than on arithmetic.
+    for (Eigen::Index k = 0; k < q; ++k) {
+      auto column = V_.col(k);
+      llt.matrixL().solveInPlace(column);
+    }
     qr_.compute(V_);
     // Without pivoting, |R_kk| is the size of column k's part outside the span of columns < k.
     for (Eigen::Index k = 0; k < q; ++k)

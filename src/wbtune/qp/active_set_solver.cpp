@@ -51,15 +51,32 @@
 namespace wbtune::qp {
 
 namespace {
-// Matrices kept between solves so that a solve of the same size allocates (almost) nothing.
+enum class Source { EqualityRow, InequalityRow, VariableBound };
+
+// One one-sided constraint  sign * (row of A_eq / C, or e_j) . x >= rhs.
+struct Side {
+  Source source;
+  int index;
+  double sign;
+  double rhs;
+  bool always_active;  // equalities: rows of A_eq and rows/bounds with lower == upper
+  int key;             // identifies an inequality side across solves of equal dimensions
+  double normal_norm;
+};
+
+// Matrices and lists kept between solves so that a solve of the same size allocates (almost)
+// nothing.
 struct Workspace {
   Eigen::LLT<Eigen::MatrixXd> llt;
   Eigen::MatrixXd J, R;
-  Eigen::VectorXd u, x0, x, d, z, r, Cx, residual, v, w;
+  Eigen::VectorXd u, x0, x, d, z, r, Cx, residual, v, w, row_norms;
   // Direct warm start: the candidate active set's normals and right-hand sides.
   ActiveSetKkt kkt;
   Eigen::MatrixXd normals;
   Eigen::VectorXd normal_rhs;
+  std::vector<Side> sides, inequalities;
+  std::vector<int> side_of_key, partner, active;
+  std::vector<bool> is_active;
 };
 }  // namespace
 
@@ -79,19 +96,6 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // A new normal whose component outside the active span is below this fraction of its size is
 // treated as linearly dependent on the active normals.
 constexpr double kDependenceTolerance = 1e-10;
-
-enum class Source { EqualityRow, InequalityRow, VariableBound };
-
-// One one-sided constraint  sign * (row of A_eq / C, or e_j) . x >= rhs.
-struct Side {
-  Source source;
-  int index;
-  double sign;
-  double rhs;
-  bool always_active;  // equalities: rows of A_eq and rows/bounds with lower == upper
-  int key;             // identifies an inequality side across solves of equal dimensions
-  double normal_norm;
-};
 
 std::string describe_side(const Side& side) {
   std::ostringstream out;
@@ -220,7 +224,9 @@ class DualActiveSet {
   DualActiveSet(const QpProblem& problem, const ActiveSetSettings& settings, Workspace& ws)
       : p_(problem), tolerance_(settings.tolerance), n_(problem.variables()), llt_(ws.llt), J_(ws.J), R_(ws.R),
         u_(ws.u), x0_(ws.x0), x_(ws.x), d_(ws.d), z_(ws.z), r_(ws.r), Cx_(ws.Cx), residual_(ws.residual), v_(ws.v),
-        w_(ws.w), kkt_(ws.kkt), normals_(ws.normals), normal_rhs_(ws.normal_rhs) {
+        w_(ws.w), row_norms_(ws.row_norms), kkt_(ws.kkt), normals_(ws.normals), normal_rhs_(ws.normal_rhs),
+        sides_(ws.sides), inequalities_(ws.inequalities), side_of_key_(ws.side_of_key), partner_(ws.partner),
+        is_active_(ws.is_active), active_(ws.active) {
     build_sides();
     const int sides = static_cast<int>(sides_.size());
     max_iterations_ = settings.max_iterations > 0 ? settings.max_iterations : 5 * (sides + n_) + 20;
@@ -285,7 +291,9 @@ class DualActiveSet {
     const int m_in = static_cast<int>(p_.C.rows());
     const bool lower_bounds = p_.x_lower.size() != 0;
     const bool upper_bounds = p_.x_upper.size() != 0;
-    std::vector<Side> inequalities;
+    sides_.clear();
+    inequalities_.clear();
+    active_.clear();
     for (int i = 0; i < m_eq; ++i)
       sides_.push_back({Source::EqualityRow, i, 1.0, p_.b_eq[i], true, -1, p_.A_eq.row(i).norm()});
     auto add_two_sided = [&](Source source, int index, double lower, double upper, double norm, int key_base) {
@@ -293,16 +301,17 @@ class DualActiveSet {
         sides_.push_back({source, index, 1.0, lower, true, -1, norm});
         return;
       }
-      if (lower > -kInfinity) inequalities.push_back({source, index, 1.0, lower, false, 2 * key_base, norm});
-      if (upper < kInfinity) inequalities.push_back({source, index, -1.0, -upper, false, 2 * key_base + 1, norm});
+      if (lower > -kInfinity) inequalities_.push_back({source, index, 1.0, lower, false, 2 * key_base, norm});
+      if (upper < kInfinity) inequalities_.push_back({source, index, -1.0, -upper, false, 2 * key_base + 1, norm});
     };
+    if (m_in > 0) row_norms_.noalias() = p_.C.rowwise().norm();
     for (int i = 0; i < m_in; ++i)
-      add_two_sided(Source::InequalityRow, i, p_.c_lower[i], p_.c_upper[i], p_.C.row(i).norm(), i);
+      add_two_sided(Source::InequalityRow, i, p_.c_lower[i], p_.c_upper[i], row_norms_[i], i);
     for (int j = 0; j < n_; ++j)
       add_two_sided(Source::VariableBound, j, lower_bounds ? p_.x_lower[j] : -kInfinity,
                     upper_bounds ? p_.x_upper[j] : kInfinity, 1.0, m_in + j);
     first_inequality_ = static_cast<int>(sides_.size());
-    sides_.insert(sides_.end(), inequalities.begin(), inequalities.end());
+    sides_.insert(sides_.end(), inequalities_.begin(), inequalities_.end());
     side_of_key_.assign(static_cast<std::size_t>(2 * (m_in + n_)), -1);
     for (int s = first_inequality_; s < static_cast<int>(sides_.size()); ++s)
       side_of_key_[static_cast<std::size_t>(sides_[static_cast<std::size_t>(s)].key)] = s;
@@ -675,18 +684,20 @@ class DualActiveSet {
   int max_iterations_ = 0;
   int iterations_ = 0;
   bool have_iterate_ = false;  // x_ belongs to this solve (the workspace is reused)
-  std::vector<Side> sides_;
   int first_inequality_ = 0;
-  std::vector<int> side_of_key_, partner_;
-  std::vector<bool> is_active_;
-  std::vector<int> active_;  // side indices, equalities first
   // References into the solver's Workspace.
   Eigen::LLT<Eigen::MatrixXd>& llt_;
   Eigen::MatrixXd &J_, &R_;
-  Eigen::VectorXd &u_, &x0_, &x_, &d_, &z_, &r_, &Cx_, &residual_, &v_, &w_;
+  Eigen::VectorXd &u_, &x0_, &x_, &d_, &z_, &r_, &Cx_, &residual_, &v_, &w_, &row_norms_;
   ActiveSetKkt& kkt_;
   Eigen::MatrixXd& normals_;
   Eigen::VectorXd& normal_rhs_;
+  std::vector<Side>& sides_;  // equalities first, then the inequality sides
+  std::vector<Side>& inequalities_;  // scratch for build_sides()
+  std::vector<int>& side_of_key_;
+  std::vector<int>& partner_;
+  std::vector<bool>& is_active_;
+  std::vector<int>& active_;  // side indices, equalities first
 };
 
 }  // namespace
