@@ -6,6 +6,7 @@ target_link_libraries(wbtune_qp_test_support PUBLIC wbtune_qp alglib)
 wbtune_add_test(test_qp
   SOURCES test_qp_random.cpp test_qp_degenerate.cpp test_qp_failures.cpp test_qp_warm_start.cpp
           test_qp_io.cpp test_qp_recorded.cpp test_qp_direct_warm_start.cpp test_active_set_kkt.cpp
+          test_dense_cholesky.cpp
   DEPS wbtune_qp_test_support
   TIMEOUT 120)
 

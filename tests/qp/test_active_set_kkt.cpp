@@ -2,6 +2,7 @@
 // against the full KKT system solved independently (in long double for the badly conditioned
 // controller problem), and its rejection of dependent normals.
 #include "wbtune/qp/active_set_kkt.hpp"
+#include "wbtune/qp/dense_cholesky.hpp"
 #include "wbtune/qp/random_qp.hpp"
 
 #include <Eigen/LU>
@@ -64,15 +65,16 @@ TEST(ActiveSetKkt, MatchesTheFullKktSystem) {
     const Eigen::MatrixXd H = random_spd(rng, n, 1e4);
     const Eigen::VectorXd g = random_matrix(rng, n, 1), b = random_matrix(rng, q, 1);
     const Eigen::MatrixXd N = random_matrix(rng, n, q);
-    const Eigen::LLT<Eigen::MatrixXd> llt(H);
+    DenseCholesky cholesky;
+    ASSERT_TRUE(cholesky.compute(H));
     ActiveSetKkt kkt;
-    ASSERT_TRUE(kkt.solve(llt, H, g, N, b, 1e-10));
+    ASSERT_TRUE(kkt.solve(cholesky, H, g, N, b, 1e-10));
     const LongVector reference = kkt_reference(H, g, N, b);
     EXPECT_LT(relative_error(kkt.x(), reference.head(n)), 1e-11);
     EXPECT_LT(relative_error(kkt.u(), reference.tail(q)), 1e-11);
     // The same object reused for another size gives that size's answer.
     const Eigen::MatrixXd N2 = N.leftCols(q / 2);
-    ASSERT_TRUE(kkt.solve(llt, H, g, N2, b.head(q / 2), 1e-10));
+    ASSERT_TRUE(kkt.solve(cholesky, H, g, N2, b.head(q / 2), 1e-10));
     EXPECT_LT(relative_error(kkt.x(), kkt_reference(H, g, N2, b.head(q / 2)).head(n)), 1e-11);
   }
 }
@@ -81,9 +83,10 @@ TEST(ActiveSetKkt, WithoutConstraintsGivesTheUnconstrainedMinimiser) {
   std::mt19937_64 rng(4);
   const Eigen::MatrixXd H = random_spd(rng, 12, 1e3);
   const Eigen::VectorXd g = random_matrix(rng, 12, 1);
-  const Eigen::LLT<Eigen::MatrixXd> llt(H);
+  DenseCholesky cholesky;
+  ASSERT_TRUE(cholesky.compute(H));
   ActiveSetKkt kkt;
-  ASSERT_TRUE(kkt.solve(llt, H, g, Eigen::MatrixXd(12, 0), Eigen::VectorXd(0), 1e-10));
+  ASSERT_TRUE(kkt.solve(cholesky, H, g, Eigen::MatrixXd(12, 0), Eigen::VectorXd(0), 1e-10));
   EXPECT_EQ(kkt.u().size(), 0);
   EXPECT_LT((H * kkt.x() + g).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + g.cwiseAbs().maxCoeff()));
 }
@@ -93,16 +96,17 @@ TEST(ActiveSetKkt, DependentNormalsAreRejected) {
   const int n = 15;
   const Eigen::MatrixXd H = random_spd(rng, n, 1e3);
   const Eigen::VectorXd g = random_matrix(rng, n, 1);
-  const Eigen::LLT<Eigen::MatrixXd> llt(H);
+  DenseCholesky cholesky;
+  ASSERT_TRUE(cholesky.compute(H));
   Eigen::MatrixXd N = random_matrix(rng, n, 5);
   N.col(3) = 2.0 * N.col(0) - 0.5 * N.col(2);
   const Eigen::VectorXd b = random_matrix(rng, 5, 1);
   ActiveSetKkt kkt;
-  EXPECT_FALSE(kkt.solve(llt, H, g, N, b, 1e-10));
+  EXPECT_FALSE(kkt.solve(cholesky, H, g, N, b, 1e-10));
   N.col(3) += 1e-3 * random_matrix(rng, n, 1);  // now independent
-  EXPECT_TRUE(kkt.solve(llt, H, g, N, b, 1e-10));
+  EXPECT_TRUE(kkt.solve(cholesky, H, g, N, b, 1e-10));
   // More normals than variables cannot be independent.
-  EXPECT_FALSE(kkt.solve(llt, H, g, random_matrix(rng, n, n + 1), random_matrix(rng, n + 1, 1), 1e-10));
+  EXPECT_FALSE(kkt.solve(cholesky, H, g, random_matrix(rng, n, n + 1), random_matrix(rng, n + 1, 1), 1e-10));
 }
 
 // The controller-structured QP's H spans about ten decades (regularisation 1e-9); its
@@ -110,11 +114,11 @@ TEST(ActiveSetKkt, DependentNormalsAreRejected) {
 TEST(ActiveSetKkt, StaysAccurateOnTheControllersBadlyConditionedHessian) {
   std::mt19937_64 rng(6);
   const QpProblem p = make_controller_structured_qp(rng);
-  const Eigen::LLT<Eigen::MatrixXd> llt(p.H);
-  ASSERT_EQ(llt.info(), Eigen::Success);
+  DenseCholesky cholesky;
+  ASSERT_TRUE(cholesky.compute(p.H));
   const Eigen::MatrixXd N = p.A_eq.transpose();
   ActiveSetKkt kkt;
-  ASSERT_TRUE(kkt.solve(llt, p.H, p.g, N, p.b_eq, 1e-10));
+  ASSERT_TRUE(kkt.solve(cholesky, p.H, p.g, N, p.b_eq, 1e-10));
   const LongVector reference = kkt_reference(p.H, p.g, N, p.b_eq);
   EXPECT_LT(relative_error(kkt.x(), reference.head(p.variables())), 1e-9);
   EXPECT_LT(relative_error(kkt.u(), reference.tail(N.cols())), 1e-9);

@@ -17,17 +17,31 @@ void add_product_skipping_zeros(Eigen::Ref<Eigen::MatrixXd> out, const Eigen::Re
 }
 
 void add_weighted_outer_product_lower(Eigen::Ref<Eigen::MatrixXd> out, const Eigen::Ref<const Eigen::VectorXd>& v,
-                                      double weight, std::vector<Eigen::Index>& nonzeros) {
-  nonzeros.clear();
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    if (v[i] != 0.0) nonzeros.push_back(i);
-  const std::size_t count = nonzeros.size();
-  for (std::size_t b = 0; b < count; ++b) {
-    const Eigen::Index col = nonzeros[b];
-    const double scale = weight * v[col];
-    double* target = out.col(col).data();
-    for (std::size_t a = b; a < count; ++a) target[nonzeros[a]] += scale * v[nonzeros[a]];
+                                      double weight, std::vector<Eigen::Index>& runs) {
+  // The nonzeros of v as runs [begin, end) of consecutive entries (a Jacobian row is nonzero
+  // on whole kinematic chains, which are numbered consecutively), stored flat.
+  runs.clear();
+  const Eigen::Index n = v.size();
+  for (Eigen::Index i = 0; i < n;) {
+    if (v[i] == 0.0) {
+      ++i;
+      continue;
+    }
+    const Eigen::Index begin = i;
+    while (i < n && v[i] != 0.0) ++i;
+    runs.push_back(begin);
+    runs.push_back(i);
   }
+  const double* values = v.data();
+  for (std::size_t rb = 0; rb < runs.size(); rb += 2)
+    for (Eigen::Index col = runs[rb]; col < runs[rb + 1]; ++col) {
+      const double scale = weight * values[col];
+      double* target = out.col(col).data();
+      // Rows >= col: the rest of this run, then the later runs, each a contiguous loop.
+      for (Eigen::Index row = col; row < runs[rb + 1]; ++row) target[row] += scale * values[row];
+      for (std::size_t ra = rb + 2; ra < runs.size(); ra += 2)
+        for (Eigen::Index row = runs[ra]; row < runs[ra + 1]; ++row) target[row] += scale * values[row];
+    }
 }
 
 void mirror_lower_triangle(Eigen::Ref<Eigen::MatrixXd> m) {

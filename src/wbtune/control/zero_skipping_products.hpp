@@ -16,10 +16,11 @@ void add_product_skipping_zeros(Eigen::Ref<Eigen::MatrixXd> out, const Eigen::Re
                                 const Eigen::Ref<const Eigen::MatrixXd>& b);
 
 // The lower triangle (diagonal included) of  out += weight * v v', over the nonzero entries
-// of v only (k nonzeros cost k (k + 1) / 2 products); the strictly upper part of `out` is not
-// touched. `nonzeros` is scratch, kept by the caller so that repeated calls do not allocate.
+// of v only (k nonzeros cost k (k + 1) / 2 products, in contiguous runs); the strictly upper
+// part of `out` is not touched. `runs` is scratch, kept by the caller so that repeated calls
+// do not allocate.
 void add_weighted_outer_product_lower(Eigen::Ref<Eigen::MatrixXd> out, const Eigen::Ref<const Eigen::VectorXd>& v,
-                                      double weight, std::vector<Eigen::Index>& nonzeros);
+                                      double weight, std::vector<Eigen::Index>& runs);
 
 // Copies the lower triangle of a square matrix onto its upper one.
 void mirror_lower_triangle(Eigen::Ref<Eigen::MatrixXd> m);

@@ -14,17 +14,18 @@
 //   y = Q [R^-T b; -(Q'c)_2],   u = R^-1 ((Q'c)_1 + R^-T b),   x = L^-T y.
 // One step of iterative refinement with the same factors follows: the controller's H spans
 // about ten decades (regularisation weights 1e-7..1e-9), which costs digits in x otherwise.
-#include <Eigen/Cholesky>
+#include "wbtune/qp/dense_cholesky.hpp"
+
 #include <Eigen/QR>
 
 namespace wbtune::qp {
 
 class ActiveSetKkt {
  public:
-  // `llt` holds the Cholesky factorisation of H. Returns false, leaving x and u unspecified,
+  // `cholesky` holds the factorisation of H. Returns false, leaving x and u unspecified,
   // when the columns of N are numerically dependent: some column's part outside the span of
   // the previous ones (in the metric of H^-1) is at most `dependence_tolerance` times its size.
-  bool solve(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
+  bool solve(const DenseCholesky& cholesky, const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
              const Eigen::MatrixXd& N, const Eigen::VectorXd& b, double dependence_tolerance);
 
   const Eigen::VectorXd& x() const { return x_; }
@@ -32,7 +33,7 @@ class ActiveSetKkt {
 
  private:
   // x and u for gradient `gradient` and right-hand side `rhs` with the current factors.
-  void solve_factored(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::VectorXd& gradient,
+  void solve_factored(const DenseCholesky& cholesky, const Eigen::VectorXd& gradient,
                       const Eigen::VectorXd& rhs, Eigen::VectorXd& x, Eigen::VectorXd& u);
 
   // Workspace, kept between calls so that a solve of the same size allocates nothing.

@@ -39,8 +39,7 @@
 #include "wbtune/qp/active_set_solver.hpp"
 
 #include "wbtune/qp/active_set_kkt.hpp"
-
-#include <Eigen/Cholesky>
+#include "wbtune/qp/dense_cholesky.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -67,7 +66,7 @@ struct Side {
 // Matrices and lists kept between solves so that a solve of the same size allocates (almost)
 // nothing.
 struct Workspace {
-  Eigen::LLT<Eigen::MatrixXd> llt;
+  DenseCholesky cholesky;
   Eigen::MatrixXd J, R;
   Eigen::VectorXd u, x0, x, d, z, r, Cx, residual, v, w, row_norms;
   // Direct warm start: the candidate active set's normals and right-hand sides.
@@ -222,7 +221,7 @@ std::string validate(const QpProblem& p, const ActiveSetSettings& settings) {
 class DualActiveSet {
  public:
   DualActiveSet(const QpProblem& problem, const ActiveSetSettings& settings, Workspace& ws)
-      : p_(problem), tolerance_(settings.tolerance), n_(problem.variables()), llt_(ws.llt), J_(ws.J), R_(ws.R),
+      : p_(problem), tolerance_(settings.tolerance), n_(problem.variables()), cholesky_(ws.cholesky), J_(ws.J), R_(ws.R),
         u_(ws.u), x0_(ws.x0), x_(ws.x), d_(ws.d), z_(ws.z), r_(ws.r), Cx_(ws.Cx), residual_(ws.residual), v_(ws.v),
         w_(ws.w), row_norms_(ws.row_norms), kkt_(ws.kkt), normals_(ws.normals), normal_rhs_(ws.normal_rhs),
         sides_(ws.sides), inequalities_(ws.inequalities), side_of_key_(ws.side_of_key), partner_(ws.partner),
@@ -325,19 +324,19 @@ class DualActiveSet {
   }
 
   bool factorise(QpResult& result) {
-    llt_.compute(p_.H);
-    bool ok = llt_.info() == Eigen::Success;
+    bool ok = cholesky_.compute(p_.H);
     if (ok) {
       // A pivot at rounding level means H is singular (only semidefinite): the QP has no
       // unique solution and the dual method would divide by noise.
-      const Eigen::VectorXd pivots = llt_.matrixLLT().diagonal().cwiseAbs2();
       const double threshold = n_ * std::numeric_limits<double>::epsilon() * p_.H.diagonal().cwiseAbs().maxCoeff();
-      for (int i = 0; i < n_ && ok; ++i)
-        if (!(pivots[i] > threshold)) {
+      for (int i = 0; i < n_ && ok; ++i) {
+        const double pivot = cholesky_.matrixL()(i, i) * cholesky_.matrixL()(i, i);
+        if (!(pivot > threshold)) {
           ok = false;
           result.message = "H is not positive definite: Cholesky pivot " + std::to_string(i) + " is " +
-                           std::to_string(pivots[i]) + " (at or below rounding level)";
+                           std::to_string(pivot) + " (at or below rounding level)";
         }
+      }
     } else {
       result.message = "H is not positive definite: its Cholesky factorisation failed";
     }
@@ -349,10 +348,11 @@ class DualActiveSet {
   // The dual method's own factorisation, for an empty active set: J = L^-T (J J' = H^-1), R = 0.
   void prepare_dual_factorisation() {
     J_.setIdentity(n_, n_);
-    llt_.matrixU().solveInPlace(J_);
+    cholesky_.matrixL().triangularView<Eigen::Lower>().transpose().solveInPlace(J_);
     R_.setZero(n_, n_);
     u_.setZero(n_ + 1);
-    x0_ = -llt_.solve(p_.g);
+    x0_ = -p_.g;
+    cholesky_.solve_in_place(x0_);
     x_ = x0_;
     have_iterate_ = true;
     d_.resize(n_);
@@ -395,7 +395,7 @@ class DualActiveSet {
         }
         normal_rhs_[k] = side.rhs;
       }
-      accepted = kkt_.solve(llt_, p_.H, p_.g, normals_, normal_rhs_, kDependenceTolerance);
+      accepted = kkt_.solve(cholesky_, p_.H, p_.g, normals_, normal_rhs_, kDependenceTolerance);
     }
     if (accepted) {
       for (int k = first_inequality_; k < q0 && accepted; ++k) accepted = kkt_.u()[k] >= 0.0;
@@ -514,7 +514,8 @@ class DualActiveSet {
     // Residuals of  H x + g = N u  and  N' x = b_A.
     residual_ = p_.H * x_ + p_.g;
     for (int i = 0; i < q0; ++i) add_normal(sides_[static_cast<std::size_t>(active_[static_cast<std::size_t>(i)])], -u_[i], residual_);
-    const Eigen::VectorXd dx0 = -llt_.solve(residual_);
+    Eigen::VectorXd dx0 = -residual_;
+    cholesky_.solve_in_place(dx0);
     equality_constrained_step(dx0, false);
   }
 
@@ -686,7 +687,7 @@ class DualActiveSet {
   bool have_iterate_ = false;  // x_ belongs to this solve (the workspace is reused)
   int first_inequality_ = 0;
   // References into the solver's Workspace.
-  Eigen::LLT<Eigen::MatrixXd>& llt_;
+  DenseCholesky& cholesky_;
   Eigen::MatrixXd &J_, &R_;
   Eigen::VectorXd &u_, &x0_, &x_, &d_, &z_, &r_, &Cx_, &residual_, &v_, &w_, &row_norms_;
   ActiveSetKkt& kkt_;
