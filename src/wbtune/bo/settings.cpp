@@ -3,7 +3,9 @@
 #include "wbtune/common/error.hpp"
 
 #include <cmath>
+#include <limits>
 #include <set>
+#include <type_traits>
 #include <sstream>
 
 namespace wbtune::bo {
@@ -139,6 +141,12 @@ class Reader {
   void read(const char* key, T& out) {
     known_.insert(key);
     if (!j_.contains(key)) return;
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      check_whole<T>(j_.at(key), key);
+    } else if constexpr (std::is_same_v<T, std::vector<int>>) {
+      if (j_.at(key).is_array())
+        for (const nlohmann::json& item : j_.at(key)) check_whole<int>(item, key);
+    }
     try {
       out = j_.at(key).get<T>();
     } catch (const nlohmann::json::exception& e) {
@@ -152,6 +160,18 @@ class Reader {
     if (!j_.contains(key)) return;
     read(key, name);
     out = from_string(name);
+  }
+  // get<int>() of 1e300 would cast out of range (undefined), of 4.5 truncate: both are errors.
+  template <class T>
+  void check_whole(const nlohmann::json& v, const char* key) const {
+    if (!v.is_number()) return;  // get<T>() reports the wrong type
+    const double value = v.get<double>();
+    const bool whole = v.is_number_integer() || value == std::floor(value);
+    if (!whole || value < static_cast<double>(std::numeric_limits<T>::lowest()) ||
+        value >= static_cast<double>(std::numeric_limits<T>::max()) + 1.0)
+      throw Error("bo settings: " + context_ + "." + key + " must be a whole number from " +
+                  std::to_string(std::numeric_limits<T>::lowest()) + " to " + std::to_string(std::numeric_limits<T>::max()) +
+                  ", got " + v.dump());
   }
   const nlohmann::json* section(const char* key) {
     known_.insert(key);

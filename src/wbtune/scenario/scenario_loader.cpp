@@ -1,8 +1,10 @@
 #include "wbtune/scenario/scenario_loader.hpp"
 
 #include "wbtune/bo/settings.hpp"
+#include "wbtune/cost/number_text.hpp"
 #include "wbtune/scenario/yaml_reader.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -17,29 +19,41 @@ std::string resolve_file(const YamlMap& map, const std::string& key, const fs::p
   fs::path path(value);
   if (path.is_relative()) path = base / path;
   path = path.lexically_normal();
-  if (!fs::is_regular_file(path)) map.fail(key, "file '" + value + "' not found (looked for " + path.string() + ")");
+  std::error_code ec;  // a name too long or a loop of links is "not found" too, never an exception
+  if (!fs::is_regular_file(path, ec)) map.fail(key, "file '" + value + "' not found (looked for " + path.string() + ")");
   return path.string();
 }
 
-nlohmann::json to_json(const YAML::Node& node) {
+// The `bo` section as JSON for bo::settings_from_json. Anchors and aliases can make a small
+// file describe a huge tree, or an endless one (an alias to an enclosing node): the conversion
+// stops after kMaxBoNodes nodes or kMaxBoDepth levels (the settings have 2).
+constexpr int kMaxBoNodes = 10000;
+constexpr int kMaxBoDepth = 16;
+
+nlohmann::json to_json(const YamlMap& map, const YAML::Node& node, int& budget, int depth = 0) {
+  if (--budget < 0) map.fail("bo", "is too large (more than " + std::to_string(kMaxBoNodes) + " entries; aliases repeat theirs)");
+  if (depth > kMaxBoDepth)
+    map.fail("bo", "is nested more than " + std::to_string(kMaxBoDepth) + " levels deep (an alias to an enclosing entry?)");
   if (node.IsMap()) {
     nlohmann::json out = nlohmann::json::object();
-    for (const auto& item : node) out[item.first.as<std::string>()] = to_json(item.second);
+    for (const auto& item : node) out[map.key_text(item.first)] = to_json(map, item.second, budget, depth + 1);
     return out;
   }
   if (node.IsSequence()) {
     nlohmann::json out = nlohmann::json::array();
-    for (const auto& item : node) out.push_back(to_json(item));
+    for (const auto& item : node) out.push_back(to_json(map, item, budget, depth + 1));
     return out;
   }
-  if (node.IsNull()) return nullptr;
+  if (!node.IsScalar()) return nullptr;
   const std::string text = node.Scalar();
   if (node.Tag() == "!") return text;  // quoted: keep as text
   try {
     std::size_t used = 0;
     const double value = std::stod(text, &used);
-    if (used == text.size()) {
-      if (text.find_first_of(".eE") == std::string::npos) return static_cast<long long>(value);
+    // Only finite numbers are numbers ("nan", "inf" stay text for settings_from_json to reject);
+    // whole numbers without a point or exponent become integers when they fit exactly.
+    if (used == text.size() && std::isfinite(value)) {
+      if (text.find_first_of(".eE") == std::string::npos && std::abs(value) < 9.0e15) return static_cast<long long>(value);
       return value;
     }
   } catch (const std::exception&) {
@@ -161,7 +175,8 @@ OptimisationSpec read_optimisation(const YamlMap& map) {
   spec.seed = static_cast<std::uint64_t>(seed);
   // Checked now by bo::settings_from_json (unknown settings, bad values), used by the optimiser.
   if (map.has("bo")) {
-    spec.bo_overrides = to_json(map.map("bo").node());
+    int budget = kMaxBoNodes;
+    spec.bo_overrides = to_json(map, map.map("bo").node(), budget);
     try {
       bo::settings_from_json(spec.bo_overrides, bo::preset_settings(spec.preset));
     } catch (const Error& e) {
@@ -183,11 +198,12 @@ const TaskSpec& Scenario::task(const std::string& task_name) const {
   throw Error(file + ": no task named '" + task_name + "' (tasks: " + names + ")");
 }
 
-Scenario load_scenario(const std::string& path) {
-  const YamlMap root = YamlMap::load_file(path);
-  const fs::path base = fs::absolute(fs::path(path)).parent_path();
+namespace {
+
+// Everything below the top-level mapping; `base` is where relative model paths start.
+Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::path& base) {
   Scenario s;
-  s.file = fs::absolute(fs::path(path)).lexically_normal().string();
+  s.file = file;
   s.name = root.text("name");
   s.description = root.text_or("description", "");
 
@@ -296,12 +312,30 @@ Scenario load_scenario(const std::string& path) {
     }
     if (report->has("surrogate_dims")) {
       const Eigen::VectorXd dims = report->vector("surrogate_dims", 2);
+      for (Eigen::Index i = 0; i < 2; ++i)
+        if (dims(i) != std::floor(dims(i)) || dims(i) < 0 || dims(i) > 1000)
+          report->fail("surrogate_dims", "expected two omega indices (whole numbers >= 0), got " + cost::number_text(dims(i)));
+      if (dims(0) == dims(1)) report->fail("surrogate_dims", "the two omega indices must differ");
       s.report.surrogate_dims = {static_cast<int>(dims(0)), static_cast<int>(dims(1))};
     }
     report->reject_unknown_keys();
   }
   root.reject_unknown_keys();
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  const YamlMap root = YamlMap::load_file(path);
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(fs::path(path), ec);
+  if (ec) throw Error(path + ": cannot resolve the path (" + ec.message() + ")");
+  return read_scenario(root, absolute.lexically_normal().string(), absolute.parent_path());
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& display_name, const std::string& base_dir) {
+  return read_scenario(YamlMap::parse(text, display_name), display_name, fs::path(base_dir));
 }
 
 }  // namespace wbtune::scenario

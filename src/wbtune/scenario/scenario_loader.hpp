@@ -9,5 +9,8 @@
 namespace wbtune::scenario {
 
 Scenario load_scenario(const std::string& path);
+// The same from text in memory (e.g. the fuzzer, tests/fuzz): `display_name` stands for the
+// file in messages and in Scenario::file; relative model paths resolve against `base_dir`.
+Scenario parse_scenario(const std::string& text, const std::string& display_name, const std::string& base_dir);
 
 }  // namespace wbtune::scenario

@@ -117,7 +117,13 @@ trajectory::WaypointTrajectory make_trajectory(const TrajectorySpec& spec, const
 TrialRunner::TrialRunner(Scenario scenario)
     : scenario_(std::move(scenario)),
       robot_(in_scenario(scenario_, "robot.model", [&] { return model::RobotModel::load(scenario_.robot_model); })),
-      default_trajectory_(make_optimisable(scenario_)) {}
+      default_trajectory_(make_optimisable(scenario_)) {
+  const int dimension = static_cast<int>(default_trajectory_.omega().size());
+  for (int d : scenario_.report.surrogate_dims)
+    if (d >= dimension)
+      throw Error(scenario_.file + ": report.surrogate_dims: omega index " + std::to_string(d) + " does not exist (omega has " +
+                  std::to_string(dimension) + " variables, indices 0 to " + std::to_string(dimension - 1) + ")");
+}
 
 Eigen::VectorXd TrialRunner::grid_steps() const {
   return default_trajectory_.grid_resolution(scenario_.optimisation.grid);

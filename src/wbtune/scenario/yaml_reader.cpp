@@ -1,6 +1,8 @@
 #include "wbtune/scenario/yaml_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace wbtune::scenario {
@@ -23,17 +25,28 @@ std::string joined(const std::vector<std::string>& items) {
 }  // namespace
 
 YamlMap YamlMap::load_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, expected a scenario YAML file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error(path + ": cannot read the file");
+  return parse(text.str(), path);
+}
+
+YamlMap YamlMap::parse(const std::string& text, const std::string& display_name) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw Error(path + ": cannot open the file");
-  } catch (const YAML::ParserException& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                ": malformed YAML: " + e.msg);
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    const std::string at =
+        e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+    throw Error(display_name + at + ": malformed YAML: " + e.msg);
   }
-  if (!root.IsMap()) throw Error(path + ": expected a mapping of keys at the top level, got " + describe(root));
-  return YamlMap(root, path, "");
+  if (!root.IsMap())
+    throw Error(display_name + ": expected a mapping of keys at the top level, got " + describe(root));
+  return YamlMap(root, display_name, "");
 }
 
 YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
@@ -216,16 +229,27 @@ std::vector<std::pair<std::string, double>> YamlMap::named_numbers(const std::st
   if (!value.IsMap()) fail(key, "expected a mapping of names to numbers, got " + describe(value));
   std::vector<std::pair<std::string, double>> out;
   for (const auto& item : value) {
-    const std::string name = item.first.as<std::string>();
+    const std::string name = key_text(item.first);
     out.emplace_back(name, to_number(item.second, key + "." + name));
   }
   return out;
 }
 
+std::string YamlMap::key_text(const YAML::Node& key) const {
+  if (!key.IsScalar()) {
+    std::ostringstream out;
+    out << file_;
+    if (key.Mark().line >= 0) out << ":" << key.Mark().line + 1;
+    out << ": " << (path_.empty() ? "" : path_ + ": ") << "a key must be a name, got " << describe(key);
+    throw Error(out.str());
+  }
+  return key.Scalar();
+}
+
 void YamlMap::reject_unknown_keys() const {
   std::vector<std::string> known(used_->begin(), used_->end());
   for (const auto& item : node_) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = key_text(item.first);
     if (!used_->count(key)) fail(key, "unknown key '" + key + "' (expected one of: " + joined(known) + ")");
   }
 }

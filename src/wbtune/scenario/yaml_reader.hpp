@@ -20,6 +20,8 @@ class YamlMap {
  public:
   // Parses a whole file whose top level must be a mapping.
   static YamlMap load_file(const std::string& path);
+  // The same from text in memory; `display_name` stands for the file in every message.
+  static YamlMap parse(const std::string& text, const std::string& display_name);
   // `node` must be a mapping (checked); `path` is its dotted name for messages, e.g. "tasks[2]".
   YamlMap(YAML::Node node, std::string file, std::string path);
 
@@ -52,6 +54,8 @@ class YamlMap {
 
   // Throws for every key that was present but never read (typos, unsupported options).
   void reject_unknown_keys() const;
+  // A mapping key as text; a key that is a list or a mapping (`[a]: 1`) is an error.
+  std::string key_text(const YAML::Node& key) const;
 
   // "FILE:LINE: PATH.key: " prefix for a message about `key` (or the map itself when empty).
   std::string where(const std::string& key = {}) const;
