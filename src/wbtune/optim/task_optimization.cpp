@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -32,10 +34,11 @@ void prepare_dir(const std::string& dir) {
   if (dir.empty()) throw Error("no output directory given (--out DIR)");
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw Error(dir + ": cannot create the output directory (" + ec.message() + ")");
+  if (ec || !fs::is_directory(dir, ec))
+    throw Error("--out " + dir + ": cannot create the output directory (" + (ec ? ec.message() : "not a directory") + ")");
   const fs::path probe = fs::path(dir) / ".wbtune-write-test";
   std::ofstream test(probe);
-  if (!test) throw Error(dir + ": the output directory is not writable");
+  if (!test) throw Error("--out " + dir + ": the output directory is not writable");
   test.close();
   fs::remove(probe, ec);
 }
@@ -99,6 +102,11 @@ nlohmann::json trial_json(const ScoredTrial& t, const std::vector<std::string>& 
   return j;
 }
 
+// A number of a trials.jsonl line; JSON has no NaN or infinity, so those were written as null.
+double number_or_nan(const nlohmann::json& j) {
+  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
+
 // A finished trial read back from its trials.jsonl line (for --resume).
 ScoredTrial trial_from_json(const nlohmann::json& j) {
   ScoredTrial t;
@@ -106,16 +114,16 @@ ScoredTrial trial_from_json(const nlohmann::json& j) {
   const std::vector<double> omega = j.at("omega").get<std::vector<double>>();
   t.outcome.omega = Eigen::Map<const Eigen::VectorXd>(omega.data(), static_cast<Eigen::Index>(omega.size()));
   const nlohmann::json& c = j.at("cost");
-  t.cost.tracking = c.at("tracking").get<double>();
-  t.cost.goal = c.at("goal").get<double>();
-  t.cost.energy = c.at("energy").get<double>();
-  t.cost.total = c.at("j_T").get<double>();
-  t.cost.normalised = c.at("j_T_normalised").get<double>();
-  t.objective = c.at("objective").get<double>();
-  t.cost.scalings.first_trial_max_energy = j.at("cost_scalings").at("first_trial_max_energy").get<double>();
-  t.cost.scalings.first_trial_total = j.at("cost_scalings").at("first_trial_total").get<double>();
+  t.cost.tracking = number_or_nan(c.at("tracking"));
+  t.cost.goal = number_or_nan(c.at("goal"));
+  t.cost.energy = number_or_nan(c.at("energy"));
+  t.cost.total = number_or_nan(c.at("j_T"));
+  t.cost.normalised = number_or_nan(c.at("j_T_normalised"));
+  t.objective = number_or_nan(c.at("objective"));
+  t.cost.scalings.first_trial_max_energy = number_or_nan(j.at("cost_scalings").at("first_trial_max_energy"));
+  t.cost.scalings.first_trial_total = number_or_nan(j.at("cost_scalings").at("first_trial_total"));
   t.outcome.success = j.at("success").get<bool>();
-  t.outcome.goal_error = j.at("goal_error_m").get<double>();
+  t.outcome.goal_error = number_or_nan(j.at("goal_error_m"));
   t.outcome.fell = j.at("fell").get<bool>();
   t.outcome.failure = j.at("failure").is_null() ? "" : j.at("failure").get<std::string>();
   t.outcome.degraded_steps = j.at("degraded_control_steps").get<int>();
@@ -188,12 +196,18 @@ void print_progress(std::ostream* out, const ScoredTrial& t, const std::vector<s
   *out << line.str() << std::endl;
 }
 
-// Scores a trial; failed rollouts (fall, instability) get at least the scenario's failure cost.
+// Scores a trial; failed rollouts (fall, instability) get at least the scenario's failure cost,
+// and the optimiser never sees a non-finite cost.
 ScoredTrial score(int index, scenario::TrialOutcome outcome, cost::CostNormaliser& normaliser, double failure_cost) {
   ScoredTrial t;
   t.index = index;
   t.cost = normaliser.score(outcome.sums);
   t.objective = t.cost.normalised;
+  if (!std::isfinite(t.objective)) {
+    t.objective = failure_cost;
+    outcome.success = false;
+    if (outcome.failure.empty()) outcome.failure = "non_finite_cost: the trial's cost is not a finite number";
+  }
   if (!outcome.failure.empty()) t.objective = std::max(t.objective, failure_cost);
   t.outcome = std::move(outcome);
   return t;
@@ -295,9 +309,11 @@ nlohmann::json base_summary(const scenario::TrialRunner& runner) {
 }
 
 ScoredTrial run_logged(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index, const std::string& dir,
-                       cost::CostNormaliser& normaliser) {
+                       cost::CostNormaliser& normaliser, const TaskOptimizationOptions* options = nullptr) {
   const std::string stem = trial_stem(dir, index);
-  scenario::TrialOutcome outcome = runner.run(omega, {stem + ".csv", stem + "_qpos.csv"});
+  const scenario::FaultInjection fault =
+      options && options->inject_fault ? options->inject_fault(index) : scenario::FaultInjection{};
+  scenario::TrialOutcome outcome = runner.run(omega, {stem + ".csv", stem + "_qpos.csv"}, fault);
   return score(index, std::move(outcome), normaliser, runner.scenario().termination.failure_cost);
 }
 
@@ -306,6 +322,11 @@ ScoredTrial run_logged(const scenario::TrialRunner& runner, const Eigen::VectorX
 nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
   const auto wall_start = Clock::now();
   const scenario::Scenario& s = runner.scenario();
+  if (options.resume) {
+    std::error_code ec;
+    if (!fs::is_directory(options.out_dir, ec))
+      throw Error("--resume: " + options.out_dir + " is not a directory of a run (nothing to resume)");
+  }
   prepare_dir(options.out_dir);
   const std::vector<std::string> names = runner.variable_names();
 
@@ -376,7 +397,7 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
     normaliser.restore(nominal->cost.scalings);
     keep(std::move(*nominal));
   } else {
-    record(run_logged(runner, runner.default_omega(), 0, options.out_dir, normaliser));
+    record(run_logged(runner, runner.default_omega(), 0, options.out_dir, normaliser, &options));
   }
   std::optional<int> trials_to_success;
   std::string stop_reason;
@@ -402,7 +423,7 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
         if (logged->outcome.success && !trials_to_success) trials_to_success = i;
         keep(std::move(*logged));
       } else {
-        ScoredTrial t = run_logged(runner, omega, i, options.out_dir, normaliser);
+        ScoredTrial t = run_logged(runner, omega, i, options.out_dir, normaliser, &options);
         t.bo_update_s = update_s;
         t.confidence = confidence;
         optimizer->observe(omega, t.objective);
@@ -428,7 +449,7 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
       if (std::optional<ScoredTrial> logged = trial(best, index)) {
         keep(std::move(*logged));
       } else {
-        ScoredTrial replay = run_logged(runner, best, index, options.out_dir, normaliser);
+        ScoredTrial replay = run_logged(runner, best, index, options.out_dir, normaliser, &options);
         replay.replay = true;
         record(std::move(replay));
       }

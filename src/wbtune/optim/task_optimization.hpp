@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -30,6 +31,8 @@ struct TaskOptimizationOptions {
   // half-written last line is dropped), fed to the optimiser again, checked against what it
   // suggests now, and the run goes on as if it had never stopped.
   bool resume = false;
+  // Test seam (scenario/fault_injection.hpp): the fault forced into trial i, none when unset.
+  std::function<scenario::FaultInjection(int trial)> inject_fault;
 };
 
 // Asks a running optimize_task to stop after the trial under way (e.g. from a SIGINT handler:

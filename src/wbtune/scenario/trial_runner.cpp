@@ -96,6 +96,15 @@ std::vector<std::string> qpos_names(const mjModel* m) {
   return names;
 }
 
+// MuJoCo's own words for the warnings raised since the trial's reset (the simulator only
+// gives their numbers).
+std::string mujoco_warnings(const mjData* d) {
+  std::string text;
+  for (int i = 0; i < mjNWARNING; ++i)
+    if (d->warning[i].number > 0) text += std::string(" [") + mju_warningText(i, d->warning[i].lastinfo) + "]";
+  return text;
+}
+
 std::ofstream open_log(const std::string& path) {
   std::ofstream out(path);
   if (!out) throw Error(path + ": cannot write the trial log");
@@ -142,7 +151,7 @@ std::vector<std::string> TrialRunner::variable_units() const {
   return units;
 }
 
-TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles& logs) const {
+TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles& logs, const FaultInjection& fault) const {
   const auto wall_start = std::chrono::steady_clock::now();
   const Scenario& s = scenario_;
   TrialOutcome outcome;
@@ -181,6 +190,7 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
   });
   const double t0 = sim.time();
   const control::RobotState initial = sim.robot_state();
+  FaultInjector injector(fault, robot_, sim, controller);
 
   model::RobotData data(robot_);
   model::set_state(robot_, data, initial.qpos, initial.qvel);
@@ -329,14 +339,20 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
         p.placed = true;
       }
     log_qpos(t);
+    injector.before_control(t);
   };
 
   bool reached = false;
+  std::string first_degraded;  // when and why the controller first left its full QP
   const auto after_step = [&](const simulation::StepReport& report) {
-    if (!report.control) return false;
+    // A step that failed before its physics (non-finite state, controller exception) sent no
+    // new command: its `control` is still the previous step's, already scored.
+    if (!report.control || (report.status != simulation::StepStatus::Ok && report.physics_steps == 0)) return false;
     const control::ControlOutput& c = *report.control;
     const double t = c.time - t0;
-    if (c.mode != control::ControlMode::Optimal) ++outcome.degraded_steps;
+    if (c.mode != control::ControlMode::Optimal) {
+      if (outcome.degraded_steps++ == 0) first_degraded = "first at t = " + std::to_string(t) + " s: " + c.message;
+    }
     const std::vector<int>& axes = scored->task->axes();
     const Eigen::Vector3d actual = scored->task->position();
     const Eigen::Vector3d reference = scored->task->reference_position();
@@ -359,11 +375,18 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
   };
 
   const simulation::StepReport& last = sim.run(s.termination.time_limit, before_control, after_step);
+  outcome.sums = accumulator.sums();
   if (last.status != simulation::StepStatus::Ok) {
     outcome.failure = simulation::to_string(last.status) + (last.message.empty() ? "" : ": " + last.message);
     outcome.fell = last.status == simulation::StepStatus::Fallen;
+    if (last.status == simulation::StepStatus::MujocoWarning) outcome.failure += mujoco_warnings(sim.scene_data());
+  } else if (outcome.degraded_steps > 0) {
+    // The softened QP (or the safe fallback) broke a hard constraint of the task — a joint
+    // limit, a contact — to keep going: the execution goes on to be scored, but it cannot
+    // count as a success. Measured: the shipped scenarios' successful trials never need it.
+    outcome.failure = "qp_failure: the controller could not solve its full QP at " + std::to_string(outcome.degraded_steps) +
+                      " of " + std::to_string(outcome.sums.steps) + " control steps, " + first_degraded;
   }
-  outcome.sums = accumulator.sums();
   outcome.success = reached && outcome.failure.empty();
   outcome.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return outcome;

@@ -5,6 +5,7 @@
 // same scene keyframe, so the same omega always gives the same trial.
 #include "wbtune/cost/cost_accumulator.hpp"
 #include "wbtune/model/robot_model.hpp"
+#include "wbtune/scenario/fault_injection.hpp"
 #include "wbtune/scenario/scenario.hpp"
 #include "wbtune/trajectory/optimisable_trajectory.hpp"
 
@@ -18,10 +19,13 @@ namespace wbtune::scenario {
 struct TrialOutcome {
   Eigen::VectorXd omega;
   cost::CostSums sums;        // raw component sums (energy unscaled)
-  bool success = false;       // goal reached within tolerance, nothing failed
+  bool success = false;       // goal reached within tolerance, nothing failed, every QP solved
   double goal_error = 0.0;    // m: distance of the task point to the goal at the end
   bool fell = false;
-  std::string failure;        // empty, or why the trial ended abnormally
+  // Empty, or why the trial failed: the simulator's status when it ended the trial (fall,
+  // MuJoCo warning, non-finite state, controller exception), else "qp_failure" when the
+  // controller had to leave its full QP (e.g. infeasible) at some step.
+  std::string failure;
   double sim_time = 0.0;      // s simulated
   double wall_time = 0.0;     // s of wall clock for the rollout
   int degraded_steps = 0;     // control steps that used a controller fallback
@@ -48,8 +52,8 @@ class TrialRunner {
   std::vector<std::string> variable_units() const;
 
   // Throws Error for an omega of the wrong size, outside the bounds or with unordered times;
-  // a failing simulation is an outcome, not an exception.
-  TrialOutcome run(const Eigen::VectorXd& omega, const TrialLogFiles& logs = {}) const;
+  // a failing simulation is an outcome, not an exception. `fault` is the tests' seam.
+  TrialOutcome run(const Eigen::VectorXd& omega, const TrialLogFiles& logs = {}, const FaultInjection& fault = {}) const;
 
  private:
   Scenario scenario_;
