@@ -1,5 +1,6 @@
 // `wbtune optimize SCENARIO --out DIR`: the paper's Algorithm 1 on a scenario, then the report.
 #include "wbtune/cli/command_registry.hpp"
+#include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/report/write_report.hpp"
@@ -36,8 +37,9 @@ const wbtune::cli::RegisterCommand optimize_command{{
       app.add_option("--optimizer", args.optimizer, "Optimiser: bo or random (overrides the scenario)")
           ->check(CLI::IsMember({"bo", "random"}));
       app.add_option("--max-trials", args.max_trials, "Maximum optimisation trials after the nominal one")
-          ->check(CLI::PositiveNumber);
-      app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")->check(CLI::NonNegativeNumber);
+          ->check(wbtune::cli::whole_number(1, 100000));
+      app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")
+          ->check(wbtune::cli::whole_number(0, std::numeric_limits<long long>::max()));
       app.add_flag("--no-report", args.no_report, "Do not write the figures and report.html");
       app.add_flag("--resume", args.resume,
                    "Continue the interrupted run in --out from its trials.jsonl (same scenario, optimizer, preset, seed)");

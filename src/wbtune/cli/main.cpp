@@ -34,6 +34,15 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // CLI11 only says "A subcommand is required" for `wbtune frobnicate`: name the word instead.
+    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
+      std::string commands;
+      const CLI::App& top = app;
+      for (const CLI::App* sub : top.get_subcommands([](const CLI::App*) { return true; }))
+        commands += (commands.empty() ? "" : ", ") + sub->get_name();
+      std::cerr << "wbtune: unknown command '" << argv[1] << "' (commands: " << commands << ")\n";
+      return e.get_exit_code();
+    }
     return app.exit(e);
   } catch (const wbtune::Error& e) {
     std::cerr << "wbtune: error: " << e.what() << "\n";
