@@ -3,6 +3,8 @@
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/optim/cmaes.hpp"
+#include "wbtune/optim/nlopt_optimizer.hpp"
 
 #include <cmath>
 #include <limits>
@@ -67,14 +69,38 @@ class RandomSearch final : public Optimizer {
   double best_cost_ = std::numeric_limits<double>::infinity();
 };
 
+// The caller's nominal point, when it gave one.
+std::optional<Eigen::VectorXd> optional_point(const Eigen::VectorXd& point) {
+  if (point.size() == 0) return std::nullopt;
+  return point;
+}
+
 }  // namespace
+
+const std::vector<std::string>& optimizer_kinds() {
+  static const std::vector<std::string> kinds{"bo",    "bo-paper", "bo-default", "cmaes", "random",
+                                              "bobyqa", "sbplx",   "neldermead", "crs2",  "direct-l"};
+  return kinds;
+}
 
 std::unique_ptr<Optimizer> make_optimizer(const OptimizerRequest& r) {
   if (r.kind == "random") return std::make_unique<RandomSearch>(r);
-  if (r.kind != "bo") throw Error("unknown optimizer '" + r.kind + "' (expected bo or random)");
+  if (r.kind == "cmaes") return std::make_unique<CmaEs>(r.lower, r.upper, optional_point(r.default_point), r.seed);
+  if (const std::optional<NloptAlgorithm> algorithm = nlopt_algorithm_from_name(r.kind))
+    return std::make_unique<NloptOptimizer>(*algorithm, r.lower, r.upper, optional_point(r.default_point), r.seed);
+  std::string preset;
+  if (r.kind == "bo") {
+    preset = r.preset;
+  } else if (r.kind == "bo-paper" || r.kind == "bo-default") {
+    preset = r.kind.substr(3);
+  } else {
+    std::string expected;
+    for (const std::string& kind : optimizer_kinds()) expected += (expected.empty() ? "" : ", ") + kind;
+    throw Error("unknown optimizer '" + r.kind + "' (expected one of " + expected + ")");
+  }
   nlohmann::json j = r.bo_overrides.is_null() ? nlohmann::json::object() : r.bo_overrides;
-  bo::Settings settings = bo::settings_from_json(j, bo::preset_settings(r.preset));
-  settings.preset = r.preset;
+  bo::Settings settings = bo::settings_from_json(j, bo::preset_settings(preset));
+  settings.preset = preset;
   settings.seed = r.seed;
   if (settings.search == bo::AcquisitionSearch::grid && settings.grid_steps.empty() && r.grid_steps.size()) {
     // The paper's grid: a resolution per variable kind (3 cm, t_n / n_g), both bounds included.

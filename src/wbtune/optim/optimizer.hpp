@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace wbtune::optim {
 
@@ -32,14 +33,22 @@ class Optimizer {
 };
 
 struct OptimizerRequest {
-  std::string kind = "bo";        // bo | random
-  std::string preset = "paper";   // for bo: paper | default
+  std::string kind = "bo";        // one of optimizer_kinds()
+  std::string preset = "paper";   // for kind bo: paper | default (bo-paper / bo-default fix it)
   nlohmann::json bo_overrides = nlohmann::json::object();
   Eigen::VectorXd lower, upper;   // bounds, real units
   Eigen::VectorXd grid_steps;     // per-variable grid resolution (paper preset's grid)
   Eigen::VectorXd default_point;  // the nominal omega, already observed by the caller
   std::uint64_t seed = 1;
 };
+
+// Every kind make_optimizer accepts:
+//   bo, bo-paper, bo-default  Bayesian optimisation (bo/) with the request's preset, or a fixed one
+//   cmaes                     (mu/mu_w, lambda)-CMA-ES (cmaes.hpp), mean started at default_point
+//   random                    uniform random search within the bounds
+//   bobyqa, sbplx, neldermead, crs2, direct-l   NLopt's derivative-free algorithms (nlopt_optimizer.hpp)
+// Every one uses `seed` for all its randomness, so a run is reproducible.
+const std::vector<std::string>& optimizer_kinds();
 
 // Throws wbtune::Error for an unknown kind or preset.
 std::unique_ptr<Optimizer> make_optimizer(const OptimizerRequest& request);

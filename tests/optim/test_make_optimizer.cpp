@@ -1,0 +1,66 @@
+// make_optimizer builds every kind it lists, each keeps to the bounds and improves on a simple
+// cost within a small budget, and an unknown kind is an error that lists the valid ones.
+#include "../common/expect_error.hpp"
+#include "wbtune/optim/optimizer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace wbtune::optim {
+namespace {
+
+OptimizerRequest request(const std::string& kind) {
+  OptimizerRequest r;
+  r.kind = kind;
+  r.preset = "default";
+  r.lower = Eigen::Vector2d(0.0, 0.25);
+  r.upper = Eigen::Vector2d(0.25, 2.4);
+  r.grid_steps = Eigen::Vector2d(0.03, 0.125);
+  r.default_point = Eigen::Vector2d(0.125, 1.25);
+  r.seed = 3;
+  return r;
+}
+
+// A smooth bowl with its minimum 0 at (0.2, 0.6), inside the box.
+double bowl(const Eigen::VectorXd& x) { return std::pow((x(0) - 0.2) / 0.25, 2) + std::pow((x(1) - 0.6) / 2.15, 2); }
+
+TEST(MakeOptimizer, EveryListedKindRunsWithinTheBoundsAndImprovesOnTheNominal) {
+  for (const std::string& kind : optimizer_kinds()) {
+    const OptimizerRequest r = request(kind);
+    std::unique_ptr<Optimizer> optimizer = make_optimizer(r);
+    const double nominal = bowl(r.default_point);
+    optimizer->observe(r.default_point, nominal);
+    double best = nominal;
+    for (int i = 0; i < 40 && optimizer->stop_reason().empty(); ++i) {
+      const Eigen::VectorXd x = optimizer->suggest();
+      ASSERT_TRUE((x.array() >= r.lower.array()).all() && (x.array() <= r.upper.array()).all()) << kind;
+      const double y = bowl(x);
+      optimizer->observe(x, y);
+      best = std::min(best, y);
+    }
+    EXPECT_LT(best, 0.5 * nominal) << kind;
+    // Every recommendation lies in the box; all but the paper's (the LCB argmin, which need not
+    // be a sampled point) is the best point seen.
+    const Eigen::VectorXd recommended = optimizer->recommendation();
+    EXPECT_TRUE((recommended.array() >= r.lower.array()).all() && (recommended.array() <= r.upper.array()).all()) << kind;
+    if (kind != "bo-paper") {
+      EXPECT_LE(bowl(recommended), nominal) << kind;
+    }
+  }
+}
+
+TEST(MakeOptimizer, NamesSayWhichOptimiserAndPreset) {
+  EXPECT_EQ(make_optimizer(request("bo"))->name(), "bo-default");
+  EXPECT_EQ(make_optimizer(request("bo-paper"))->name(), "bo-paper");
+  EXPECT_EQ(make_optimizer(request("bo-default"))->name(), "bo-default");
+  for (const char* kind : {"cmaes", "random", "bobyqa", "sbplx", "neldermead", "crs2", "direct-l"})
+    EXPECT_EQ(make_optimizer(request(kind))->name(), kind);
+}
+
+TEST(MakeOptimizer, UnknownKindListsTheValidOnes) {
+  expect_error_mentioning([] { make_optimizer(request("simplex")); }, {"'simplex'", "bo-paper", "cmaes", "direct-l"});
+}
+
+}  // namespace
+}  // namespace wbtune::optim
