@@ -4,9 +4,10 @@ file(GLOB WBTUNE_COMMAND_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/wbtune/bench/*.cpp)
 add_executable(wbtune ${WBTUNE_COMMAND_SOURCES})
 target_include_directories(wbtune PRIVATE ${PROJECT_SOURCE_DIR}/src)
-# Link every module library that exists; a command uses what it needs.
+# Link every module library that exists (WBTUNE_MODULES, top-level CMakeLists.txt); a command
+# uses what it needs.
 set(WBTUNE_CLI_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json wbtune_common)
-foreach(module IN ITEMS model trajectory qp control simulation cost bo optim scenario report)
+foreach(module IN LISTS WBTUNE_MODULES)
   if(TARGET wbtune_${module})
     list(APPEND WBTUNE_CLI_DEPS wbtune_${module})
   endif()

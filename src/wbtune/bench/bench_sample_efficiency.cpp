@@ -1,0 +1,93 @@
+// `wbtune bench sample-efficiency`: every optimiser on every valid instance of a problem
+// family, in parallel worker processes; success rate and trials to first success per
+// optimiser (evaluation/sample_efficiency.hpp describes the protocol and the files).
+#include "wbtune/cli/bench_output.hpp"
+#include "wbtune/cli/command_registry.hpp"
+#include "wbtune/evaluation/benchmark_run.hpp"
+#include "wbtune/evaluation/sample_efficiency.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+struct Args {
+  std::string family = "obstacle";
+  std::string scenario;
+  int instances = 10;
+  int budget = 30;
+  std::vector<std::string> optimizers{"bo", "bo-paper", "cmaes", "random", "bobyqa", "sbplx", "neldermead", "crs2", "direct-l"};
+  int jobs = 1;
+  long long seed = 1;
+  std::string out;
+  bool full_budget = false;
+  int check_levels = 0;
+  bool json = false;
+};
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& n : names) text += (text.empty() ? "" : ",") + n;
+  return text;
+}
+
+void run(const Args& args) {
+  wbtune::evaluation::SampleEfficiencyOptions options;
+  options.family = wbtune::evaluation::family_from_name(args.family);
+  options.scenario_file = args.scenario;
+  options.instances = args.instances;
+  options.budget = args.budget;
+  options.optimizers = args.optimizers;
+  options.jobs = args.jobs;
+  options.seed = static_cast<std::uint64_t>(args.seed);
+  options.out_dir = args.out;
+  options.full_budget = args.full_budget;
+  options.check_levels = args.check_levels;
+  options.progress = &std::cout;
+  const nlohmann::json summary = wbtune::evaluation::run_sample_efficiency(options);
+  std::ifstream table(std::filesystem::path(args.out) / "summary.md");
+  std::cout << table.rdbuf() << "\n";
+  std::cout << "sample-efficiency: " << summary["instances_valid"] << " of " << summary["instances_generated"]
+            << " instances valid, " << summary["wall_s"].get<double>() << " s; results in " << args.out << std::endl;
+  if (summary.contains("figure_error")) std::cerr << "sample-efficiency: no figure: " << summary["figure_error"].get<std::string>() << "\n";
+  if (args.json) wbtune::cli::print_bench_result(summary, true);
+}
+
+const wbtune::cli::RegisterCommand reg{
+    {"bench", "sample-efficiency",
+     "Trials to first success of every optimiser on a family of problem instances (BO vs CMA-ES, NLopt, random)",
+     [](CLI::App& app) {
+       static Args args;
+       app.add_option("--family", args.family, "Problem family: obstacle or weight")
+           ->check(CLI::IsMember({"obstacle", "weight"}))
+           ->capture_default_str();
+       app.add_option("--scenario", args.scenario, "Base scenario YAML (default: the family's shipped scenario)");
+       app.add_option("--instances", args.instances, "Instances generated (each checked; invalid ones are dropped)")
+           ->check(CLI::PositiveNumber)
+           ->capture_default_str();
+       app.add_option("--budget", args.budget, "Optimisation trials per run after the nominal trial")
+           ->check(CLI::PositiveNumber)
+           ->capture_default_str();
+       app.add_option("--optimizers", args.optimizers, "Comma-separated, from: " + joined(wbtune::evaluation::benchmark_optimizers()) +
+                                                           " (bo = BO with the default preset)")
+           ->delimiter(',')
+           ->check(CLI::IsMember(wbtune::evaluation::benchmark_optimizers()))
+           ->capture_default_str();
+       app.add_option("--jobs", args.jobs, "Worker processes running checks and runs in parallel")
+           ->check(CLI::PositiveNumber)
+           ->capture_default_str();
+       app.add_option("--seed", args.seed, "Seed of the instances and of the optimisers")
+           ->check(CLI::NonNegativeNumber)
+           ->capture_default_str();
+       app.add_option("--out", args.out, "Output directory (instances.jsonl, runs.jsonl, summary.json/csv/md, success_rate.png)")
+           ->required();
+       app.add_option("--check-levels", args.check_levels,
+                      "Grid levels per variable of the instance check (default: 5 obstacle, 3 weight)")
+           ->check(CLI::Range(2, 50));
+       app.add_flag("--full-budget", args.full_budget, "Keep running after the first success (for the best-cost curves)");
+       app.add_flag("--json", args.json, "print the summary as one JSON object on the last line");
+       app.callback([] { run(args); });
+     }}};
+
+}  // namespace

@@ -1,0 +1,162 @@
+#include "wbtune/evaluation/benchmark_run.hpp"
+
+#include "wbtune/common/error.hpp"
+#include "wbtune/cost/cost_normaliser.hpp"
+#include "wbtune/evaluation/trial_objective.hpp"
+#include "wbtune/optim/optimizer.hpp"
+#include "wbtune/scenario/trial_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+namespace wbtune::evaluation {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+RunTrial record(int index, const scenario::TrialOutcome& outcome, double objective) {
+  RunTrial t;
+  t.trial = index;
+  t.omega.assign(outcome.omega.data(), outcome.omega.data() + outcome.omega.size());
+  t.objective = objective;
+  t.success = outcome.success;
+  t.goal_error = outcome.goal_error;
+  t.fell = outcome.fell;
+  t.failure = outcome.failure;
+  return t;
+}
+
+}  // namespace
+
+const std::vector<std::string>& benchmark_optimizers() { return optim::optimizer_kinds(); }
+
+void check_benchmark_optimizer(const std::string& name) {
+  const std::vector<std::string>& names = benchmark_optimizers();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string expected;
+  for (const std::string& n : names) expected += (expected.empty() ? "" : ", ") + n;
+  throw Error("--optimizers: '" + name + "' is not a benchmark optimiser; expected one of " + expected);
+}
+
+BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& optimizer, int budget, std::uint64_t seed,
+                           bool full_budget) {
+  check_benchmark_optimizer(optimizer);
+  if (budget < 1) throw Error("--budget must be >= 1, got " + std::to_string(budget));
+  const auto start = Clock::now();
+  const scenario::TrialRunner runner(instance.scenario);
+  const scenario::Scenario& s = runner.scenario();
+
+  optim::OptimizerRequest request;
+  request.kind = optimizer == "bo" ? "bo-default" : optimizer;
+  request.preset = s.optimisation.preset;
+  request.bo_overrides = s.optimisation.bo_overrides.is_null() ? nlohmann::json::object() : s.optimisation.bo_overrides;
+  request.bo_overrides["stopping"] = {{"confidence_threshold", 0.0}, {"max_iterations", 0}, {"no_improvement_iterations", 0}};
+  request.lower = runner.bounds().lower;
+  request.upper = runner.bounds().upper;
+  request.grid_steps = runner.grid_steps();
+  request.default_point = runner.default_omega();
+  request.seed = seed;
+  const std::unique_ptr<optim::Optimizer> opt = optim::make_optimizer(request);
+
+  BenchmarkRun run;
+  run.instance = instance.index;
+  run.optimizer = optimizer;
+  run.seed = seed;
+  run.budget = budget;
+  cost::CostNormaliser normaliser(s.cost);
+  const double failure_cost = s.termination.failure_cost;
+  const scenario::TrialOutcome nominal = runner.run(runner.default_omega());
+  run.rollout_wall_s += nominal.wall_time;
+  run.trials.push_back(record(0, nominal, trial_objective(nominal, normaliser, failure_cost)));
+  if (nominal.success) {
+    run.trials_to_success = 0;
+    run.end_reason = "the nominal trial succeeded";
+  } else {
+    opt->observe(nominal.omega, run.trials.back().objective);
+    for (int i = 1; i <= budget; ++i) {
+      const Eigen::VectorXd omega = opt->suggest();
+      const scenario::TrialOutcome outcome = runner.run(omega);
+      run.rollout_wall_s += outcome.wall_time;
+      const double objective = trial_objective(outcome, normaliser, failure_cost);
+      opt->observe(omega, objective);
+      run.trials.push_back(record(i, outcome, objective));
+      if (outcome.success && !run.trials_to_success) {
+        run.trials_to_success = i;
+        if (!full_budget) {
+          run.end_reason = "first success";
+          break;
+        }
+      }
+      if (const std::string reason = opt->stop_reason(); !reason.empty()) {
+        run.end_reason = "the optimiser stopped: " + reason;
+        break;
+      }
+    }
+    if (run.end_reason.empty()) run.end_reason = "budget of " + std::to_string(budget) + " trials spent";
+  }
+  run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return run;
+}
+
+nlohmann::json to_json(const BenchmarkRun& run) {
+  nlohmann::json trials = nlohmann::json::array();
+  for (const RunTrial& t : run.trials)
+    trials.push_back({{"trial", t.trial},
+                      {"omega", t.omega},
+                      {"objective", t.objective},
+                      {"success", t.success},
+                      {"goal_error_m", t.goal_error},
+                      {"fell", t.fell},
+                      {"failure", t.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.failure)}});
+  nlohmann::json j = {{"instance", run.instance},
+                      {"optimizer", run.optimizer},
+                      {"seed", run.seed},
+                      {"budget", run.budget},
+                      {"trials_to_success", run.trials_to_success ? nlohmann::json(*run.trials_to_success) : nlohmann::json(nullptr)},
+                      {"success", run.trials_to_success.has_value()},
+                      {"end_reason", run.end_reason},
+                      {"wall_s", run.wall_s},
+                      {"rollout_wall_s", run.rollout_wall_s},
+                      {"trials", trials}};
+  if (!run.error.empty()) j["error"] = run.error;
+  return j;
+}
+
+BenchmarkRun run_from_json(const nlohmann::json& j) {
+  BenchmarkRun run;
+  run.instance = j.at("instance").get<int>();
+  run.optimizer = j.at("optimizer").get<std::string>();
+  run.seed = j.at("seed").get<std::uint64_t>();
+  run.budget = j.at("budget").get<int>();
+  if (!j.at("trials_to_success").is_null()) run.trials_to_success = j.at("trials_to_success").get<int>();
+  run.end_reason = j.at("end_reason").get<std::string>();
+  run.wall_s = j.at("wall_s").get<double>();
+  run.rollout_wall_s = j.at("rollout_wall_s").get<double>();
+  for (const nlohmann::json& t : j.at("trials")) {
+    RunTrial trial;
+    trial.trial = t.at("trial").get<int>();
+    trial.omega = t.at("omega").get<std::vector<double>>();
+    trial.objective = t.at("objective").get<double>();
+    trial.success = t.at("success").get<bool>();
+    trial.goal_error = t.at("goal_error_m").get<double>();
+    trial.fell = t.at("fell").get<bool>();
+    trial.failure = t.at("failure").is_null() ? "" : t.at("failure").get<std::string>();
+    run.trials.push_back(std::move(trial));
+  }
+  run.error = j.value("error", "");
+  return run;
+}
+
+std::vector<double> best_objective_after(const BenchmarkRun& run) {
+  std::vector<double> best(static_cast<std::size_t>(run.budget) + 1, std::numeric_limits<double>::quiet_NaN());
+  double so_far = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < best.size(); ++k) {
+    if (k < run.trials.size()) so_far = std::min(so_far, run.trials[k].objective);
+    if (!run.trials.empty()) best[k] = so_far;
+  }
+  return best;
+}
+
+}  // namespace wbtune::evaluation

@@ -1,0 +1,62 @@
+#pragma once
+// One benchmark run: one optimiser on one problem instance, counted like `wbtune optimize`
+// (optim/task_optimization.hpp): trial 0 is the nominal trial (default omega; it sets the
+// cost normalisation and is observed by the optimiser), trials 1..budget are the optimiser's
+// suggestions, and "trials to success" is the index of the first successful trial, so it lies
+// in 1..budget. A run ends at its first success (unless full_budget), after `budget`
+// optimisation trials, or when the optimiser itself cannot go on (CMA-ES converged, NLopt out
+// of restarts). BO's own stopping rules (99 % confidence, iteration cap) are switched off, so
+// BO is never stopped before the budget without a success.
+#include "wbtune/evaluation/problem_family.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wbtune::evaluation {
+
+// Benchmark optimiser names: "bo" is BO with the default preset; every other name is an
+// optim::make_optimizer kind (bo-paper, bo-default, cmaes, random, bobyqa, sbplx, neldermead,
+// crs2, direct-l).
+const std::vector<std::string>& benchmark_optimizers();
+// Throws wbtune::Error naming the value when it is not one of benchmark_optimizers().
+void check_benchmark_optimizer(const std::string& name);
+
+struct RunTrial {
+  int trial = 0;
+  std::vector<double> omega;
+  double objective = 0.0;
+  bool success = false;
+  double goal_error = 0.0;
+  bool fell = false;
+  std::string failure;
+};
+
+struct BenchmarkRun {
+  int instance = 0;
+  std::string optimizer;
+  std::uint64_t seed = 0;
+  int budget = 0;
+  std::vector<RunTrial> trials;  // trial 0 (nominal) first
+  std::optional<int> trials_to_success;
+  std::string end_reason;
+  double wall_s = 0.0;
+  double rollout_wall_s = 0.0;
+  std::string error;  // set when the run could not be carried out (then the rest is partial)
+};
+
+// Runs the simulations; throws wbtune::Error for a bad optimiser name or budget.
+BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& optimizer, int budget, std::uint64_t seed,
+                           bool full_budget = false);
+
+nlohmann::json to_json(const BenchmarkRun& run);
+BenchmarkRun run_from_json(const nlohmann::json& j);
+
+// Lowest objective among trials 0..k for k = 0..budget; a run that ended earlier keeps its
+// last value (the best it had found when it stopped).
+std::vector<double> best_objective_after(const BenchmarkRun& run);
+
+}  // namespace wbtune::evaluation

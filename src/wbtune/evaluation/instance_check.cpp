@@ -1,0 +1,97 @@
+#include "wbtune/evaluation/instance_check.hpp"
+
+#include "wbtune/common/error.hpp"
+#include "wbtune/scenario/trial_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+namespace wbtune::evaluation {
+
+namespace {
+
+std::vector<double> to_std(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+// Grid point `flat` (lexicographic, the last variable fastest) of levels^n points over the box.
+Eigen::VectorXd grid_point(long flat, int levels, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  Eigen::VectorXd x(lower.size());
+  for (Eigen::Index i = lower.size() - 1; i >= 0; --i) {
+    const long level = flat % levels;
+    flat /= levels;
+    x(i) = lower(i) + (upper(i) - lower(i)) * static_cast<double>(level) / (levels - 1);
+  }
+  return x;
+}
+
+}  // namespace
+
+int check_levels(Family family) { return family == Family::obstacle ? 5 : 3; }
+
+InstanceCheck check_instance(const ProblemInstance& instance, int levels) {
+  if (levels < 2) throw Error("instance check: grid levels must be >= 2, got " + std::to_string(levels));
+  const auto start = std::chrono::steady_clock::now();
+  const scenario::TrialRunner runner(instance.scenario);
+  InstanceCheck check;
+  check.instance = instance.index;
+  const Eigen::VectorXd nominal = runner.default_omega();
+  const scenario::TrialOutcome outcome = runner.run(nominal);
+  check.trials = 1;
+  check.nominal_success = outcome.success;
+  check.nominal_goal_error = outcome.goal_error;
+  check.nominal_failure = outcome.failure;
+  const Eigen::VectorXd& lower = runner.bounds().lower;
+  const Eigen::VectorXd& upper = runner.bounds().upper;
+  const long points = std::lround(std::pow(levels, static_cast<double>(lower.size())));
+  check.grid_points = static_cast<int>(points);
+  const std::string grid = std::to_string(levels) + "^" + std::to_string(lower.size()) + " grid";
+  if (outcome.success) {
+    check.reason = "dropped: the nominal trial succeeds (goal error " + std::to_string(outcome.goal_error) + " m)";
+  } else {
+    for (long k = 0; k < points && !check.success_omega; ++k) {
+      const Eigen::VectorXd omega = grid_point(k, levels, lower, upper);
+      if ((omega - nominal).cwiseAbs().maxCoeff() < 1e-12) continue;  // known to fail
+      ++check.trials;
+      if (runner.run(omega).success) check.success_omega = omega;
+    }
+    check.valid = check.success_omega.has_value();
+    check.reason = check.valid ? "valid: the nominal trial fails and a point of the " + grid + " succeeds (found after " +
+                                     std::to_string(check.trials - 1) + " grid rollouts)"
+                               : "dropped: no point of the " + grid + " over the bounds succeeds";
+  }
+  check.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return check;
+}
+
+nlohmann::json to_json(const InstanceCheck& c) {
+  return {{"instance", c.instance},
+          {"valid", c.valid},
+          {"reason", c.reason},
+          {"nominal_success", c.nominal_success},
+          {"nominal_goal_error_m", c.nominal_goal_error},
+          {"nominal_failure", c.nominal_failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.nominal_failure)},
+          {"grid_points", c.grid_points},
+          {"trials", c.trials},
+          {"success_omega", c.success_omega ? nlohmann::json(to_std(*c.success_omega)) : nlohmann::json(nullptr)},
+          {"wall_s", c.wall_s}};
+}
+
+InstanceCheck check_from_json(const nlohmann::json& j) {
+  InstanceCheck c;
+  c.instance = j.at("instance").get<int>();
+  c.valid = j.at("valid").get<bool>();
+  c.reason = j.at("reason").get<std::string>();
+  c.nominal_success = j.at("nominal_success").get<bool>();
+  c.nominal_goal_error = j.at("nominal_goal_error_m").get<double>();
+  c.nominal_failure = j.at("nominal_failure").is_null() ? "" : j.at("nominal_failure").get<std::string>();
+  c.grid_points = j.at("grid_points").get<int>();
+  c.trials = j.at("trials").get<int>();
+  if (!j.at("success_omega").is_null()) {
+    const std::vector<double> omega = j.at("success_omega").get<std::vector<double>>();
+    c.success_omega = Eigen::Map<const Eigen::VectorXd>(omega.data(), static_cast<Eigen::Index>(omega.size()));
+  }
+  c.wall_s = j.at("wall_s").get<double>();
+  return c;
+}
+
+}  // namespace wbtune::evaluation

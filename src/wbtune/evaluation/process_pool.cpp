@@ -1,0 +1,128 @@
+#include "wbtune/evaluation/process_pool.hpp"
+
+#include "wbtune/common/error.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+namespace wbtune::evaluation {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path result_file(const fs::path& dir, const std::string& name, int index) {
+  return dir / (name + "_" + std::to_string(index) + ".json");
+}
+
+// In the child: never returns, never runs the parent's exit handlers or flushes its buffers.
+[[noreturn]] void run_child(const Job& job, int index, const fs::path& file) {
+  nlohmann::json result;
+  try {
+    result = job(index);
+  } catch (const std::exception& e) {
+    result = {{"error", e.what()}};
+  } catch (...) {
+    result = {{"error", "unknown exception"}};
+  }
+  int code = 0;
+  try {
+    const fs::path partial = file.string() + ".partial";
+    {
+      std::ofstream out(partial, std::ios::trunc);
+      out << result.dump() << "\n";
+      out.flush();
+      if (!out) code = 3;
+    }
+    if (code == 0) fs::rename(partial, file);  // the parent never sees a half-written result
+  } catch (...) {
+    code = 4;
+  }
+  std::cerr.flush();
+  _exit(code);
+}
+
+std::string describe_status(int status) {
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+  if (WIFEXITED(status)) return "exited with code " + std::to_string(WEXITSTATUS(status));
+  return "ended with wait status " + std::to_string(status);
+}
+
+nlohmann::json collect(const fs::path& file, int status, const std::string& name, int index) {
+  std::ifstream in(file);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && in) {
+    try {
+      return nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      return {{"error", file.string() + ": unreadable result of " + name + " job " + std::to_string(index) + " (" + e.what() + ")"}};
+    }
+  }
+  return {{"error", "the worker process of " + name + " job " + std::to_string(index) + " " + describe_status(status)}};
+}
+
+}  // namespace
+
+void run_in_processes(int count, int workers, const fs::path& scratch_dir, const std::string& name, const Job& job,
+                      const JobDone& on_done) {
+  if (workers < 1) throw Error("--jobs must be >= 1, got " + std::to_string(workers));
+  std::error_code ec;
+  fs::create_directories(scratch_dir, ec);
+  if (ec || !fs::is_directory(scratch_dir))
+    throw Error(scratch_dir.string() + ": cannot create the worker scratch folder (" + ec.message() + ")");
+
+  std::map<pid_t, int> running;  // pid -> job index
+  int next = 0;
+  // After an error in the parent: stop the children still at work and wait for them.
+  const auto reap_all = [&] {
+    for (const auto& [pid, index] : running) kill(pid, SIGTERM);
+    for (const auto& [pid, index] : running) {
+      int status = 0;
+      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+    running.clear();
+  };
+  try {
+    while (next < count || !running.empty()) {
+      while (next < count && static_cast<int>(running.size()) < workers) {
+        const fs::path file = result_file(scratch_dir, name, next);
+        fs::remove(file, ec);
+        std::cout.flush();  // a child must not inherit (and later repeat) buffered output
+        std::cerr.flush();
+        std::fflush(nullptr);
+        const pid_t pid = fork();
+        if (pid < 0) throw Error(std::string("fork() failed for a benchmark worker: ") + std::strerror(errno));
+        if (pid == 0) run_child(job, next, file);
+        running[pid] = next++;
+      }
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, 0);
+      if (pid < 0) {
+        if (errno == EINTR) continue;
+        throw Error(std::string("waitpid() failed while running benchmark workers: ") + std::strerror(errno));
+      }
+      const auto it = running.find(pid);
+      if (it == running.end()) continue;  // not one of ours
+      const int index = it->second;
+      running.erase(it);
+      const fs::path file = result_file(scratch_dir, name, index);
+      const nlohmann::json result = collect(file, status, name, index);
+      fs::remove(file, ec);
+      on_done(index, result);
+    }
+  } catch (...) {
+    reap_all();
+    throw;
+  }
+}
+
+}  // namespace wbtune::evaluation

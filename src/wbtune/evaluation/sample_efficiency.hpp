@@ -1,0 +1,45 @@
+#pragma once
+// The sample-efficiency benchmark (`wbtune bench sample-efficiency`): instances of a problem
+// family are generated and checked (instance_check.hpp), then every optimiser runs on every
+// valid instance (benchmark_run.hpp), in worker processes (process_pool.hpp). Written to the
+// output folder:
+//   instances.jsonl      one line per generated instance as its check ends: parameters, verdict
+//   runs.jsonl           one line per run as it ends: every trial's omega, objective, success
+//   summary.json         per optimiser: success_rate, median_trials_to_success, quartiles,
+//                        success rate and median best cost after k trials, wall time; the rules
+//   summary.csv          one row per optimiser (the scalar figures)
+//   summary.md           the same as a Markdown table
+//   success_rate.png     success rate vs optimisation trials, one line per optimiser (gnuplot;
+//                        success_rate.gp and success_rate.dat stay next to it)
+// Run seeds: every optimiser gets seed + instance index on an instance.
+#include "wbtune/evaluation/problem_family.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace wbtune::evaluation {
+
+struct SampleEfficiencyOptions {
+  Family family = Family::obstacle;
+  std::string scenario_file;             // empty: the family's shipped scenario
+  int instances = 10;                    // generated (and checked) instances
+  int budget = 30;                       // optimisation trials per run after the nominal one
+  std::vector<std::string> optimizers;   // benchmark_optimizers() names
+  int jobs = 1;                          // worker processes
+  std::uint64_t seed = 1;
+  std::string out_dir;
+  bool full_budget = false;              // keep running after the first success
+  int check_levels = 0;                  // grid levels of the instance check; 0: check_levels(family)
+  std::string gnuplot = "gnuplot";
+  std::ostream* progress = nullptr;      // one line per finished check and run
+};
+
+// Returns the summary (also written as summary.json). Throws wbtune::Error for bad options or
+// an unwritable output folder; failed runs are results (errors are counted per optimiser).
+nlohmann::json run_sample_efficiency(const SampleEfficiencyOptions& options);
+
+}  // namespace wbtune::evaluation

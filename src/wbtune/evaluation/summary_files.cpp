@@ -1,0 +1,99 @@
+#include "wbtune/evaluation/summary_files.hpp"
+
+#include "wbtune/common/error.hpp"
+#include "wbtune/report/gnuplot.hpp"
+#include "wbtune/report/text_file.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace wbtune::evaluation {
+
+namespace {
+
+std::string number(const std::optional<double>& x, const char* none) {
+  if (!x) return none;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", *x);
+  return text;
+}
+
+std::string number(double x) { return number(std::optional<double>(x), ""); }
+
+}  // namespace
+
+void write_summary_csv(const std::filesystem::path& file, const std::vector<OptimizerStatistics>& stats) {
+  std::ostringstream out;
+  out << "optimizer,runs,errors,successes,success_rate,median_trials_to_success,q25_trials_to_success,"
+         "q75_trials_to_success,median_trials_to_success_among_successes,median_best_cost_at_budget,"
+         "wall_s_total,wall_s_median_per_run\n";
+  // An empty field is a quantile beyond the budget (more than half, or a quarter, of the runs failed).
+  for (const OptimizerStatistics& s : stats) {
+    out << s.optimizer << ',' << s.runs << ',' << s.errors << ',' << s.successes << ',' << number(s.success_rate) << ','
+        << number(s.median_trials_to_success, "") << ',' << number(s.q25_trials_to_success, "") << ','
+        << number(s.q75_trials_to_success, "") << ',' << number(s.median_trials_among_successes, "") << ','
+        << (s.median_best_cost_after.empty() ? "" : number(s.median_best_cost_after.back())) << ','
+        << number(s.wall_s_total) << ',' << number(s.wall_s_median) << '\n';
+  }
+  report::write_text_file(file, out.str());
+}
+
+void write_summary_markdown(const std::filesystem::path& file, const SummaryTitle& title,
+                            const std::vector<OptimizerStatistics>& stats) {
+  std::ostringstream out;
+  out << "# Sample efficiency: " << title.family << " family, " << title.instances << " instances, budget " << title.budget
+      << " trials\n\n"
+      << "Trials to success count the optimisation trials after the nominal one (trial 0); a run without a success "
+         "counts as more than the budget (`> "
+      << title.budget << "`).\n\n"
+      << "| optimiser | success rate | median trials to success | quartiles (25 %, 75 %) | median among successes "
+         "| median best cost after "
+      << title.budget << " | wall s (sum of runs) |\n"
+      << "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  const std::string beyond = "> " + std::to_string(title.budget);
+  for (const OptimizerStatistics& s : stats) {
+    out << "| " << s.optimizer << " | " << s.successes << "/" << s.runs << " (" << number(100.0 * s.success_rate) << " %)"
+        << " | " << number(s.median_trials_to_success, beyond.c_str()) << " | "
+        << number(s.q25_trials_to_success, beyond.c_str()) << ", " << number(s.q75_trials_to_success, beyond.c_str())
+        << " | " << number(s.median_trials_among_successes, "-") << " | "
+        << (s.median_best_cost_after.empty() ? "-" : number(s.median_best_cost_after.back())) << " | "
+        << number(s.wall_s_total) << (s.errors ? " (" + std::to_string(s.errors) + " runs failed to run)" : "") << " |\n";
+  }
+  report::write_text_file(file, out.str());
+}
+
+void write_success_rate_figure(const std::filesystem::path& dir, const SummaryTitle& title,
+                               const std::vector<OptimizerStatistics>& stats, const std::string& gnuplot) {
+  if (stats.empty()) throw Error("success-rate figure: no optimiser to plot");
+  const std::filesystem::path absolute = std::filesystem::absolute(dir);
+  std::ostringstream data;
+  data << "# trials";
+  for (const OptimizerStatistics& s : stats) data << ' ' << s.optimizer;
+  data << '\n';
+  for (int k = 0; k <= title.budget; ++k) {
+    data << k;
+    for (const OptimizerStatistics& s : stats)
+      data << ' ' << report::gnuplot_number(k < static_cast<int>(s.success_rate_after.size()) ? s.success_rate_after[static_cast<std::size_t>(k)] : 0.0);
+    data << '\n';
+  }
+  report::write_text_file(absolute / "success_rate.dat", data.str());
+
+  std::ostringstream script;
+  script << "# Success rate vs trials; re-run with: gnuplot success_rate.gp\n"
+         << "set terminal pngcairo size 1100,650 noenhanced font 'Sans,13'\n"
+         << "set output " << report::gnuplot_quote((absolute / "success_rate.png").string()) << "\n"
+         << "set title " << report::gnuplot_quote("Success rate vs trials (" + title.family + " family, " +
+                                                  std::to_string(title.instances) + " instances)") << "\n"
+         << "set xlabel 'optimisation trials after the nominal one'\nset ylabel 'fraction of instances solved'\n"
+         << "set xrange [0:" << title.budget << "]\nset yrange [0:1.02]\nset grid\nset key outside right top box\n"
+         << "plot ";
+  for (std::size_t i = 0; i < stats.size(); ++i)
+    script << (i ? ", \\\n     " : "") << "'success_rate.dat' using 1:" << i + 2 << " with steps lw 2 dt " << 1 + i / 8
+           << " title " << report::gnuplot_quote(stats[i].optimizer);
+  script << "\n";
+  const std::filesystem::path script_file = absolute / "success_rate.gp";
+  report::write_text_file(script_file, script.str());
+  report::run_gnuplot(gnuplot, script_file, absolute / "success_rate.png");
+}
+
+}  // namespace wbtune::evaluation

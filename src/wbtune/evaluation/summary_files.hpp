@@ -1,0 +1,26 @@
+#pragma once
+// The sample-efficiency summary as a table (CSV and Markdown) and as a figure (success rate
+// vs trials per optimiser, drawn by gnuplot).
+#include "wbtune/evaluation/run_statistics.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace wbtune::evaluation {
+
+struct SummaryTitle {
+  std::string family;
+  int instances = 0;  // valid ones, that the optimisers ran on
+  int budget = 0;
+};
+
+void write_summary_csv(const std::filesystem::path& file, const std::vector<OptimizerStatistics>& stats);
+void write_summary_markdown(const std::filesystem::path& file, const SummaryTitle& title,
+                            const std::vector<OptimizerStatistics>& stats);
+// Writes success_rate.dat, success_rate.gp and success_rate.png into dir; throws wbtune::Error
+// when gnuplot is missing or fails.
+void write_success_rate_figure(const std::filesystem::path& dir, const SummaryTitle& title,
+                               const std::vector<OptimizerStatistics>& stats, const std::string& gnuplot);
+
+}  // namespace wbtune::evaluation

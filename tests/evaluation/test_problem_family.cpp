@@ -1,0 +1,89 @@
+// Problem families: deterministic for a seed, each parameter within its range, instance k the
+// same whatever the count, and only the family's parameters differ from the base scenario.
+#include "../common/expect_error.hpp"
+#include "wbtune/evaluation/problem_family.hpp"
+#include "wbtune/scenario/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace wbtune::evaluation {
+namespace {
+
+scenario::Scenario base(Family family) { return scenario::load_scenario(default_family_scenario(family)); }
+
+TEST(ProblemFamily, ObstacleInstancesAreDeterministicAndWithinTheRanges) {
+  const scenario::Scenario obstacle = base(Family::obstacle);
+  const std::vector<ProblemInstance> a = generate_instances(Family::obstacle, obstacle, 7, 20);
+  const std::vector<ProblemInstance> b = generate_instances(Family::obstacle, obstacle, 7, 20);
+  ASSERT_EQ(a.size(), 20u);
+  std::set<double> heights;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].index, static_cast<int>(k));
+    EXPECT_EQ(a[k].parameters, b[k].parameters);
+    const scenario::ObstacleSpec& plate = a[k].scenario.obstacles.at(0);
+    EXPECT_GE(plate.offset.z(), 0.08);
+    EXPECT_LE(plate.offset.z(), 0.16);
+    EXPECT_GE(plate.time, 0.8);
+    EXPECT_LE(plate.time, 1.2);
+    EXPECT_DOUBLE_EQ(a[k].parameters.at("plate_height_m").get<double>(), plate.offset.z());
+    EXPECT_DOUBLE_EQ(a[k].parameters.at("plate_time_s").get<double>(), plate.time);
+    // Everything else is the base scenario's.
+    EXPECT_EQ(plate.offset.x(), obstacle.obstacles[0].offset.x());
+    EXPECT_EQ(plate.body, obstacle.obstacles[0].body);
+    EXPECT_EQ(a[k].scenario.file, obstacle.file);
+    EXPECT_EQ(a[k].scenario.name, obstacle.name + "#" + std::to_string(k));
+    heights.insert(plate.offset.z());
+  }
+  EXPECT_EQ(heights.size(), a.size());  // drawn, not repeated
+  // Spread over the range, not bunched (20 uniform draws span most of it).
+  EXPECT_LT(*heights.begin(), 0.10);
+  EXPECT_GT(*heights.rbegin(), 0.14);
+}
+
+TEST(ProblemFamily, InstanceKIsTheSameWhateverTheCountAndTheSeedMatters) {
+  const scenario::Scenario obstacle = base(Family::obstacle);
+  const std::vector<ProblemInstance> few = generate_instances(Family::obstacle, obstacle, 3, 2);
+  const std::vector<ProblemInstance> many = generate_instances(Family::obstacle, obstacle, 3, 12);
+  EXPECT_EQ(few[1].parameters, many[1].parameters);
+  const std::vector<ProblemInstance> other = generate_instances(Family::obstacle, obstacle, 4, 2);
+  EXPECT_NE(few[0].parameters, other[0].parameters);
+}
+
+TEST(ProblemFamily, WeightInstancesMoveTheTargetAndSetTheMass) {
+  const scenario::Scenario weight = base(Family::weight);
+  const std::vector<ProblemInstance> instances = generate_instances(Family::weight, weight, 11, 15);
+  const auto& task = [](const scenario::Scenario& s) -> const scenario::TaskSpec& { return s.task(s.optimisation.task); };
+  const Eigen::MatrixXd& base_points = task(weight).trajectory->points;
+  for (const ProblemInstance& instance : instances) {
+    const double mass = instance.scenario.payloads.at(0).mass;
+    EXPECT_GE(mass, 0.8);
+    EXPECT_LE(mass, 1.5);
+    EXPECT_DOUBLE_EQ(instance.parameters.at("payload_mass_kg").get<double>(), mass);
+    const Eigen::MatrixXd& points = task(instance.scenario).trajectory->points;
+    ASSERT_EQ(points.rows(), base_points.rows());
+    // Only the last waypoint moved, by at most 3 cm per axis, as the parameters say.
+    EXPECT_EQ(points.topRows(points.rows() - 1), base_points.topRows(base_points.rows() - 1));
+    const Eigen::RowVector3d moved = points.bottomRows(1) - base_points.bottomRows(1);
+    EXPECT_LE(moved.cwiseAbs().maxCoeff(), 0.03 + 1e-15);
+    EXPECT_GT(moved.cwiseAbs().maxCoeff(), 0.0);
+    const std::vector<double> offset = instance.parameters.at("target_offset_m").get<std::vector<double>>();
+    for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(moved(axis), offset[static_cast<std::size_t>(axis)], 1e-15);
+  }
+}
+
+TEST(ProblemFamily, MissingPiecesAreErrorsNamingTheScenario) {
+  scenario::Scenario no_plate = base(Family::obstacle);
+  no_plate.obstacles.clear();
+  expect_error_mentioning([&] { generate_instances(Family::obstacle, no_plate, 1, 1); },
+                          {"obstacle_avoidance.yaml", "exactly one obstacle"});
+  scenario::Scenario no_payload = base(Family::weight);
+  no_payload.payloads.clear();
+  expect_error_mentioning([&] { generate_instances(Family::weight, no_payload, 1, 1); }, {"heavy_weight.yaml", "payload"});
+  expect_error_mentioning([&] { generate_instances(Family::weight, base(Family::weight), 1, 0); }, {"--instances", "0"});
+  expect_error_mentioning([] { family_from_name("stairs"); }, {"--family", "'stairs'", "obstacle or weight"});
+}
+
+}  // namespace
+}  // namespace wbtune::evaluation
