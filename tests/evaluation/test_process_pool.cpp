@@ -16,7 +16,8 @@ namespace wbtune::evaluation {
 namespace {
 
 std::filesystem::path scratch() {
-  const auto dir = std::filesystem::temp_directory_path() / "wbtune-evaluation-tests" / "pool";
+  // Per process, so test runs of several checkouts at once do not share folders.
+  const auto dir = std::filesystem::temp_directory_path() / ("wbtune-evaluation-tests-" + std::to_string(getpid())) / "pool";
   std::filesystem::remove_all(dir);
   return dir;
 }

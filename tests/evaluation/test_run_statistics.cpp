@@ -79,6 +79,16 @@ TEST(RunStatistics, ErrorsAreCountedAndLeftOut) {
     EXPECT_TRUE(j.contains(key)) << key;
 }
 
+TEST(RunStatistics, WithoutRunsThereIsNoRate) {
+  // Every instance dropped: nothing to report, and nothing that reads like a 0 % result.
+  const OptimizerStatistics s = summarise_runs("x", {}, 4);
+  EXPECT_EQ(s.runs, 0);
+  const nlohmann::json j = to_json(s);
+  EXPECT_TRUE(j["success_rate"].is_null());
+  EXPECT_TRUE(j["median_trials_to_success"].is_null());
+  EXPECT_TRUE(j["median_best_cost_after_trials"].empty());
+}
+
 TEST(RunStatistics, RunJsonRoundTrips) {
   BenchmarkRun r = run(3, {1.0, 0.4, 0.1}, 2);
   r.trials[1].omega = {0.1, 1.2};

@@ -11,6 +11,7 @@
 #include "wbtune/scenario/trial_runner.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -21,8 +22,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Per process, so test runs of several checkouts at once do not share folders.
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "wbtune-evaluation-tests" / name;
+  const fs::path dir = fs::temp_directory_path() / ("wbtune-evaluation-tests-" + std::to_string(getpid())) / name;
   fs::remove_all(dir);
   return dir;
 }

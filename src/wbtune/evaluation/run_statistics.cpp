@@ -80,7 +80,7 @@ nlohmann::json to_json(const OptimizerStatistics& s) {
   return {{"runs", s.runs},
           {"errors", s.errors},
           {"successes", s.successes},
-          {"success_rate", s.success_rate},
+          {"success_rate", s.runs ? nlohmann::json(s.success_rate) : nlohmann::json(nullptr)},  // no runs: no rate
           {"median_trials_to_success", optional_number(s.median_trials_to_success)},
           {"q25_trials_to_success", optional_number(s.q25_trials_to_success)},
           {"q75_trials_to_success", optional_number(s.q75_trials_to_success)},

@@ -34,7 +34,8 @@ struct OptimizerStatistics {
   double trials_total = 0.0;                  // optimisation trials run (nominal ones excluded)
 };
 
-// runs: this optimiser's runs (any order), all with the same budget.
+// runs: this optimiser's runs (any order), all with the same budget. Without any run (no valid
+// instance) the rates are 0 and the quantiles empty; to_json then gives success_rate null.
 OptimizerStatistics summarise_runs(const std::string& optimizer, const std::vector<BenchmarkRun>& runs, int budget);
 
 nlohmann::json to_json(const OptimizerStatistics& s);

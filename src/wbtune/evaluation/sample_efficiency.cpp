@@ -172,7 +172,8 @@ nlohmann::json run_sample_efficiency(const SampleEfficiencyOptions& options) {
     stats.push_back(summarise_runs(optimizer, runs[optimizer], options.budget));
     per_optimizer[optimizer] = to_json(stats.back());
   }
-  const SummaryTitle title{family_name(options.family), static_cast<int>(valid.size()), options.budget};
+  const SummaryTitle title{family_name(options.family), static_cast<int>(valid.size()), static_cast<int>(dropped.size()),
+                           options.budget};
   write_summary_csv(out / "summary.csv", stats);
   write_summary_markdown(out / "summary.md", title, stats);
   std::string figure_error;

@@ -28,12 +28,17 @@ void write_summary_csv(const std::filesystem::path& file, const std::vector<Opti
          "q75_trials_to_success,median_trials_to_success_among_successes,median_best_cost_at_budget,"
          "wall_s_total,wall_s_median_per_run\n";
   // An empty field is a quantile beyond the budget (more than half, or a quarter, of the runs failed).
+  // An optimiser without runs (no valid instance) has only its name and counts.
   for (const OptimizerStatistics& s : stats) {
-    out << s.optimizer << ',' << s.runs << ',' << s.errors << ',' << s.successes << ',' << number(s.success_rate) << ','
-        << number(s.median_trials_to_success, "") << ',' << number(s.q25_trials_to_success, "") << ','
-        << number(s.q75_trials_to_success, "") << ',' << number(s.median_trials_among_successes, "") << ','
-        << (s.median_best_cost_after.empty() ? "" : number(s.median_best_cost_after.back())) << ','
-        << number(s.wall_s_total) << ',' << number(s.wall_s_median) << '\n';
+    out << s.optimizer << ',' << s.runs << ',' << s.errors << ',' << s.successes << ',';
+    if (s.runs)
+      out << number(s.success_rate) << ',' << number(s.median_trials_to_success, "") << ','
+          << number(s.q25_trials_to_success, "") << ',' << number(s.q75_trials_to_success, "") << ','
+          << number(s.median_trials_among_successes, "") << ',' << number(s.median_best_cost_after.back()) << ','
+          << number(s.wall_s_total) << ',' << number(s.wall_s_median);
+    else
+      out << ",,,,,,,";
+    out << '\n';
   }
   report::write_text_file(file, out.str());
 }
@@ -42,7 +47,11 @@ void write_summary_markdown(const std::filesystem::path& file, const SummaryTitl
                             const std::vector<OptimizerStatistics>& stats) {
   std::ostringstream out;
   out << "# Sample efficiency: " << title.family << " family, " << title.instances << " instances, budget " << title.budget
-      << " trials\n\n"
+      << " trials\n\n";
+  if (title.dropped)
+    out << title.dropped << " of the " << title.instances + title.dropped
+        << " generated instances were dropped by the instance check (reasons in instances.jsonl and summary.json).\n\n";
+  out
       << "Trials to success count the optimisation trials after the nominal one (trial 0); a run without a success "
          "counts as more than the budget (`> "
       << title.budget << "`).\n\n"
@@ -52,6 +61,11 @@ void write_summary_markdown(const std::filesystem::path& file, const SummaryTitl
       << "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   const std::string beyond = "> " + std::to_string(title.budget);
   for (const OptimizerStatistics& s : stats) {
+    if (s.runs == 0) {
+      out << "| " << s.optimizer << " | no runs" << (s.errors ? " (" + std::to_string(s.errors) + " failed to run)" : "")
+          << " | - | - | - | - | - |\n";
+      continue;
+    }
     out << "| " << s.optimizer << " | " << s.successes << "/" << s.runs << " (" << number(100.0 * s.success_rate) << " %)"
         << " | " << number(s.median_trials_to_success, beyond.c_str()) << " | "
         << number(s.q25_trials_to_success, beyond.c_str()) << ", " << number(s.q75_trials_to_success, beyond.c_str())

@@ -12,6 +12,7 @@ namespace wbtune::evaluation {
 struct SummaryTitle {
   std::string family;
   int instances = 0;  // valid ones, that the optimisers ran on
+  int dropped = 0;    // generated but dropped by the instance check
   int budget = 0;
 };
 

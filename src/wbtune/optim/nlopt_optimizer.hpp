@@ -13,7 +13,7 @@
 // answered from a cache without handing them out, since a trial is deterministic in omega. When NLopt ends on its own (tolerance
 // reached) before the caller is done, it is restarted from a uniformly random start point
 // (and, for CRS2, a new seed); if several restarts in a row propose nothing new, the
-// optimiser reports a stop reason.
+// optimiser reports a stop reason (and suggest() throws).
 #include "wbtune/optim/optimizer.hpp"
 
 #include <Eigen/Core>
