@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace wbtune::scenario::testing {
 
 inline std::string read_text(const std::string& path) {
@@ -17,14 +19,17 @@ inline std::string read_text(const std::string& path) {
   return text.str();
 }
 
-inline std::string obstacle_yaml() {
-  std::string text = read_text(std::string(WBTUNE_SOURCE_DIR) + "/scenarios/obstacle_avoidance.yaml");
+// A shipped scenario (file name under scenarios/) with its model paths made absolute.
+inline std::string shipped_yaml(const std::string& file) {
+  std::string text = read_text(std::string(WBTUNE_SOURCE_DIR) + "/scenarios/" + file);
   const std::string relative = "../models/";
   const std::string absolute = std::string(WBTUNE_SOURCE_DIR) + "/models/";
   for (std::size_t at = text.find(relative); at != std::string::npos; at = text.find(relative, at + absolute.size()))
     text.replace(at, relative.size(), absolute);
   return text;
 }
+
+inline std::string obstacle_yaml() { return shipped_yaml("obstacle_avoidance.yaml"); }
 
 // Replaces the first occurrence of `from` (which must exist) by `to`.
 inline std::string edited(std::string text, const std::string& from, const std::string& to) {
@@ -34,9 +39,16 @@ inline std::string edited(std::string text, const std::string& from, const std::
   return text;
 }
 
+// The tests' temporary folder, one per process: test binaries of several build trees (or
+// ctest -j) may run at once and must not write into each other's runs.
+inline std::filesystem::path temp_root() {
+  const auto root = std::filesystem::temp_directory_path() / ("wbtune-scenario-tests-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(root);
+  return root;
+}
+
 inline std::string write_temp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "wbtune-scenario-tests";
-  std::filesystem::create_directories(dir);
+  const auto dir = temp_root();
   const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();
@@ -44,9 +56,7 @@ inline std::string write_temp(const std::string& name, const std::string& text) 
 
 // A fresh path below the tests' temporary folder (which exists afterwards); nothing is at it.
 inline std::string temp_dir(const std::string& name) {
-  const auto root = std::filesystem::temp_directory_path() / "wbtune-scenario-tests";
-  std::filesystem::create_directories(root);
-  const auto dir = root / name;
+  const auto dir = temp_root() / name;
   std::filesystem::remove_all(dir);
   return dir.string();
 }

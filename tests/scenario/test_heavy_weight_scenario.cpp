@@ -21,15 +21,7 @@ using namespace wbtune::scenario::testing;
 
 std::string shipped() { return std::string(WBTUNE_SOURCE_DIR) + "/scenarios/heavy_weight.yaml"; }
 
-// The shipped scenario with its model paths pointing into the source tree.
-std::string heavy_weight_yaml() {
-  std::string text = read_text(shipped());
-  const std::string relative = "../models/";
-  const std::string absolute = std::string(WBTUNE_SOURCE_DIR) + "/models/";
-  for (std::size_t at = text.find(relative); at != std::string::npos; at = text.find(relative, at + absolute.size()))
-    text.replace(at, relative.size(), absolute);
-  return text;
-}
+std::string heavy_weight_yaml() { return shipped_yaml("heavy_weight.yaml"); }
 
 const std::string modelled_line = "    modelled_mass: 0.5 ";
 const std::string known_line = "    known_to_controller: true\n";

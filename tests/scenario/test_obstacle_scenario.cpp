@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <sstream>
 
 namespace wbtune::scenario {
 namespace {
@@ -117,6 +118,18 @@ TEST(ObstacleScenario, PaperAlgorithmSucceedsWithinSevenTrialsAndLogsEveryTrial)
   EXPECT_EQ(lines, summary["trials"].get<int>() + (summary["optimized"]["trial"].get<int>() >= summary["trials"].get<int>()));
   EXPECT_TRUE(std::filesystem::exists(options.out_dir + "/surrogate.json"));
   EXPECT_TRUE(std::filesystem::exists(options.out_dir + "/trial_0000_qpos.csv"));
+  // The goal, for plots: 25 cm above the reference's start (first row of the nominal series).
+  std::ifstream series(options.out_dir + "/trial_0000.csv");
+  std::getline(series, line);  // header: t, ref_x, ref_y, ref_z, ...
+  std::getline(series, line);
+  std::stringstream row(line);
+  std::vector<double> first;
+  for (std::string cell; std::getline(row, cell, ',') && first.size() < 4;) first.push_back(std::stod(cell));
+  ASSERT_EQ(first.size(), 4u);
+  ASSERT_EQ(summary["goal"].size(), 3u);
+  EXPECT_NEAR(summary["goal"][0].get<double>(), first[1], 1e-4);
+  EXPECT_NEAR(summary["goal"][1].get<double>(), first[2], 1e-4);
+  EXPECT_NEAR(summary["goal"][2].get<double>(), first[3] + 0.25, 1e-4);
 }
 
 }  // namespace

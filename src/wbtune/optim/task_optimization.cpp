@@ -89,6 +89,7 @@ nlohmann::json trial_json(const ScoredTrial& t, const std::vector<std::string>& 
                {"j_T", t.cost.total},         {"j_T_normalised", t.cost.normalised}, {"objective", t.objective}};
   j["success"] = t.outcome.success;
   j["goal_error_m"] = t.outcome.goal_error;
+  j["goal_m"] = {t.outcome.goal.x(), t.outcome.goal.y(), t.outcome.goal.z()};
   j["fell"] = t.outcome.fell;
   j["failure"] = t.outcome.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.outcome.failure);
   j["degraded_control_steps"] = t.outcome.degraded_steps;
@@ -124,6 +125,10 @@ ScoredTrial trial_from_json(const nlohmann::json& j) {
   t.cost.scalings.first_trial_total = number_or_nan(j.at("cost_scalings").at("first_trial_total"));
   t.outcome.success = j.at("success").get<bool>();
   t.outcome.goal_error = number_or_nan(j.at("goal_error_m"));
+  if (j.contains("goal_m")) {  // absent in logs written before it was logged
+    const std::vector<double> goal = j.at("goal_m").get<std::vector<double>>();
+    if (goal.size() == 3) t.outcome.goal = Eigen::Vector3d(goal[0], goal[1], goal[2]);
+  }
   t.outcome.fell = j.at("fell").get<bool>();
   t.outcome.failure = j.at("failure").is_null() ? "" : j.at("failure").get<std::string>();
   t.outcome.degraded_steps = j.at("degraded_control_steps").get<int>();
@@ -461,6 +466,7 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   summary["preset"] = request.kind == "bo" ? request.preset : "";
   summary["optimizer"] = optimizer->name();
   summary["seed"] = request.seed;
+  summary["goal"] = {trials.front().outcome.goal.x(), trials.front().outcome.goal.y(), trials.front().outcome.goal.z()};
   summary["nominal"] = outcome_json(trials.front());
   summary["optimized"] = outcome_json(*optimized);
   summary["trials"] = static_cast<int>(std::count_if(trials.begin(), trials.end(), [](const ScoredTrial& t) { return !t.replay; }));
@@ -502,6 +508,7 @@ nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::opti
   nlohmann::json summary = base_summary(runner);
   summary["preset"] = "";
   summary["optimizer"] = "rollout";
+  summary["goal"] = {t.outcome.goal.x(), t.outcome.goal.y(), t.outcome.goal.z()};
   summary["nominal"] = outcome_json(t);
   summary["optimized"] = outcome_json(t);
   summary["trials"] = 1;

@@ -292,6 +292,7 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
     return d.origin + Eigen::Vector3d(d.trajectory.points().bottomRows(1).transpose());
   };
   const Eigen::Vector3d goal = final_point(*goal_task);
+  outcome.goal = goal;
   const Eigen::Vector3d scored_goal = final_point(*scored);
   const double goal_time = scored->trajectory.end_time();
   cost::CostAccumulator accumulator(goal_time);

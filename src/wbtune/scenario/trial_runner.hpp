@@ -21,6 +21,7 @@ struct TrialOutcome {
   cost::CostSums sums;        // raw component sums (energy unscaled)
   bool success = false;       // goal reached within tolerance, nothing failed, every QP solved
   double goal_error = 0.0;    // m: distance of the task point to the goal at the end
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();  // world: the last waypoint of that task
   bool fell = false;
   // Empty, or why the trial failed: the simulator's status when it ended the trial (fall,
   // MuJoCo warning, non-finite state, controller exception), else "qp_failure" when the
