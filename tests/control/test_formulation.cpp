@@ -117,6 +117,43 @@ TEST(Formulation, ReducedAndExplicitQpsHaveTheSameOptimum) {
   }
 }
 
+// Along a smooth sequence of states (one control step apart) the solver mostly reuses the
+// previous active set directly, falls back to the dual method when the set changes, and the
+// commands equal those of a controller whose solver always starts cold.
+TEST(Formulation, DirectWarmStartGivesTheColdSolversCommands) {
+  for (const char* file : {"icub_floating.xml", "icub_fixed.xml"}) {
+    SCOPED_TRACE(file);
+    const model::RobotModel model = model::RobotModel::load(model_path(file));
+    const Eigen::VectorXd key = model.keyframe_qpos(model.floating_base() ? "stand" : "home");
+    ControllerSettings cold_settings;
+    cold_settings.qp.warm_start = false;
+    WholeBodyController warm(model), cold(model, cold_settings);
+    for (WholeBodyController* c : {&warm, &cold}) {
+      add_standard_tasks(model, *c, key);
+      if (model.floating_base()) c->add_sole_contacts();
+    }
+    std::mt19937 rng(9);
+    const Eigen::VectorXd velocity = random_vector(rng, model.nv(), 0.3);
+    int direct = 0;
+    for (int step = 0; step < 6; ++step) {
+      const RobotState state{displaced(model, key, 0.01 * step * velocity), velocity};
+      const ControlOutput& a = warm.compute(state, 0.01 * step);
+      const ControlOutput& b = cold.compute(state, 0.01 * step);
+      ASSERT_EQ(a.mode, ControlMode::Optimal) << a.message;
+      ASSERT_EQ(b.mode, ControlMode::Optimal) << b.message;
+      EXPECT_FALSE(b.qp_direct_warm_start);
+      if (step > 0) direct += a.qp_direct_warm_start;
+      if (step > 0 && b.qp_iterations > 0) {
+        EXPECT_LT(a.qp_iterations, b.qp_iterations) << "step " << step;
+      }
+      EXPECT_LT((a.tau - b.tau).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + b.tau.cwiseAbs().maxCoeff())) << "step " << step;
+      EXPECT_LT((a.qdd - b.qdd).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + b.qdd.cwiseAbs().maxCoeff())) << "step " << step;
+    }
+    // (The floating robot's QPs have 13-24 active constraints here and the set changes once.)
+    EXPECT_GE(direct, 3) << "most steps after the first should reuse the active set";
+  }
+}
+
 TEST(Formulation, FixedBaseTorqueIsInverseDynamics) {
   const model::RobotModel model = model::RobotModel::load(model_path("icub_fixed.xml"));
   ASSERT_FALSE(model.floating_base());

@@ -19,6 +19,7 @@ using namespace wbtune;
 
 struct RunFigures {
   std::vector<double> control_us, cpu_us, model_us, build_us, qp_us, iterations, physics_us;
+  int direct_warm_starts = 0;  // steps whose QP reused the previous active set directly
   double hand_rms = 0.0, max_com_error = 0.0;
   int fallbacks = 0;
   std::string status;
@@ -39,6 +40,7 @@ void collect(RunFigures& f, const simulation::StepReport& r) {
   f.model_us.push_back(r.control->timings.model);
   f.build_us.push_back(r.control->timings.build);
   f.iterations.push_back(r.control->qp_iterations);
+  if (r.control->qp_direct_warm_start) ++f.direct_warm_starts;
   if (r.physics_steps > 0) f.physics_us.push_back(r.physics_us / r.physics_steps);
   if (r.control->mode != control::ControlMode::Optimal) ++f.fallbacks;
 }
@@ -169,6 +171,8 @@ const wbtune::cli::RegisterCommand reg{
              {"build_us_median_floating", quantile(floating.build_us, 0.5)},
              {"qp_iterations_p99_floating", quantile(floating.iterations, 0.99)},
              {"qp_iterations_median_floating", quantile(floating.iterations, 0.5)},
+             {"qp_direct_warm_start_fraction_floating",
+              static_cast<double>(floating.direct_warm_starts) / static_cast<double>(floating.control_us.size())},
              {"mj_step_us_fixed", quantile(fixed.physics_us, 0.5)},
              {"mj_step_us_floating", quantile(floating.physics_us, 0.5)},
              {"hand_rms_error_mm_fixed", 1e3 * fixed.hand_rms},

@@ -59,6 +59,7 @@ void run(const Options& o) {
       make_slowly_varying_sequence(problems.front(), o.steps, 0.3, 0.02, 0.05, rng);
   ActiveSetSolver warm;
   std::vector<double> warm_us, warm_iterations;
+  int warm_direct = 0;  // warm solves that kept the previous active set (one factorisation, no iteration)
   for (std::size_t k = 0; k < sequence.size(); ++k) {
     const auto start = Clock::now();
     const QpResult r = warm.solve(sequence[k]);
@@ -67,6 +68,7 @@ void run(const Options& o) {
     if (k == 0) continue;  // the first one is a cold solve
     warm_us.push_back(us);
     warm_iterations.push_back(r.iterations);
+    warm_direct += r.direct_warm_start;
   }
 
   // KKT system of an equality-constrained QP with the equalities and 30 active rows.
@@ -92,6 +94,7 @@ void run(const Options& o) {
 
   // The same on QPs with the controller's structure and weights (H spans ~10 decades).
   std::vector<double> structured_cold_us, structured_cold_iterations, structured_warm_us, structured_warm_iterations;
+  int structured_warm_direct = 0;
   std::vector<QpProblem> structured;
   for (int k = 0; k < o.problems; ++k) structured.push_back(make_controller_structured_qp(rng));
   for (const QpProblem& q : structured) {
@@ -116,6 +119,7 @@ void run(const Options& o) {
       if (r.status != QpStatus::Optimal || k == 0) continue;
       structured_warm_us.push_back(us);
       structured_warm_iterations.push_back(r.iterations);
+      structured_warm_direct += r.direct_warm_start;
     }
     if (structured_warm_us.empty()) throw wbtune::Error("bench qp: the controller-structured sequence is infeasible");
   }
@@ -134,11 +138,14 @@ void run(const Options& o) {
   figures["qp_warm_us_p90"] = quantile(warm_us, 0.9);
   figures["qp_warm_iterations_median"] = quantile(warm_iterations, 0.5);
   figures["qp_warm_iterations_p90"] = quantile(warm_iterations, 0.9);
+  figures["qp_warm_direct_fraction"] = static_cast<double>(warm_direct) / static_cast<double>(warm_us.size());
   figures["structured_feasible"] = structured_cold_us.size();
   figures["structured_cold_us_median"] = quantile(structured_cold_us, 0.5);
   figures["structured_cold_iterations_median"] = quantile(structured_cold_iterations, 0.5);
   figures["structured_warm_us_median"] = quantile(structured_warm_us, 0.5);
   figures["structured_warm_iterations_median"] = quantile(structured_warm_iterations, 0.5);
+  figures["structured_warm_direct_fraction"] =
+      static_cast<double>(structured_warm_direct) / static_cast<double>(structured_warm_us.size());
   figures["kkt_size"] = n + m;
   figures["kkt_solve_us_median"] = quantile(kkt_us, 0.5);
   figures["kkt_relative_residual"] = kkt_residual;

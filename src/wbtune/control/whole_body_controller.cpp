@@ -164,6 +164,7 @@ void WholeBodyController::safe_fallback(const RobotState& state) {
   output_.qdd.setZero();
   output_.contact_forces.setZero();
   output_.qp_iterations = 0;
+  output_.qp_direct_warm_start = false;
   output_.mode = ControlMode::SafeFallback;
 }
 
@@ -222,6 +223,7 @@ const ControlOutput& WholeBodyController::compute(const RobotState& state, doubl
   if (solution_usable(result, stage->problem)) {
     stage->formulation.unpack(result.x, output_.qdd, output_.contact_forces, output_.tau);
     output_.qp_iterations = result.iterations;
+    output_.qp_direct_warm_start = result.direct_warm_start;
     output_.formulation = stage->formulation.variant();
   } else {
     safe_fallback(state);

@@ -56,6 +56,7 @@ struct ControlOutput {
   qp::QpStatus qp_status = qp::QpStatus::Optimal;  // status of the first (full) QP
   Variant formulation = Variant::Reduced;           // variant of the QP that produced tau
   int qp_iterations = 0;                            // of the solve that produced tau
+  bool qp_direct_warm_start = false;                // that solve reused the previous active set directly
   std::string message;  // why a fallback was used
   ControlTimings timings;
 };
