@@ -58,7 +58,10 @@ TEST(QpDirectWarmStart, SameSolutionAsTheDualMethodOnRecordedProblems) {
     const QpResult cold = solve_cold(recorded.problem);
     ASSERT_EQ(cold.status, QpStatus::Optimal) << cold.message;
     EXPECT_FALSE(cold.direct_warm_start);
+    // The first solve finds the active set, the second (warm, no iteration) confirms it is
+    // stable, and from then on the direct start is tried.
     ActiveSetSolver solver;
+    ASSERT_EQ(solver.solve(recorded.problem).status, QpStatus::Optimal);
     ASSERT_EQ(solver.solve(recorded.problem).status, QpStatus::Optimal);
     const QpResult direct = solver.solve(recorded.problem);
     ASSERT_EQ(direct.status, QpStatus::Optimal) << direct.message;
@@ -95,11 +98,20 @@ int first_active_row(const QpResult& r) {
   return -1;
 }
 
+// A solver whose active set is the optimum of `seed` and stable, so that its next solve
+// tries the direct start.
+void seed_solver(ActiveSetSolver& solver, const QpProblem& seed) {
+  ASSERT_EQ(solver.solve(seed).status, QpStatus::Optimal);
+  ASSERT_EQ(solver.solve(seed).status, QpStatus::Optimal);
+  const QpResult direct = solver.solve(seed);
+  ASSERT_EQ(direct.status, QpStatus::Optimal);
+  ASSERT_TRUE(direct.direct_warm_start);
+}
+
 // After `seed`, solving `next` must reject the direct start and still give the cold answer.
 void expect_fallback(const QpProblem& seed, const QpProblem& next) {
   ActiveSetSolver solver;
-  const QpResult seeded = solver.solve(seed);
-  ASSERT_EQ(seeded.status, QpStatus::Optimal) << seeded.message;
+  seed_solver(solver, seed);
   const QpResult warm = solver.solve(next);
   const QpResult cold = solve_cold(next);
   ASSERT_EQ(cold.status, QpStatus::Optimal) << cold.message;
@@ -154,7 +166,7 @@ TEST(QpDirectWarmStart, WarmRowThatBecameDependentFallsBack) {
   next.A_eq.row(0) = next.C.row(row);
   next.b_eq[0] = next.C.row(row).dot(first.x);
   ActiveSetSolver solver;
-  ASSERT_EQ(solver.solve(seed).status, QpStatus::Optimal);
+  seed_solver(solver, seed);
   const QpResult warm = solver.solve(next);
   const QpResult cold = solve_cold(next);
   ASSERT_EQ(cold.status, QpStatus::Optimal) << cold.message;
@@ -162,6 +174,27 @@ TEST(QpDirectWarmStart, WarmRowThatBecameDependentFallsBack) {
   EXPECT_FALSE(warm.direct_warm_start);
   EXPECT_LT(kkt_residuals(next, warm).worst(), 1e-7);
   EXPECT_LT(relative_difference(warm.x, cold.x), 1e-9);
+}
+
+// After a solve that changed the active set the direct start is skipped once, and tried again
+// once the set has held for one solve.
+TEST(QpDirectWarmStart, SkippedOnceAfterTheActiveSetChanged) {
+  const QpProblem seed = seeded_problem(15);
+  const QpResult first = ActiveSetSolver().solve(seed);
+  const int row = first_active_row(first);
+  ASSERT_GE(row, 0);
+  QpProblem moved = seed;
+  moved.g += 2.0 * first.y_in[row] * moved.C.row(row).transpose();  // releases that row
+  ActiveSetSolver solver;
+  seed_solver(solver, seed);
+  const QpResult changed = solver.solve(moved);  // tried, rejected: the set changes
+  EXPECT_FALSE(changed.direct_warm_start);
+  const QpResult confirm = solver.solve(moved);  // not tried; the dual method keeps the set
+  EXPECT_FALSE(confirm.direct_warm_start);
+  EXPECT_EQ(confirm.iterations, 0);
+  const QpResult direct = solver.solve(moved);
+  EXPECT_TRUE(direct.direct_warm_start);
+  EXPECT_LT(relative_difference(direct.x, solve_cold(moved).x), 1e-9);
 }
 
 TEST(QpDirectWarmStart, DisabledWarmStartNeverTakesIt) {

@@ -87,6 +87,10 @@ struct ActiveSetSolver::WarmStart {
   bool has_lower_bounds = false;
   bool has_upper_bounds = false;
   std::vector<int> active_keys;  // stable keys (see Side::key) of the active inequalities, in order
+  // The last solve ended on the active set it started from, so the next one tries the direct
+  // start. After a change it is skipped once: in sequences whose active set keeps moving a
+  // failed direct start would cost a factorisation of the whole set per solve for nothing.
+  bool active_set_stable = true;
 };
 
 namespace {
@@ -231,7 +235,7 @@ class DualActiveSet {
     max_iterations_ = settings.max_iterations > 0 ? settings.max_iterations : 5 * (sides + n_) + 20;
   }
 
-  QpResult solve(const ActiveSetSettings& settings, const std::vector<int>* warm_keys,
+  QpResult solve(const ActiveSetSettings& settings, bool try_direct_start, const std::vector<int>* warm_keys,
                  std::vector<int>* active_keys_out) {
     QpResult result;
     result.x = Eigen::VectorXd::Zero(n_);
@@ -240,7 +244,7 @@ class DualActiveSet {
     result.y_x = Eigen::VectorXd::Zero(n_);
     if (!factorise(result)) return finish(result, QpStatus::NotConvex);
 
-    if (settings.warm_start && direct_start(warm_keys)) {
+    if (try_direct_start && direct_start(warm_keys)) {
       result.direct_warm_start = true;
       return finish_optimal(result, active_keys_out);
     }
@@ -709,6 +713,7 @@ ActiveSetSolver::ActiveSetSolver(ActiveSetSettings settings)
 void ActiveSetSolver::clear_warm_start() {
   warm_->variables = -1;
   warm_->active_keys.clear();
+  warm_->active_set_stable = true;
 }
 
 QpResult ActiveSetSolver::solve(const QpProblem& problem) {
@@ -726,10 +731,13 @@ QpResult ActiveSetSolver::solve(const QpProblem& problem) {
                                 warm_->inequalities == problem.C.rows() &&
                                 warm_->has_lower_bounds == (problem.x_lower.size() != 0) &&
                                 warm_->has_upper_bounds == (problem.x_upper.size() != 0);
+  if (!dimensions_match) warm_->active_keys.clear();  // the start is the equalities only
   DualActiveSet method(problem, settings_, warm_->workspace);
   std::vector<int> active_keys;
-  QpResult result = method.solve(settings_, dimensions_match ? &warm_->active_keys : nullptr, &active_keys);
+  const bool try_direct_start = settings_.warm_start && (!dimensions_match || warm_->active_set_stable);
+  QpResult result = method.solve(settings_, try_direct_start, &warm_->active_keys, &active_keys);
   if (result.status == QpStatus::Optimal) {
+    warm_->active_set_stable = result.direct_warm_start || active_keys == warm_->active_keys;
     warm_->variables = problem.variables();
     warm_->equalities = static_cast<int>(problem.A_eq.rows());
     warm_->inequalities = static_cast<int>(problem.C.rows());
