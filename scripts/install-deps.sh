@@ -12,6 +12,7 @@ packages=(
   libalglib-dev                       # reference QP solver, linked into the tests only
   libosmesa6-dev libegl-dev libgl-dev libpng-dev   # headless off-screen rendering and PNG output
   gnuplot-nox                         # report figures (pngcairo terminal, run as a subprocess)
+  clang libclang-rt-14-dev            # the scenario-loader fuzzer: clang with libFuzzer (scripts/run-fuzz.sh)
 )
 
 missing=()

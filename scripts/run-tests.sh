@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Installs dependencies, builds and runs the whole test suite with ctest, twice:
+# Installs dependencies, builds and runs the whole test suite with ctest, in three stages:
 #  1. Release build in build/ (the executable is build/wbtune): every test;
 #  2. AddressSanitizer + UndefinedBehaviorSanitizer build in build-sanitize/ (-O2 -g): every
 #     test except the BO regret statistics (20 seeds x 30 evaluations each; they check the
-#     optimiser's quality, which stage 1 does, and would take minutes under the sanitizers).
-# WBTUNE_SKIP_SANITIZERS=1 runs stage 1 only.
+#     optimiser's quality, which stage 1 does, and would take minutes under the sanitizers);
+#  3. the scenario loader fuzzed for 60 s by libFuzzer (clang, ASan + UBSan) in build-fuzz/
+#     (scripts/run-fuzz.sh).
+# WBTUNE_SKIP_SANITIZERS=1 skips stage 2, WBTUNE_SKIP_FUZZ=1 stage 3.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
@@ -17,4 +19,8 @@ if [ "${WBTUNE_SKIP_SANITIZERS:-0}" != "1" ]; then
   "$root/scripts/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWBTUNE_SANITIZE=ON
   (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
      ctest --output-on-failure -j"$jobs" -E 'MedianRegret')
+fi
+
+if [ "${WBTUNE_SKIP_FUZZ:-0}" != "1" ]; then
+  "$root/scripts/run-fuzz.sh" "$root/build-fuzz"
 fi

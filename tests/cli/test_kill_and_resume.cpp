@@ -57,23 +57,21 @@ nlohmann::json summary_of(const fs::path& out) { return nlohmann::json::parse(re
 
 Args optimize_args(const fs::path& out) { return {"optimize", kObstacle, "--out", out.string(), "--no-report"}; }
 
-// The run that is never interrupted (paper preset, seed 1: 6 trials).
-const fs::path& uninterrupted() {
-  static const fs::path out = [] {
-    const fs::path dir = fresh_dir("uninterrupted");
-    const Finished run = run_wbtune(optimize_args(dir / "out"), dir);
-    EXPECT_EQ(run.exit_code, 0) << run.err;
-    return dir / "out";
-  }();
-  return out;
+// The run that is never interrupted (paper preset, seed 1: 6 trials), in `name` (each test
+// has its own: ctest runs them in parallel processes).
+fs::path uninterrupted(const std::string& name) {
+  const fs::path dir = fresh_dir(name);
+  const Finished run = run_wbtune(optimize_args(dir / "out"), dir);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return dir / "out";
 }
 
-void expect_same_run(const fs::path& out) {
-  const auto expected = complete_lines(uninterrupted() / "trials.jsonl");
+void expect_same_run(const fs::path& out, const fs::path& full) {
+  const auto expected = complete_lines(full / "trials.jsonl");
   const auto actual = complete_lines(out / "trials.jsonl");
   ASSERT_EQ(actual.size(), expected.size());
   for (std::size_t i = 0; i < actual.size(); ++i) EXPECT_EQ(without_clock(actual[i]), without_clock(expected[i])) << "trial " << i;
-  const nlohmann::json a = summary_of(out), b = summary_of(uninterrupted());
+  const nlohmann::json a = summary_of(out), b = summary_of(full);
   for (const char* key : {"nominal", "optimized", "trials", "trials_to_success", "confidence", "converged", "stop_reason"})
     EXPECT_EQ(a[key], b[key]) << key;
   EXPECT_FALSE(a["interrupted"].get<bool>());
@@ -92,7 +90,7 @@ void wait_inside_trial(const WbtuneProcess& process, const fs::path& out, int tr
 }
 
 TEST(KillAndResume, SigkillInTheMiddleOfATrialTwiceThenResumeGivesTheSameRun) {
-  const fs::path full = uninterrupted();
+  const fs::path full = uninterrupted("sigkill_uninterrupted");
   const fs::path dir = fresh_dir("sigkill"), out = dir / "out";
   {
     WbtuneProcess run(optimize_args(out), dir);
@@ -120,12 +118,12 @@ TEST(KillAndResume, SigkillInTheMiddleOfATrialTwiceThenResumeGivesTheSameRun) {
   resume.push_back("--resume");
   const Finished resumed = run_wbtune(resume, dir);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  expect_same_run(out);
+  expect_same_run(out, full);
   EXPECT_EQ(summary_of(out)["resumed_trials"].get<int>(), 4);
 }
 
 TEST(KillAndResume, SigintFinishesTheTrialUnderWayThenResumeGivesTheSameRun) {
-  uninterrupted();
+  const fs::path full = uninterrupted("sigint_uninterrupted");
   const fs::path dir = fresh_dir("sigint"), out = dir / "out";
   WbtuneProcess run(optimize_args(out), dir);
   wait_inside_trial(run, out, 1);
@@ -142,7 +140,7 @@ TEST(KillAndResume, SigintFinishesTheTrialUnderWayThenResumeGivesTheSameRun) {
   resume.push_back("--resume");
   const Finished resumed = run_wbtune(resume, dir);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  expect_same_run(out);
+  expect_same_run(out, full);
   EXPECT_EQ(summary_of(out)["resumed_trials"].get<int>(), 2);
 }
 

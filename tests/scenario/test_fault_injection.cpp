@@ -38,9 +38,14 @@ const TrialRunner& obstacle() {
   return r;
 }
 
-// The only shipped floating-base scenario: the one robot that can fall.
+// The only shipped floating-base scenario (the one robot that can fall), cut to 3 s trials:
+// the shove comes at 0.5 s, and the sanitizer build runs these trials about 8 times slower.
 const TrialRunner& heavy_weight() {
-  static const TrialRunner r(load_scenario(std::string(WBTUNE_SOURCE_DIR) + "/scenarios/heavy_weight.yaml"));
+  static const TrialRunner r([] {
+    Scenario s = load_scenario(std::string(WBTUNE_SOURCE_DIR) + "/scenarios/heavy_weight.yaml");
+    s.termination.time_limit = 3.0;
+    return s;
+  }());
   return r;
 }
 
@@ -60,15 +65,11 @@ constexpr int kFaultyTrial = 2;
 constexpr double kFaultTime = 0.1;
 constexpr int kMaxTrials = 3;
 
-const std::vector<nlohmann::json>& fault_free_run() {
-  static const std::vector<nlohmann::json> log = optimize(obstacle(), "fault_free", kMaxTrials);
-  return log;
-}
-
-// Runs the obstacle scenario with `kind` in trial kFaultyTrial and checks what every fault
-// must give; returns that trial's record for the fault's own checks.
+// Runs the obstacle scenario with `kind` in trial kFaultyTrial, and without it, and checks what
+// every fault must give; returns that trial's record for the fault's own checks. (Each test
+// has its own directories: ctest runs them in parallel processes.)
 nlohmann::json run_with_fault(FaultKind kind) {
-  const std::vector<nlohmann::json>& clean = fault_free_run();
+  const std::vector<nlohmann::json> clean = optimize(obstacle(), "fault_free_" + to_string(kind), kMaxTrials);
   EXPECT_GT(clean.size(), static_cast<std::size_t>(kFaultyTrial));
   EXPECT_TRUE(clean[kFaultyTrial]["success"].get<bool>()) << "the trial chosen for the fault must succeed without it";
 
@@ -144,14 +145,14 @@ TEST(FaultInjection, FallEndsTheTrialAsFallen) {
   EXPECT_TRUE(std::isfinite(fallen["cost"]["objective"].get<double>()));
   // Twice its weight sideways topples the robot within a second of the shove ...
   EXPECT_LT(fallen["sim_s"].get<double>(), 1.5);
-  // ... while unpushed, at the same omega, it stands (the fault made the fall).
+  // ... while unpushed, at the same omega, it stands to the end (the fault made the fall).
   const auto at = [](const nlohmann::json& trial) {
     const std::vector<double> omega = trial["omega"].get<std::vector<double>>();
     return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(omega.data(), static_cast<Eigen::Index>(omega.size())));
   };
   const TrialOutcome unpushed = heavy_weight().run(at(fallen));
   EXPECT_FALSE(unpushed.fell) << unpushed.failure;
-  EXPECT_GT(unpushed.sim_time, 1.5);
+  EXPECT_NEAR(unpushed.sim_time, 3.0, 0.02);
   // Trial 2 ran, and without the fault: a fresh run at its omega gives the same outcome.
   const TrialOutcome rerun = heavy_weight().run(at(log[2]));
   EXPECT_EQ(log[2]["goal_error_m"].get<double>(), rerun.goal_error);
