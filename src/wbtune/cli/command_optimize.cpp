@@ -2,6 +2,7 @@
 #include "wbtune/cli/command_registry.hpp"
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/optimizer_kinds.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/report/write_report.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
@@ -34,8 +35,10 @@ const wbtune::cli::RegisterCommand optimize_command{{
       app.add_option("--out", args.out, "Output directory (trials.jsonl, CSV logs, figures, report.html)")->required();
       app.add_option("--preset", args.preset, "BO preset: paper or default (overrides the scenario)")
           ->check(CLI::IsMember({"paper", "default"}));
-      app.add_option("--optimizer", args.optimizer, "Optimiser: bo or random (overrides the scenario)")
-          ->check(CLI::IsMember({"bo", "random"}));
+      app.add_option("--optimizer", args.optimizer,
+                     "Optimiser (overrides the scenario): bo (with --preset), bo-paper, bo-default, cmaes, random, "
+                     "bobyqa, sbplx, neldermead, crs2, direct-l")
+          ->check(CLI::IsMember(wbtune::optimizer_kinds()));
       app.add_option("--max-trials", args.max_trials, "Maximum optimisation trials after the nominal one")
           ->check(wbtune::cli::whole_number(1, 100000));
       app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")

@@ -3,6 +3,7 @@
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/optimizer_kinds.hpp"
 #include "wbtune/optim/cmaes.hpp"
 #include "wbtune/optim/nlopt_optimizer.hpp"
 
@@ -77,11 +78,7 @@ std::optional<Eigen::VectorXd> optional_point(const Eigen::VectorXd& point) {
 
 }  // namespace
 
-const std::vector<std::string>& optimizer_kinds() {
-  static const std::vector<std::string> kinds{"bo",    "bo-paper", "bo-default", "cmaes", "random",
-                                              "bobyqa", "sbplx",   "neldermead", "crs2",  "direct-l"};
-  return kinds;
-}
+const std::vector<std::string>& optimizer_kinds() { return wbtune::optimizer_kinds(); }
 
 std::unique_ptr<Optimizer> make_optimizer(const OptimizerRequest& r) {
   if (r.kind == "random") return std::make_unique<RandomSearch>(r);

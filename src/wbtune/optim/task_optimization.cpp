@@ -463,7 +463,7 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   }
 
   nlohmann::json summary = base_summary(runner);
-  summary["preset"] = request.kind == "bo" ? request.preset : "";
+  summary["preset"] = request.kind == "bo" ? request.preset : request.kind.rfind("bo-", 0) == 0 ? request.kind.substr(3) : "";
   summary["optimizer"] = optimizer->name();
   summary["seed"] = request.seed;
   summary["goal"] = {trials.front().outcome.goal.x(), trials.front().outcome.goal.y(), trials.front().outcome.goal.z()};

@@ -1,6 +1,7 @@
 #include "wbtune/scenario/scenario_loader.hpp"
 
 #include "wbtune/bo/settings.hpp"
+#include "wbtune/common/optimizer_kinds.hpp"
 #include "wbtune/cost/number_text.hpp"
 #include "wbtune/scenario/yaml_reader.hpp"
 
@@ -166,7 +167,7 @@ OptimisationSpec read_optimisation(const YamlMap& map) {
     if (spec.grid.time_steps < 2) grid->fail("time_steps", "must be >= 2");
     grid->reject_unknown_keys();
   }
-  spec.optimizer = map.choice_or("optimizer", {"bo", "random"}, spec.optimizer);
+  spec.optimizer = map.choice_or("optimizer", optimizer_kinds(), spec.optimizer);
   spec.preset = map.choice_or("preset", {"paper", "default"}, spec.preset);
   spec.max_trials = map.integer_or("max_trials", spec.max_trials);
   if (spec.max_trials < 1) map.fail("max_trials", "must be >= 1");
