@@ -10,5 +10,6 @@ wbtune_add_test(test_bo
     test_optimizer_state.cpp
     test_bad_input.cpp
     test_grid_posterior.cpp
+    test_output_transform.cpp
   DEPS wbtune_bo
   TIMEOUT 120)

@@ -2,6 +2,8 @@
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/common/error.hpp"
 
+#include "../common/expect_error.hpp"
+
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -47,6 +49,17 @@ TEST(BadInput, Settings) {
   s.likelihood.min_length_scale = 2.0;
   s.likelihood.max_length_scale = 1.0;
   EXPECT_THROW(BayesianOptimizer(space, s), Error);
+  s = default_settings();
+  s.standardize_outputs = false;  // warping needs standardised outputs
+  expect_error_mentioning([&] { BayesianOptimizer(space, s); }, {"output_warping", "standardize_outputs"});
+  s = default_settings();
+  s.mean = MeanType::zero;  // ... and a centred (data or learned) mean
+  expect_error_mentioning([&] { BayesianOptimizer(space, s); }, {"output_warping", "zero"});
+  s = default_settings();
+  s.likelihood.length_scale_prior_sigma = -1.0;
+  expect_error_mentioning([&] { BayesianOptimizer(space, s); }, {"length_scale_prior_sigma", "-1"});
+  EXPECT_THROW(settings_from_json(nlohmann::json::parse(R"({"output_warping": "box_cox"})")), Error);
+  EXPECT_THROW(settings_from_json(nlohmann::json::parse(R"({"mean": "median"})")), Error);
   EXPECT_THROW(Grid({}), Error);
   EXPECT_THROW(Grid({5, 0}), Error);
   EXPECT_THROW(settings_from_json(nlohmann::json::parse(R"({"kernel": "cubic"})")), Error);

@@ -1,8 +1,11 @@
 // Log marginal likelihood: value against the closed form for two points, analytic gradient
-// against central finite differences, and the maximum-likelihood fit against its start.
+// against central finite differences, the maximum-likelihood fit against its start, the
+// profiled constant mean, and the length-scale prior of the MAP fit.
 #include "wbtune/bo/gaussian_process.hpp"
 #include "wbtune/bo/hyperparameter_policy.hpp"
 #include "wbtune/bo/marginal_likelihood.hpp"
+
+#include <Eigen/Cholesky>
 
 #include <gtest/gtest.h>
 
@@ -96,4 +99,73 @@ TEST(MarginalLikelihood, FitImprovesOnStartAndRespectsBounds) {
   Eigen::Vector4d pf;
   pf << fit.kernel.log_parameters(), std::log(fit.noise_variance);
   EXPECT_NEAR(log_marginal_likelihood(model, x, y, pf, nullptr), fit.log_likelihood, 1e-9);
+}
+
+TEST(MarginalLikelihood, ProfiledMeanIsTheBestConstantAndKeepsTheGradientExact) {
+  Random random(21);
+  const Eigen::MatrixXd x = random_points(random, 14, 2);
+  Eigen::VectorXd r(14);
+  for (int i = 0; i < 14; ++i) r[i] = 3.0 + std::cos(4.0 * x(i, 0)) * x(i, 1);  // far from zero mean
+  for (KernelType type : {KernelType::squared_exponential, KernelType::matern52}) {
+    const LikelihoodModel plain{type, 2, 1e-10, false};
+    const LikelihoodModel profiled{type, 2, 1e-10, true};
+    const Eigen::Vector4d p(std::log(0.3), std::log(0.5), std::log(0.8), std::log(1e-3));
+    double mean = 0.0;
+    const double value = log_marginal_likelihood(profiled, x, r, p, nullptr, &mean);
+    // The profiled value is the plain likelihood at r - m, and no other constant does better.
+    const Eigen::VectorXd centred = (r.array() - mean).matrix();
+    EXPECT_NEAR(value, log_marginal_likelihood(plain, x, centred, p, nullptr), 1e-10);
+    for (double shift : {-0.1, -1e-3, 1e-3, 0.1}) {
+      const Eigen::VectorXd other = (r.array() - mean - shift).matrix();
+      EXPECT_LT(log_marginal_likelihood(plain, x, other, p, nullptr), value) << "shift " << shift;
+    }
+    // d log p / dm = 0 at the best m, so the plain gradient formula stays exact.
+    Eigen::VectorXd gradient;
+    log_marginal_likelihood(profiled, x, r, p, &gradient);
+    for (Eigen::Index k = 0; k < p.size(); ++k) {
+      const double h = 1e-5;
+      Eigen::VectorXd plus = p, minus = p;
+      plus[k] += h;
+      minus[k] -= h;
+      const double fd = (log_marginal_likelihood(profiled, x, r, plus, nullptr) -
+                         log_marginal_likelihood(profiled, x, r, minus, nullptr)) /
+                        (2 * h);
+      EXPECT_NEAR(gradient[k], fd, 1e-6 * (1.0 + std::abs(fd))) << to_string(type) << " parameter " << k;
+    }
+    // The GP computes the same mean (generalised least squares) for the same hyperparameters.
+    GaussianProcess gp(2, Kernel(type, Eigen::Vector2d(0.3, 0.5), 0.8), 1e-3, 0.0, 1e-10);
+    gp.set_samples(x, r);
+    EXPECT_NEAR(gp.generalized_least_squares_mean(), mean, 1e-10);
+    // ... which is 1^T A^-1 r / 1^T A^-1 1 computed densely.
+    Eigen::MatrixXd a(14, 14);
+    gp.kernel().cross_covariance(x, x, a);
+    a.diagonal().array() += 1e-3 + gp.jitter();
+    const Eigen::VectorXd inverse_ones = a.ldlt().solve(Eigen::VectorXd::Ones(14));
+    EXPECT_NEAR(gp.generalized_least_squares_mean(), inverse_ones.dot(r) / inverse_ones.sum(), 1e-10);
+  }
+}
+
+TEST(MarginalLikelihood, LengthScalePriorPullsTheFitTowardsItsMedian) {
+  // The second input is irrelevant: plain maximum likelihood sends its length scale to the
+  // upper bound; a tight log-normal prior keeps both near the prior median instead.
+  Random random(17);
+  const Eigen::MatrixXd x = random_points(random, 12, 2);
+  Eigen::VectorXd y(12);
+  for (int i = 0; i < 12; ++i) y[i] = std::sin(6.0 * x(i, 0));
+  y.array() -= y.mean();
+  const Kernel start(KernelType::matern52, Eigen::Vector2d(0.3, 0.3), 1.0);
+  LikelihoodFitSettings settings;
+  Random fit_random(3);
+  const FittedHyperparameters plain = fit_maximum_likelihood(start, 1e-4, x, y, 1e-10, settings, fit_random);
+  EXPECT_GT(plain.kernel.length_scales()[1], 5.0);
+  settings.length_scale_prior_median = 0.7;
+  settings.length_scale_prior_sigma = 0.05;
+  const FittedHyperparameters map = fit_maximum_likelihood(start, 1e-4, x, y, 1e-10, settings, fit_random);
+  for (int d = 0; d < 2; ++d) EXPECT_NEAR(map.kernel.length_scales()[d], 0.7, 0.07) << "dimension " << d;
+  // The reported likelihood stays the plain likelihood of the reported parameters.
+  const LikelihoodModel model{KernelType::matern52, 2, 1e-10};
+  Eigen::Vector4d pm;
+  pm << map.kernel.log_parameters(), std::log(map.noise_variance);
+  EXPECT_NEAR(log_marginal_likelihood(model, x, y, pm, nullptr), map.log_likelihood, 1e-9);
+  EXPECT_LT(map.log_likelihood, plain.log_likelihood);
 }

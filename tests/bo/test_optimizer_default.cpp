@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 using namespace wbtune::bo;
@@ -38,12 +39,13 @@ double median_regret(const BenchmarkFunction& function, int seeds, int evaluatio
 }
 
 // 20 seeds, 30 evaluations (5 shifted-Sobol points, then 25 BO steps), no default point.
-// Measured medians: Branin 2.6e-4, six-hump camel 2.6e-2, Hartmann-3 4.8e-3; thresholds
-// leave a margin of about 4x.
+// Measured medians: Branin 5.6e-4, six-hump camel 2.7e-3, Hartmann-3 4.3e-6 (the preset
+// before output warping, the learned mean and the length-scale prior: 2.6e-4, 2.6e-2 and
+// 4.8e-3). Thresholds: Branin kept, the others about 4x above the measurement.
 constexpr int kSeeds = 20;
 constexpr double kBraninThreshold = 1e-3;
-constexpr double kCamelThreshold = 0.1;
-constexpr double kHartmann3Threshold = 0.02;
+constexpr double kCamelThreshold = 0.01;
+constexpr double kHartmann3Threshold = 2e-5;
 
 }  // namespace
 
@@ -84,4 +86,37 @@ TEST(DefaultPreset, WorksWithoutAGridInTwentyDimensions) {
     bo.observe(x, f(x));
   }
   EXPECT_LT(bo.best().y, 0.9 * best_initial);
+}
+
+TEST(DefaultPreset, PredictionsMapBackThroughTheOutputWarping) {
+  // Skewed costs (a quartic bowl, values from 0.1 to about 100) make the warping active; with
+  // a tiny fixed noise the GP interpolates, so predicting at a sample must give its cost back.
+  Settings settings = default_settings();
+  settings.likelihood.learn_noise = false;
+  settings.noise_variance = 1e-10;
+  settings.initial_points = 12;
+  const SearchSpace space(Eigen::Vector2d(-2.0, -2.0), Eigen::Vector2d(2.0, 2.0));
+  BayesianOptimizer bo(space, settings);
+  auto f = [](const Eigen::VectorXd& x) { return 0.1 + std::pow(x.squaredNorm(), 2) + x[0]; };
+  for (int i = 0; i < 16; ++i) {
+    const Eigen::VectorXd x = bo.suggest();
+    bo.observe(x, f(x));
+  }
+  Eigen::MatrixXd points(static_cast<Eigen::Index>(bo.evaluation_count()), 2);
+  for (std::size_t i = 0; i < bo.evaluation_count(); ++i)
+    points.row(static_cast<Eigen::Index>(i)) = bo.observations()[i].x.transpose();
+  Eigen::VectorXd mean, variance;
+  bo.predict(points, mean, variance);
+  for (std::size_t i = 0; i < bo.evaluation_count(); ++i) {
+    const double y = bo.observations()[i].y;
+    EXPECT_NEAR(mean[static_cast<Eigen::Index>(i)], y, 1e-4 * (1.0 + std::abs(y))) << "sample " << i;
+    EXPECT_LT(variance[static_cast<Eigen::Index>(i)], 1e-6 * (1.0 + y * y));
+  }
+  // The last BO suggestion reports the posterior in cost units, as predict() does.
+  bo.suggest();
+  ASSERT_TRUE(bo.last_bo_suggestion().has_value());
+  const BoSuggestion& s = *bo.last_bo_suggestion();
+  bo.predict(s.x.transpose(), mean, variance);
+  EXPECT_NEAR(s.mean, mean[0], 1e-9 * (1.0 + std::abs(mean[0])));
+  EXPECT_NEAR(s.variance, variance[0], 1e-9 * (1.0 + variance[0]));
 }

@@ -69,6 +69,14 @@ TEST(OptimizerState, SameSeedSameRunDifferentSeedDifferentRun) {
 TEST(OptimizerState, SettingsRoundTripAndPartialOverride) {
   const Settings paper = paper_settings();
   EXPECT_EQ(settings_to_json(settings_from_json(settings_to_json(paper))), settings_to_json(paper));
+  const Settings defaults = default_settings();
+  EXPECT_EQ(settings_to_json(settings_from_json(settings_to_json(defaults))), settings_to_json(defaults));
+  const Settings other = settings_from_json(nlohmann::json::parse(
+      R"({"mean": "data_mean", "output_warping": "none", "likelihood": {"length_scale_prior_sigma": 0.5}})"));
+  EXPECT_EQ(other.mean, MeanType::data_mean);
+  EXPECT_EQ(other.output_warping, OutputWarping::none);
+  EXPECT_EQ(other.likelihood.length_scale_prior_sigma, 0.5);
+  EXPECT_EQ(other.likelihood.length_scale_prior_median, defaults.likelihood.length_scale_prior_median);
   const Settings s = settings_from_json(nlohmann::json::parse(R"({"preset": "paper", "data_driven": {"factor": 3.0}})"));
   EXPECT_EQ(s.data_driven.factor, 3.0);
   EXPECT_EQ(s.search, AcquisitionSearch::grid);

@@ -18,6 +18,7 @@ wbtune_add_module(bo
     gaussian_process.cpp
     marginal_likelihood.cpp
     hyperparameter_policy.cpp
+    output_transform.cpp
     acquisition.cpp
     acquisition_search.cpp
     stopping_criteria.cpp

@@ -71,34 +71,30 @@ int BayesianOptimizer::iteration_count() const {
 
 Eigen::VectorXd BayesianOptimizer::gp_targets() const {
   Eigen::VectorXd t(static_cast<Eigen::Index>(ys_.size()));
-  for (std::size_t i = 0; i < ys_.size(); ++i) t[static_cast<Eigen::Index>(i)] = (ys_[i] - output_offset_) / output_scale_;
+  for (std::size_t i = 0; i < ys_.size(); ++i) t[static_cast<Eigen::Index>(i)] = output_.to_gp(ys_[i]);
   return t;
 }
 
 void BayesianOptimizer::update_output_transform() {
-  const auto n = static_cast<double>(ys_.size());
   double offset = 0.0;
   if (settings_.mean == MeanType::constant) offset = settings_.mean_value;
-  if (settings_.mean == MeanType::data_mean && !ys_.empty()) {
+  // A learned mean is fitted on top of the centred outputs.
+  if ((settings_.mean == MeanType::data_mean || settings_.mean == MeanType::learned) && !ys_.empty()) {
     double sum = 0.0;
     for (double y : ys_) sum += y;
-    offset = sum / n;
+    offset = sum / static_cast<double>(ys_.size());
   }
-  double scale = 1.0;
-  if (settings_.standardize_outputs && ys_.size() >= 2) {
-    double mean = 0.0;
-    for (double y : ys_) mean += y;
-    mean /= n;
-    double sum_squares = 0.0;
-    for (double y : ys_) sum_squares += (y - mean) * (y - mean);
-    const double std_dev = std::sqrt(sum_squares / (n - 1.0));
-    if (std_dev > 1e-12 * std::max(1.0, std::abs(mean))) scale = std_dev;  // all equal: keep units
-  }
-  if (offset != output_offset_ || scale != output_scale_) {
-    output_offset_ = offset;
-    output_scale_ = scale;
+  const OutputTransform transform =
+      OutputTransform::fit(ys_, offset, settings_.standardize_outputs, settings_.output_warping);
+  if (!(transform == output_)) {
+    output_ = transform;
     gp_.set_targets(gp_targets(), 0.0);
   }
+}
+
+void BayesianOptimizer::update_learned_mean() {
+  if (settings_.mean != MeanType::learned) return;
+  gp_.set_targets(gp_.targets(), gp_.generalized_least_squares_mean());
 }
 
 void BayesianOptimizer::observe(const Eigen::VectorXd& x, double y) {
@@ -110,8 +106,9 @@ void BayesianOptimizer::observe(const Eigen::VectorXd& x, double y) {
   }
   observations_.push_back({x, y});
   ys_.push_back(y);
-  gp_.add_sample(space_.to_unit(x), (y - output_offset_) / output_scale_);
+  gp_.add_sample(space_.to_unit(x), output_.to_gp(y));
   update_output_transform();
+  update_learned_mean();
   pending_.reset();
 }
 
@@ -128,8 +125,9 @@ void BayesianOptimizer::update_hyperparameters() {
       if (n < 2) return;
       if (samples_at_last_fit_ >= 0 && n - samples_at_last_fit_ < settings_.likelihood.refit_every) return;
       const double noise = settings_.likelihood.learn_noise ? gp_.noise_variance() : settings_.noise_variance;
-      const FittedHyperparameters fit = fit_maximum_likelihood(gp_.kernel(), noise, gp_.inputs(), gp_.targets(),
-                                                               settings_.jitter, settings_.likelihood, random_);
+      const FittedHyperparameters fit =
+          fit_maximum_likelihood(gp_.kernel(), noise, gp_.inputs(), gp_.targets(), settings_.jitter,
+                                 settings_.likelihood, random_, settings_.mean == MeanType::learned);
       gp_.set_hyperparameters(fit.kernel, settings_.likelihood.learn_noise ? fit.noise_variance : settings_.noise_variance);
       samples_at_last_fit_ = static_cast<long>(n);
       return;
@@ -152,6 +150,7 @@ Eigen::VectorXd BayesianOptimizer::suggest() {
     return *pending_;
   }
   update_hyperparameters();
+  update_learned_mean();  // the kernel may have changed
   const int iteration = std::max(1, static_cast<int>(n) - initial_count() + 1);
   const bool needs_incumbent = settings_.acquisition.type == AcquisitionType::expected_improvement ||
                                settings_.acquisition.type == AcquisitionType::probability_of_improvement;
@@ -163,8 +162,9 @@ Eigen::VectorXd BayesianOptimizer::suggest() {
   BoSuggestion s;
   s.x = x;
   s.confidence = (1.0 - minimum.variance / gp_.prior_variance()) * 100.0;
-  s.mean = output_offset_ + output_scale_ * minimum.mean;
-  s.variance = output_scale_ * output_scale_ * minimum.variance;
+  const double slope = output_.from_gp_derivative(minimum.mean);
+  s.mean = output_.from_gp(minimum.mean);
+  s.variance = slope * slope * minimum.variance;
   s.acquisition = minimum.value;
   s.kappa = acquisition.kappa();
   s.iteration = iteration;
@@ -222,8 +222,11 @@ void BayesianOptimizer::predict(const Eigen::MatrixXd& points, Eigen::VectorXd& 
   mean.resize(points.rows());
   variance.resize(points.rows());
   gp_.predict(unit, mean, variance);
-  mean = (output_offset_ + output_scale_ * mean.array()).matrix();
-  variance *= output_scale_ * output_scale_;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const double slope = output_.from_gp_derivative(mean[i]);
+    mean[i] = output_.from_gp(mean[i]);
+    variance[i] *= slope * slope;
+  }
 }
 
 nlohmann::json BayesianOptimizer::to_json() const {
@@ -293,10 +296,10 @@ BayesianOptimizer BayesianOptimizer::from_json(const nlohmann::json& state) {
                         h.at("signal_variance").get<double>());
     bo.gp_ = GaussianProcess(d, kernel, h.at("noise_variance").get<double>(), 0.0, settings.jitter);
     // Same transform and same row-by-row factorisation as the original's history.
-    bo.output_offset_ = 0.0;
-    bo.output_scale_ = 1.0;
+    bo.output_ = OutputTransform();
     bo.gp_.set_samples(unit, bo.gp_targets());
     bo.update_output_transform();
+    bo.update_learned_mean();
     bo.samples_at_last_fit_ = state.at("samples_at_last_fit").get<long>();
     if (!state.at("pending").is_null()) bo.pending_ = vector_from_json(state.at("pending"), d, "pending");
     if (!state.at("last_bo").is_null()) {

@@ -10,6 +10,7 @@
 #include "wbtune/bo/acquisition_search.hpp"
 #include "wbtune/bo/gaussian_process.hpp"
 #include "wbtune/bo/grid.hpp"
+#include "wbtune/bo/output_transform.hpp"
 #include "wbtune/bo/random.hpp"
 #include "wbtune/bo/search_space.hpp"
 #include "wbtune/bo/settings.hpp"
@@ -32,8 +33,10 @@ struct Observation {
 struct BoSuggestion {
   Eigen::VectorXd x;          // real units
   double confidence = 0.0;    // percent, (1 - variance / prior variance) x 100
-  double mean = 0.0;          // posterior at x, caller's output units
-  double variance = 0.0;      // latent posterior variance, caller's output units squared
+  // Posterior at x in the caller's output units. With output warping these are the GP mean
+  // mapped back (the posterior median) and the delta-method variance.
+  double mean = 0.0;
+  double variance = 0.0;      // latent (noise-free)
   double acquisition = 0.0;   // in GP units
   double kappa = 0.0;
   int iteration = 0;          // the i used in the kappa schedule
@@ -65,7 +68,8 @@ class BayesianOptimizer {
   bool should_stop() const { return !stop_reason().empty(); }
   std::string stop_reason() const;  // empty while running
 
-  // Posterior at points given as rows in real units, in the caller's output units.
+  // Posterior at points given as rows in real units, in the caller's output units (with
+  // output warping: the GP mean mapped back, and the delta-method variance).
   void predict(const Eigen::MatrixXd& points, Eigen::VectorXd& mean, Eigen::VectorXd& variance) const;
   const GaussianProcess& model() const { return gp_; }
   const std::optional<Grid>& grid() const { return grid_; }
@@ -76,6 +80,7 @@ class BayesianOptimizer {
  private:
   int initial_count() const;
   void update_output_transform();
+  void update_learned_mean();
   void update_hyperparameters();
   double incumbent() const;
   Eigen::VectorXd gp_targets() const;
@@ -89,8 +94,7 @@ class BayesianOptimizer {
   GaussianProcess gp_;
   Random random_;
   std::optional<Grid> grid_;
-  double output_offset_ = 0.0;  // GP targets are (y - offset) / scale, prior mean 0 in those units
-  double output_scale_ = 1.0;
+  OutputTransform output_;  // GP targets are output_.to_gp(y); prior mean 0 (or learned) in those units
   long samples_at_last_fit_ = -1;
   std::optional<Eigen::VectorXd> pending_;
   std::optional<BoSuggestion> last_bo_;

@@ -158,6 +158,16 @@ void GaussianProcess::predict_with_gradient(const Eigen::Ref<const Eigen::Vector
   variance_gradient = -2.0 * (jacobian.transpose() * v);
 }
 
+double GaussianProcess::generalized_least_squares_mean() const {
+  if (inputs_.rows() == 0) return 0.0;
+  // With A = L L^T: 1^T A^-1 y = (L^-1 1) . (L^-1 y) and 1^T A^-1 1 = |L^-1 1|^2 > 0.
+  Eigen::VectorXd ones = Eigen::VectorXd::Ones(inputs_.rows());
+  Eigen::VectorXd targets = targets_;
+  cholesky_.solve_lower_in_place(ones);
+  cholesky_.solve_lower_in_place(targets);
+  return ones.dot(targets) / ones.squaredNorm();
+}
+
 double GaussianProcess::log_marginal_likelihood() const {
   const Eigen::Index n = inputs_.rows();
   const Eigen::VectorXd residual = (targets_.array() - mean_).matrix();

@@ -50,6 +50,10 @@ class GaussianProcess {
   void predict_with_gradient(const Eigen::Ref<const Eigen::VectorXd>& x, double& mean, double& variance,
                              Eigen::VectorXd& mean_gradient, Eigen::VectorXd& variance_gradient) const;
 
+  // O(n^2): the constant prior mean that maximises the likelihood of the current targets,
+  // 1^T A^-1 y / 1^T A^-1 1 (generalised least squares); 0 without samples.
+  double generalized_least_squares_mean() const;
+
   // log p(y | X, hyperparameters) of the current samples.
   double log_marginal_likelihood() const;
 

@@ -66,6 +66,18 @@ void check_settings(const LikelihoodFitSettings& settings) {
   require_positive_range(settings.min_length_scale, settings.max_length_scale, "length-scale");
   require_positive_range(settings.min_signal_variance, settings.max_signal_variance, "signal-variance");
   require_positive_range(settings.min_noise_variance, settings.max_noise_variance, "noise-variance");
+  if (!std::isfinite(settings.length_scale_prior_median) || !(settings.length_scale_prior_median > 0.0)) {
+    std::ostringstream msg;
+    msg << "bo: likelihood fit length_scale_prior_median is " << settings.length_scale_prior_median
+        << "; expected a finite value > 0";
+    throw Error(msg.str());
+  }
+  if (!std::isfinite(settings.length_scale_prior_sigma) || settings.length_scale_prior_sigma < 0.0) {
+    std::ostringstream msg;
+    msg << "bo: likelihood fit length_scale_prior_sigma is " << settings.length_scale_prior_sigma
+        << "; expected a finite value >= 0 (0 = no prior)";
+    throw Error(msg.str());
+  }
 }
 
 Eigen::VectorXd data_driven_length_scales(const Eigen::MatrixXd& unit_inputs, const DataDrivenLengthScaleSettings& settings) {
@@ -85,11 +97,14 @@ namespace {
 
 struct FitProblem {
   LikelihoodModel model;
+  double prior_log_median = 0.0;
+  double prior_sigma = 0.0;  // 0: no prior
   const Eigen::MatrixXd* inputs;
   const Eigen::VectorXd* residual;
   Eigen::VectorXd full;            // all parameters; the free ones are overwritten
   std::vector<int> free_index;     // positions of the optimised parameters in `full`
-  double best_value = -std::numeric_limits<double>::infinity();
+  double best_objective = -std::numeric_limits<double>::infinity();
+  double best_value = 0.0;  // log likelihood at `best`
   Eigen::VectorXd best;
 };
 
@@ -103,24 +118,37 @@ double negative_log_likelihood(unsigned count, const double* x, double* grad, vo
     if (grad) std::fill(grad, grad + count, 0.0);
     return 1e300;  // infeasible region: tell the optimiser it is very bad
   }
-  if (value > problem.best_value) {
+  double objective = value;
+  if (problem.prior_sigma > 0.0) {
+    const double inverse_variance = 1.0 / (problem.prior_sigma * problem.prior_sigma);
+    for (int i = 0; i < problem.model.length_scale_count; ++i) {
+      const double offset = problem.full[i] - problem.prior_log_median;
+      objective -= 0.5 * offset * offset * inverse_variance;
+      if (grad) gradient[i] -= offset * inverse_variance;
+    }
+  }
+  if (objective > problem.best_objective) {
+    problem.best_objective = objective;
     problem.best_value = value;
     problem.best = problem.full;
   }
   if (grad)
     for (unsigned i = 0; i < count; ++i) grad[i] = -gradient[problem.free_index[i]];
-  return -value;
+  return -objective;
 }
 
 }  // namespace
 
 FittedHyperparameters fit_maximum_likelihood(const Kernel& start_kernel, double start_noise_variance,
                                              const Eigen::MatrixXd& unit_inputs, const Eigen::VectorXd& residual,
-                                             double base_jitter, const LikelihoodFitSettings& settings, Random& random) {
+                                             double base_jitter, const LikelihoodFitSettings& settings, Random& random,
+                                             bool profile_mean) {
   check_settings(settings);
   const int m = static_cast<int>(start_kernel.length_scales().size());
   FitProblem problem;
-  problem.model = {start_kernel.type(), m, base_jitter};
+  problem.model = {start_kernel.type(), m, base_jitter, profile_mean};
+  problem.prior_log_median = std::log(settings.length_scale_prior_median);
+  problem.prior_sigma = settings.length_scale_prior_sigma;
   problem.inputs = &unit_inputs;
   problem.residual = &residual;
   problem.full.resize(m + 2);

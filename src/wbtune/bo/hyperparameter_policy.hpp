@@ -6,7 +6,8 @@
 //                               samples share one value (or a single sample) stays usable;
 //  maximum_likelihood         - maximise the log marginal likelihood over log length scales,
 //                               log signal variance and (optionally) log noise, within bounds,
-//                               multi-start L-BFGS with analytic gradients (NLopt).
+//                               multi-start L-BFGS with analytic gradients (NLopt); with a
+//                               length-scale prior set, the log posterior (MAP) instead.
 #include "wbtune/bo/kernel.hpp"
 #include "wbtune/bo/marginal_likelihood.hpp"
 #include "wbtune/bo/random.hpp"
@@ -46,18 +47,25 @@ struct LikelihoodFitSettings {
   double min_noise_variance = 1e-8;
   double max_noise_variance = 1.0;
   int refit_every = 1;  // samples between fits
+  // Log-normal prior on each length scale (maximum a posteriori instead of maximum
+  // likelihood): log l ~ N(log median, sigma^2). sigma = 0 means no prior.
+  double length_scale_prior_median = 0.5;
+  double length_scale_prior_sigma = 0.0;
 };
 
 struct FittedHyperparameters {
   Kernel kernel;
   double noise_variance;
-  double log_likelihood;
+  double log_likelihood;  // log marginal likelihood of the result (without the prior)
 };
 
-// Throws wbtune::Error for inconsistent bounds. `residual` = targets minus the prior mean.
+// Throws wbtune::Error for inconsistent bounds. `residual` = targets minus the prior mean;
+// with profile_mean a constant mean is fitted on top of it (see marginal_likelihood.hpp;
+// the GP then takes that mean from GaussianProcess::generalized_least_squares_mean()).
 FittedHyperparameters fit_maximum_likelihood(const Kernel& start_kernel, double start_noise_variance,
                                              const Eigen::MatrixXd& unit_inputs, const Eigen::VectorXd& residual,
-                                             double base_jitter, const LikelihoodFitSettings& settings, Random& random);
+                                             double base_jitter, const LikelihoodFitSettings& settings, Random& random,
+                                             bool profile_mean = false);
 
 void check_settings(const DataDrivenLengthScaleSettings& settings);
 void check_settings(const LikelihoodFitSettings& settings);

@@ -13,13 +13,14 @@ namespace wbtune::bo {
 
 double log_marginal_likelihood(const LikelihoodModel& model, const Eigen::MatrixXd& inputs,
                                const Eigen::VectorXd& residual, const Eigen::VectorXd& log_parameters,
-                               Eigen::VectorXd* gradient) {
+                               Eigen::VectorXd* gradient, double* fitted_mean) {
   const int m = model.length_scale_count;
   if (log_parameters.size() != m + 2) throw Error("bo: likelihood parameter vector has the wrong size");
   const Eigen::Index n = inputs.rows();
   const Kernel kernel(model.kernel_type, log_parameters.head(m).array().exp().matrix(), std::exp(log_parameters[m]));
   const double noise = std::exp(log_parameters[m + 1]);
   if (gradient) gradient->setZero(m + 2);
+  if (fitted_mean) *fitted_mean = 0.0;
   if (n == 0) return 0.0;
 
   Eigen::MatrixXd k(n, n);
@@ -36,10 +37,17 @@ double log_marginal_likelihood(const LikelihoodModel& model, const Eigen::Matrix
     jitter_factor *= 10.0;
   }
   jitter *= jitter_factor;
-  const Eigen::VectorXd alpha = llt.solve(residual);
+  Eigen::VectorXd centred = residual;
+  if (model.profile_mean) {
+    const Eigen::VectorXd inverse_ones = llt.solve(Eigen::VectorXd::Ones(n));
+    const double mean = inverse_ones.dot(residual) / inverse_ones.sum();
+    centred.array() -= mean;
+    if (fitted_mean) *fitted_mean = mean;
+  }
+  const Eigen::VectorXd alpha = llt.solve(centred);
   const double log_det = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
   const double value =
-      -0.5 * residual.dot(alpha) - 0.5 * log_det - 0.5 * static_cast<double>(n) * std::log(2.0 * std::numbers::pi);
+      -0.5 * centred.dot(alpha) - 0.5 * log_det - 0.5 * static_cast<double>(n) * std::log(2.0 * std::numbers::pi);
   if (!gradient) return value;
 
   // W = alpha alpha^T - A^-1; each gradient entry is 1/2 sum_ij W_ij dA_ij/dtheta.

@@ -15,6 +15,7 @@ Settings paper_settings() {
   s.ard = true;  // one data-driven length scale per dimension
   s.mean = MeanType::zero;
   s.standardize_outputs = false;
+  s.output_warping = OutputWarping::none;
   s.signal_variance = 1.0;
   s.noise_variance = 0.0;
   s.hyperparameters = HyperparameterPolicy::data_driven_length_scales;
@@ -31,6 +32,27 @@ Settings paper_settings() {
   return s;
 }
 
+// The struct's member defaults are this preset. Measured choices (Hartmann-6: 60 seeds,
+// 10 Sobol + 40 BO evaluations; the 2-D/3-D functions: 20 seeds, 30 evaluations; median
+// simple regret, "ok" = share of seeds with regret < 0.05):
+//  - plain maximum likelihood with 10 samples in 6-D often sends several length scales to
+//    the upper bound (20): the GP then ignores those inputs and the search sticks to the
+//    box faces (regret >= 0.2, some > 1, in 10 of 60 seeds). A log-normal prior (median 0.5,
+//    sigma 1.5 in unit-cube units) stops that without pulling in smooth functions' long
+//    scales (Branin's ~2.5): median 0.5 / sigma 1.0 or 0.3 / 1.0 made Branin 4-6x worse.
+//  - learned constant mean (maximum likelihood, not the data average): the data average sits
+//    inside the basin once samples cluster there; the learned one tracks the plateau, so
+//    fewer samples go to the box corners: Hartmann-6 median 9e-3 -> 6e-5.
+//  - Yeo-Johnson output warping (lambda fitted to the costs): six-hump camel median
+//    2.9e-2 -> 2.7e-3 (all 20 seeds ok), Hartmann-3 7e-6 -> 4e-6, Hartmann-6 3e-5. lambda is
+//    limited to [0, 2] so every prediction maps back to a cost; an unbounded lambda was
+//    better on camel (1.7e-4) but 2-3x worse on Branin with 10 + 40 evaluations.
+//  - learned noise, Matern 5/2, EI: fixed noise, the squared exponential, 8 or 10 fit
+//    starts, a 5x larger acquisition search, EI margins xi 0.01-0.1, a signal-variance floor
+//    and GP-LCB with kappa 1-16, paper or Srinivas schedules were equal or worse.
+// Result: Hartmann-6 median 2.8e-5 (before: 0.12), 37/60 seeds ok (before: 26/60). The rest
+// end in the local minimum (regret 0.119); which seeds do is set by the initial design: the
+// same seeds end there with every setting above.
 Settings default_settings() { return Settings{}; }
 
 Settings preset_settings(const std::string& name) {
@@ -57,6 +79,12 @@ void check_settings(const Settings& s, int dimension) {
   if (!std::isfinite(s.noise_variance) || s.noise_variance < 0.0)
     fail("noise_variance", "a finite value >= 0", s.noise_variance);
   if (!std::isfinite(s.jitter) || s.jitter < 0.0 || s.jitter > 1e-2) fail("jitter", "a value in [0, 1e-2]", s.jitter);
+  if (s.output_warping != OutputWarping::none) {
+    const std::string warping = "bo settings: output_warping " + to_string(s.output_warping);
+    if (!s.standardize_outputs) throw Error(warping + " needs standardize_outputs = true");
+    if (s.mean != MeanType::data_mean && s.mean != MeanType::learned)
+      throw Error(warping + " needs mean data_mean or learned, not " + to_string(s.mean));
+  }
   check_settings(s.data_driven);
   check_settings(s.likelihood);
   check_settings(s.acquisition);
@@ -84,6 +112,7 @@ std::string to_string(MeanType type) {
     case MeanType::zero: return "zero";
     case MeanType::constant: return "constant";
     case MeanType::data_mean: return "data_mean";
+    case MeanType::learned: return "learned";
   }
   return "?";
 }
@@ -102,9 +131,9 @@ std::string to_string(RecommendationType type) {
 namespace {
 
 MeanType mean_type_from_string(const std::string& name) {
-  for (auto t : {MeanType::zero, MeanType::constant, MeanType::data_mean})
+  for (auto t : {MeanType::zero, MeanType::constant, MeanType::data_mean, MeanType::learned})
     if (to_string(t) == name) return t;
-  throw Error("bo settings: mean '" + name + "' is unknown; expected zero, constant or data_mean");
+  throw Error("bo settings: mean '" + name + "' is unknown; expected zero, constant, data_mean or learned");
 }
 
 AcquisitionSearch search_from_string(const std::string& name) {
@@ -175,6 +204,7 @@ nlohmann::json settings_to_json(const Settings& s) {
   j["mean"] = to_string(s.mean);
   j["mean_value"] = s.mean_value;
   j["standardize_outputs"] = s.standardize_outputs;
+  j["output_warping"] = to_string(s.output_warping);
   j["length_scale"] = s.length_scale;
   j["signal_variance"] = s.signal_variance;
   j["noise_variance"] = s.noise_variance;
@@ -193,7 +223,9 @@ nlohmann::json settings_to_json(const Settings& s) {
                      {"learn_noise", l.learn_noise},
                      {"min_noise_variance", l.min_noise_variance},
                      {"max_noise_variance", l.max_noise_variance},
-                     {"refit_every", l.refit_every}};
+                     {"refit_every", l.refit_every},
+                     {"length_scale_prior_median", l.length_scale_prior_median},
+                     {"length_scale_prior_sigma", l.length_scale_prior_sigma}};
   const auto& a = s.acquisition;
   j["acquisition"] = {{"type", to_string(a.type)},
                       {"kappa_schedule", to_string(a.kappa_schedule)},
@@ -233,6 +265,7 @@ Settings settings_from_json(const nlohmann::json& j, const Settings& base) {
   r.read_enum("mean", s.mean, mean_type_from_string);
   r.read("mean_value", s.mean_value);
   r.read("standardize_outputs", s.standardize_outputs);
+  r.read_enum("output_warping", s.output_warping, output_warping_from_string);
   r.read("length_scale", s.length_scale);
   r.read("signal_variance", s.signal_variance);
   r.read("noise_variance", s.noise_variance);
@@ -256,6 +289,8 @@ Settings settings_from_json(const nlohmann::json& j, const Settings& base) {
     rl.read("min_noise_variance", s.likelihood.min_noise_variance);
     rl.read("max_noise_variance", s.likelihood.max_noise_variance);
     rl.read("refit_every", s.likelihood.refit_every);
+    rl.read("length_scale_prior_median", s.likelihood.length_scale_prior_median);
+    rl.read("length_scale_prior_sigma", s.likelihood.length_scale_prior_sigma);
   }
   if (const auto* a = r.section("acquisition")) {
     Reader ra(*a, "settings.acquisition");

@@ -6,10 +6,12 @@
 //                       variance and the paper's kappa, one initial sample (the caller's
 //                       default point), stop at C >= 99 % or 30 iterations, result = the LCB
 //                       argmin grid point. Costs are normalised by the first cost by the caller.
-//  default_settings() - our best general setting: ARD Matern 5/2, data-mean, standardised
-//                       outputs, maximum-likelihood hyperparameters with learned noise, EI
-//                       optimised continuously (no grid), Sobol initial points plus the
-//                       caller's default point, and a plain iteration budget.
+//  default_settings() - our best general setting: ARD Matern 5/2, a learned constant mean,
+//                       standardised and Yeo-Johnson-warped outputs, length scales by
+//                       maximum a posteriori (log-normal prior) with signal variance and noise
+//                       by maximum likelihood, refitted every sample, EI optimised
+//                       continuously (no grid), Sobol initial points plus the caller's default
+//                       point, and a plain iteration budget (measurements: settings.cpp).
 // Settings convert to and from JSON; reading accepts a partial object on top of a preset
 // (key "preset": "paper" | "default") and rejects unknown keys.
 #include "wbtune/bo/acquisition.hpp"
@@ -17,6 +19,7 @@
 #include "wbtune/bo/hyperparameter_policy.hpp"
 #include "wbtune/bo/initial_design.hpp"
 #include "wbtune/bo/kernel.hpp"
+#include "wbtune/bo/output_transform.hpp"
 #include "wbtune/bo/stopping_criteria.hpp"
 
 #include <nlohmann/json.hpp>
@@ -27,7 +30,10 @@
 
 namespace wbtune::bo {
 
-enum class MeanType { zero, constant, data_mean };
+// data_mean centres the outputs on their average; learned fits a constant mean with the
+// hyperparameters (its maximum-likelihood value for the current kernel, kept up to date as
+// samples arrive), which down-weights clustered samples, e.g. many in one basin.
+enum class MeanType { zero, constant, data_mean, learned };
 enum class AcquisitionSearch { grid, continuous };
 enum class RecommendationType {
   best_observed,              // the sample with the lowest observed value
@@ -40,9 +46,10 @@ struct Settings {
 
   KernelType kernel = KernelType::matern52;
   bool ard = true;  // one length scale per dimension (else one shared)
-  MeanType mean = MeanType::data_mean;
+  MeanType mean = MeanType::learned;
   double mean_value = 0.0;          // for MeanType::constant, in the caller's output units
   bool standardize_outputs = true;  // divide outputs by their sample standard deviation
+  OutputWarping output_warping = OutputWarping::yeo_johnson;  // needs standardised, centred outputs
   double length_scale = 0.3;        // fixed or starting value (unit-cube units)
   double signal_variance = 1.0;     // fixed or starting value (GP output units)
   double noise_variance = 1e-6;     // fixed or starting value (GP output units)
@@ -50,7 +57,7 @@ struct Settings {
 
   HyperparameterPolicy hyperparameters = HyperparameterPolicy::maximum_likelihood;
   DataDrivenLengthScaleSettings data_driven;
-  LikelihoodFitSettings likelihood;
+  LikelihoodFitSettings likelihood{.length_scale_prior_median = 0.5, .length_scale_prior_sigma = 1.5};
 
   AcquisitionSettings acquisition;
   AcquisitionSearch search = AcquisitionSearch::continuous;
