@@ -1,6 +1,7 @@
 // The real executable killed with SIGKILL in the middle of a trial, or stopped with SIGINT,
 // then resumed with --resume: it ends with the same trials.jsonl (apart from wall-clock
 // fields) and the same result as a run that was never interrupted.
+#include "../common/trial_log.hpp"
 #include "wbtune_process.hpp"
 
 #include <gmock/gmock.h>
@@ -46,16 +47,14 @@ bool wait_for(const WbtuneProcess& process, Done&& done) {
   return false;
 }
 
-nlohmann::json without_clock(const std::string& line) {
-  nlohmann::json j = nlohmann::json::parse(line);
-  j.erase("rollout_wall_s");
-  j.erase("bo_update_s");
-  return j;
-}
-
 nlohmann::json summary_of(const fs::path& out) { return nlohmann::json::parse(read_file(out / "summary.json")); }
 
 Args optimize_args(const fs::path& out) { return {"optimize", kObstacle, "--out", out.string(), "--no-report"}; }
+Args resume_args(const fs::path& out) {
+  Args args = optimize_args(out);
+  args.push_back("--resume");
+  return args;
+}
 
 // The run that is never interrupted (paper preset, seed 1: 6 trials), in `name` (each test
 // has its own: ctest runs them in parallel processes).
@@ -106,17 +105,13 @@ TEST(KillAndResume, SigkillInTheMiddleOfATrialTwiceThenResumeGivesTheSameRun) {
   EXPECT_LT(size_of(out / "trial_0001.csv"), size_of(full / "trial_0001.csv"));
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   {
-    Args resume = optimize_args(out);
-    resume.push_back("--resume");
-    WbtuneProcess run(resume, dir);
+    WbtuneProcess run(resume_args(out), dir);
     wait_inside_trial(run, out, 4);
     run.send(SIGKILL);
     EXPECT_EQ(run.wait().signal, SIGKILL);
   }
   EXPECT_EQ(complete_lines(out / "trials.jsonl").size(), 4u);
-  Args resume = optimize_args(out);
-  resume.push_back("--resume");
-  const Finished resumed = run_wbtune(resume, dir);
+  const Finished resumed = run_wbtune(resume_args(out), dir);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   expect_same_run(out, full);
   EXPECT_EQ(summary_of(out)["resumed_trials"].get<int>(), 4);
@@ -136,9 +131,7 @@ TEST(KillAndResume, SigintFinishesTheTrialUnderWayThenResumeGivesTheSameRun) {
   const nlohmann::json summary = summary_of(out);
   EXPECT_TRUE(summary["interrupted"].get<bool>());
   EXPECT_THAT(summary["stop_reason"].get<std::string>(), ::testing::HasSubstr("--resume"));
-  Args resume = optimize_args(out);
-  resume.push_back("--resume");
-  const Finished resumed = run_wbtune(resume, dir);
+  const Finished resumed = run_wbtune(resume_args(out), dir);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   expect_same_run(out, full);
   EXPECT_EQ(summary_of(out)["resumed_trials"].get<int>(), 2);

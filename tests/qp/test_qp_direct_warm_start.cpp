@@ -108,8 +108,9 @@ void seed_solver(ActiveSetSolver& solver, const QpProblem& seed) {
   ASSERT_TRUE(direct.direct_warm_start);
 }
 
-// After `seed`, solving `next` must reject the direct start and still give the cold answer.
-void expect_fallback(const QpProblem& seed, const QpProblem& next) {
+// After `seed`, solving `next` must reject the direct start and still give the cold answer
+// (its multipliers too, unless they are not unique: dependent active rows).
+void expect_fallback(const QpProblem& seed, const QpProblem& next, bool unique_multipliers = true) {
   ActiveSetSolver solver;
   seed_solver(solver, seed);
   const QpResult warm = solver.solve(next);
@@ -119,6 +120,7 @@ void expect_fallback(const QpProblem& seed, const QpProblem& next) {
   EXPECT_FALSE(warm.direct_warm_start);
   EXPECT_LT(kkt_residuals(next, warm).worst(), 1e-7);
   EXPECT_LT(relative_difference(warm.x, cold.x), 1e-9);
+  if (!unique_multipliers) return;
   EXPECT_LT(relative_difference(warm.y_in, cold.y_in), 1e-8);
   EXPECT_LT(relative_difference(warm.y_x, cold.y_x), 1e-8);
 }
@@ -165,15 +167,7 @@ TEST(QpDirectWarmStart, WarmRowThatBecameDependentFallsBack) {
   QpProblem next = seed;
   next.A_eq.row(0) = next.C.row(row);
   next.b_eq[0] = next.C.row(row).dot(first.x);
-  ActiveSetSolver solver;
-  seed_solver(solver, seed);
-  const QpResult warm = solver.solve(next);
-  const QpResult cold = solve_cold(next);
-  ASSERT_EQ(cold.status, QpStatus::Optimal) << cold.message;
-  ASSERT_EQ(warm.status, QpStatus::Optimal) << warm.message;
-  EXPECT_FALSE(warm.direct_warm_start);
-  EXPECT_LT(kkt_residuals(next, warm).worst(), 1e-7);
-  EXPECT_LT(relative_difference(warm.x, cold.x), 1e-9);
+  expect_fallback(seed, next, /*unique_multipliers=*/false);
 }
 
 // After a solve that changed the active set the direct start is skipped once, and tried again

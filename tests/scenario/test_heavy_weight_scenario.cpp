@@ -4,6 +4,7 @@
 // towards the goal, higher and earlier reaches it; a cube of the estimated mass is reached
 // nominally; modelling all of the cube overloads the wrist, modelling none of it sags the
 // hand beyond what any omega in the bounds makes up for.
+#include "../common/expect_error.hpp"
 #include "scenario_test_support.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
@@ -109,36 +110,17 @@ TEST(HeavyWeightScenario, WithTheWholeCubeUnmodelledTheBestWaypointFallsShort) {
   EXPECT_GT(best.goal_error, 0.09) << best.failure;
 }
 
-TEST(HeavyWeightScenario, ModelledMassNeedsKnownToController) {
-  try {
-    load_scenario(write_temp("heavy_weight_modelled_only.yaml", without_payload_model({"modelled_mass"})));
-    FAIL() << "expected an Error";
-  } catch (const Error& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("modelled_mass"));
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("known_to_controller"));
-  }
-}
-
-TEST(HeavyWeightScenario, PayloadFrameNeedsKnownToController) {
-  try {
-    load_scenario(write_temp("heavy_weight_frame_only.yaml", without_payload_model({"frame"})));
-    FAIL() << "expected an Error";
-  } catch (const Error& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("frame"));
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("known_to_controller"));
-  }
+// Each payload key that only applies to a payload known to the controller, alone without it.
+TEST(HeavyWeightScenario, ModelKeysNeedKnownToController) {
+  for (const std::string key : {"modelled_mass", "frame", "offset"})
+    expect_error_mentioning([&] { load_scenario(write_temp("heavy_weight_" + key + "_only.yaml", without_payload_model({key}))); },
+                            {key, "known_to_controller"});
 }
 
 TEST(HeavyWeightScenario, KnownPayloadOnAnUnknownFrameNamesIt) {
   const std::string yaml = edited(heavy_weight_yaml(), "    frame: r_hand ", "    frame: r_palm_typo ");
   const TrialRunner runner(load_scenario(write_temp("heavy_weight_bad_frame.yaml", yaml)));
-  try {
-    runner.run(runner.default_omega());
-    FAIL() << "expected an Error";
-  } catch (const Error& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("r_palm_typo"));
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("disturbances"));
-  }
+  expect_error_mentioning([&] { runner.run(runner.default_omega()); }, {"r_palm_typo", "disturbances"});
 }
 
 }  // namespace

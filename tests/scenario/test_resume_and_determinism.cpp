@@ -1,5 +1,6 @@
 // A run gives the same trials every time; an interrupted or killed run resumed from its
 // trials.jsonl ends with the same trials and result as an uninterrupted one.
+#include "../common/trial_log.hpp"
 #include "scenario_test_support.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
@@ -19,14 +20,6 @@ std::vector<std::string> log_lines(const std::string& dir) {
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
   return lines;
-}
-
-// A trial record without its wall-clock fields, which differ from run to run.
-nlohmann::json without_clock(const std::string& line) {
-  nlohmann::json j = nlohmann::json::parse(line);
-  j.erase("rollout_wall_s");
-  j.erase("bo_update_s");
-  return j;
 }
 
 void expect_same_trials(const std::string& a, const std::string& b) {

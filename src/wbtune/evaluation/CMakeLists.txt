@@ -1,6 +1,6 @@
 # The sample-efficiency evaluation: problem families generated from a seed, their validity
 # check, benchmark runs of every optimiser in worker processes, statistics and summary files.
 wbtune_add_module(evaluation
-  SOURCES problem_family.cpp trial_objective.cpp instance_check.cpp benchmark_run.cpp process_pool.cpp
+  SOURCES problem_family.cpp instance_check.cpp benchmark_run.cpp process_pool.cpp
           run_statistics.cpp summary_files.cpp sample_efficiency.cpp
   DEPS wbtune_optim wbtune_scenario wbtune_report wbtune_bo nlohmann_json::nlohmann_json)

@@ -2,7 +2,7 @@
 
 #include "wbtune/common/error.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
-#include "wbtune/evaluation/trial_objective.hpp"
+#include "wbtune/optim/trial_score.hpp"
 #include "wbtune/optim/optimizer.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
@@ -67,9 +67,10 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
   run.budget = budget;
   cost::CostNormaliser normaliser(s.cost);
   const double failure_cost = s.termination.failure_cost;
-  const scenario::TrialOutcome nominal = runner.run(runner.default_omega());
+  scenario::TrialOutcome nominal = runner.run(runner.default_omega());
   run.rollout_wall_s += nominal.wall_time;
-  run.trials.push_back(record(0, nominal, trial_objective(nominal, normaliser, failure_cost)));
+  const double nominal_objective = optim::score_trial(nominal, normaliser, failure_cost).objective;
+  run.trials.push_back(record(0, nominal, nominal_objective));
   if (nominal.success) {
     run.trials_to_success = 0;
     run.end_reason = "the nominal trial succeeded";
@@ -77,9 +78,9 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
     opt->observe(nominal.omega, run.trials.back().objective);
     for (int i = 1; i <= budget; ++i) {
       const Eigen::VectorXd omega = opt->suggest();
-      const scenario::TrialOutcome outcome = runner.run(omega);
+      scenario::TrialOutcome outcome = runner.run(omega);
       run.rollout_wall_s += outcome.wall_time;
-      const double objective = trial_objective(outcome, normaliser, failure_cost);
+      const double objective = optim::score_trial(outcome, normaliser, failure_cost).objective;
       opt->observe(omega, objective);
       run.trials.push_back(record(i, outcome, objective));
       if (outcome.success && !run.trials_to_success) {

@@ -3,6 +3,7 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/optim/optimizer.hpp"
+#include "wbtune/optim/trial_score.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -89,7 +90,7 @@ nlohmann::json trial_json(const ScoredTrial& t, const std::vector<std::string>& 
                {"j_T", t.cost.total},         {"j_T_normalised", t.cost.normalised}, {"objective", t.objective}};
   j["success"] = t.outcome.success;
   j["goal_error_m"] = t.outcome.goal_error;
-  j["goal_m"] = {t.outcome.goal.x(), t.outcome.goal.y(), t.outcome.goal.z()};
+  j["goal_m"] = to_std(t.outcome.goal);
   j["fell"] = t.outcome.fell;
   j["failure"] = t.outcome.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.outcome.failure);
   j["degraded_control_steps"] = t.outcome.degraded_steps;
@@ -201,19 +202,12 @@ void print_progress(std::ostream* out, const ScoredTrial& t, const std::vector<s
   *out << line.str() << std::endl;
 }
 
-// Scores a trial; failed rollouts (fall, instability) get at least the scenario's failure cost,
-// and the optimiser never sees a non-finite cost.
 ScoredTrial score(int index, scenario::TrialOutcome outcome, cost::CostNormaliser& normaliser, double failure_cost) {
   ScoredTrial t;
   t.index = index;
-  t.cost = normaliser.score(outcome.sums);
-  t.objective = t.cost.normalised;
-  if (!std::isfinite(t.objective)) {
-    t.objective = failure_cost;
-    outcome.success = false;
-    if (outcome.failure.empty()) outcome.failure = "non_finite_cost: the trial's cost is not a finite number";
-  }
-  if (!outcome.failure.empty()) t.objective = std::max(t.objective, failure_cost);
+  const TrialScore s = score_trial(outcome, normaliser, failure_cost);
+  t.cost = s.cost;
+  t.objective = s.objective;
   t.outcome = std::move(outcome);
   return t;
 }
@@ -466,7 +460,7 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   summary["preset"] = request.kind == "bo" ? request.preset : request.kind.rfind("bo-", 0) == 0 ? request.kind.substr(3) : "";
   summary["optimizer"] = optimizer->name();
   summary["seed"] = request.seed;
-  summary["goal"] = {trials.front().outcome.goal.x(), trials.front().outcome.goal.y(), trials.front().outcome.goal.z()};
+  summary["goal"] = to_std(trials.front().outcome.goal);
   summary["nominal"] = outcome_json(trials.front());
   summary["optimized"] = outcome_json(*optimized);
   summary["trials"] = static_cast<int>(std::count_if(trials.begin(), trials.end(), [](const ScoredTrial& t) { return !t.replay; }));
@@ -508,7 +502,7 @@ nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::opti
   nlohmann::json summary = base_summary(runner);
   summary["preset"] = "";
   summary["optimizer"] = "rollout";
-  summary["goal"] = {t.outcome.goal.x(), t.outcome.goal.y(), t.outcome.goal.z()};
+  summary["goal"] = to_std(t.outcome.goal);
   summary["nominal"] = outcome_json(t);
   summary["optimized"] = outcome_json(t);
   summary["trials"] = 1;

@@ -1,0 +1,20 @@
+#pragma once
+// What an optimiser sees of a trial: the normalised task-quality cost j_T / J_1 (paper eq. 12,
+// J_1 from the first trial scored, the nominal one), raised to at least the scenario's failure
+// cost for a trial that ended abnormally (fall, instability, QP failure). A non-finite cost
+// makes the trial a failure scored at the failure cost, so an optimiser never sees NaN.
+// `wbtune optimize` and the sample-efficiency benchmark both score with it.
+#include "wbtune/cost/cost_normaliser.hpp"
+#include "wbtune/scenario/trial_runner.hpp"
+
+namespace wbtune::optim {
+
+struct TrialScore {
+  cost::TrialCost cost;
+  double objective = 0.0;
+};
+
+// May mark `outcome` failed (non-finite cost).
+TrialScore score_trial(scenario::TrialOutcome& outcome, cost::CostNormaliser& normaliser, double failure_cost);
+
+}  // namespace wbtune::optim
