@@ -100,6 +100,9 @@ disturbances:
     frame: r_hand                      # the cube's centre: 4 cm along the palm normal of
     offset: [-0.057654, -0.045557, 0.013694]   # site r_hand, in the r_hand body frame
 
+cost:
+  goal_error: closest_so_far
+
 termination:
   goal_tolerance: 0.03
   time_limit: 15.0

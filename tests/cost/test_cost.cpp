@@ -15,6 +15,7 @@ using wbtune::cost::CostNormaliser;
 using wbtune::cost::CostOptions;
 using wbtune::cost::CostScalings;
 using wbtune::cost::CostSums;
+using wbtune::cost::GoalError;
 using wbtune::cost::TimeAveraging;
 
 namespace {
@@ -87,6 +88,33 @@ TEST(CostAccumulator, GoalAndEnergyOfConstantSignals) {
   EXPECT_NEAR(sums.energy_dt, 9.0, 1e-12);
   EXPECT_NEAR(sums.max_energy, 9.0, 1e-12);
   EXPECT_EQ(sums.tracking, 0.0);
+}
+
+TEST(CostAccumulator, ClosestSoFarGoalErrorKeepsTheRunningMinimum) {
+  // Goal errors 0.3, 0.1, 0.2, 0.05, 0.4 m at t = 1..5 s, t_n = 2 s. Instantaneous: each squared
+  // error weighs gamma(t) = (t/2)^10; closest so far: the running minimum 0.3, 0.1, 0.1, 0.05, 0.05.
+  const double errors[] = {0.3, 0.1, 0.2, 0.05, 0.4};
+  const double running_min[] = {0.3, 0.1, 0.1, 0.05, 0.05};
+  CostAccumulator instantaneous(2.0);
+  CostAccumulator closest(2.0, GoalError::ClosestSoFar);
+  double expected_instantaneous = 0.0, expected_closest = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    const double t = k + 1.0;
+    const double gamma = std::pow(t / 2.0, 10);
+    expected_instantaneous += gamma * errors[k] * errors[k];
+    expected_closest += gamma * running_min[k] * running_min[k];
+    // The error split over two axes, so the squared norm (not one coordinate) must be tracked.
+    const Eigen::Vector2d goal_error(0.6 * errors[k], 0.8 * errors[k]);
+    instantaneous.add_errors(t, Eigen::Vector2d::Zero(), goal_error, Eigen::Vector2d(1, 0));
+    closest.add_errors(t, Eigen::Vector2d::Zero(), goal_error, Eigen::Vector2d(1, 0));
+  }
+  EXPECT_NEAR(instantaneous.sums().goal, expected_instantaneous, 1e-12 * expected_instantaneous);
+  EXPECT_NEAR(closest.sums().goal, expected_closest, 1e-12 * expected_closest);
+  // Both keep the closest approach, whichever goal error they score.
+  EXPECT_NEAR(instantaneous.sums().min_goal_error_sq, 0.0025, 1e-15);
+  EXPECT_NEAR(closest.sums().min_goal_error_sq, 0.0025, 1e-15);
+  // Tracking and energy do not depend on the choice.
+  EXPECT_EQ(closest.sums().energy, instantaneous.sums().energy);
 }
 
 TEST(CostAccumulator, FirstStepAfterZeroCountsFromTheTrialStart) {

@@ -66,6 +66,7 @@ inline const std::vector<BadCase>& bad_scenario_corpus() {
       BadCase{"joint_weight_key_is_a_map", "    weight: 1.0e-4\n", "    weight: 1.0e-4\n    joint_weights: {{a: 1}: 2}\n", {"tasks[1]", "a key must be a name", "a mapping"}},
       BadCase{"model_name_too_long", "icub_fixed.xml", "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa.xml", {"robot.model", "not found"}},
       BadCase{"surrogate_dims_not_whole", "surrogate_dims: [1, 0]", "surrogate_dims: [1e300, 0]", {"report.surrogate_dims", "whole numbers", "1e+300"}},
+      BadCase{"unknown_goal_error", "termination:\n", "cost: {goal_error: nearest}\ntermination:\n", {"cost.goal_error", "nearest", "closest_so_far"}},
       BadCase{"surrogate_dims_beyond_omega", "surrogate_dims: [1, 0]", "surrogate_dims: [5, 0]", {"report.surrogate_dims", "5", "2 variables"}},
   };
   return corpus;

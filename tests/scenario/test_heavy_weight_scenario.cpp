@@ -7,12 +7,15 @@
 #include "../common/expect_error.hpp"
 #include "scenario_test_support.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
 #include <gmock/gmock.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace wbtune::scenario {
@@ -79,6 +82,54 @@ TEST(HeavyWeightScenario, WaypointNearerTheGoalHigherAndEarlierReachesIt) {
   EXPECT_FALSE(good.fell);
   EXPECT_EQ(good.degraded_steps, 0);
 }
+
+TEST(HeavyWeightScenario, ClosestSoFarGoalErrorTellsANearMissFromAFarOne) {
+  // Two failed trials: the nominal one and one whose middle waypoint is nearer the goal and
+  // earlier (it passes within about 4 cm). Both end at the same static sag, so the paper's
+  // instantaneous goal error scores them alike; the running minimum keeps the near miss.
+  const Eigen::Vector4d near_miss(0.10, 0.10, 0.05, 2.0);
+  const std::string instantaneous_yaml = edited(heavy_weight_yaml(), "  goal_error: closest_so_far\n", "  goal_error: instantaneous\n");
+  const TrialRunner paper_cost(load_scenario(write_temp("heavy_weight_instantaneous.yaml", instantaneous_yaml)));
+  const TrialRunner shipped_cost(load_scenario(shipped()));
+  const TrialOutcome nominal_paper = paper_cost.run(paper_cost.default_omega());
+  const TrialOutcome near_paper = paper_cost.run(near_miss);
+  const TrialOutcome nominal_shipped = shipped_cost.run(shipped_cost.default_omega());
+  const TrialOutcome near_shipped = shipped_cost.run(near_miss);
+  for (const TrialOutcome* o : {&nominal_paper, &near_paper, &nominal_shipped, &near_shipped}) {
+    ASSERT_FALSE(o->success);
+    ASSERT_NEAR(o->sim_time, 15.0, 0.02);
+  }
+  // The same motion either way: only the score differs.
+  EXPECT_EQ(near_paper.goal_error, near_shipped.goal_error);
+  EXPECT_EQ(near_paper.sums.min_goal_error_sq, near_shipped.sums.min_goal_error_sq);
+  const double nominal_closest = std::sqrt(nominal_shipped.sums.min_goal_error_sq);
+  const double near_closest = std::sqrt(near_shipped.sums.min_goal_error_sq);
+  EXPECT_GT(nominal_closest, 0.06);
+  EXPECT_LT(near_closest, 0.045);
+  EXPECT_NEAR(near_paper.goal_error, nominal_paper.goal_error, 1e-3);  // the same final sag
+  EXPECT_NEAR(near_paper.sums.goal / nominal_paper.sums.goal, 1.0, 0.01);
+  EXPECT_LT(near_shipped.sums.goal / nominal_shipped.sums.goal, 0.5);
+}
+
+// Algorithm 1 on the shipped scenario with one preset: the nominal trial fails, a successful
+// omega is found within the paper's 11 trials, and the replayed optimum succeeds.
+void expect_optimisation_succeeds(const std::string& preset) {
+  const TrialRunner runner(load_scenario(shipped()));
+  optim::TaskOptimizationOptions options;
+  options.out_dir = temp_dir("heavy_weight_optimize_" + preset);
+  options.preset = preset;
+  const nlohmann::json summary = optim::optimize_task(runner, options);
+  EXPECT_FALSE(summary["nominal"]["success"].get<bool>());
+  EXPECT_FALSE(summary["nominal"]["fell"].get<bool>());
+  EXPECT_TRUE(summary["optimized"]["success"].get<bool>()) << summary.dump(2);
+  ASSERT_TRUE(summary["trials_to_success"].is_number()) << summary.dump(2);
+  EXPECT_LE(summary["trials_to_success"].get<int>(), 11);
+  EXPECT_LE(summary["optimized"]["goal_error_m"].get<double>(), 0.03);
+}
+
+TEST(HeavyWeightScenario, PaperPresetFindsASuccessfulWaypointWithinElevenTrials) { expect_optimisation_succeeds("paper"); }
+
+TEST(HeavyWeightScenario, DefaultPresetFindsASuccessfulWaypointWithinElevenTrials) { expect_optimisation_succeeds("default"); }
 
 TEST(HeavyWeightScenario, TheWeightBeyondTheEstimateIsWhatMakesTheNominalTrialFail) {
   // A cube of the estimated 0.5 kg is compensated by the controller: the nominal trial succeeds.

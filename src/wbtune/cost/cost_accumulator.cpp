@@ -22,7 +22,7 @@ void require_finite(const Eigen::VectorXd& v, const char* what, double t) {
 
 }  // namespace
 
-CostAccumulator::CostAccumulator(double goal_time) : goal_time_(goal_time) {
+CostAccumulator::CostAccumulator(double goal_time, GoalError goal_error) : goal_time_(goal_time), goal_error_(goal_error) {
   if (!std::isfinite(goal_time) || !(goal_time > 0.0)) {
     throw Error("cost: goal time t_n (last waypoint time) is " + number_text(goal_time) + " s, expected a finite value > 0");
   }
@@ -57,7 +57,9 @@ void CostAccumulator::add_errors(double t, const Eigen::VectorXd& tracking_error
   require_finite(tau, "tau", t);
 
   const double tracking = tracking_error.squaredNorm();
-  const double goal = goal_weight(t) * goal_error.squaredNorm();
+  const double goal_sq = goal_error.squaredNorm();
+  sums_.min_goal_error_sq = sums_.steps > 0 ? std::min(sums_.min_goal_error_sq, goal_sq) : goal_sq;
+  const double goal = goal_weight(t) * (goal_error_ == GoalError::ClosestSoFar ? sums_.min_goal_error_sq : goal_sq);
   const double energy = tau.squaredNorm();
   const double dt = t - (sums_.steps > 0 ? sums_.duration : 0.0);
   sums_.tracking += tracking;

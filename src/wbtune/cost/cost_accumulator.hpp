@@ -13,9 +13,18 @@
 // and the largest instantaneous energy (eq. 10 needs it from the first trial).
 // Energy is stored unscaled: eq. 10 divides by a constant, which is applied to the sums once
 // the first trial's maximum is known.
+// Goal error, two choices:
+//   instantaneous    ||eps_goal(t)||^2, eq. 8 as published (the default);
+//   closest_so_far   min over s <= t of ||eps_goal(s)||^2. When the trial runs on long after t_n
+//                    (gamma grows as t^10), eq. 8 is dominated by the final static error, so every
+//                    failed trial that settles at the same place costs the same whatever its
+//                    path; the running minimum keeps how close the hand came, which is what
+//                    tells one failure from a near success.
 #include <Eigen/Core>
 
 namespace wbtune::cost {
+
+enum class GoalError { Instantaneous, ClosestSoFar };
 
 struct CostSums {
   int steps = 0;
@@ -23,12 +32,13 @@ struct CostSums {
   double tracking = 0.0, goal = 0.0, energy = 0.0;                    // plain sums
   double tracking_dt = 0.0, goal_dt = 0.0, energy_dt = 0.0;           // time-weighted sums
   double max_energy = 0.0;  // max_k ||tau(t_k)||^2
+  double min_goal_error_sq = 0.0;  // min_k ||eps_goal(t_k)||^2 (m^2); meaningful once steps > 0
 };
 
 class CostAccumulator {
  public:
   // goal_time: t_n, the trajectory's last waypoint time, > 0. Throws wbtune::Error otherwise.
-  explicit CostAccumulator(double goal_time);
+  explicit CostAccumulator(double goal_time, GoalError goal_error = GoalError::Instantaneous);
 
   // One control step: t >= 0 and after the previous step; reference, actual and goal of
   // one size (the task's coordinates), tau any size (all joint torques); all finite.
@@ -46,6 +56,7 @@ class CostAccumulator {
 
  private:
   double goal_time_;
+  GoalError goal_error_;
   CostSums sums_;
 };
 

@@ -34,6 +34,7 @@ struct CostWeights {
 struct CostOptions {
   CostWeights weights;
   TimeAveraging averaging = TimeAveraging::PaperSum;
+  GoalError goal_error = GoalError::Instantaneous;  // used by the accumulator (cost_accumulator.hpp)
 };
 
 struct CostScalings {

@@ -90,6 +90,7 @@ nlohmann::json trial_json(const ScoredTrial& t, const std::vector<std::string>& 
                {"j_T", t.cost.total},         {"j_T_normalised", t.cost.normalised}, {"objective", t.objective}};
   j["success"] = t.outcome.success;
   j["goal_error_m"] = t.outcome.goal_error;
+  j["closest_goal_error_m"] = std::sqrt(t.outcome.sums.min_goal_error_sq);  // of the scored task
   j["goal_m"] = to_std(t.outcome.goal);
   j["fell"] = t.outcome.fell;
   j["failure"] = t.outcome.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.outcome.failure);
@@ -126,6 +127,10 @@ ScoredTrial trial_from_json(const nlohmann::json& j) {
   t.cost.scalings.first_trial_total = number_or_nan(j.at("cost_scalings").at("first_trial_total"));
   t.outcome.success = j.at("success").get<bool>();
   t.outcome.goal_error = number_or_nan(j.at("goal_error_m"));
+  if (j.contains("closest_goal_error_m")) {  // absent in logs written before it was logged
+    const double closest = number_or_nan(j.at("closest_goal_error_m"));
+    t.outcome.sums.min_goal_error_sq = closest * closest;
+  }
   if (j.contains("goal_m")) {  // absent in logs written before it was logged
     const std::vector<double> goal = j.at("goal_m").get<std::vector<double>>();
     if (goal.size() == 3) t.outcome.goal = Eigen::Vector3d(goal[0], goal[1], goal[2]);

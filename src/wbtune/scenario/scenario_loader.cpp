@@ -293,6 +293,9 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
     s.cost.averaging = cost->choice_or("averaging", {"paper_sum", "integral"}, "paper_sum") == "integral"
                            ? cost::TimeAveraging::Integral
                            : cost::TimeAveraging::PaperSum;
+    s.cost.goal_error = cost->choice_or("goal_error", {"instantaneous", "closest_so_far"}, "instantaneous") == "closest_so_far"
+                            ? cost::GoalError::ClosestSoFar
+                            : cost::GoalError::Instantaneous;
     cost->reject_unknown_keys();
   }
 

@@ -295,7 +295,7 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
   outcome.goal = goal;
   const Eigen::Vector3d scored_goal = final_point(*scored);
   const double goal_time = scored->trajectory.end_time();
-  cost::CostAccumulator accumulator(goal_time);
+  cost::CostAccumulator accumulator(goal_time, s.cost.goal_error);
 
   std::ofstream series, qpos_log;
   if (!logs.series_csv.empty()) {
