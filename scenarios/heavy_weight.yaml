@@ -83,11 +83,10 @@ optimisation:
   max_trials: 30
   seed: 1
   # The authors scaled their data-driven length scales by a per-scenario factor. Measured on
-  # this scenario with the paper preset (first successful trial / trials until 99 %): factors
-  # 1, 2 and 4 reach the one successful corner of the box (far, high, early) at trial 15; 8 at
-  # trial 2, then 99 % after 8 trials; 16 stops at 99 % after 7 trials without success. The
-  # cost is nearly flat outside the small successful region, so the order in which the paper
-  # preset visits the box decides.
+  # this scenario with the paper preset and the closest-approach cost below (first successful
+  # trial / trials until 99 %): factor 1 -> 10 / no stop in 30; 2 -> 9 / no stop in 30;
+  # 4 -> 9 / 16; 8 -> 2 / 8; 16 -> 3 / 5. With the paper's instantaneous goal error the cost is
+  # nearly flat outside the small successful region and only 8 found it before trial 15.
   bo:
     data_driven: {factor: 8}
 
@@ -100,6 +99,15 @@ disturbances:
     frame: r_hand                      # the cube's centre: 4 cm along the palm normal of
     offset: [-0.057654, -0.045557, 0.013694]   # site r_hand, in the r_hand body frame
 
+# The goal term scores the closest approach so far, not the paper's instantaneous goal error.
+# A failed trial runs to 15 s, far past the last waypoint (6.3 s), where the paper's weight
+# (t / 6.3)^10 reaches about 5800: its goal term is then set by the final sag, the same
+# 7.6 cm for every omega. Measured over a 3^4 grid of omega (5 points succeed, all at t = 2 s):
+# the 74 failed trials that ran to 15 s cost 354-378 (goal terms 294-296.5, energy 57-82), and
+# the nearer a trial came to the goal the MORE it cost (Spearman rank correlation -0.43 between
+# closest approach and cost): the faster movements that come near use more torque. Their
+# closest approaches span 3.4-7.4 cm. With the running minimum, the failed trials of the two
+# presets' shipped runs cost 0.58-1.11 times the nominal one, lowest near the successful corner.
 cost:
   goal_error: closest_so_far
 

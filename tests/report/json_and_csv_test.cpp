@@ -83,6 +83,8 @@ TEST(ResultsReader, HalfWrittenLastTrialLineIsSkippedWithAWarning) {
   EXPECT_EQ(log.trials[3].failure.value_or(""), "hand stuck under the <plate>");
   EXPECT_FALSE(log.trials[7].failure.has_value());
   EXPECT_DOUBLE_EQ(log.trials[7].cost.j_T_normalised.value(), 0.35);
+  EXPECT_FALSE(log.trials[0].closest_goal_error_m.has_value());  // an older log's line
+  EXPECT_DOUBLE_EQ(log.trials[2].closest_goal_error_m.value(), 0.052);
 }
 
 TEST(ResultsReader, MalformedTrialLineBeforeTheLastIsAnErrorWithItsLineNumber) {

@@ -160,6 +160,8 @@ fs::path make_results_dir(const std::string& name, const FixtureOptions& options
                    {"rollout_wall_s", success ? 0.08 : 0.33},
                    {"bo_update_s", trial == 0 ? json(nullptr) : json(0.01 * trial)},
                    {"confidence", trial < 2 ? json(nullptr) : json(50.0 + 7.0 * trial)}};
+    // Trial 0 without the closest approach, as in logs written before it was logged.
+    if (trial > 0) record["closest_goal_error_m"] = success ? 0.02 : 0.05 + 0.001 * trial;
     lines += record.dump() + "\n";
   }
   if (options.half_written_last_line) lines += R"({"trial": 8, "omega": [0.1, 1.0], "cost": {"track)";

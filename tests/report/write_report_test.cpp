@@ -96,6 +96,9 @@ TEST(WriteReport, HtmlLinksEveryFigureListsEveryTrialAndShowsTheOutcome) {
   // Failure reasons are listed, escaped.
   EXPECT_THAT(html, HasSubstr("hand stuck under the &lt;plate&gt;"));
   EXPECT_THAT(html, HasSubstr("goal not reached in 10 s"));
+  // Goal error at the end and closest approach, in millimetres: trial 2 ended 120 mm short
+  // after coming within 52 mm.
+  EXPECT_THAT(html, HasSubstr("<td class=num>120.0 mm</td><td class=num>52.0 mm</td>"));
   EXPECT_THAT(html, HasSubstr("obstacle_avoidance"));
   EXPECT_THAT(html, HasSubstr("paper"));
   EXPECT_THAT(html, HasSubstr("z&#39; = 0.114 m"));  // the optimised omega with its name and unit

@@ -25,6 +25,11 @@ std::string optional_number(const std::optional<double>& x, const std::string& u
   return x ? general(*x) + unit : "&ndash;";
 }
 
+// A distance in metres shown in millimetres, or a dash when the log does not have it.
+std::string millimetres(const std::optional<double>& metres) {
+  return metres ? fixed(*metres * 1000.0, 1) + " mm" : "&ndash;";
+}
+
 std::string yes_no(bool value) { return value ? "<span class=ok>yes</span>" : "<span class=bad>no</span>"; }
 
 std::string omega_text(const std::vector<double>& omega, const Summary& summary) {
@@ -120,7 +125,7 @@ std::string render_html(const Summary& s, const TrialLog& log, const std::vector
     h << "<p>No trials recorded.</p>\n";
   } else {
     h << "<table>\n<tr><th>trial</th><th>omega</th><th>j_T (normalised)</th><th>j_T</th><th>tracking</th>"
-         "<th>goal</th><th>energy</th><th>success</th><th>goal error</th><th>fell</th><th>failure</th>"
+         "<th>goal</th><th>energy</th><th>success</th><th>goal error</th><th>closest approach</th><th>fell</th><th>failure</th>"
          "<th>sim time</th><th>rollout wall</th><th>BO update</th><th>confidence</th></tr>\n";
     for (const TrialRecord& r : log.trials) {
       const bool optimized = r.trial == s.optimized.trial;
@@ -130,7 +135,7 @@ std::string render_html(const Summary& s, const TrialLog& log, const std::vector
         << "</td><td class=num>" << optional_number(r.cost.tracking) << "</td><td class=num>"
         << optional_number(r.cost.goal) << "</td><td class=num>" << optional_number(r.cost.energy) << "</td><td>"
         << yes_no(r.success) << "</td><td class=num>"
-        << (r.goal_error_m ? fixed(*r.goal_error_m * 1000.0, 1) + " mm" : "&ndash;") << "</td><td>"
+        << millimetres(r.goal_error_m) << "</td><td class=num>" << millimetres(r.closest_goal_error_m) << "</td><td>"
         << (r.fell ? "<span class=bad>fell</span>" : "no") << "</td><td>"
         << (r.failure ? html_escape(*r.failure) : "") << "</td><td class=num>" << optional_number(r.sim_s, " s")
         << "</td><td class=num>" << optional_number(r.rollout_wall_s, " s") << "</td><td class=num>"

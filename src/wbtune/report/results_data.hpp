@@ -58,6 +58,7 @@ struct TrialRecord {
   TrialCost cost;
   bool success = false;
   std::optional<double> goal_error_m;
+  std::optional<double> closest_goal_error_m;  // absent in logs written before it was logged
   bool fell = false;
   std::optional<std::string> failure;
   std::optional<double> sim_s, rollout_wall_s, bo_update_s, confidence;

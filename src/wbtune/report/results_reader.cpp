@@ -136,6 +136,7 @@ TrialLog read_trials(const fs::path& dir) {
     }
     r.success = f.boolean("success");
     r.goal_error_m = f.optional_number("goal_error_m");
+    r.closest_goal_error_m = f.optional_number("closest_goal_error_m");
     r.fell = f.optional_boolean("fell").value_or(false);
     r.failure = f.optional_string("failure");
     r.sim_s = f.optional_number("sim_s");
