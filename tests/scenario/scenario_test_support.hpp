@@ -41,8 +41,24 @@ inline std::string edited(std::string text, const std::string& from, const std::
 
 // The tests' temporary folder, one per process: test binaries of several build trees (or
 // ctest -j) may run at once and must not write into each other's runs.
+inline std::filesystem::path temp_root_path() {
+  return std::filesystem::temp_directory_path() / ("wbtune-scenario-tests-" + std::to_string(::getpid()));
+}
+
+// Removes the process's temporary folder after the last test if every test passed; a failed
+// run keeps it, with the files that show what went wrong.
+class TempRootCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (!::testing::UnitTest::GetInstance()->Passed()) return;
+    std::error_code ignored;
+    std::filesystem::remove_all(temp_root_path(), ignored);
+  }
+};
+inline const bool temp_root_cleanup_registered = (::testing::AddGlobalTestEnvironment(new TempRootCleanup), true);
+
 inline std::filesystem::path temp_root() {
-  const auto root = std::filesystem::temp_directory_path() / ("wbtune-scenario-tests-" + std::to_string(::getpid()));
+  const auto root = temp_root_path();
   std::filesystem::create_directories(root);
   return root;
 }
