@@ -112,7 +112,7 @@ TEST(HeavyWeightScenario, ClosestSoFarGoalErrorTellsANearMissFromAFarOne) {
 }
 
 // Algorithm 1 on the shipped scenario with one preset: the nominal trial fails, a successful
-// omega is found within the paper's 11 trials, and the replayed optimum succeeds.
+// omega is found within the paper's 11 trials, and the recommended omega succeeds.
 void expect_optimisation_succeeds(const std::string& preset) {
   const TrialRunner runner(load_scenario(shipped()));
   optim::TaskOptimizationOptions options;

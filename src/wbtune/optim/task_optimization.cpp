@@ -90,7 +90,9 @@ nlohmann::json trial_json(const ScoredTrial& t, const std::vector<std::string>& 
                {"j_T", t.cost.total},         {"j_T_normalised", t.cost.normalised}, {"objective", t.objective}};
   j["success"] = t.outcome.success;
   j["goal_error_m"] = t.outcome.goal_error;
-  j["closest_goal_error_m"] = std::sqrt(t.outcome.sums.min_goal_error_sq);  // of the scored task
+  // Of the scored task; null for a trial that ended before its first control step.
+  j["closest_goal_error_m"] = t.outcome.sums.steps > 0 ? nlohmann::json(std::sqrt(t.outcome.sums.min_goal_error_sq))
+                                                       : nlohmann::json(nullptr);
   j["goal_m"] = to_std(t.outcome.goal);
   j["fell"] = t.outcome.fell;
   j["failure"] = t.outcome.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.outcome.failure);
