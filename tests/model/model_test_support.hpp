@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers of the model-layer tests: model paths, random states and finite differences
 // that integrate qvel on the configuration manifold exactly as MuJoCo does (mj_integratePos).
+#include "../common/shipped_models.hpp"
 #include "wbtune/model/kinematics.hpp"
 
 #include <Eigen/Geometry>
@@ -8,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -18,6 +20,47 @@ inline std::string data_file(const std::string& name) {
   return std::string(WBTUNE_SOURCE_DIR) + "/tests/model/data/" + name;
 }
 inline std::string repo_model(const std::string& name) { return std::string(WBTUNE_SOURCE_DIR) + "/models/" + name; }
+
+// Loads a model file or, for a *.robot.yaml, a robot description.
+inline RobotModel load_model_or_description(const std::string& file) {
+  return file.ends_with(".robot.yaml") ? RobotModel::load_description(file) : RobotModel::load(file);
+}
+
+// Number of free joints that a model file and the files it includes declare (<freejoint> or
+// type="free"), read as text: these lists are built when the tests are registered, in every
+// test process, where compiling each meshed model would cost far more than the test. The tests
+// then load each model and check what they assumed.
+inline int declared_free_joints(const std::filesystem::path& file, const std::filesystem::path& model_dir) {
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at = text.find("<!--"); at != std::string::npos; at = text.find("<!--", at)) {
+    const std::size_t end = text.find("-->", at);
+    text.erase(at, end == std::string::npos ? std::string::npos : end + 3 - at);
+  }
+  int count = 0;
+  for (const std::string token : {"<freejoint", "type=\"free\""})
+    for (std::size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + 1)) ++count;
+  const std::string include = "<include file=\"";
+  for (std::size_t at = text.find(include); at != std::string::npos; at = text.find(include, at + 1)) {
+    const std::size_t begin = at + include.size();
+    count += declared_free_joints(model_dir / text.substr(begin, text.find('"', begin) - begin), model_dir);
+  }
+  return count;
+}
+inline int declared_free_joints(const std::string& model_file) {
+  return declared_free_joints(model_file, std::filesystem::path(model_file).parent_path());
+}
+
+// The shipped robot models: every complete MJCF under models/ with at most one free joint (the
+// robot's own base; scenes with free objects are robot + environment, tested by loading them),
+// then every shipped robot description.
+inline std::vector<std::string> shipped_robot_models() {
+  std::vector<std::string> robots;
+  for (const std::string& file : wbtune::test::shipped_mjcf_models())
+    if (declared_free_joints(file) <= 1) robots.push_back(file);
+  for (const std::string& file : wbtune::test::shipped_descriptions()) robots.push_back(file);
+  return robots;
+}
 
 // A fresh directory per test, for files the test writes (bad descriptions, bad models).
 inline std::filesystem::path scratch_dir() {

@@ -13,8 +13,7 @@ namespace {
 class Dynamics : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(GetParam())) GTEST_SKIP() << GetParam() << " does not exist yet";
-    model_ = std::make_unique<RobotModel>(RobotModel::load(GetParam()));
+    model_ = std::make_unique<RobotModel>(load_model_or_description(GetParam()));
   }
   std::unique_ptr<RobotModel> model_;
 };
@@ -72,11 +71,17 @@ TEST_P(Dynamics, GravityForcesAreMinusComJacobianTransposeTimesWeight) {
   EXPECT_LT(relative_error(data.bias_forces, expected), 1e-10);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, Dynamics,
-                         ::testing::Values(data_file("arm7.xml"), data_file("floating_chain.xml"),
-                                           data_file("tiny.urdf"), repo_model("icub_fixed.xml"),
-                                           repo_model("icub_floating.xml")),
+// The test models, then every shipped robot model and description.
+std::vector<std::string> model_files() {
+  std::vector<std::string> files{data_file("arm7.xml"), data_file("floating_chain.xml"), data_file("tiny.urdf")};
+  for (const std::string& file : shipped_robot_models()) files.push_back(file);
+  return files;
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, Dynamics, ::testing::ValuesIn(model_files()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
+                           if (info.param.starts_with(wbtune::test::shipped_model_dir().string()))
+                             return "shipped_" + wbtune::test::shipped_label(info.param);
                            std::string name = std::filesystem::path(info.param).filename().string();
                            for (char& c : name)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';

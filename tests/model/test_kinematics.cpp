@@ -5,6 +5,7 @@
 #include "wbtune/model/kinematics.hpp"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 namespace wbtune::model::test {
 namespace {
@@ -20,8 +21,7 @@ std::ostream& operator<<(std::ostream& os, const ModelCase& c) { return os << c.
 class Kinematics : public ::testing::TestWithParam<ModelCase> {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(GetParam().path)) GTEST_SKIP() << GetParam().path << " does not exist yet";
-    model_ = std::make_unique<RobotModel>(RobotModel::load(GetParam().path));
+    model_ = std::make_unique<RobotModel>(load_model_or_description(GetParam().path));
     ASSERT_EQ(model_->floating_base(), GetParam().expect_floating);
     frames_ = all_frames(*model_);
   }
@@ -200,14 +200,23 @@ TEST_P(Kinematics, ComIsTheMassWeightedMeanOfBodyCentres) {
   EXPECT_LT((com_position(model, data) - sum / mass).norm(), 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Models, Kinematics,
-    ::testing::Values(ModelCase{"arm7", data_file("arm7.xml"), false},
-                      ModelCase{"floating_chain", data_file("floating_chain.xml"), true},
-                      ModelCase{"tiny_urdf", data_file("tiny.urdf"), false},
-                      ModelCase{"icub_fixed", repo_model("icub_fixed.xml"), false},
-                      ModelCase{"icub_floating", repo_model("icub_floating.xml"), true}),
-    [](const ::testing::TestParamInfo<ModelCase>& info) { return info.param.label; });
+// The test models, then every shipped robot model (floating when it declares a free joint) and
+// description (its base as its model file has it).
+std::vector<ModelCase> model_cases() {
+  std::vector<ModelCase> cases{{"arm7", data_file("arm7.xml"), false},
+                               {"floating_chain", data_file("floating_chain.xml"), true},
+                               {"tiny_urdf", data_file("tiny.urdf"), false}};
+  for (const std::string& file : shipped_robot_models()) {
+    std::string model_file = file;
+    if (file.ends_with(".robot.yaml"))
+      model_file = (std::filesystem::path(file).parent_path() / YAML::LoadFile(file)["model"].as<std::string>()).string();
+    cases.push_back({"shipped_" + wbtune::test::shipped_label(file), file, declared_free_joints(model_file) == 1});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, Kinematics, ::testing::ValuesIn(model_cases()),
+                         [](const ::testing::TestParamInfo<ModelCase>& info) { return info.param.label; });
 
 }  // namespace
 }  // namespace wbtune::model::test

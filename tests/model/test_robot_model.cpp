@@ -8,9 +8,11 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <limits>
+#include <set>
 
 namespace wbtune::model::test {
 namespace {
@@ -108,9 +110,52 @@ TEST(RobotModel, TinyUrdfLoads) {
   EXPECT_TRUE(model.mj()->opt.disableflags & mjDSBL_CONTACT);
 }
 
+// The shipped lists are never empty, every complete model loads in MuJoCo without a message,
+// there is a fixed-base and a floating-base robot, and every robot file a shipped scenario names
+// is one of them: a model that is renamed or removed fails here instead of being skipped.
+TEST(ShippedModels, AreListedLoadAndCoverEveryFileTheScenariosName) {
+  const std::vector<std::string> complete = wbtune::test::shipped_mjcf_models();
+  const std::vector<std::string> robots = shipped_robot_models();
+  ASSERT_FALSE(complete.empty()) << "no complete MJCF model under " << wbtune::test::shipped_model_dir();
+  int fixed = 0, floating = 0;
+  for (const std::string& file : complete) {
+    char error[1000] = "";
+    mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof error);
+    EXPECT_NE(m, nullptr) << file << ": " << error;
+    EXPECT_STREQ(error, "") << file;
+    if (!m) continue;
+    int free_joints = 0;
+    for (int j = 0; j < m->njnt; ++j) free_joints += m->jnt_type[j] == mjJNT_FREE;
+    EXPECT_EQ(declared_free_joints(file), free_joints) << file << ": the text scan that sorts robots from scenes";
+    mj_deleteModel(m);
+  }
+  for (const std::string& file : robots) {
+    const RobotModel model = load_model_or_description(file);
+    (model.floating_base() ? floating : fixed) += 1;
+  }
+  EXPECT_GE(fixed, 1);
+  EXPECT_GE(floating, 1);
+
+  std::set<std::filesystem::path> shipped;
+  for (const auto& list : {complete, wbtune::test::shipped_descriptions()})
+    for (const std::string& file : list) shipped.insert(std::filesystem::weakly_canonical(file));
+  int named = 0;
+  const std::filesystem::path scenario_dir = std::filesystem::path(WBTUNE_SOURCE_DIR) / "scenarios";
+  for (const auto& entry : std::filesystem::directory_iterator(scenario_dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const YAML::Node robot = YAML::LoadFile(entry.path().string())["robot"];
+    for (const char* key : {"model", "scene", "description"}) {
+      if (!robot || !robot[key]) continue;
+      const std::filesystem::path file = std::filesystem::weakly_canonical(scenario_dir / robot[key].as<std::string>());
+      EXPECT_TRUE(shipped.count(file)) << entry.path() << ": robot." << key << " = " << file
+                                       << " is not a shipped model under " << wbtune::test::shipped_model_dir();
+      ++named;
+    }
+  }
+  EXPECT_GE(named, 2) << "the shipped scenarios name no robot file";
+}
+
 TEST(RobotModel, ProjectIcubModels) {
-  for (const std::string name : {"icub_fixed.xml", "icub_floating.xml"})
-    if (!std::filesystem::exists(repo_model(name))) GTEST_SKIP() << repo_model(name) << " does not exist yet";
   const RobotModel fixed = RobotModel::load(repo_model("icub_fixed.xml"));
   EXPECT_FALSE(fixed.floating_base());
   EXPECT_EQ(fixed.nv(), 32);

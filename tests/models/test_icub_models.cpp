@@ -2,6 +2,8 @@
 // ranges, tree, masses, zero-pose geometry) and against physical outcomes (standing on the floor,
 // holding a pose, touching the obstacle, carrying the payload). Raw MuJoCo C API on purpose: the
 // models must be right independently of wbtune's own model layer.
+#include "../common/shipped_models.hpp"
+
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -10,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -19,8 +22,13 @@
 namespace {
 
 const std::string kModelDir = std::string(WBTUNE_SOURCE_DIR) + "/models/";
-const std::vector<std::string> kAllModelFiles = {"icub_fixed.xml", "icub_floating.xml",
-                                                 "scene_obstacle.xml", "scene_heavy_weight.xml"};
+// Every complete model under models/ (listed, not named here), as paths below kModelDir.
+std::vector<std::string> all_model_files() {
+  std::vector<std::string> files;
+  for (const std::string& file : wbtune::test::shipped_mjcf_models())
+    files.push_back(std::filesystem::relative(file, wbtune::test::shipped_model_dir()).string());
+  return files;
+}
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -217,7 +225,9 @@ Eigen::Vector3d nearest_point_to_lines(const std::vector<std::pair<Eigen::Vector
 // ---- tests -----------------------------------------------------------------------------------
 
 TEST(IcubModels, EveryModelLoadsAndSimulatesWithoutErrorOrWarning) {
-  for (const auto& file : kAllModelFiles) {
+  const std::vector<std::string> files = all_model_files();
+  ASSERT_GE(files.size(), 4u) << "the robot models and the two paper scenes";
+  for (const auto& file : files) {
     SCOPED_TRACE(file);
     g_warning_messages = 0;
     ModelPtr model = load(file);
@@ -330,6 +340,38 @@ TEST(IcubModels, PrincipalInertiasMatchUrdfOrMeshEstimates) {
   }
 }
 
+// The URDF's visual meshes are drawn (group 1) and do nothing else: no collision, no mass. Each
+// sits on its own body: its centre (MuJoCo centres a mesh geom on the mesh's centroid) lies
+// within 4.5 cm of the body's centre of mass, which comes from the URDF's inertial data, not its
+// meshes (measured: at most 3.9 cm, for the upper arm on the fused shoulder body; under 1 cm for
+// most). A wrongly composed fixed-joint transform or a mesh on the wrong body misses by more.
+TEST(IcubModels, VisualMeshesAreDrawnOnTheirBodiesAndDoNothingElse) {
+  ModelPtr model = load("icub_floating.xml");
+  ASSERT_TRUE(model);
+  const mjModel* m = model.get();
+  DataPtr data = make_data(m);
+  reset_to_key(m, data.get(), "stand");
+  mj_forward(m, data.get());
+  int meshes = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const bool collides = m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0;
+    if (m->geom_bodyid[g] == 0) continue;
+    if (collides) {
+      EXPECT_EQ(m->geom_group[g], 3) << "collision geom " << g << " of " << name_of(m, mjOBJ_BODY, m->geom_bodyid[g]);
+      continue;
+    }
+    if (m->geom_type[g] != mjGEOM_MESH) continue;
+    ++meshes;
+    EXPECT_EQ(m->geom_group[g], 1);
+    const int body = m->geom_bodyid[g];
+    const Eigen::Map<const Eigen::Vector3d> centre(data->geom_xpos + 3 * g), com(data->xipos + 3 * body);
+    EXPECT_LT((centre - com).norm(), 0.045) << "mesh " << name_of(m, mjOBJ_MESH, m->geom_dataid[g]) << " on body "
+                                            << name_of(m, mjOBJ_BODY, body);
+  }
+  EXPECT_EQ(meshes, 39);
+  EXPECT_NEAR(m->body_subtreemass[0], 33.0617, 1e-3);
+}
+
 TEST(IcubModels, ForearmsAndHandsCollideWithEnvironmentNotWithEachOther) {
   ModelPtr obstacle = load("scene_obstacle.xml");
   ModelPtr heavy = load("scene_heavy_weight.xml");
@@ -343,6 +385,7 @@ TEST(IcubModels, ForearmsAndHandsCollideWithEnvironmentNotWithEachOther) {
     for (int g = 0; g < m->ngeom; ++g) {
       const std::string body = name_of(m, mjOBJ_BODY, m->geom_bodyid[g]);
       if (body != "r_hand" && body != "r_forearm" && body != "l_hand" && body != "l_forearm") continue;
+      if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;  // a visual mesh
       EXPECT_TRUE(can_collide(m, g, env)) << body << " vs " << environment_geom;
       ++checked;
     }
