@@ -108,8 +108,8 @@ TEST(ResultsReader, SummaryErrorsNameTheFileAndField) {
   EXPECT_EQ(good.omega_names, (std::vector<std::string>{"z'", "t'"}));
   EXPECT_EQ(good.optimized.trial, 7);
   EXPECT_EQ(good.snapshot_times.size(), 4u);
-  ASSERT_TRUE(good.camera.has_value());
-  EXPECT_DOUBLE_EQ(good.camera->distance, 1.7);
+  ASSERT_TRUE(good.camera.complete());
+  EXPECT_DOUBLE_EQ(*good.camera.distance, 1.7);
 
   nlohmann::json bad = summary;
   bad["optimized"].erase("omega");

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -160,6 +161,32 @@ TEST(WriteReport, DefaultCameraIsUsedWhenTheSummaryHasNone) {
   const RgbImage strip = read_png(dir / "snapshots_nominal.png");
   EXPECT_EQ(strip.width, 4 * 200 + 3 * 4);  // four evenly spaced default times
   EXPECT_GT(testing::grey_variance(strip), 100.0);
+}
+
+// A scenario without report.camera writes "camera": {} (and one with some keys, only those):
+// each missing key comes from the view that frames the robot, so an empty camera renders the
+// strip of no camera at all, pixel for pixel, and a camera giving the default framing's own
+// azimuth and elevation does too, while another azimuth changes the picture.
+TEST(WriteReport, CameraKeysTheSummaryLacksComeFromTheDefaultView) {
+  const auto strip_with_camera = [](const std::string& name, const std::optional<nlohmann::json>& camera) {
+    const fs::path dir = make_results_dir(name, {.surrogate = false, .trial_csv = false});
+    nlohmann::json summary = nlohmann::json::parse(read_text(dir / "summary.json"));
+    summary.erase("camera");
+    if (camera) summary["camera"] = *camera;
+    std::ofstream(dir / "summary.json") << summary.dump();
+    const ReportResult result = write_report(dir, {.plots = false, .snapshot_width = 120, .snapshot_height = 160});
+    EXPECT_EQ(result.figures.size(), 2u) << name;
+    return read_png(dir / "snapshots_nominal.png");
+  };
+  const RgbImage none = strip_with_camera("camera_none", std::nullopt);
+  const RgbImage empty = strip_with_camera("camera_empty", nlohmann::json::object());
+  const RgbImage same_angles = strip_with_camera("camera_same_angles", nlohmann::json{{"azimuth", 150}, {"elevation", -15}});
+  const RgbImage side = strip_with_camera("camera_side", nlohmann::json{{"azimuth", 90}});
+  ASSERT_GT(testing::grey_variance(none), 100.0);
+  EXPECT_EQ(empty.pixels, none.pixels);
+  EXPECT_EQ(same_angles.pixels, none.pixels);
+  ASSERT_EQ(side.pixels.size(), none.pixels.size());
+  EXPECT_NE(side.pixels, none.pixels);
 }
 
 TEST(WriteReport, TrajectoryFigureShowsTheMovingCoordinateAndTheGoal) {

@@ -31,4 +31,12 @@ CameraView default_camera(const mjModel& model, const mjData& data) {
   return view;
 }
 
+CameraView with_settings(CameraView base, const CameraSettings& settings) {
+  if (settings.lookat) base.lookat = *settings.lookat;
+  if (settings.distance) base.distance = *settings.distance;
+  if (settings.azimuth) base.azimuth = *settings.azimuth;
+  if (settings.elevation) base.elevation = *settings.elevation;
+  return base;
+}
+
 }  // namespace wbtune::report

@@ -11,4 +11,7 @@ namespace wbtune::report {
 // vertical field of view of the model's free camera.
 CameraView default_camera(const mjModel& model, const mjData& data);
 
+// `base` with every key the settings give replaced by the given value.
+CameraView with_settings(CameraView base, const CameraSettings& settings);
+
 }  // namespace wbtune::report

@@ -25,6 +25,16 @@ struct CameraView {
   double elevation = -15.0; // degrees
 };
 
+// The camera keys a scenario gave (report.camera); the others come from the view that frames
+// the robot (camera_view.hpp), so a scenario may give none, some or all of them.
+struct CameraSettings {
+  std::optional<std::array<double, 3>> lookat;
+  std::optional<double> distance;
+  std::optional<double> azimuth;
+  std::optional<double> elevation;
+  bool complete() const { return lookat && distance && azimuth && elevation; }
+};
+
 struct Summary {
   std::string scenario;
   std::string scenario_file;
@@ -44,7 +54,7 @@ struct Summary {
   std::optional<double> wall_s;
   std::optional<double> rollout_realtime_factor;
   std::vector<double> snapshot_times;
-  std::optional<CameraView> camera;
+  CameraSettings camera;
   std::optional<std::array<double, 3>> goal;  // optional: the task's goal point in world coordinates
 };
 

@@ -77,16 +77,17 @@ Summary read_summary(const fs::path& dir) {
   s.rollout_realtime_factor = f.optional_number("rollout_realtime_factor");
   if (f.has("snapshot_times")) s.snapshot_times = f.numbers("snapshot_times");
   if (const auto camera = f.optional_object("camera")) {
-    CameraView view;
-    const std::vector<double> lookat = camera->numbers("lookat");
-    if (lookat.size() != 3) require_size(*camera, "lookat", lookat.size(), 3);
-    view.lookat = {lookat[0], lookat[1], lookat[2]};
-    view.distance = camera->number("distance");
-    if (view.distance <= 0.0)
-      throw Error(file.string() + ": field 'camera.distance' must be positive, got " + std::to_string(view.distance));
-    view.azimuth = camera->number("azimuth");
-    view.elevation = camera->number("elevation");
-    s.camera = view;
+    if (camera->has("lookat")) {
+      const std::vector<double> lookat = camera->numbers("lookat");
+      if (lookat.size() != 3) require_size(*camera, "lookat", lookat.size(), 3);
+      s.camera.lookat = std::array<double, 3>{lookat[0], lookat[1], lookat[2]};
+    }
+    s.camera.distance = camera->optional_number("distance");
+    if (s.camera.distance && *s.camera.distance <= 0.0)
+      throw Error(file.string() + ": field 'camera.distance' must be positive, got " +
+                  std::to_string(*s.camera.distance));
+    s.camera.azimuth = camera->optional_number("azimuth");
+    s.camera.elevation = camera->optional_number("elevation");
   }
   if (f.has("goal")) {
     const std::vector<double> goal = f.numbers("goal");

@@ -74,12 +74,16 @@ void write_snapshots(const fs::path& dir, const Summary& summary, const ReportOp
   std::unique_ptr<mjData, DataDeleter> data(mj_makeData(model.get()));
   OffscreenRenderer renderer(*model, options.snapshot_width, options.snapshot_height);
 
-  std::optional<CameraView> camera = summary.camera;
+  std::optional<CameraView> camera;
   for (const auto& [trial, table] : tables) {
     const QposColumns columns = map_qpos_columns(*model, table);
-    if (!camera) {  // frame the robot as it stands at the start, the same for every strip
-      apply_row(*model, *data, columns, table.rows.front());
-      camera = default_camera(*model, *data);
+    if (!camera) {  // the scenario's keys over the robot framed at the start, the same for every strip
+      CameraView base;
+      if (!summary.camera.complete()) {
+        apply_row(*model, *data, columns, table.rows.front());
+        base = default_camera(*model, *data);
+      }
+      camera = with_settings(base, summary.camera);
     }
     const std::vector<double> times =
         summary.snapshot_times.empty() ? default_snapshot_times(table) : summary.snapshot_times;
