@@ -14,6 +14,7 @@
              width="512" height="512"/>
     <material name="grid" texture="grid" texrepeat="8 8" reflectance="0.1"/>
   </asset>
+  <include file="icub_meshes.xml"/>
 
   <default>
     <!-- Collision bits: 1 = environment, 2 = robot trunk/legs/head/upper arms, 4 = forearms/hands
@@ -33,7 +34,9 @@
            (harmonic drives, N ~ 100), per joint group below. -->
       <joint type="hinge" limited="true" damping="1" armature="0.02" frictionloss="0"/>
       <motor ctrllimited="true" forcelimited="true" gear="1"/>
-      <geom contype="2" conaffinity="5" condim="3" friction="1 0.005 0.0001" rgba="0.75 0.75 0.78 1"/>
+      <!-- Collision primitives are in group 3, which renderers hide by default: what is drawn is
+           the visual meshes (group 1). -->
+      <geom contype="2" conaffinity="5" condim="3" friction="1 0.005 0.0001" rgba="0.75 0.75 0.78 1" group="3"/>
       <site type="sphere" size="0.008" rgba="1 0.3 0.1 0.8" group="4"/>
 
       <default class="leg_torso">
@@ -59,7 +62,11 @@
         <geom type="box" size="0.08 0.036 0.005" rgba="0.2 0.2 0.22 1"/>
       </default>
       <default class="foot_visual">
-        <geom contype="0" conaffinity="0" group="1" rgba="0.7 0.7 0.72 1"/>
+        <geom contype="0" conaffinity="0" group="3" rgba="0.7 0.7 0.72 1"/>
+      </default>
+      <default class="visual">
+        <!-- the URDF's meshes (icub_meshes.xml): drawn, never colliding, no mass -->
+        <geom type="mesh" contype="0" conaffinity="0" group="1" density="0"/>
       </default>
       <default class="frame">
         <site/>

@@ -126,6 +126,7 @@ trajectory::WaypointTrajectory make_trajectory(const TrajectorySpec& spec, const
 TrialRunner::TrialRunner(Scenario scenario)
     : scenario_(std::move(scenario)),
       robot_(in_scenario(scenario_, "robot.model", [&] { return model::RobotModel::load(scenario_.robot_model); })),
+      scene_(in_scenario(scenario_, "robot.scene", [&] { return simulation::load_scene(scenario_.scene); })),
       default_trajectory_(make_optimisable(scenario_)) {
   const int dimension = static_cast<int>(default_trajectory_.omega().size());
   for (int d : scenario_.report.surrogate_dims)
@@ -169,7 +170,7 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
   sim_settings.control_period = s.control_period;
   sim_settings.fall_height = s.termination.fall_height;
   sim_settings.fall_tilt = s.termination.fall_tilt;
-  simulation::Simulator sim(s.scene, controller, sim_settings);
+  simulation::Simulator sim(scene_, controller, sim_settings);
   mjModel* scene = sim.mutable_scene_model();
   for (const PayloadSpec& p : s.payloads) {
     const int body = in_scenario(s, "disturbances", [&] { return sim.scene_body(p.body); });

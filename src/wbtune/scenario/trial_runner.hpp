@@ -7,6 +7,7 @@
 #include "wbtune/model/robot_model.hpp"
 #include "wbtune/scenario/fault_injection.hpp"
 #include "wbtune/scenario/scenario.hpp"
+#include "wbtune/simulation/scene.hpp"
 #include "wbtune/trajectory/optimisable_trajectory.hpp"
 
 #include <Eigen/Core>
@@ -59,6 +60,7 @@ class TrialRunner {
  private:
   Scenario scenario_;
   model::RobotModel robot_;
+  simulation::Scene scene_;  // compiled once; each trial simulates a copy
   trajectory::OptimisableTrajectory default_trajectory_;
 };
 

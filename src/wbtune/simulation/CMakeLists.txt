@@ -1,3 +1,3 @@
 wbtune_add_module(simulation
-  SOURCES simulator.cpp
+  SOURCES scene.cpp simulator.cpp
   DEPS wbtune_control wbtune_model mujoco::mujoco)

@@ -24,10 +24,13 @@ std::string to_string(StepStatus status) {
 }
 
 Simulator::Simulator(const std::string& scene_file, control::WholeBodyController& controller, SimulatorSettings settings)
+    : Simulator(load_scene(scene_file), controller, settings) {}
+
+Simulator::Simulator(const Scene& scene, control::WholeBodyController& controller, SimulatorSettings settings)
     : controller_(controller), settings_(settings) {
-  char error[1000] = "";
-  model_.reset(mj_loadXML(scene_file.c_str(), nullptr, error, sizeof(error)));
-  if (!model_) throw Error("scene '" + scene_file + "': MuJoCo could not load it: " + error);
+  const std::string& scene_file = scene.file;
+  model_.reset(mj_copyModel(nullptr, scene.model.get()));
+  if (!model_) throw Error("scene '" + scene_file + "': MuJoCo could not copy it (out of memory)");
   data_.reset(mj_makeData(model_.get()));
 
   const double dt = model_->opt.timestep;

@@ -10,6 +10,7 @@
 // A trial ends cleanly: MuJoCo warnings (e.g. bad qacc, after which MuJoCo resets its state),
 // a non-finite state, a fall or a controller exception become a StepStatus, never a crash.
 #include "wbtune/control/whole_body_controller.hpp"
+#include "wbtune/simulation/scene.hpp"
 
 #include <mujoco/mujoco.h>
 
@@ -63,6 +64,8 @@ class Simulator {
   // Loads the scene (MJCF); throws Error naming the file, or a robot joint/actuator that the
   // scene lacks. `controller` must outlive the simulator.
   Simulator(const std::string& scene_file, control::WholeBodyController& controller, SimulatorSettings settings = {});
+  // Simulates a copy of an already compiled scene (load_scene), which it leaves untouched.
+  Simulator(const Scene& scene, control::WholeBodyController& controller, SimulatorSettings settings = {});
 
   // Scene keyframe (all scene coordinates, e.g. the plate's mocap pose too), or qpos0 when empty.
   void reset(const std::string& scene_keyframe = {});
