@@ -5,6 +5,9 @@
 
 #include <gmock/gmock.h>
 
+#include <sys/file.h>
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -34,6 +37,67 @@ struct Places {
     std::ofstream(run / "run.json") << R"({"scenario_file": ")" << fs::canonical(kObstacle).string()
                                     << R"(", "optimizer": "bo", "preset": "paper", "seed": 1, "omega_names": ["z'", "t'"]})";
     return run.string();
+  }
+  // A folder that holds another run's files.
+  std::string other_run() const {
+    const fs::path run = dir / "other_run";
+    fs::create_directories(run);
+    std::ofstream(run / "trials.jsonl") << "{}\n";
+    std::ofstream(run / "surrogate.json") << "{}\n";
+    return run.string();
+  }
+  // A folder with a directory named summary.json in it (issue 18 item 17).
+  std::string summary_is_a_dir() const {
+    fs::create_directories(dir / "with_dir" / "summary.json");
+    return (dir / "with_dir").string();
+  }
+  std::string not_results() const {
+    fs::create_directories(dir / "papers");
+    std::ofstream(dir / "papers" / "thesis.tex") << "precious\n";
+    return (dir / "papers").string();
+  }
+  // A folder whose lock is held by this test process, as a running optimize would hold it.
+  std::string locked() const {
+    fs::create_directories(dir / "locked");
+    const int fd = open((dir / "locked" / ".wbtune.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0 || flock(fd, LOCK_EX | LOCK_NB) != 0 || write(fd, "4242\n", 5) != 5) ADD_FAILURE() << "cannot lock";
+    return (dir / "locked").string();  // fd stays open (and locked) until the test process ends
+  }
+  std::string fifo() const {
+    mkfifo((dir / "scenario.yaml").c_str(), 0644);
+    return (dir / "scenario.yaml").string();
+  }
+  // A run whose trials.jsonl is a named pipe (reading it would block).
+  std::string run_with_fifo_log() const {
+    const std::string run = run_without_log();
+    mkfifo((fs::path(run) / "trials.jsonl").c_str(), 0644);
+    return run;
+  }
+  // A run whose log gives a trial number that is not a whole number.
+  std::string run_with_fractional_trial() const {
+    const std::string run = run_without_log();
+    std::ofstream(fs::path(run) / "trials.jsonl") << "{\"trial\": 1.5}\n{\"trial\": 1.5}\n";
+    return run;
+  }
+  std::string a_fifo_named_out() const {
+    mkfifo((dir / "out_fifo").c_str(), 0644);
+    return (dir / "out_fifo").string();
+  }
+  std::string link_to_root() const {
+    fs::create_directory_symlink("/", dir / "root_link");
+    return (dir / "root_link").string();
+  }
+  std::string run_json_not_object() const {
+    fs::create_directories(dir / "array_run");
+    std::ofstream(dir / "array_run" / "run.json") << "[]\n";
+    std::ofstream(dir / "array_run" / "trials.jsonl") << "";
+    return (dir / "array_run").string();
+  }
+  // A results folder for `report` whose summary.json is `text`.
+  std::string results_with_summary(const std::string& text) const {
+    fs::create_directories(dir / "results");
+    std::ofstream(dir / "results" / "summary.json") << text;
+    return (dir / "results").string();
   }
   std::string empty_dir() const {
     fs::create_directories(dir / "empty");
@@ -157,6 +221,67 @@ INSTANTIATE_TEST_SUITE_P(
         BadCommand{"resume_missing_dir",
                    [](const Places& p) { return Args{"optimize", kObstacle, "--out", (p.dir / "nowhere").string(), "--resume"}; },
                    [](const Places& p) { return Args{"--resume", (p.dir / "nowhere").string(), "not a directory"}; }},
+        // Issue 18 items 5, 6, 11, 17, 20: the results folder and the input files.
+        BadCommand{"out_is_the_root", [](const Places&) { return Args{"rollout", kObstacle, "--out", "/"}; },
+                   [](const Places&) { return Args{"--out /", "root folder"}; }},
+        BadCommand{"out_is_the_repository", [](const Places&) { return Args{"rollout", kObstacle, "--out", WBTUNE_SOURCE_DIR}; },
+                   [](const Places&) { return Args{"repository", "refusing"}; }},
+        BadCommand{"out_is_an_ancestor_of_the_repository",
+                   [](const Places&) { return Args{"optimize", kObstacle, "--out", fs::path(WBTUNE_SOURCE_DIR).parent_path().string()}; },
+                   [](const Places&) { return Args{"ancestor", "refusing"}; }},
+        BadCommand{"out_holds_another_run", [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.other_run()}; },
+                   [](const Places&) { return Args{"not empty", "--resume", "--overwrite"}; }},
+        BadCommand{"out_holds_a_summary_directory",
+                   [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.summary_is_a_dir()}; },
+                   [](const Places&) { return Args{"not empty", "summary.json"}; }},
+        BadCommand{"overwrite_a_folder_that_is_not_results",
+                   [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.not_results(), "--overwrite"}; },
+                   [](const Places&) { return Args{"does not look like a wbtune results folder"}; }},
+        BadCommand{"overwrite_and_resume",
+                   [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.out(), "--overwrite", "--resume"}; },
+                   [](const Places&) { return Args{"--overwrite", "excludes"}; }},
+        BadCommand{"out_locked_by_another_run", [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.locked()}; },
+                   [](const Places&) { return Args{"another wbtune run (process 4242)"}; }},
+        BadCommand{"scenario_is_a_fifo", [](const Places& p) { return Args{"optimize", p.fifo(), "--out", p.out()}; },
+                   [](const Places&) { return Args{"scenario.yaml", "is a named pipe"}; }},
+        BadCommand{"scenario_is_a_device", [](const Places& p) { return Args{"optimize", "/dev/zero", "--out", p.out()}; },
+                   [](const Places&) { return Args{"/dev/zero", "is a device"}; }},
+        BadCommand{"resume_run_json_not_an_object",
+                   [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.run_json_not_object(), "--resume"}; },
+                   [](const Places&) { return Args{"run.json", "expected a JSON object"}; }},
+        BadCommand{"report_summary_is_a_directory", [](const Places& p) { return Args{"report", p.summary_is_a_dir()}; },
+                   [](const Places&) { return Args{"summary.json", "not a regular file"}; }},
+        BadCommand{"report_summary_too_large",
+                   [](const Places& p) { return Args{"report", p.results_with_summary(std::string(17u << 20, ' ') + "{}")}; },
+                   [](const Places&) { return Args{"summary.json", "more than the 16 MB"}; }},
+        BadCommand{"report_too_many_snapshots",
+                   [](const Places& p) {
+                     std::string times;
+                     for (int i = 0; i < 51; ++i) times += (i ? ", " : "") + std::string("0.5");
+                     const std::string outcome = R"({"trial": 0, "success": false, "goal_error_m": 0.1, "omega": [0]})";
+                     return Args{"report", p.results_with_summary(R"({"scenario": "s", "omega_names": ["a"], "nominal": )" + outcome +
+                                                                  R"(, "optimized": )" + outcome + R"(, "snapshot_times": [)" + times + "]}")};
+                   },
+                   [](const Places&) { return Args{"snapshot_times", "51 entries", "at most 50"}; }},
+        BadCommand{"resume_trials_log_is_a_fifo",
+                   [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.run_with_fifo_log(), "--resume"}; },
+                   [](const Places&) { return Args{"trials.jsonl", "is a named pipe"}; }},
+        BadCommand{"resume_trial_number_not_whole",
+                   [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.run_with_fractional_trial(), "--resume"}; },
+                   [](const Places&) { return Args{"trials.jsonl:1", "1.5", "whole number"}; }},
+        BadCommand{"out_is_a_fifo", [](const Places& p) { return Args{"rollout", kObstacle, "--out", p.a_fifo_named_out()}; },
+                   [](const Places&) { return Args{"out_fifo", "not a folder"}; }},
+        BadCommand{"out_is_a_link_to_the_root", [](const Places& p) { return Args{"rollout", kObstacle, "--out", p.link_to_root()}; },
+                   [](const Places&) { return Args{"root_link", "root folder"}; }},
+        BadCommand{"report_trials_log_is_a_fifo",
+                   [](const Places& p) {
+                     const std::string outcome = R"({"trial": 0, "success": false, "goal_error_m": 0.1, "omega": [0]})";
+                     const std::string dir = p.results_with_summary(R"({"scenario": "s", "omega_names": ["a"], "nominal": )" + outcome +
+                                                                    R"(, "optimized": )" + outcome + "}");
+                     mkfifo((fs::path(dir) / "trials.jsonl").c_str(), 0644);
+                     return Args{"report", dir};
+                   },
+                   [](const Places&) { return Args{"trials.jsonl", "not a regular file"}; }},
         BadCommand{"report_missing_dir", [](const Places& p) { return Args{"report", (p.dir / "nowhere").string()}; },
                    [](const Places& p) { return Args{(p.dir / "nowhere").string(), "does not exist"}; }}),
     [](const ::testing::TestParamInfo<BadCommand>& info) { return std::string(info.param.name); });

@@ -125,7 +125,7 @@ TEST(KillAndResume, SigintFinishesTheTrialUnderWayThenResumeGivesTheSameRun) {
   run.send(SIGINT);
   const Finished stopped = run.wait();
   ASSERT_TRUE(stopped.exited) << "signal " << stopped.signal;
-  EXPECT_EQ(stopped.exit_code, 0) << stopped.err;
+  EXPECT_EQ(stopped.exit_code, 130) << stopped.err;  // an interrupted run says so to scripts
   // Trial 1 was finished and logged, then the run stopped and said how to go on.
   EXPECT_EQ(complete_lines(out / "trials.jsonl").size(), 2u);
   const nlohmann::json summary = summary_of(out);

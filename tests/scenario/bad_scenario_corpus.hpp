@@ -19,7 +19,33 @@ struct BadCase {
 // gtest names the case by this (ctest lists it) instead of the struct's bytes.
 inline void PrintTo(const BadCase& c, std::ostream* out) { *out << c.name; }
 
+// Generated text for the size limits: `count` entries of `entry` joined by `separator`.
+inline std::string repeated(const std::string& entry, int count, const std::string& separator) {
+  std::string out;
+  for (int i = 0; i < count; ++i) out += (i ? separator : std::string()) + entry;
+  return out;
+}
+// The same with the entry's "#" replaced by the entry's index.
+inline std::string numbered(const std::string& entry, int count) {
+  std::string out;
+  for (int i = 0; i < count; ++i) {
+    std::string e = entry;
+    e.replace(e.find('#'), 1, std::to_string(i));
+    out += e;
+  }
+  return out;
+}
+
 inline const std::vector<BadCase>& bad_scenario_corpus() {
+  // Kept alive for the corpus's const char* fields.
+  static const std::string many_snapshots = "snapshot_times: [" + repeated("0.5", 51, ", ") + "]";
+  static const std::string many_waypoints = "waypoints: [" + repeated("[0, 0, 0]", 1000, ", ") + ", [0, 0, 0.25]]";
+  static const std::string many_tasks = "tasks:\n" + numbered("  - {name: t#, type: joint_posture, joints: [torso_pitch], kp: 1}\n", 99);
+  static const std::string many_variables = "variables:\n" + repeated("    - {waypoint: 1, coordinates: [z]}\n", 21, "");
+  static const std::string many_insertions = "insert_waypoints: [" + repeated("1.25", 101, ", ") + "]";
+  static const std::string many_disturbances =
+      "disturbances:\n" + repeated("  - {type: obstacle, body: obstacle, time: 1.0, relative_to_task: right_hand, offset: [0, 0, 0.12]}\n", 101, "");
+  static const std::string many_joints = "joints: [" + repeated("torso_pitch", 1001, ", ") + "]";
   static const std::vector<BadCase> corpus{
       BadCase{"unknown_top_key", "name: obstacle_avoidance", "name: obstacle_avoidance\ncolour: blue", {"colour", "unknown key"}},
       BadCase{"unknown_task_key", "    kp: 20\n", "    kp: 20\n    kpp: 3\n", {"tasks[0]", "kpp"}},
@@ -68,6 +94,52 @@ inline const std::vector<BadCase>& bad_scenario_corpus() {
       BadCase{"surrogate_dims_not_whole", "surrogate_dims: [1, 0]", "surrogate_dims: [1e300, 0]", {"report.surrogate_dims", "whole numbers", "1e+300"}},
       BadCase{"unknown_goal_error", "termination:\n", "cost: {goal_error: nearest}\ntermination:\n", {"cost.goal_error", "nearest", "closest_so_far"}},
       BadCase{"surrogate_dims_beyond_omega", "surrogate_dims: [1, 0]", "surrogate_dims: [5, 0]", {"report.surrogate_dims", "5", "2 variables"}},
+      // Issue 18: bounded resources (limits checked when the file is read).
+      BadCase{"time_limit_too_long", "  time_limit: 10.0\n", "  time_limit: 1.0e9\n", {"termination.time_limit", "1000000000", "600 s"}},
+      BadCase{"waypoint_time_too_long", "times: [0.0, 2.5]", "times: [0, 1.0e9]", {"trajectory.times", "1000000000", "600"}},
+      BadCase{"grid_position_too_fine", "grid: {position: 0.03,", "grid: {position: 1.0e-9,", {"optimisation.grid", "values along z'", "coarser"}},
+      BadCase{"grid_time_steps_too_many", "time_steps: 20}", "time_steps: 100000000}", {"optimisation.grid", "t'", "coarser"}},
+      BadCase{"too_many_snapshots", "snapshot_times: [0.5, 1.0, 1.5, 2.5]", many_snapshots.c_str(), {"report.snapshot_times", "51 entries", "at most 50"}},
+      BadCase{"too_many_waypoints", "waypoints: [[0, 0, 0], [0, 0, 0.25]]", many_waypoints.c_str(), {"trajectory.waypoints", "1001 entries", "at most 1000"}},
+      BadCase{"too_many_tasks", "tasks:\n", many_tasks.c_str(), {"tasks", "102 entries", "at most 100"}},
+      // Issue 18 item 12: a key given twice is an error naming both lines.
+      BadCase{"duplicate_key", "  time_limit: 10.0\n", "  time_limit: 10.0\n  time_limit: 0.5\n", {"termination.time_limit", "duplicate key 'time_limit'", "first given at line"}},
+      BadCase{"duplicate_top_level_key", "name: obstacle_avoidance", "name: obstacle_avoidance\nname: other", {"duplicate key 'name'", "first given at line 5"}},
+      BadCase{"duplicate_bo_key", "data_driven: {factor: 4}", "data_driven: {factor: 4, factor: 8}", {"optimisation.bo", "duplicate key 'factor'"}},
+      // Issue 18 item 15: contradictory keys.
+      BadCase{"times_and_max_velocity", "      times: [0.0, 2.5]\n", "      times: [0.0, 2.5]\n      max_velocity: 0.2\n", {"max_velocity", "contradicts 'times'"}},
+      BadCase{"contacts_on_fixed_base", "  keyframe: home\n", "  keyframe: home\n  contacts: soles\n", {"robot.contacts", "fixed base"}},
+      // Issue 18 item 18: values the user wrote, within limits, printed as written.
+      BadCase{"waypoint_1e308", "[0, 0, 0.25]]", "[0, 0, 1.0e308]]", {"trajectory.waypoints", "1e+308", "1000 m"}},
+      BadCase{"half_widths_1e308", "    rule: min_max\n", "    rule: box\n    half_widths: [1.0e308, 1]\n", {"bounds.half_widths", "1e+308", "1000 m"}},
+      // Issue 18 item 19: the controller has one com task and one posture task.
+      BadCase{"second_com_task", "tasks:\n", "tasks:\n  - {name: balance_a, type: com, kp: 1}\n  - {name: balance_b, type: com, kp: 1}\n", {"tasks[1].type", "a second com task", "balance_a"}},
+      // Issue 18 item 20: what the model path is, without opening it.
+      BadCase{"model_is_a_directory", "models/icub_fixed.xml", "models", {"robot.model", "is a directory"}},
+      BadCase{"model_is_a_device", "  model: ", "  model: /dev/null #", {"robot.model", "/dev/null", "is a device"}},
+      // New bad inputs of kinds the issue did not list (issue 18, "try at least 30").
+      BadCase{"control_period_tiny", "  period: 0.01", "  period: 1.0e-9", {"control.period", "1.0e-9", "[0.0001, 1]"}},
+      BadCase{"control_period_huge", "  period: 0.01", "  period: 100", {"control.period", "'100'", "[0.0001, 1]"}},
+      BadCase{"negative_waypoint_time", "times: [0.0, 2.5]", "times: [-1.0, 2.5]", {"trajectory.times", "-1", "outside [0, 600]"}},
+      BadCase{"max_velocity_tiny", "      times: [0.0, 2.5]\n", "      max_velocity: 1.0e-9\n", {"max_velocity", "more than 600 s"}},
+      BadCase{"obstacle_after_time_limit", "    time: 1.0\n", "    time: 20.0\n", {"termination.time_limit", "obstacle", "never appear"}},
+      BadCase{"modulated_axis_not_controlled", "    axes: xyz\n    kp: 20\n", "    axes: xy\n    kp: 20\n", {"weight_modulation.axis", "contradicts", "'xy'"}},
+      BadCase{"snapshot_after_time_limit", "snapshot_times: [0.5, 1.0, 1.5, 2.5]", "snapshot_times: [0.5, 11.0]", {"report.snapshot_times", "11", "outside the trial"}},
+      BadCase{"snapshot_negative", "snapshot_times: [0.5, 1.0, 1.5, 2.5]", "snapshot_times: [-0.5]", {"report.snapshot_times", "-0.5", "outside the trial"}},
+      BadCase{"task_named_com_beside_com_task", "tasks:\n", "tasks:\n  - {name: com, type: joint_posture, joints: [torso_pitch], kp: 1}\n  - {name: balance, type: com, kp: 1}\n", {"task 'com'", "controller's name of the com task 'balance'"}},
+      BadCase{"second_posture_task", "tasks:\n", "tasks:\n  - {name: relax, type: posture, kp: 1}\n", {"a second posture task", "relax"}},
+      BadCase{"task_offset_huge", "    offset: [0.05, 0.0, 0.0]", "    offset: [1.0e5, 0.0, 0.0]", {"tasks[0].offset", "100000", "1000 m"}},
+      BadCase{"obstacle_offset_huge", "    offset: [0.0, 0.0, 0.12]", "    offset: [0.0, 0.0, 1.0e300]", {"disturbances[0].offset", "1e+300"}},
+      BadCase{"too_many_variables", "variables:\n    - {waypoint: 1, coordinates: [z], time: true}\n", many_variables.c_str(), {"optimisation.variables", "21 entries", "at most 20"}},
+      BadCase{"too_many_inserted_waypoints", "insert_waypoints: [1.25]", many_insertions.c_str(), {"insert_waypoints", "101 entries", "at most 100"}},
+      BadCase{"too_many_disturbances", "disturbances:\n", many_disturbances.c_str(), {"disturbances", "at most 100"}},
+      BadCase{"too_many_joints", "joints: [torso_pitch, torso_roll, torso_yaw]", many_joints.c_str(), {"tasks[2].joints", "1001 entries", "at most 1000"}},
+      BadCase{"duplicate_joint_weight", "    weight: 1.0e-4\n", "    weight: 1.0e-4\n    joint_weights: {torso_pitch: 1, torso_pitch: 2}\n", {"joint_weights.torso_pitch", "duplicate key"}},
+      BadCase{"max_trials_huge", "  max_trials: 30\n", "  max_trials: 1000000000\n", {"optimisation.max_trials", "100000"}},
+      BadCase{"failure_cost_huge", "  time_limit: 10.0\n", "  time_limit: 10.0\n  failure_cost: 1.0e308\n", {"termination.failure_cost", "1.0e308", "1000000"}},
+      BadCase{"cost_weight_huge", "termination:\n", "cost: {weights: {tracking: 1.0e308}}\ntermination:\n", {"cost.weights.tracking", "1.0e308", "1000000"}},
+      BadCase{"cost_weight_negative", "termination:\n", "cost: {weights: {energy: -1}}\ntermination:\n", {"cost.weights.energy", "'-1'", "[0, 1000000]"}},
+      BadCase{"duplicate_task_key", "    kp: 20\n", "    kp: 20\n    kp: 2000\n", {"tasks[0].kp", "duplicate key 'kp'"}},
   };
   return corpus;
 }

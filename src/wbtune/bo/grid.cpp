@@ -2,9 +2,42 @@
 
 #include "wbtune/common/error.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace wbtune::bo {
+
+std::vector<double> grid_values(const Eigen::VectorXd& extent, const Eigen::VectorXd& resolution) {
+  std::vector<double> out;
+  for (Eigen::Index i = 0; i < extent.size() && i < resolution.size(); ++i) {
+    const double v = resolution(i) > 0 ? std::round(extent(i) / resolution(i)) + 1.0 : HUGE_VAL;
+    out.push_back(std::isfinite(v) ? std::max(2.0, v) : HUGE_VAL);
+  }
+  return out;
+}
+
+std::string grid_budget_problem(const std::vector<double>& values, const std::vector<std::string>& names) {
+  double points = 1.0;
+  std::ostringstream out;
+  out.precision(3);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::string name = i < names.size() ? names[i] : "variable " + std::to_string(i);
+    if (!(values[i] <= kMaxGridValuesPerAxis)) {
+      out << "the grid would have " << values[i] << " values along " << name << " (at most " << kMaxGridValuesPerAxis
+          << "; the posterior keeps a table of values x samples per axis): use a coarser grid resolution";
+      return out.str();
+    }
+    points *= values[i];
+  }
+  if (!(points <= kMaxGridPoints)) {
+    out << "the grid would have " << points << " points (";
+    for (std::size_t i = 0; i < values.size(); ++i) out << (i ? " x " : "") << values[i];
+    out << "; at most " << kMaxGridPoints << ": each BO step evaluates every point, about 1 s per million): use a coarser "
+        << "grid resolution or fewer variables";
+    return out.str();
+  }
+  return {};
+}
 
 Grid::Grid(std::vector<int> steps) : steps_(std::move(steps)) {
   if (steps_.empty()) throw Error("bo: grid needs a number of steps for at least one dimension");

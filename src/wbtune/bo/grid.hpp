@@ -5,9 +5,23 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace wbtune::bo {
+
+// The grid's budget, checked before anything is allocated: every BO step evaluates the
+// acquisition on every point (about 1 s per million points and 30 samples), and the posterior
+// keeps a table of (values per axis) x (samples) doubles per axis.
+inline constexpr double kMaxGridPoints = 1e6;
+inline constexpr double kMaxGridValuesPerAxis = 1e4;
+
+// Values per axis of a grid of `extent` (upper - lower) at `resolution`, both bounds
+// included, as doubles so that no count overflows; what the optimiser will use.
+std::vector<double> grid_values(const Eigen::VectorXd& extent, const Eigen::VectorXd& resolution);
+// Empty when such a grid fits the budget; else why not, naming the axis (`names`), the counts,
+// the memory and the limits.
+std::string grid_budget_problem(const std::vector<double>& values, const std::vector<std::string>& names);
 
 class Grid {
  public:

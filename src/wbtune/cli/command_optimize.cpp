@@ -7,9 +7,12 @@
 #include "wbtune/report/write_report.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 
+#include <signal.h>
+
 #include <csignal>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 namespace {
 
@@ -19,12 +22,28 @@ struct OptimizeArgs {
   long long seed = -1;
   bool no_report = false;
   bool resume = false;
+  bool overwrite = false;
 };
 
-// First Ctrl-C: finish the trial under way, write the summary, stop. A second one kills.
+// The first SIGINT, SIGTERM or SIGHUP: finish the trial under way, write the summary, stop
+// (exit status kExitInterrupted). A second one of any of them kills at once.
 extern "C" void on_interrupt(int) {
   wbtune::optim::request_stop();
-  std::signal(SIGINT, SIG_DFL);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_DFL);
+}
+
+void catch_stop_signals() {
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &action, nullptr);
+}
+
+std::string outcome_text(const nlohmann::json& t) {
+  std::ostringstream out;
+  out << (t["success"].get<bool>() ? "succeeded" : "failed") << " (trial " << t["trial"] << ", goal error "
+      << t["goal_error_m"].get<double>() << " m)";
+  return out.str();
 }
 
 const wbtune::cli::RegisterCommand optimize_command{{
@@ -46,6 +65,9 @@ const wbtune::cli::RegisterCommand optimize_command{{
       app.add_flag("--no-report", args.no_report, "Do not write the figures and report.html");
       app.add_flag("--resume", args.resume,
                    "Continue the interrupted run in --out from its trials.jsonl (same scenario, optimizer, preset, seed)");
+      app.add_flag("--overwrite", args.overwrite,
+                   "Clear the previous run in --out first (a non-empty --out is refused otherwise)")
+          ->excludes("--resume");
       app.callback([] {
         const wbtune::scenario::TrialRunner runner(wbtune::scenario::load_scenario(args.scenario));
         wbtune::optim::TaskOptimizationOptions options;
@@ -56,14 +78,20 @@ const wbtune::cli::RegisterCommand optimize_command{{
         if (args.seed >= 0) options.seed = static_cast<std::uint64_t>(args.seed);
         options.progress = &std::cout;
         options.resume = args.resume;
-        std::signal(SIGINT, on_interrupt);
+        options.overwrite = args.overwrite;
+        catch_stop_signals();
         const nlohmann::json summary = wbtune::optim::optimize_task(runner, options);
-        std::cout << "optimize: " << summary["stop_reason"].get<std::string>() << "; nominal "
-                  << (summary["nominal"]["success"].get<bool>() ? "succeeded" : "failed") << ", optimised "
-                  << (summary["optimized"]["success"].get<bool>() ? "succeeded" : "failed") << " (goal error "
-                  << summary["optimized"]["goal_error_m"].get<double>() << " m) after " << summary["trials"] << " trials, "
-                  << summary["wall_s"].get<double>() << " s\n";
-        if (!args.no_report) {
+        const bool already_finished = summary.value("already_finished", false);
+        std::cout << "optimize: " << (already_finished ? "the run had finished: " : "")
+                  << summary["stop_reason"].get<std::string>() << "; nominal "
+                  << (summary["nominal"]["success"].get<bool>() ? "succeeded" : "failed") << ", best observed "
+                  << outcome_text(summary["optimized"]);
+        if (summary.contains("recommended") && summary["recommended"].is_object() &&
+            summary["recommended"]["trial"] != summary["optimized"]["trial"])
+          std::cout << ", optimiser's recommendation " << outcome_text(summary["recommended"]);
+        std::cout << " after " << summary["trials"] << " trials, " << summary["wall_s"].get<double>() << " s\n";
+        if (summary.value("interrupted", false)) wbtune::cli::exit_status() = wbtune::cli::kExitInterrupted;
+        if (!args.no_report && !already_finished) {
           // The trials are already safe on disk: a report that cannot be made is a warning, not a failure.
           try {
             const wbtune::report::ReportResult report = wbtune::report::write_report(args.out);

@@ -22,6 +22,12 @@ struct CommandSpec {
 
 std::vector<CommandSpec>& command_registry();
 
+// The process's exit status once the command's callback returns (0 unless the command sets it,
+// e.g. kExitInterrupted for a run stopped by a signal).
+int& exit_status();
+// `optimize` stopped by SIGINT, SIGTERM or SIGHUP (after writing its summary): 128 + SIGINT, as a shell reports Ctrl-C.
+inline constexpr int kExitInterrupted = 130;
+
 struct RegisterCommand {
   explicit RegisterCommand(CommandSpec spec) { command_registry().push_back(std::move(spec)); }
 };

@@ -11,6 +11,7 @@ namespace {
 
 struct RolloutArgs {
   std::string scenario, out, omega;
+  bool overwrite = false;
 };
 
 std::string joined(const std::vector<std::string>& names) {
@@ -25,7 +26,8 @@ const wbtune::cli::RegisterCommand rollout_command{{
       static RolloutArgs args;
       app.add_option("scenario", args.scenario, "Scenario YAML file")->required();
       app.add_option("--omega", args.omega, "Optimisation variables in real units, comma separated");
-      app.add_option("--out", args.out, "Output directory")->required();
+      app.add_option("--out", args.out, "Output directory (a non-empty one is refused unless --overwrite)")->required();
+      app.add_flag("--overwrite", args.overwrite, "Clear the previous results in --out first");
       app.callback([] {
         std::optional<Eigen::VectorXd> omega;
         if (!args.omega.empty()) omega = wbtune::cli::parse_number_list("--omega", args.omega);
@@ -42,7 +44,7 @@ const wbtune::cli::RegisterCommand rollout_command{{
             throw wbtune::Error("--omega " + args.omega + ": " + e.what());
           }
         }
-        const nlohmann::json summary = wbtune::optim::rollout_task(runner, omega, args.out, &std::cout);
+        const nlohmann::json summary = wbtune::optim::rollout_task(runner, omega, args.out, &std::cout, args.overwrite);
         std::cout << "rollout: " << (summary["nominal"]["success"].get<bool>() ? "success" : "failure") << ", goal error "
                   << summary["nominal"]["goal_error_m"].get<double>() << " m; results in " << args.out << "\n";
       });

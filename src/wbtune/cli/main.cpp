@@ -14,6 +14,10 @@ std::vector<CommandSpec>& command_registry() {
   static std::vector<CommandSpec> registry;
   return registry;
 }
+int& exit_status() {
+  static int status = 0;
+  return status;
+}
 }  // namespace wbtune::cli
 
 int main(int argc, char** argv) {
@@ -51,5 +55,5 @@ int main(int argc, char** argv) {
     std::cerr << "wbtune: internal error: " << e.what() << "\n";
     return 3;
   }
-  return 0;
+  return exit_status();
 }

@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <fstream>
@@ -71,9 +72,23 @@ nlohmann::json collect(const fs::path& file, int status, const std::string& name
 
 }  // namespace
 
+int worker_count(int requested, std::ostream* note) {
+  if (requested < 1) throw Error("--jobs must be >= 1, got " + std::to_string(requested));
+  const long online = sysconf(_SC_NPROCESSORS_ONLN);
+  const int cores = online > 0 ? static_cast<int>(std::min<long>(online, 1 << 20)) : 1;
+  const char* allow = std::getenv("WBTUNE_JOBS_OVERSUBSCRIBE");
+  if (requested <= cores || (allow && std::string(allow) == "1")) return requested;
+  if (note)
+    *note << "--jobs " << requested << ": capped at " << cores << ", the number of cores of this machine (more workers "
+          << "only compete for them; set WBTUNE_JOBS_OVERSUBSCRIBE=1 to start " << requested << ")" << std::endl;
+  return cores;
+}
+
 void run_in_processes(int count, int workers, const fs::path& scratch_dir, const std::string& name, const Job& job,
                       const JobDone& on_done) {
-  if (workers < 1) throw Error("--jobs must be >= 1, got " + std::to_string(workers));
+  static bool noted = false;  // say it once per process, not once per pool
+  workers = worker_count(workers, noted ? nullptr : &std::cerr);
+  noted = true;
   std::error_code ec;
   fs::create_directories(scratch_dir, ec);
   if (ec || !fs::is_directory(scratch_dir))

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <iosfwd>
 #include <string>
 
 namespace wbtune::evaluation {
@@ -18,7 +19,12 @@ using Job = std::function<nlohmann::json(int index)>;
 // result is the job's value, or {"error": "..."} when it threw, crashed or was killed.
 using JobDone = std::function<void(int index, const nlohmann::json& result)>;
 
-// Jobs 0..count-1. Throws wbtune::Error when workers < 1, the scratch folder cannot be made,
+// The workers to start for `requested` (--jobs): at most the machine's online cores, unless the
+// environment says WBTUNE_JOBS_OVERSUBSCRIBE=1; a capped request is explained on `note`.
+// Throws wbtune::Error when requested < 1.
+int worker_count(int requested, std::ostream* note);
+
+// Jobs 0..count-1, on worker_count(workers, &std::cerr) processes. Throws wbtune::Error when workers < 1, the scratch folder cannot be made,
 // or fork() fails. Reaps every child it started before returning or throwing.
 void run_in_processes(int count, int workers, const std::filesystem::path& scratch_dir, const std::string& name,
                       const Job& job, const JobDone& on_done);

@@ -3,7 +3,12 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/optim/optimizer.hpp"
+#include "wbtune/optim/results_folder.hpp"
 #include "wbtune/optim/trial_score.hpp"
+#include "wbtune/scenario/checked_file.hpp"
+#include "wbtune/scenario/yaml_reader.hpp"
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -31,18 +36,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 std::vector<double> to_std(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
-void prepare_dir(const std::string& dir) {
-  if (dir.empty()) throw Error("no output directory given (--out DIR)");
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir, ec))
-    throw Error("--out " + dir + ": cannot create the output directory (" + (ec ? ec.message() : "not a directory") + ")");
-  const fs::path probe = fs::path(dir) / ".wbtune-write-test";
-  std::ofstream test(probe);
-  if (!test) throw Error("--out " + dir + ": the output directory is not writable");
-  test.close();
-  fs::remove(probe, ec);
-}
+using scenario::CheckedFile;
 
 std::string trial_stem(const std::string& dir, int index) {
   char name[32];
@@ -55,20 +49,19 @@ std::string trial_stem(const std::string& dir, int index) {
 class TrialLog {
  public:
   TrialLog(const std::string& dir, const std::vector<std::string>& kept_lines = {})
-      : path_((fs::path(dir) / "trials.jsonl").string()), out_(path_, std::ios::trunc) {
-    if (!out_) throw Error(path_ + ": cannot write");
-    for (const std::string& line : kept_lines) out_ << line << "\n";
+      : out_((fs::path(dir) / "trials.jsonl").string(), CheckedFile::Mode::Truncate) {
+    for (const std::string& line : kept_lines) out_.stream() << line << "\n";
     out_.flush();
   }
+  // Throws Error naming the file and the system's reason when the line cannot be written.
   void append(const nlohmann::json& line) {
-    out_ << line.dump() << "\n";
+    out_.stream() << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     out_.flush();
-    if (!out_) throw Error(path_ + ": write failed");
   }
+  void close() { out_.close(); }
 
  private:
-  std::string path_;
-  std::ofstream out_;
+  CheckedFile out_;
 };
 
 struct ScoredTrial {
@@ -115,7 +108,11 @@ double number_or_nan(const nlohmann::json& j) {
 // A finished trial read back from its trials.jsonl line (for --resume).
 ScoredTrial trial_from_json(const nlohmann::json& j) {
   ScoredTrial t;
-  t.index = j.at("trial").get<int>();
+  // A number out of int's range would be undefined behaviour to convert: check it first.
+  const nlohmann::json& index = j.at("trial");
+  if (!index.is_number_integer() || index.get<long long>() < 0 || index.get<long long>() > 1000000)
+    throw Error("\"trial\" is " + index.dump() + ", expected a whole number in [0, 1000000]");
+  t.index = index.get<int>();
   const std::vector<double> omega = j.at("omega").get<std::vector<double>>();
   t.outcome.omega = Eigen::Map<const Eigen::VectorXd>(omega.data(), static_cast<Eigen::Index>(omega.size()));
   const nlohmann::json& c = j.at("cost");
@@ -155,8 +152,15 @@ struct FinishedTrials {
 
 // Reads back trials.jsonl. The last line may be half-written (the run was killed while writing
 // it): it is dropped. Any other unreadable line means a corrupt log: an Error naming the line.
+// A file of the run to be read back must be a regular file: a named pipe would block the read.
+void require_regular(const std::string& path) {
+  if (const std::string what = scenario::not_a_regular_file(path); !what.empty())
+    throw Error(path + ": " + what + ", expected a file written by wbtune; it is not opened");
+}
+
 FinishedTrials read_finished_trials(const std::string& dir, std::ostream* progress) {
   const std::string path = (fs::path(dir) / "trials.jsonl").string();
+  require_regular(path);
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot read the log of the run to resume");
   std::vector<std::string> lines;
@@ -165,7 +169,12 @@ FinishedTrials read_finished_trials(const std::string& dir, std::ostream* progre
   FinishedTrials done;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     try {
-      ScoredTrial t = trial_from_json(nlohmann::json::parse(lines[i]));
+      ScoredTrial t;
+      try {
+        t = trial_from_json(nlohmann::json::parse(lines[i]));
+      } catch (const Error& e) {
+        throw Error(path + ":" + std::to_string(i + 1) + ": " + e.what());
+      }
       if (t.index != static_cast<int>(i))
         throw Error(path + ":" + std::to_string(i + 1) + ": trial " + std::to_string(t.index) + " where trial " +
                     std::to_string(i) + " was expected");
@@ -281,14 +290,24 @@ nlohmann::json surrogate_json(const Optimizer& optimizer, const scenario::TrialR
   return j;
 }
 
+// Written to PATH.tmp (a new file: a link or anything else in its place is removed, never
+// followed), checked, then renamed over PATH, so a reader never sees a half-written file.
 void write_json(const std::string& path, const nlohmann::json& j) {
   const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw Error(path + ": cannot write");
-    out << std::setw(2) << j << "\n";
+  std::error_code ec;
+  if (fs::is_directory(fs::symlink_status(path, ec)))
+    throw Error(path + ": cannot write the file (a directory is in its place)");
+  if (fs::symlink_status(tmp, ec).type() != fs::file_type::not_found && !fs::is_directory(fs::symlink_status(tmp, ec)))
+    fs::remove(tmp, ec);
+  CheckedFile out(tmp, CheckedFile::Mode::Exclusive);
+  // Non-UTF-8 text (a scenario name) is written with replacement characters, not an exception.
+  out.stream() << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  out.close();
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp);
+    throw Error(path + ": cannot write the file (" + ec.message() + ")");
   }
-  fs::rename(tmp, path);  // a reader never sees a half-written file
 }
 
 nlohmann::json outcome_json(const ScoredTrial& t) {
@@ -314,6 +333,117 @@ nlohmann::json base_summary(const scenario::TrialRunner& runner) {
   return j;
 }
 
+// FNV-1a (64 bits) of a file's bytes, as 16 hex digits; "unreadable" when it cannot be read.
+std::string file_hash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "unreadable";
+  std::uint64_t h = 1469598103934665603ull;
+  char buffer[1 << 14];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buffer[i]);
+      h *= 1099511628211ull;
+    }
+    if (!in) break;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+// The files a run reads, by role, with their hashes: a resumed run must read the same bytes.
+nlohmann::json input_hashes(const scenario::Scenario& s) {
+  return {{"scenario", {{"file", s.file}, {"hash", file_hash(s.file)}}},
+          {"robot.model", {{"file", s.robot_model}, {"hash", file_hash(s.robot_model)}}},
+          {"robot.scene", {{"file", s.scene}, {"hash", file_hash(s.scene)}}}};
+}
+
+// A resumed run must have been started with the same identity; the input files must not have
+// changed since (run.json of runs made before the hashes were recorded has none to compare).
+void check_same_run(const std::string& run_file, const nlohmann::json& started, const nlohmann::json& identity) {
+  for (const auto& [key, value] : identity.items()) {
+    if (key == "inputs") continue;
+    if (started.value(key, nlohmann::json()) != value)
+      throw Error(run_file + ": the run was started with " + key + " = " + started.value(key, nlohmann::json()).dump() +
+                  ", this command gives " + value.dump());
+  }
+  if (!started.contains("inputs")) return;
+  if (!started.at("inputs").is_object())
+    throw Error(run_file + ": field 'inputs' is " + started.at("inputs").dump() + ", expected an object of file hashes");
+  for (const auto& [role, now] : identity.at("inputs").items()) {
+    const nlohmann::json before = started.at("inputs").value(role, nlohmann::json());
+    const bool known = before.is_object() && before.contains("hash") && before.at("hash").is_string();
+    if (!known || before.at("hash") != now.at("hash"))
+      throw Error(run_file + ": " + role + " file " + now.at("file").get<std::string>() +
+                  " has changed since the run started (hash " + (known ? before.at("hash").get<std::string>() : "none") +
+                  ", now " + now.at("hash").get<std::string>() +
+                  "); resuming would mix trials of two scenarios: start a new run (or --overwrite this one)");
+  }
+}
+
+// A replayed record must be one this program could have written: finite, non-negative
+// costs, a success consistent with the goal error, the tolerance and the failure.
+void check_replayed_record(const ScoredTrial& t, const scenario::Scenario& s, const std::string& where) {
+  const auto bad = [&](const std::string& what) {
+    throw Error(where + ": trial " + std::to_string(t.index) + ": " + what +
+                "; the record was edited or corrupted (start a new run, or --overwrite this one)");
+  };
+  if (!std::isfinite(t.objective) || t.objective < 0.0) bad("objective " + std::to_string(t.objective) + " is not a finite number >= 0");
+  const bool failed = !t.outcome.failure.empty();
+  if (failed && t.objective < s.termination.failure_cost)
+    bad("failed (" + t.outcome.failure + ") but its objective " + std::to_string(t.objective) + " is below the failure cost " +
+        std::to_string(s.termination.failure_cost));
+  if (!failed && !(std::abs(t.objective - t.cost.normalised) <= 1e-9 * (1.0 + std::abs(t.cost.normalised))))
+    bad("objective " + std::to_string(t.objective) + " differs from its normalised cost " + std::to_string(t.cost.normalised));
+  if (t.outcome.success && (failed || t.outcome.fell || !(t.outcome.goal_error <= s.termination.goal_tolerance)))
+    bad("says success with goal error " + std::to_string(t.outcome.goal_error) + " m (tolerance " +
+        std::to_string(s.termination.goal_tolerance) + " m)" + (failed ? " and failure '" + t.outcome.failure + "'" : ""));
+  if (t.outcome.fell && !failed) bad("says it fell but names no failure");
+  if (!(t.outcome.sim_time >= 0.0) || t.outcome.sim_time > s.termination.time_limit + s.control_period)
+    bad("simulated " + std::to_string(t.outcome.sim_time) + " s, outside [0, time_limit " +
+        std::to_string(s.termination.time_limit) + " s]");
+}
+
+// The first field of the last complete line of a CSV log; nullopt when the file is missing,
+// empty, a header only or does not end in a newline (a trial cut short).
+std::optional<double> last_logged_time(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size <= 0) return std::nullopt;
+  const std::streamoff start = std::max<std::streamoff>(0, size - 65536);
+  in.seekg(start);
+  std::string tail(static_cast<std::size_t>(size - start), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  if (tail.empty() || tail.back() != '\n') return std::nullopt;
+  tail.pop_back();
+  const std::string line = tail.substr(tail.rfind('\n') == std::string::npos ? 0 : tail.rfind('\n') + 1);
+  char* end = nullptr;
+  const double t = std::strtod(line.c_str(), &end);
+  if (end == line.c_str()) return std::nullopt;  // the header: no step logged
+  return t;
+}
+
+// A replayed trial's CSV logs are whole when both end at the trial's last control step.
+bool logs_complete(const std::string& stem, const ScoredTrial& t, double control_period) {
+  const std::optional<double> series = last_logged_time(stem + ".csv");
+  const std::optional<double> qpos = last_logged_time(stem + "_qpos.csv");
+  if (t.outcome.sim_time == 0.0) return fs::exists(stem + ".csv") && fs::exists(stem + "_qpos.csv");
+  const double tol = 1e-6 + 1e-9 * t.outcome.sim_time;
+  return series && qpos && std::abs(*series - t.outcome.sim_time) <= tol && *qpos >= t.outcome.sim_time - control_period - tol;
+}
+
+// The best trial observed: a success before a failure, then the lower objective, then the earlier.
+const ScoredTrial& best_observed(const std::vector<ScoredTrial>& trials) {
+  const ScoredTrial* best = &trials.front();
+  for (const ScoredTrial& t : trials)
+    if ((t.outcome.success && !best->outcome.success) ||
+        (t.outcome.success == best->outcome.success && t.objective < best->objective))
+      best = &t;
+  return *best;
+}
+
 ScoredTrial run_logged(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index, const std::string& dir,
                        cost::CostNormaliser& normaliser, const TaskOptimizationOptions* options = nullptr) {
   const std::string stem = trial_stem(dir, index);
@@ -323,17 +453,56 @@ ScoredTrial run_logged(const scenario::TrialRunner& runner, const Eigen::VectorX
   return score(index, std::move(outcome), normaliser, runner.scenario().termination.failure_cost);
 }
 
+// The run in the results folder, for --resume: run.json must match this command and its
+// input files' hashes, every logged record must be consistent. Fills `finished`; returns the
+// summary of a run that had finished (nothing to resume), else nullopt.
+std::optional<nlohmann::json> read_run_to_resume(const TaskOptimizationOptions& options, const scenario::Scenario& s,
+                                                 const nlohmann::json& identity, int max_trials, FinishedTrials& finished) {
+  const std::string run_file = (fs::path(options.out_dir) / "run.json").string();
+  const std::string summary_file = (fs::path(options.out_dir) / "summary.json").string();
+  require_regular(run_file);
+  require_regular(summary_file);
+  std::ifstream in(run_file);
+  if (!in) throw Error(run_file + ": not found: " + options.out_dir + " holds no run to resume");
+  nlohmann::json started;
+  try {
+    started = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(run_file + ": unreadable (" + e.what() + ")");
+  }
+  if (!started.is_object()) throw Error(run_file + ": unreadable (expected a JSON object)");
+  check_same_run(run_file, started, identity);
+  finished = read_finished_trials(options.out_dir, options.progress);
+  if (static_cast<int>(finished.trials.size()) > max_trials + 2)
+    throw Error(options.out_dir + ": the log holds " + std::to_string(finished.trials.size()) +
+                " trials, more than --max-trials " + std::to_string(max_trials) + " allows");
+  for (const ScoredTrial& t : finished.trials) check_replayed_record(t, s, (fs::path(options.out_dir) / "trials.jsonl").string());
+  // A run that finished keeps its summary and its figures: there is nothing to resume.
+  if (std::ifstream previous{summary_file}) {
+    try {
+      nlohmann::json done = nlohmann::json::parse(previous);
+      if (done.is_object() && done.value("interrupted", true) == false && done.value("trials", -1) >= 1 &&
+          static_cast<std::size_t>(done.value("trials", 0)) <= finished.trials.size()) {
+        if (options.progress)
+          *options.progress << "resume: the run in " << options.out_dir << " finished already ("
+                            << done.value("stop_reason", std::string("?")) << "); its results are kept as they are"
+                            << std::endl;
+        done["already_finished"] = true;
+        return done;
+      }
+    } catch (const nlohmann::json::exception&) {
+      // An unreadable summary is rewritten by the resumed run.
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
   const auto wall_start = Clock::now();
   const scenario::Scenario& s = runner.scenario();
-  if (options.resume) {
-    std::error_code ec;
-    if (!fs::is_directory(options.out_dir, ec))
-      throw Error("--resume: " + options.out_dir + " is not a directory of a run (nothing to resume)");
-  }
-  prepare_dir(options.out_dir);
+  const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, {s.file, s.robot_model, s.scene}});
   const std::vector<std::string> names = runner.variable_names();
 
   OptimizerRequest request;
@@ -351,25 +520,12 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
 
   // A resumed run replays its finished trials instead of running them again.
   const std::string run_file = (fs::path(options.out_dir) / "run.json").string();
-  const nlohmann::json identity = run_identity(runner, request);
+  const std::string summary_file = (fs::path(options.out_dir) / "summary.json").string();
+  nlohmann::json identity = run_identity(runner, request);
+  identity["inputs"] = input_hashes(s);
   FinishedTrials finished;
   if (options.resume) {
-    std::ifstream in(run_file);
-    if (!in) throw Error(run_file + ": not found: " + options.out_dir + " holds no run to resume");
-    nlohmann::json started;
-    try {
-      started = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw Error(run_file + ": unreadable (" + e.what() + ")");
-    }
-    for (const auto& [key, value] : identity.items())
-      if (started.value(key, nlohmann::json()) != value)
-        throw Error(run_file + ": the run was started with " + key + " = " + started.value(key, nlohmann::json()).dump() +
-                    ", this command gives " + value.dump());
-    finished = read_finished_trials(options.out_dir, options.progress);
-    if (static_cast<int>(finished.trials.size()) > max_trials + 2)
-      throw Error(options.out_dir + ": the log holds " + std::to_string(finished.trials.size()) +
-                  " trials, more than --max-trials " + std::to_string(max_trials) + " allows");
+    if (std::optional<nlohmann::json> done = read_run_to_resume(options, s, identity, max_trials, finished)) return *done;
   } else {
     write_json(run_file, identity);
   }
@@ -388,19 +544,35 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
     print_progress(options.progress, t, names);
     keep(std::move(t));
   };
-  // Trial i from the log when it is there, else run (and log) it.
+  // Trial i from the log when it is there, else run (and log) it. A logged trial whose CSV logs
+  // are missing or cut short (a full disk, a kill) is run again to rewrite them; the same
+  // omega gives the same trial, which is checked.
   const auto trial = [&](const Eigen::VectorXd& omega, int i) -> std::optional<ScoredTrial> {
     if (i >= static_cast<int>(finished.trials.size())) return std::nullopt;
     ScoredTrial t = finished.trials[static_cast<std::size_t>(i)];
     if ((t.outcome.omega - omega).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + omega.cwiseAbs().maxCoeff()))
       throw Error(options.out_dir + "/trials.jsonl: trial " + std::to_string(i) +
                   " does not match what the optimiser proposes now; was the run made with another build or scenario?");
+    if (!logs_complete(trial_stem(options.out_dir, i), t, s.control_period)) {
+      const ScoredTrial again = run_logged(runner, omega, i, options.out_dir, normaliser, &options);
+      if (std::abs(again.objective - t.objective) > 1e-9 * (1.0 + std::abs(t.objective)))
+        throw Error(options.out_dir + "/trials.jsonl: trial " + std::to_string(i) + " run again to rewrite its CSV logs cost " +
+                    std::to_string(again.objective) + ", the log says " + std::to_string(t.objective));
+      if (options.progress)
+        *options.progress << "resume: the CSV logs of trial " << i << " were missing or short; rewritten" << std::endl;
+    }
     return t;
+  };
+  // The first replayed trial that has first-trial scalings gives them back to the normaliser.
+  const auto restore_scalings = [&](const ScoredTrial& t) {
+    if (!normaliser.has_scalings() && std::isfinite(t.cost.scalings.first_trial_max_energy) &&
+        std::isfinite(t.cost.scalings.first_trial_total))
+      normaliser.restore(t.cost.scalings);
   };
 
   // Algorithm 1, lines 1-3: the nominal trial.
   if (std::optional<ScoredTrial> nominal = trial(runner.default_omega(), 0)) {
-    normaliser.restore(nominal->cost.scalings);
+    restore_scalings(*nominal);
     keep(std::move(*nominal));
   } else {
     record(run_logged(runner, runner.default_omega(), 0, options.out_dir, normaliser, &options));
@@ -425,6 +597,7 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
       const double update_s = seconds_since(update_start);
       const std::optional<double> confidence = optimizer->confidence();
       if (std::optional<ScoredTrial> logged = trial(omega, i)) {
+        restore_scalings(*logged);
         optimizer->observe(logged->outcome.omega, logged->objective);
         if (logged->outcome.success && !trials_to_success) trials_to_success = i;
         keep(std::move(*logged));
@@ -442,14 +615,14 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
     if (stop_reason.empty()) stop_reason = "reached the maximum of " + std::to_string(max_trials) + " trials";
   }
 
-  // Settle on the recommendation; replay it unless that exact omega already ran.
-  const ScoredTrial* optimized = &trials.front();
+  // The optimiser's recommendation (Algorithm 1, line 13); replay it unless that exact omega already ran.
+  std::optional<std::size_t> recommended;
   if (!trials.front().outcome.success && !interrupted) {
     const Eigen::VectorXd best = optimizer->recommendation();
     const auto same = std::find_if(trials.begin(), trials.end(),
                                    [&](const ScoredTrial& t) { return (t.outcome.omega - best).cwiseAbs().maxCoeff() < 1e-12; });
     if (same != trials.end()) {
-      optimized = &*same;
+      recommended = static_cast<std::size_t>(same - trials.begin());
     } else {
       const int index = static_cast<int>(trials.size());
       if (std::optional<ScoredTrial> logged = trial(best, index)) {
@@ -459,9 +632,13 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
         replay.replay = true;
         record(std::move(replay));
       }
-      optimized = &trials.back();
+      recommended = trials.size() - 1;
     }
   }
+  log.close();
+  // The result is the best trial observed (a success first, then the lowest cost), whatever
+  // stopped the run; the optimiser's own recommendation is kept beside it.
+  const ScoredTrial& optimized = best_observed(trials);
 
   nlohmann::json summary = base_summary(runner);
   summary["preset"] = request.kind == "bo" ? request.preset : request.kind.rfind("bo-", 0) == 0 ? request.kind.substr(3) : "";
@@ -469,7 +646,8 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   summary["seed"] = request.seed;
   summary["goal"] = to_std(trials.front().outcome.goal);
   summary["nominal"] = outcome_json(trials.front());
-  summary["optimized"] = outcome_json(*optimized);
+  summary["optimized"] = outcome_json(optimized);
+  summary["recommended"] = recommended ? outcome_json(trials[*recommended]) : nlohmann::json(nullptr);
   summary["trials"] = static_cast<int>(std::count_if(trials.begin(), trials.end(), [](const ScoredTrial& t) { return !t.replay; }));
   summary["trials_to_success"] = trials_to_success ? nlohmann::json(*trials_to_success) : nlohmann::json(nullptr);
   const std::optional<double> confidence = optimizer->confidence();
@@ -481,14 +659,18 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   summary["sim_s"] = sim_seconds;
   summary["rollout_wall_s"] = rollout_seconds;
   summary["rollout_realtime_factor"] = rollout_seconds > 0 ? sim_seconds / rollout_seconds : 0.0;
-  summary["cost_scalings"] = {{"first_trial_max_energy", normaliser.scalings().first_trial_max_energy},
-                              {"first_trial_total", normaliser.scalings().first_trial_total}};
+  const cost::CostScalings scalings = normaliser.has_scalings()
+                                          ? normaliser.scalings()
+                                          : cost::CostScalings{std::numeric_limits<double>::quiet_NaN(),
+                                                               std::numeric_limits<double>::quiet_NaN()};
+  summary["cost_scalings"] = {{"first_trial_max_energy", scalings.first_trial_max_energy},
+                              {"first_trial_total", scalings.first_trial_total}};
   if (!trials.front().outcome.success) {
-    const nlohmann::json surrogate = surrogate_json(*optimizer, runner, trials, optimized->outcome.omega);
+    const nlohmann::json surrogate = surrogate_json(*optimizer, runner, trials, optimized.outcome.omega);
     if (!surrogate.is_null()) write_json((fs::path(options.out_dir) / "surrogate.json").string(), surrogate);
   }
   summary["wall_s"] = seconds_since(wall_start);
-  write_json((fs::path(options.out_dir) / "summary.json").string(), summary);
+  write_json(summary_file, summary);
   return summary;
 }
 
@@ -497,14 +679,16 @@ bool stop_requested() { return stop_flag; }
 void testing_clear_stop() { stop_flag = false; }
 
 nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::optional<Eigen::VectorXd>& omega,
-                            const std::string& out_dir, std::ostream* progress) {
+                            const std::string& out_dir, std::ostream* progress, bool overwrite) {
   const auto wall_start = Clock::now();
-  prepare_dir(out_dir);
+  const scenario::Scenario& s = runner.scenario();
+  const ResultsFolder folder({out_dir, "--out", false, overwrite, {s.file, s.robot_model, s.scene}});
   TrialLog log(out_dir);
   const std::vector<std::string> names = runner.variable_names();
   cost::CostNormaliser normaliser(runner.scenario().cost);
   const ScoredTrial t = run_logged(runner, omega.value_or(runner.default_omega()), 0, out_dir, normaliser);
   log.append(trial_json(t, names));
+  log.close();
   print_progress(progress, t, names);
   nlohmann::json summary = base_summary(runner);
   summary["preset"] = "";

@@ -7,7 +7,12 @@
 //   trial_NNNN_qpos.csv    the scene's qpos per control step (for rendering snapshots)
 //   surrogate.json         the surrogate mean/std on a 2-D grid (BO only)
 //   run.json               what the run was started with (checked on --resume)
-//   summary.json           the outcome (written last)
+//   summary.json           the outcome (written last): "optimized" is the best trial observed
+//                          (a success first, then the lowest cost), "recommended" the
+//                          optimiser's own recommendation (null when the run was interrupted)
+// The folder is made safe first (results_folder.hpp: refused when dangerous or holding another
+// run, locked for the run), every file is written without following links and every write is
+// checked (an Error names the file and the system's reason).
 #include "wbtune/scenario/trial_runner.hpp"
 
 #include <nlohmann/json.hpp>
@@ -31,6 +36,8 @@ struct TaskOptimizationOptions {
   // half-written last line is dropped), fed to the optimiser again, checked against what it
   // suggests now, and the run goes on as if it had never stopped.
   bool resume = false;
+  // Clear a previous run's results folder first (otherwise a non-empty folder is refused).
+  bool overwrite = false;
   // Test seam (scenario/fault_injection.hpp): the fault forced into trial i, none when unset.
   std::function<scenario::FaultInjection(int trial)> inject_fault;
 };
@@ -43,11 +50,12 @@ bool stop_requested();
 void testing_clear_stop();
 
 // Returns the summary (also written as summary.json). Throws Error for bad options or an
-// unwritable output directory; failing trials are results, not errors.
+// unwritable output directory; failing trials are results, not errors. Resuming a run that
+// finished returns its summary untouched, with "already_finished": true added (not written).
 nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options);
 
 // One trial at a given omega (the default one when empty), logged like an optimisation trial.
 nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::optional<Eigen::VectorXd>& omega,
-                            const std::string& out_dir, std::ostream* progress);
+                            const std::string& out_dir, std::ostream* progress, bool overwrite = false);
 
 }  // namespace wbtune::optim

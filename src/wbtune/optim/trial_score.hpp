@@ -2,7 +2,8 @@
 // What an optimiser sees of a trial: the normalised task-quality cost j_T / J_1 (paper eq. 12,
 // J_1 from the first trial scored, the nominal one), raised to at least the scenario's failure
 // cost for a trial that ended abnormally (fall, instability, QP failure). A non-finite cost
-// makes the trial a failure scored at the failure cost, so an optimiser never sees NaN.
+// makes the trial a failure scored at the failure cost, so an optimiser never sees NaN; so
+// does a trial that ended at its first control step (no duration to average over: 'too_short').
 // `wbtune optimize` and the sample-efficiency benchmark both score with it.
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/scenario/trial_runner.hpp"

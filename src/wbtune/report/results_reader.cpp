@@ -29,6 +29,11 @@ void require_size(const JsonFields& fields, const std::string& key, std::size_t 
                 " entries, expected " + std::to_string(expected) + " (one per omega_names entry)");
 }
 
+// What a report reads, bounded like the scenario that made it (scenario/scenario_limits.hpp):
+// snapshots are rendered images, and a summary that holds megabytes was not written by wbtune.
+constexpr std::size_t kMaxSnapshots = 50;
+constexpr std::uintmax_t kMaxSummaryBytes = 16u << 20;
+
 std::string trial_file_stem(int trial) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "trial_%04d", trial);
@@ -43,6 +48,11 @@ fs::path trial_qpos_csv_path(const fs::path& dir, int trial) { return dir / (tri
 Summary read_summary(const fs::path& dir) {
   const fs::path file = dir / "summary.json";
   if (!fs::exists(file)) throw Error("no summary.json in results directory " + dir.string());
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw Error(file.string() + ": is not a regular file");
+  if (const std::uintmax_t bytes = fs::file_size(file, ec); !ec && bytes > kMaxSummaryBytes)
+    throw Error(file.string() + ": is " + std::to_string(bytes) + " bytes, more than the " + std::to_string(kMaxSummaryBytes >> 20) +
+                " MB a run's summary can be; it was not written by wbtune, or was edited");
   const nlohmann::json json = read_json_file(file);
   const JsonFields f(json, file.string());
 
@@ -76,6 +86,9 @@ Summary read_summary(const fs::path& dir) {
   s.wall_s = f.optional_number("wall_s");
   s.rollout_realtime_factor = f.optional_number("rollout_realtime_factor");
   if (f.has("snapshot_times")) s.snapshot_times = f.numbers("snapshot_times");
+  if (s.snapshot_times.size() > kMaxSnapshots)
+    throw Error(file.string() + ": field 'snapshot_times' has " + std::to_string(s.snapshot_times.size()) +
+                " entries; at most " + std::to_string(kMaxSnapshots) + " (each is a rendered image)");
   if (const auto camera = f.optional_object("camera")) {
     CameraView view;
     const std::vector<double> lookat = camera->numbers("lookat");
@@ -100,6 +113,9 @@ Summary read_summary(const fs::path& dir) {
 TrialLog read_trials(const fs::path& dir) {
   TrialLog log;
   const fs::path file = dir / "trials.jsonl";
+  std::error_code ec;
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    throw Error(file.string() + ": is not a regular file (a named pipe or a device would block the report)");
   std::ifstream in(file);
   if (!in) {
     log.warnings.push_back("no trials.jsonl in " + dir.string() + ": trials table and cost figure omitted");

@@ -3,17 +3,29 @@
 #include "wbtune/bo/settings.hpp"
 #include "wbtune/common/optimizer_kinds.hpp"
 #include "wbtune/cost/number_text.hpp"
+#include "wbtune/scenario/scenario_limits.hpp"
 #include "wbtune/scenario/yaml_reader.hpp"
+#include "wbtune/trajectory/waypoint_timing.hpp"
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 namespace wbtune::scenario {
 
 namespace fs = std::filesystem;
+using cost::number_text;
 
 namespace {
+
+// Every entry of `v` within [-kMaxLength, kMaxLength] metres.
+void check_lengths(const YamlMap& map, const std::string& key, const Eigen::MatrixXd& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!(std::abs(v.data()[i]) <= limits::kMaxLength))
+      map.fail(key, "value " + number_text(v.data()[i]) + " is beyond the limit of +-" + number_text(limits::kMaxLength) +
+                        " m (far beyond any robot's reach)");
+}
 
 std::string resolve_file(const YamlMap& map, const std::string& key, const fs::path& base) {
   const std::string value = map.text(key);
@@ -21,6 +33,8 @@ std::string resolve_file(const YamlMap& map, const std::string& key, const fs::p
   if (path.is_relative()) path = base / path;
   path = path.lexically_normal();
   std::error_code ec;  // a name too long or a loop of links is "not found" too, never an exception
+  if (const std::string what = not_a_regular_file(path.string()); !what.empty())
+    map.fail(key, "'" + value + "' " + what + " (" + path.string() + "), expected a model file; it is not opened");
   if (!fs::is_regular_file(path, ec)) map.fail(key, "file '" + value + "' not found (looked for " + path.string() + ")");
   return path.string();
 }
@@ -37,6 +51,7 @@ nlohmann::json to_json(const YamlMap& map, const YAML::Node& node, int& budget, 
     map.fail("bo", "is nested more than " + std::to_string(kMaxBoDepth) + " levels deep (an alias to an enclosing entry?)");
   if (node.IsMap()) {
     nlohmann::json out = nlohmann::json::object();
+    reject_duplicate_keys(node, map.file(), "optimisation.bo");
     for (const auto& item : node) out[map.key_text(item.first)] = to_json(map, item.second, budget, depth + 1);
     return out;
   }
@@ -66,16 +81,32 @@ nlohmann::json to_json(const YamlMap& map, const YAML::Node& node, int& budget, 
 
 TrajectorySpec read_trajectory(const YamlMap& map) {
   TrajectorySpec spec;
+  map.limit_entries("waypoints", limits::kMaxWaypoints, "each waypoint is a segment of the reference");
   spec.points = map.matrix("waypoints", 3);
   if (spec.points.rows() < 2) map.fail("waypoints", "needs at least 2 waypoints");
+  check_lengths(map, "waypoints", spec.points);
+  const std::string time_limit_why = "a trial simulates at most " + number_text(limits::kMaxSimulatedSeconds) + " s";
   if (map.has("times")) {
+    if (map.has("max_velocity"))
+      map.fail("max_velocity", "contradicts 'times': give the waypoint times or a maximum velocity to derive them from, not both");
     spec.times = map.vector("times", static_cast<int>(spec.points.rows()));
+    for (Eigen::Index i = 0; i < spec.times.size(); ++i)
+      if (!(spec.times(i) >= 0.0 && spec.times(i) <= limits::kMaxSimulatedSeconds))
+        map.fail("times", "time " + std::to_string(i) + " (" + number_text(spec.times(i)) + " s) is outside [0, " +
+                              number_text(limits::kMaxSimulatedSeconds) + "] s (" + time_limit_why + ")");
     for (Eigen::Index i = 1; i < spec.times.size(); ++i)
       if (!(spec.times(i) > spec.times(i - 1)))
-        map.fail("times", "must increase strictly, but time " + std::to_string(i) + " (" + std::to_string(spec.times(i)) +
-                              ") is not after time " + std::to_string(i - 1) + " (" + std::to_string(spec.times(i - 1)) + ")");
+        map.fail("times", "must increase strictly, but time " + std::to_string(i) + " (" + number_text(spec.times(i)) +
+                              ") is not after time " + std::to_string(i - 1) + " (" + number_text(spec.times(i - 1)) + ")");
   }
   spec.max_velocity = map.positive_or("max_velocity", spec.max_velocity);
+  if (!map.has("times")) {
+    const Eigen::VectorXd times = trajectory::times_from_max_speed(spec.points, spec.max_velocity);
+    if (!(times(times.size() - 1) <= limits::kMaxSimulatedSeconds))
+      map.fail(map.has("max_velocity") ? "max_velocity" : "waypoints",
+               "the waypoints take " + number_text(times(times.size() - 1)) + " s at " + number_text(spec.max_velocity) +
+                   " m/s, more than " + number_text(limits::kMaxSimulatedSeconds) + " s (" + time_limit_why + ")");
+  }
   spec.absolute = map.choice_or("frame", {"start", "world"}, "start") == "world";
   map.reject_unknown_keys();
   return spec;
@@ -95,19 +126,24 @@ TaskSpec read_task(const YamlMap& map) {
   if (map.has("kd") && task.kd < 0) map.fail("kd", "must be >= 0");
   task.weights = map.has("weight") ? map.vector("weight") : Eigen::VectorXd::Ones(1);
   for (Eigen::Index i = 0; i < task.weights.size(); ++i)
-    if (task.weights(i) < 0) map.fail("weight", "weights must be >= 0, got " + std::to_string(task.weights(i)));
+    if (task.weights(i) < 0) map.fail("weight", "weights must be >= 0, got " + number_text(task.weights(i)));
   if (type == "position" || type == "orientation") {
     task.type = type == "position" ? TaskType::Position : TaskType::Orientation;
     task.frame = map.text("frame");
     task.axes = map.text_or("axes", "xyz");
     if (type == "position") {
-      if (map.has("offset")) task.offset = map.vector("offset", 3);
+      if (map.has("offset")) {
+        task.offset = map.vector("offset", 3);
+        check_lengths(map, "offset", task.offset);
+      }
       if (auto trajectory = map.map_if("trajectory")) task.trajectory = read_trajectory(*trajectory);
       if (auto modulation = map.map_if("weight_modulation")) {
         WeightModulation m;
         m.axis = axis_index(*modulation, "axis");
         m.min = modulation->number("min");
-        if (m.min < 0 || m.min > 1) modulation->fail("min", "must lie in [0, 1], got " + std::to_string(m.min));
+        if (m.min < 0 || m.min > 1) modulation->fail("min", "must lie in [0, 1], got " + number_text(m.min));
+        if (task.axes.find(static_cast<char>('x' + m.axis)) == std::string::npos)
+          modulation->fail("axis", "contradicts the task's axes '" + task.axes + "': the modulated axis is not controlled");
         modulation->reject_unknown_keys();
         task.weight_modulation = m;
       }
@@ -120,6 +156,7 @@ TaskSpec read_task(const YamlMap& map) {
     if (map.has("joint_weights")) task.joint_weights = map.named_numbers("joint_weights");
   } else {
     task.type = TaskType::JointPosture;
+    map.limit_entries("joints", limits::kMaxNamedJoints, "a task names each joint once");
     task.joints = map.texts("joints");
     if (map.has("reference")) task.joint_reference = map.vector("reference", static_cast<int>(task.joints.size()));
   }
@@ -131,9 +168,11 @@ OptimisationSpec read_optimisation(const YamlMap& map) {
   OptimisationSpec spec;
   spec.task = map.text("task");
   if (map.has("insert_waypoints")) {
+    map.limit_entries("insert_waypoints", limits::kMaxInsertedWaypoints, "each one adds optimisation variables");
     const Eigen::VectorXd times = map.vector("insert_waypoints");
     spec.insert_times.assign(times.data(), times.data() + times.size());
   }
+  map.limit_entries("variables", limits::kMaxVariables, "the search space grows exponentially with each variable");
   for (const YamlMap& variable : map.maps("variables")) {
     VariableSelection selection;
     selection.waypoint = variable.integer("waypoint");
@@ -158,6 +197,7 @@ OptimisationSpec read_optimisation(const YamlMap& map) {
     spec.half_widths = bounds.vector("half_widths");
     for (Eigen::Index i = 0; i < spec.half_widths.size(); ++i)
       if (!(spec.half_widths(i) > 0)) bounds.fail("half_widths", "every half width must be > 0");
+    check_lengths(bounds, "half_widths", spec.half_widths);
   }
   bounds.reject_unknown_keys();
   if (auto grid = map.map_if("grid")) {
@@ -170,6 +210,9 @@ OptimisationSpec read_optimisation(const YamlMap& map) {
   spec.optimizer = map.choice_or("optimizer", optimizer_kinds(), spec.optimizer);
   spec.preset = map.choice_or("preset", {"paper", "default"}, spec.preset);
   spec.max_trials = map.integer_or("max_trials", spec.max_trials);
+  if (spec.max_trials > limits::kMaxTrials)
+    map.fail("max_trials", std::to_string(spec.max_trials) + " is more than the limit of " + std::to_string(limits::kMaxTrials) +
+                               " (as --max-trials; each BO step grows with the cube of the trials)");
   if (spec.max_trials < 1) map.fail("max_trials", "must be >= 1");
   const int seed = map.integer_or("seed", 1);
   if (seed < 0) map.fail("seed", "must be >= 0");
@@ -201,6 +244,57 @@ const TaskSpec& Scenario::task(const std::string& task_name) const {
 
 namespace {
 
+// The tasks, each checked, with unique names. The controller names its centre-of-mass task
+// "com" and its full posture task "posture", whatever the scenario calls them: there can be
+// one of each, and no other task of that name beside it.
+std::vector<TaskSpec> read_tasks(const YamlMap& root) {
+  std::vector<TaskSpec> tasks;
+  std::set<std::string> names;
+  root.limit_entries("tasks", limits::kMaxTasks, "each task adds rows to every control step's QP");
+  std::map<std::string, std::string> internal;  // controller name -> the task's own name
+  for (const YamlMap& task : root.maps("tasks")) {
+    TaskSpec spec = read_task(task);
+    if (!names.insert(spec.name).second) task.fail("name", "task name '" + spec.name + "' is used twice");
+    const char* fixed = spec.type == TaskType::Com ? "com" : spec.type == TaskType::Posture ? "posture" : nullptr;
+    if (fixed && internal.count(fixed))
+      task.fail("type", "a second " + std::string(fixed) + " task ('" + spec.name + "'); task '" + internal[fixed] +
+                            "' is one already and the controller has only one");
+    if (fixed) internal[fixed] = spec.name;
+    tasks.push_back(std::move(spec));
+  }
+  for (const TaskSpec& t : tasks)
+    for (const auto& [fixed, owner] : internal)
+      if (t.name == fixed && owner != fixed)
+        throw Error(root.where("tasks") + "task '" + t.name + "' has the controller's name of the " + fixed + " task '" + owner +
+                    "'; give one of them another name");
+
+  return tasks;
+}
+
+// The termination section, after the control period and the disturbances it is checked against.
+void read_termination(const YamlMap& termination, Scenario& s) {
+  s.termination.goal_tolerance = termination.positive_or("goal_tolerance", s.termination.goal_tolerance);
+  s.termination.time_limit = termination.positive("time_limit");
+  if (s.termination.time_limit > limits::kMaxSimulatedSeconds)
+    termination.fail("time_limit", number_text(s.termination.time_limit) + " s is more than the limit of " +
+                                       number_text(limits::kMaxSimulatedSeconds) +
+                                       " s (each simulated second writes CSV logs; a longer trial never ends in practice)");
+  if (s.termination.time_limit / s.control_period > limits::kMaxControlSteps)
+    termination.fail("time_limit", number_text(s.termination.time_limit) + " s at control.period " + number_text(s.control_period) +
+                                       " s is " + number_text(s.termination.time_limit / s.control_period) +
+                                       " control steps, more than the limit of " + number_text(limits::kMaxControlSteps));
+  for (const ObstacleSpec& o : s.obstacles)
+    if (o.time > s.termination.time_limit)
+      termination.fail("time_limit", "is " + number_text(s.termination.time_limit) + " s but obstacle '" + o.body +
+                                         "' is placed at " + number_text(o.time) + " s: it would never appear");
+  s.termination.fall_height = termination.positive_or("fall_height", s.termination.fall_height);
+  s.termination.fall_tilt = termination.positive_or("fall_tilt", s.termination.fall_tilt);
+  if (termination.has("failure_cost"))
+    s.termination.failure_cost = termination.bounded("failure_cost", 1e-6, limits::kMaxCost,
+                                                     "an objective the optimiser's model must still fit");
+  termination.reject_unknown_keys();
+}
+
 // Everything below the top-level mapping; `base` is where relative model paths start.
 Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::path& base) {
   Scenario s;
@@ -218,16 +312,13 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
   robot.reject_unknown_keys();
 
   if (auto control = root.map_if("control")) {
-    s.control_period = control->positive_or("period", s.control_period);
+    if (control->has("period"))
+      s.control_period = control->bounded("period", limits::kMinControlPeriod, limits::kMaxControlPeriod,
+                                          "seconds between controller updates");
     control->reject_unknown_keys();
   }
 
-  std::set<std::string> names;
-  for (const YamlMap& task : root.maps("tasks")) {
-    TaskSpec spec = read_task(task);
-    if (!names.insert(spec.name).second) task.fail("name", "task name '" + spec.name + "' is used twice");
-    s.tasks.push_back(std::move(spec));
-  }
+  s.tasks = read_tasks(root);
 
   const YamlMap optimisation = root.map("optimisation");
   s.optimisation = read_optimisation(optimisation);
@@ -242,6 +333,7 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
   };
   require_trajectory_task(optimisation, "task", s.optimisation.task);
 
+  root.limit_entries("disturbances", limits::kMaxDisturbances, "each is applied at every control step");
   if (root.has("disturbances")) {
     for (const YamlMap& d : root.maps("disturbances")) {
       const std::string type = d.choice("type", {"obstacle", "payload"});
@@ -253,6 +345,7 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
         o.task = d.text("relative_to_task");
         require_trajectory_task(d, "relative_to_task", o.task);
         o.offset = d.vector("offset", 3);
+        check_lengths(d, "offset", o.offset);
         s.obstacles.push_back(o);
       } else {
         PayloadSpec p;
@@ -262,6 +355,7 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
         if (p.known_to_controller) {
           p.frame = d.text("frame");
           p.offset = d.vector("offset", 3);
+          check_lengths(d, "offset", p.offset);
           p.modelled_mass = d.has("modelled_mass") ? d.positive("modelled_mass") : p.mass;
         } else {
           for (const char* key : {"frame", "offset", "modelled_mass"})
@@ -276,18 +370,16 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
   const YamlMap termination = root.map("termination");
   s.termination.task = termination.text_or("task", s.optimisation.task);
   require_trajectory_task(termination, "task", s.termination.task);
-  s.termination.goal_tolerance = termination.positive_or("goal_tolerance", s.termination.goal_tolerance);
-  s.termination.time_limit = termination.positive("time_limit");
-  s.termination.fall_height = termination.positive_or("fall_height", s.termination.fall_height);
-  s.termination.fall_tilt = termination.positive_or("fall_tilt", s.termination.fall_tilt);
-  s.termination.failure_cost = termination.positive_or("failure_cost", s.termination.failure_cost);
-  termination.reject_unknown_keys();
+  read_termination(termination, s);
 
   if (auto cost = root.map_if("cost")) {
     if (auto weights = cost->map_if("weights")) {
-      s.cost.weights.tracking = weights->number_or("tracking", 1.0);
-      s.cost.weights.goal = weights->number_or("goal", 1.0);
-      s.cost.weights.energy = weights->number_or("energy", 1.0);
+      const auto weight = [&](const char* key) {
+        return weights->has(key) ? weights->bounded(key, 0.0, limits::kMaxCost, "a cost weight; the sum stays finite") : 1.0;
+      };
+      s.cost.weights.tracking = weight("tracking");
+      s.cost.weights.goal = weight("goal");
+      s.cost.weights.energy = weight("energy");
       weights->reject_unknown_keys();
     }
     s.cost.averaging = cost->choice_or("averaging", {"paper_sum", "integral"}, "paper_sum") == "integral"
@@ -301,7 +393,12 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
 
   if (auto report = root.map_if("report")) {
     if (report->has("snapshot_times")) {
+      report->limit_entries("snapshot_times", limits::kMaxSnapshots, "each snapshot is a rendered image in the report");
       const Eigen::VectorXd t = report->vector("snapshot_times");
+      for (Eigen::Index i = 0; i < t.size(); ++i)
+        if (!(t(i) >= 0.0 && t(i) <= s.termination.time_limit))
+          report->fail("snapshot_times", "time " + number_text(t(i)) + " s is outside the trial, [0, time_limit " +
+                                             number_text(s.termination.time_limit) + "] s");
       s.report.snapshot_times.assign(t.data(), t.data() + t.size());
     }
     if (report->has("camera")) {

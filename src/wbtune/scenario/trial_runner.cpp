@@ -1,11 +1,13 @@
 #include "wbtune/scenario/trial_runner.hpp"
 
+#include "wbtune/bo/grid.hpp"
 #include "wbtune/control/com_task.hpp"
 #include "wbtune/control/orientation_task.hpp"
 #include "wbtune/control/position_task.hpp"
 #include "wbtune/control/posture_task.hpp"
 #include "wbtune/control/whole_body_controller.hpp"
 #include "wbtune/model/kinematics.hpp"
+#include "wbtune/scenario/checked_file.hpp"
 #include "wbtune/simulation/simulator.hpp"
 #include "wbtune/trajectory/waypoint_timing.hpp"
 
@@ -14,6 +16,7 @@
 #include <fstream>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 namespace wbtune::scenario {
 
@@ -105,12 +108,6 @@ std::string mujoco_warnings(const mjData* d) {
   return text;
 }
 
-std::ofstream open_log(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw Error(path + ": cannot write the trial log");
-  out.precision(9);
-  return out;
-}
 
 }  // namespace
 
@@ -127,6 +124,13 @@ TrialRunner::TrialRunner(Scenario scenario)
     : scenario_(std::move(scenario)),
       robot_(in_scenario(scenario_, "robot.model", [&] { return model::RobotModel::load(scenario_.robot_model); })),
       default_trajectory_(make_optimisable(scenario_)) {
+  if (scenario_.contacts && !robot_.floating_base())
+    throw Error(scenario_.file + ": robot.contacts: 'soles' contradicts the robot model " + scenario_.robot_model +
+                ", which has a fixed base (no free joint): a fixed robot stands on no soles; use contacts: none");
+  // The optimiser's grid, checked against its budget before anything is allocated.
+  const Eigen::VectorXd extent = bounds().upper - bounds().lower;
+  const std::string grid_problem = bo::grid_budget_problem(bo::grid_values(extent, grid_steps()), variable_names());
+  if (!grid_problem.empty()) throw Error(scenario_.file + ": optimisation.grid: " + grid_problem);
   const int dimension = static_cast<int>(default_trajectory_.omega().size());
   for (int d : scenario_.report.surrogate_dims)
     if (d >= dimension)
@@ -297,16 +301,20 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
   const double goal_time = scored->trajectory.end_time();
   cost::CostAccumulator accumulator(goal_time, s.cost.goal_error);
 
-  std::ofstream series, qpos_log;
+  // The logs are checked as they are written: a write that fails (a full disk) ends the trial
+  // at once and the run with an Error naming the file and the reason.
+  std::optional<CheckedFile> series_file, qpos_file;
   if (!logs.series_csv.empty()) {
-    series = open_log(logs.series_csv);
+    series_file.emplace(logs.series_csv, CheckedFile::Mode::Truncate);
+    std::ostream& series = series_file->stream();
     series << "t,ref_x,ref_y,ref_z,act_x,act_y,act_z,goal_err";
     for (const auto& joint : robot_.actuated_joint_names()) series << ",tau_" << joint;
     for (const auto& task : controller.tasks()) series << ",err_" << task->name();
     series << "\n";
   }
   if (!logs.qpos_csv.empty()) {
-    qpos_log = open_log(logs.qpos_csv);
+    qpos_file.emplace(logs.qpos_csv, CheckedFile::Mode::Truncate);
+    std::ostream& qpos_log = qpos_file->stream();
     qpos_log << "t";
     for (const auto& name : qpos_names(scene)) qpos_log << "," << name;
     for (const Placement& p : placements) qpos_log << ",mocap_" << p.body << "_x,mocap_" << p.body << "_y,mocap_" << p.body << "_z";
@@ -314,7 +322,8 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
   }
   mjData* scene_data = sim.scene_data();
   const auto log_qpos = [&](double t) {
-    if (!qpos_log.is_open()) return;
+    if (!qpos_file) return;
+    std::ostream& qpos_log = qpos_file->stream();
     qpos_log << t;
     for (int i = 0; i < scene->nq; ++i) qpos_log << "," << scene_data->qpos[i];
     for (const Placement& p : placements)
@@ -361,13 +370,15 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
     const Eigen::Vector3d goal_actual = goal_task->task->position();
     outcome.goal_error = select_axes(goal - goal_actual, goal_task->task->axes()).norm();
     outcome.sim_time = t;
-    if (series.is_open()) {
+    if (series_file) {
+      std::ostream& series = series_file->stream();
       series << t << "," << reference(0) << "," << reference(1) << "," << reference(2) << "," << actual(0) << ","
              << actual(1) << "," << actual(2) << "," << outcome.goal_error;
       for (Eigen::Index i = 0; i < c.tau.size(); ++i) series << "," << c.tau(i);
       for (const auto& task : c.tasks) series << "," << task.error.norm();
       series << "\n";
     }
+    if ((series_file && series_file->failed()) || (qpos_file && qpos_file->failed())) return false;
     if (report.status != simulation::StepStatus::Ok) return false;
     // A trial lasts at least one control period, so that eq. 11's time average exists even when
     // the goal is within tolerance from the start.
@@ -377,6 +388,8 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
 
   const simulation::StepReport& last = sim.run(s.termination.time_limit, before_control, after_step);
   outcome.sums = accumulator.sums();
+  if (series_file) series_file->close();  // throws Error naming the file and the reason
+  if (qpos_file) qpos_file->close();
   if (last.status != simulation::StepStatus::Ok) {
     outcome.failure = simulation::to_string(last.status) + (last.message.empty() ? "" : ": " + last.message);
     outcome.fell = last.status == simulation::StepStatus::Fallen;

@@ -1,8 +1,13 @@
 #include "wbtune/scenario/yaml_reader.hpp"
 
+#include "wbtune/cost/number_text.hpp"
+
+#include <sys/stat.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace wbtune::scenario {
@@ -24,9 +29,38 @@ std::string joined(const std::vector<std::string>& items) {
 
 }  // namespace
 
+std::string not_a_regular_file(const std::string& path) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) return "";  // missing: the caller says so
+  if (S_ISREG(st.st_mode)) return "";
+  if (S_ISDIR(st.st_mode)) return "is a directory";
+  if (S_ISFIFO(st.st_mode)) return "is a named pipe (FIFO)";
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "is a device";
+  if (S_ISSOCK(st.st_mode)) return "is a socket";
+  return "is not a regular file";
+}
+
+void reject_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& item : node) {
+    if (!item.first.IsScalar()) continue;  // key_text() reports it when it is read
+    const std::string key = item.first.Scalar();
+    const int line = item.first.Mark().line + 1;
+    const auto [at, fresh] = first_line.emplace(key, line);
+    if (!fresh) {
+      std::ostringstream out;
+      out << file << ":" << line << ": " << (path.empty() ? "" : path + ".") << key << ": duplicate key '" << key
+          << "' (first given at line " << at->second << "; a key may appear once in a mapping)";
+      throw Error(out.str());
+    }
+  }
+}
+
 YamlMap YamlMap::load_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, expected a scenario YAML file");
+  // A directory, a device or a named pipe is refused before it is opened (a pipe would block).
+  if (const std::string what = not_a_regular_file(path); !what.empty())
+    throw Error(path + ": " + what + ", expected a scenario YAML file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the file");
   std::ostringstream text;
@@ -52,6 +86,7 @@ YamlMap YamlMap::parse(const std::string& text, const std::string& display_name)
 YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), used_(std::make_shared<std::set<std::string>>()) {
   if (!node_.IsMap()) throw Error(where() + "expected a mapping, got " + describe(node_));
+  reject_duplicate_keys(node_, file_, path_);
 }
 
 std::string YamlMap::where(const std::string& key) const {
@@ -109,7 +144,7 @@ double YamlMap::number_or(const std::string& key, double fallback) const {
 
 double YamlMap::positive(const std::string& key) const {
   const double value = number(key);
-  if (!(value > 0.0)) fail(key, "expected a number > 0, got " + std::to_string(value));
+  if (!(value > 0.0)) fail(key, "expected a number > 0, got " + cost::number_text(value));
   return value;
 }
 
@@ -227,6 +262,7 @@ Eigen::MatrixXd YamlMap::matrix(const std::string& key, int columns) const {
 std::vector<std::pair<std::string, double>> YamlMap::named_numbers(const std::string& key) const {
   YAML::Node value = required(key);
   if (!value.IsMap()) fail(key, "expected a mapping of names to numbers, got " + describe(value));
+  reject_duplicate_keys(value, file_, path_.empty() ? key : path_ + "." + key);
   std::vector<std::pair<std::string, double>> out;
   for (const auto& item : value) {
     const std::string name = key_text(item.first);
@@ -244,6 +280,20 @@ std::string YamlMap::key_text(const YAML::Node& key) const {
     throw Error(out.str());
   }
   return key.Scalar();
+}
+
+void YamlMap::limit_entries(const std::string& key, std::size_t most, const std::string& why) const {
+  const YAML::Node value = node_[key];
+  if (value && (value.IsSequence() || value.IsMap()) && value.size() > most)
+    fail(key, "has " + std::to_string(value.size()) + " entries; at most " + std::to_string(most) + " are allowed (" + why + ")");
+}
+
+double YamlMap::bounded(const std::string& key, double lowest, double highest, const std::string& why) const {
+  const double value = number(key);
+  if (!(value >= lowest && value <= highest))
+    fail(key, "expected a number in [" + cost::number_text(lowest) + ", " + cost::number_text(highest) + "], got " +
+                  describe(node_[key]) + " (" + why + ")");
+  return value;
 }
 
 void YamlMap::reject_unknown_keys() const {

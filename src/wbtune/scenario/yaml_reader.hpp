@@ -1,7 +1,8 @@
 #pragma once
 // Strict access to a YAML mapping: every read names the key; anything wrong (missing key,
 // wrong type, NaN, a key nobody read) throws wbtune::Error as "FILE:LINE: PATH: problem",
-// so a user sees which file, line and field to fix and what was expected.
+// so a user sees which file, line and field to fix and what was expected. A key given twice in
+// one mapping is an error naming both lines (YAML would silently keep the first).
 #include "wbtune/common/error.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -15,6 +16,12 @@
 #include <vector>
 
 namespace wbtune::scenario {
+
+// Empty for a regular file (or a missing one); else what the path is ("is a directory", "is a
+// named pipe (FIFO)", "is a device"), found without opening it.
+std::string not_a_regular_file(const std::string& path);
+// Throws Error "FILE:LINE: PATH.key: duplicate key 'key' (first given at line N ...)".
+void reject_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path);
 
 class YamlMap {
  public:
@@ -51,6 +58,11 @@ class YamlMap {
   Eigen::MatrixXd matrix(const std::string& key, int columns = -1) const;
   // Mapping of names to numbers, e.g. per-joint weights.
   std::vector<std::pair<std::string, double>> named_numbers(const std::string& key) const;
+
+  // A number in [lowest, highest]; the message gives the range and `why` it is limited.
+  double bounded(const std::string& key, double lowest, double highest, const std::string& why) const;
+  // Throws when the list (or mapping) at `key` has more than `most` entries, before it is read.
+  void limit_entries(const std::string& key, std::size_t most, const std::string& why) const;
 
   // Throws for every key that was present but never read (typos, unsupported options).
   void reject_unknown_keys() const;

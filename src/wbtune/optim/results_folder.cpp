@@ -1,0 +1,155 @@
+#include "wbtune/optim/results_folder.hpp"
+
+#include "wbtune/common/error.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <optional>
+
+namespace wbtune::optim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::optional<fs::path> canonical_or_none(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::canonical(p, ec);
+  if (ec) return std::nullopt;
+  return c;
+}
+
+// True when `ancestor` is `path` or one of its parents (both canonical).
+bool is_same_or_ancestor(const fs::path& ancestor, const fs::path& path) {
+  auto a = ancestor.begin(), p = path.begin();
+  for (; a != ancestor.end(); ++a, ++p)
+    if (p == path.end() || *a != *p) return false;
+  return true;
+}
+
+// The git repository holding `start` (the nearest folder above it with a .git entry), if any.
+std::optional<fs::path> repository_of(fs::path start) {
+  std::error_code ec;
+  for (fs::path p = start; !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p / ".git", ec)) return p;
+    if (p == p.root_path()) break;
+  }
+  return std::nullopt;
+}
+
+void refuse_dangerous(const ResultsFolderRequest& r, const fs::path& dir) {
+  const std::string head = r.flag + " " + r.dir + ": ";
+  if (dir == dir.root_path()) throw Error(head + "refusing to write results into the root folder; name a new folder");
+  if (const char* home = std::getenv("HOME"); home && *home)
+    if (const auto h = canonical_or_none(home); h && *h == dir)
+      throw Error(head + "refusing to write results into the home folder; name a new folder below it");
+  std::error_code ec;
+  if (fs::exists(dir / ".git", ec))
+    throw Error(head + "is a git repository; refusing to write results into it; name a new folder");
+  std::vector<fs::path> protected_trees;
+  if (const auto source = canonical_or_none(WBTUNE_SOURCE_DIR)) protected_trees.push_back(*source);
+  std::vector<fs::path> starts{fs::current_path(ec)};
+  for (const std::string& input : r.inputs)
+    if (const auto c = canonical_or_none(input)) starts.push_back(c->parent_path());
+  for (const fs::path& start : starts)
+    if (const auto repo = repository_of(start)) protected_trees.push_back(*repo);
+  for (const fs::path& tree : protected_trees)
+    if (is_same_or_ancestor(dir, tree))
+      throw Error(head + "holds the repository " + tree.string() +
+                  "; refusing to write results into it or an ancestor of it; name a new folder");
+}
+
+std::vector<fs::path> entries_of(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    if (e.path().filename() != kLockFileName) out.push_back(e.path());
+  return out;
+}
+
+// Removes everything but the lock (taken by now, so no other run is writing there).
+void clear_previous_run(const fs::path& dir) {
+  std::error_code ec;
+  for (const fs::path& e : entries_of(dir)) {
+    fs::remove_all(e, ec);  // removes a link itself, never what it points to
+    if (ec) throw Error(e.string() + ": --overwrite: cannot remove (" + ec.message() + ")");
+  }
+}
+
+int take_lock(const ResultsFolderRequest& r, const fs::path& dir) {
+  const std::string path = (dir / kLockFileName).string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK, 0644);
+  if (fd < 0) throw Error(path + ": cannot create the results folder's lock file (" + std::strerror(errno) + ")");
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int e = errno;
+    char text[32] = {};
+    const ssize_t n = pread(fd, text, sizeof text - 1, 0);
+    ::close(fd);
+    const std::string pid = n > 0 ? std::string(text, static_cast<std::size_t>(n)) : std::string("unknown");
+    if (e == EWOULDBLOCK)
+      throw Error(r.flag + " " + r.dir + ": another wbtune run (process " + pid.substr(0, pid.find('\n')) +
+                  ") is writing to this folder; wait for it to finish or name another folder");
+    throw Error(path + ": cannot lock (" + std::strerror(e) + ")");
+  }
+  const std::string pid = std::to_string(getpid()) + "\n";
+  if (ftruncate(fd, 0) != 0 || pwrite(fd, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+    const int e = errno;
+    ::close(fd);
+    throw Error(path + ": cannot write the lock file (" + std::strerror(e) + ")");
+  }
+  return fd;
+}
+
+}  // namespace
+
+ResultsFolder::ResultsFolder(const ResultsFolderRequest& r) {
+  if (r.dir.empty()) throw Error("no output directory given (" + r.flag + " DIR)");
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(r.dir, ec);
+  if (r.resume && !fs::is_directory(fs::status(r.dir, ec)))
+    throw Error("--resume: " + r.dir + " is not a directory of a run (nothing to resume)");
+  if (status.type() != fs::file_type::not_found && !fs::is_directory(fs::status(r.dir, ec)))
+    throw Error(r.flag + " " + r.dir + ": cannot create the output directory (something that is not a folder is in its place)");
+  fs::create_directories(r.dir, ec);
+  if (ec || !fs::is_directory(r.dir, ec))
+    throw Error(r.flag + " " + r.dir + ": cannot create the output directory (" + (ec ? ec.message() : "not a directory") + ")");
+  const auto dir = canonical_or_none(r.dir);
+  if (!dir) throw Error(r.flag + " " + r.dir + ": cannot resolve the folder's path");
+  refuse_dangerous(r, *dir);
+  if (::access(dir->c_str(), W_OK) != 0) throw Error(r.flag + " " + r.dir + ": the output directory is not writable");
+  // Refused before anything (even the lock file) is created in it.
+  const std::vector<fs::path> entries = entries_of(*dir);
+  if (!entries.empty() && !r.resume && !r.overwrite)
+    throw Error(r.flag + " " + r.dir + ": the folder is not empty (it holds " + entries.front().filename().string() +
+                (entries.size() > 1 ? " and " + std::to_string(entries.size() - 1) + " more" : std::string()) +
+                "); continue that run with --resume, replace it with --overwrite, or name a new folder");
+  if (!entries.empty() && !r.resume) {
+    std::error_code ec;
+    bool looks_like_results = false;
+    for (const char* name : {"run.json", "trials.jsonl", "summary.json"})
+      looks_like_results = looks_like_results || fs::symlink_status(*dir / name, ec).type() != fs::file_type::not_found;
+    if (!looks_like_results)
+      throw Error(r.flag + " " + r.dir + ": --overwrite: the folder holds " + std::to_string(entries.size()) +
+                  " entries but no run.json, trials.jsonl or summary.json; it does not look like a wbtune results folder, "
+                  "so it is not cleared; name a new folder");
+  }
+  lock_fd_ = take_lock(r, *dir);
+  try {
+    if (!entries.empty() && !r.resume) clear_previous_run(*dir);
+  } catch (...) {
+    ::close(lock_fd_);
+    throw;
+  }
+  dir_ = r.dir;
+}
+
+ResultsFolder::~ResultsFolder() {
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // closing the descriptor releases the flock
+}
+
+}  // namespace wbtune::optim

@@ -1,0 +1,43 @@
+#pragma once
+// The results folder of a run (`--out DIR`), made safe before anything is written to it:
+//  - refused outright: the root folder, the home folder ($HOME), a folder that is a git
+//    repository (holds .git) or an ancestor of one the command works in, and wbtune's own
+//    source tree or any ancestor of it;
+//  - a folder that already holds files is refused unless the run resumes it, or the user asked
+//    to overwrite it (then it is cleared first, and only if it looks like a wbtune results
+//    folder: it holds run.json, trials.jsonl or summary.json);
+//  - locked for the life of the object with an advisory lock (flock on DIR/.wbtune.lock, which
+//    holds the owner's process id): a second run on the same folder fails at once, naming the
+//    first run's process.
+// Every failure is an Error that names the flag, the folder and what to do.
+#include <string>
+#include <vector>
+
+namespace wbtune::optim {
+
+struct ResultsFolderRequest {
+  std::string dir;
+  std::string flag = "--out";         // how the user named the folder, for messages
+  bool resume = false;                 // the folder is expected to hold the run
+  bool overwrite = false;              // clear a previous run's folder first
+  std::vector<std::string> inputs;     // files the run reads (a repository holding them is refused)
+};
+
+class ResultsFolder {
+ public:
+  explicit ResultsFolder(const ResultsFolderRequest& request);
+  ResultsFolder(const ResultsFolder&) = delete;
+  ResultsFolder& operator=(const ResultsFolder&) = delete;
+  ~ResultsFolder();  // releases the lock
+
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+  int lock_fd_ = -1;
+};
+
+// The name of the lock file inside a results folder (ignored when checking it is empty).
+inline constexpr const char* kLockFileName = ".wbtune.lock";
+
+}  // namespace wbtune::optim

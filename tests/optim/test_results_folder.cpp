@@ -1,0 +1,184 @@
+// The results folder of a run (issue 18 items 5, 6, 8, 11) and its checked files (item 7):
+// dangerous folders refused, a folder holding another run refused unless resumed or
+// overwritten, a second run on a locked folder refused naming the first one's process, result
+// files never written through a link, and a full disk reported with the file and the reason.
+#include "wbtune/common/error.hpp"
+#include "wbtune/evaluation/process_pool.hpp"
+#include "wbtune/optim/results_folder.hpp"
+#include "wbtune/scenario/checked_file.hpp"
+
+#include <gmock/gmock.h>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace wbtune::optim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using scenario::CheckedFile;
+
+fs::path fresh(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("wbtune-results-folder-" + std::to_string(getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+ResultsFolderRequest req(const std::string& dir, bool resume = false, bool overwrite = false) {
+  ResultsFolderRequest r;
+  r.dir = dir;
+  r.resume = resume;
+  r.overwrite = overwrite;
+  return r;
+}
+
+std::string error_of(const ResultsFolderRequest& r) {
+  try {
+    ResultsFolder folder(r);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string text_of(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ResultsFolder, RefusesTheRootTheHomeFolderAndTheRepository) {
+  EXPECT_THAT(error_of(req("/")), HasSubstr("root folder"));
+  const fs::path home = fresh("home");
+  const char* old_home = std::getenv("HOME");
+  const std::string saved = old_home ? old_home : "";
+  setenv("HOME", home.c_str(), 1);
+  EXPECT_THAT(error_of(req(home.string())), HasSubstr("home folder"));
+  if (old_home) setenv("HOME", saved.c_str(), 1); else unsetenv("HOME");
+  EXPECT_THAT(error_of(req(WBTUNE_SOURCE_DIR)), HasSubstr("repository"));
+  EXPECT_THAT(error_of(req(fs::path(WBTUNE_SOURCE_DIR).parent_path().string())), HasSubstr("ancestor"));
+  const fs::path repo = fresh("repo");
+  fs::create_directories(repo / ".git");
+  EXPECT_THAT(error_of(req(repo.string())), HasSubstr("git repository"));
+  // A folder below the source tree is fine (build/out, say).
+  const fs::path below = fresh("below");
+  EXPECT_EQ(error_of(req(below.string())), "");
+}
+
+TEST(ResultsFolder, RefusesAFolderHoldingAnotherRunUnlessResumedOrOverwritten) {
+  const fs::path dir = fresh("nonempty");
+  std::ofstream(dir / "trials.jsonl") << "{}\n";
+  std::ofstream(dir / "surrogate.json") << "{}\n";
+  const std::string refused = error_of(req(dir.string()));
+  EXPECT_THAT(refused, HasSubstr("not empty"));
+  EXPECT_THAT(refused, HasSubstr("--resume"));
+  EXPECT_THAT(refused, HasSubstr("--overwrite"));
+  EXPECT_TRUE(fs::exists(dir / "surrogate.json")) << "a refused folder is left as it was";
+  EXPECT_EQ(error_of(req(dir.string(), /*resume=*/true)), "");
+  EXPECT_EQ(error_of(req(dir.string(), false, /*overwrite=*/true)), "");
+  EXPECT_FALSE(fs::exists(dir / "surrogate.json")) << "--overwrite clears the previous run";
+  EXPECT_FALSE(fs::exists(dir / "trials.jsonl"));
+}
+
+TEST(ResultsFolder, OverwriteClearsOnlyAResultsFolderAndNeverFollowsLinks) {
+  const fs::path dir = fresh("not_results");
+  std::ofstream(dir / "thesis.tex") << "precious\n";
+  EXPECT_THAT(error_of(req(dir.string(), false, true)), HasSubstr("does not look like a wbtune results folder"));
+  EXPECT_TRUE(fs::exists(dir / "thesis.tex"));
+  const fs::path victim_dir = fresh("victim");
+  std::ofstream(victim_dir / "keep.txt") << "keep\n";
+  const fs::path run = fresh("run_with_link");
+  std::ofstream(run / "run.json") << "{}\n";
+  fs::create_directory_symlink(victim_dir, run / "figures");
+  EXPECT_EQ(error_of(req(run.string(), false, true)), "");
+  EXPECT_FALSE(fs::exists(fs::symlink_status(run / "figures")));
+  EXPECT_EQ(text_of(victim_dir / "keep.txt"), "keep\n") << "what a link points to is never removed";
+}
+
+TEST(ResultsFolder, ASecondRunOnALockedFolderFailsNamingTheFirstRunsProcess) {
+  const fs::path dir = fresh("locked");
+  const ResultsFolder first(req(dir.string()));
+  // flock locks belong to the open file description: a second open, as a second process
+  // would make, conflicts even within this process.
+  EXPECT_THAT(error_of(req(dir.string(), true)),
+              HasSubstr("another wbtune run (process " + std::to_string(getpid()) + ")"));
+}
+
+TEST(CheckedFile, RefusesALinkADirectoryAndAPipeInItsPlaceWithoutFollowingOrBlocking) {
+  const fs::path dir = fresh("links");
+  std::ofstream(dir / "victim") << "victim\n";
+  fs::create_symlink(dir / "victim", dir / "trials.jsonl");
+  try {
+    CheckedFile f((dir / "trials.jsonl").string(), CheckedFile::Mode::Truncate);
+    ADD_FAILURE() << "a link was opened";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("symbolic link"));
+  }
+  EXPECT_EQ(text_of(dir / "victim"), "victim\n");
+  fs::create_directory(dir / "summary.json");
+  try {
+    CheckedFile f((dir / "summary.json").string(), CheckedFile::Mode::Truncate);
+    ADD_FAILURE() << "a directory was opened";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("a directory"));
+  }
+  ASSERT_EQ(mkfifo((dir / "pipe.csv").c_str(), 0644), 0);
+  try {
+    CheckedFile f((dir / "pipe.csv").string(), CheckedFile::Mode::Truncate);
+    ADD_FAILURE() << "a pipe was opened";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("named pipe"));
+  }
+}
+
+// A small tmpfs fills up: the write error names the file and says "No space left on device".
+TEST(CheckedFile, AFullDiskIsAnErrorNamingTheFileAndTheReason) {
+  const fs::path mount_point = fresh("tmpfs");
+  if (mount("wbtune-test", mount_point.c_str(), "tmpfs", 0, "size=64k") != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here (" << std::strerror(errno) << "): the disk-full test needs root";
+  const std::string path = (mount_point / "trial_0001.csv").string();
+  std::string message;
+  try {
+    CheckedFile f(path, CheckedFile::Mode::Truncate);
+    const std::string row(1000, 'x');
+    for (int i = 0; i < 1000 && !f.failed(); ++i) f.stream() << row << "\n";
+    EXPECT_TRUE(f.failed()) << "1 MB went into a 64 kB file system";
+    f.close();
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  umount(mount_point.c_str());
+  EXPECT_THAT(message, HasSubstr(path));
+  EXPECT_THAT(message, HasSubstr("No space left on device"));
+}
+
+TEST(ProcessPool, JobsAreCappedAtTheCoreCountUnlessAskedAndTheCapIsSaid) {
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  std::ostringstream note;
+  unsetenv("WBTUNE_JOBS_OVERSUBSCRIBE");
+  EXPECT_EQ(evaluation::worker_count(10000, &note), cores);
+  EXPECT_THAT(note.str(), HasSubstr("--jobs 10000: capped at " + std::to_string(cores)));
+  std::ostringstream quiet;
+  EXPECT_EQ(evaluation::worker_count(1, &quiet), 1);
+  EXPECT_EQ(quiet.str(), "");
+  setenv("WBTUNE_JOBS_OVERSUBSCRIBE", "1", 1);
+  EXPECT_EQ(evaluation::worker_count(10000, &quiet), 10000);
+  unsetenv("WBTUNE_JOBS_OVERSUBSCRIBE");
+}
+
+}  // namespace
+}  // namespace wbtune::optim
