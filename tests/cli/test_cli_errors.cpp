@@ -83,6 +83,11 @@ struct Places {
     mkfifo((dir / "out_fifo").c_str(), 0644);
     return (dir / "out_fifo").string();
   }
+  std::string link_loop() const {
+    fs::create_symlink(dir / "loop_b.yaml", dir / "loop_a.yaml");
+    fs::create_symlink(dir / "loop_a.yaml", dir / "loop_b.yaml");
+    return (dir / "loop_a.yaml").string();
+  }
   std::string link_to_root() const {
     fs::create_directory_symlink("/", dir / "root_link");
     return (dir / "root_link").string();
@@ -273,6 +278,11 @@ INSTANTIATE_TEST_SUITE_P(
                    [](const Places&) { return Args{"out_fifo", "not a folder"}; }},
         BadCommand{"out_is_a_link_to_the_root", [](const Places& p) { return Args{"rollout", kObstacle, "--out", p.link_to_root()}; },
                    [](const Places&) { return Args{"root_link", "root folder"}; }},
+        BadCommand{"out_name_too_long",
+                   [](const Places& p) { return Args{"rollout", kObstacle, "--out", (p.dir / std::string(5000, 'a')).string()}; },
+                   [](const Places&) { return Args{"cannot use the output directory", "File name too long"}; }},
+        BadCommand{"scenario_is_a_loop_of_links", [](const Places& p) { return Args{"rollout", p.link_loop(), "--out", p.out()}; },
+                   [](const Places&) { return Args{"loop_a.yaml", "cannot open", "Too many levels of symbolic links"}; }},
         BadCommand{"report_trials_log_is_a_fifo",
                    [](const Places& p) {
                      const std::string outcome = R"({"trial": 0, "success": false, "goal_error_m": 0.1, "omega": [0]})";

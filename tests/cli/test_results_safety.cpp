@@ -118,7 +118,8 @@ TEST(ResultsFolder, AFullDiskStopsTheRunNamingTheFileAndTheReason) {
 class FinishedRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fresh_dir("safety_finished");
+    // ctest runs each test in its own process, in parallel: each process makes its own run.
+    dir_ = fresh_dir("safety_finished_" + std::to_string(getpid()));
     scenario_ = scenario_copy(dir_, "obstacle_avoidance.yaml");
     const Finished run = run_wbtune({"optimize", scenario_, "--out", (dir_ / "run").string(), "--max-trials", "4", "--no-report"}, dir_);
     ASSERT_EQ(run.exit_code, 0) << run.err;

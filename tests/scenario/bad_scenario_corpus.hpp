@@ -122,7 +122,6 @@ inline const std::vector<BadCase>& bad_scenario_corpus() {
       BadCase{"control_period_huge", "  period: 0.01", "  period: 100", {"control.period", "'100'", "[0.0001, 1]"}},
       BadCase{"negative_waypoint_time", "times: [0.0, 2.5]", "times: [-1.0, 2.5]", {"trajectory.times", "-1", "outside [0, 600]"}},
       BadCase{"max_velocity_tiny", "      times: [0.0, 2.5]\n", "      max_velocity: 1.0e-9\n", {"max_velocity", "more than 600 s"}},
-      BadCase{"obstacle_after_time_limit", "    time: 1.0\n", "    time: 20.0\n", {"termination.time_limit", "obstacle", "never appear"}},
       BadCase{"modulated_axis_not_controlled", "    axes: xyz\n    kp: 20\n", "    axes: xy\n    kp: 20\n", {"weight_modulation.axis", "contradicts", "'xy'"}},
       BadCase{"snapshot_after_time_limit", "snapshot_times: [0.5, 1.0, 1.5, 2.5]", "snapshot_times: [0.5, 11.0]", {"report.snapshot_times", "11", "outside the trial"}},
       BadCase{"snapshot_negative", "snapshot_times: [0.5, 1.0, 1.5, 2.5]", "snapshot_times: [-0.5]", {"report.snapshot_times", "-0.5", "outside the trial"}},

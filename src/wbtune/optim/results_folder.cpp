@@ -111,6 +111,8 @@ ResultsFolder::ResultsFolder(const ResultsFolderRequest& r) {
   if (r.dir.empty()) throw Error("no output directory given (" + r.flag + " DIR)");
   std::error_code ec;
   const fs::file_status status = fs::symlink_status(r.dir, ec);
+  if (ec && status.type() != fs::file_type::not_found)  // a name too long, a loop of links, no permission
+    throw Error(r.flag + " " + r.dir + ": cannot use the output directory (" + ec.message() + ")");
   if (r.resume && !fs::is_directory(fs::status(r.dir, ec)))
     throw Error("--resume: " + r.dir + " is not a directory of a run (nothing to resume)");
   if (status.type() != fs::file_type::not_found && !fs::is_directory(fs::status(r.dir, ec)))

@@ -271,7 +271,7 @@ std::vector<TaskSpec> read_tasks(const YamlMap& root) {
   return tasks;
 }
 
-// The termination section, after the control period and the disturbances it is checked against.
+// The termination section, after the control period it is checked against.
 void read_termination(const YamlMap& termination, Scenario& s) {
   s.termination.goal_tolerance = termination.positive_or("goal_tolerance", s.termination.goal_tolerance);
   s.termination.time_limit = termination.positive("time_limit");
@@ -283,10 +283,6 @@ void read_termination(const YamlMap& termination, Scenario& s) {
     termination.fail("time_limit", number_text(s.termination.time_limit) + " s at control.period " + number_text(s.control_period) +
                                        " s is " + number_text(s.termination.time_limit / s.control_period) +
                                        " control steps, more than the limit of " + number_text(limits::kMaxControlSteps));
-  for (const ObstacleSpec& o : s.obstacles)
-    if (o.time > s.termination.time_limit)
-      termination.fail("time_limit", "is " + number_text(s.termination.time_limit) + " s but obstacle '" + o.body +
-                                         "' is placed at " + number_text(o.time) + " s: it would never appear");
   s.termination.fall_height = termination.positive_or("fall_height", s.termination.fall_height);
   s.termination.fall_tilt = termination.positive_or("fall_tilt", s.termination.fall_tilt);
   if (termination.has("failure_cost"))

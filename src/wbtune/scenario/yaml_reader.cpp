@@ -4,7 +4,9 @@
 
 #include <sys/stat.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -61,8 +63,9 @@ YamlMap YamlMap::load_file(const std::string& path) {
   // A directory, a device or a named pipe is refused before it is opened (a pipe would block).
   if (const std::string what = not_a_regular_file(path); !what.empty())
     throw Error(path + ": " + what + ", expected a scenario YAML file");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open the file");
+  if (!in) throw Error(path + ": cannot open the file" + (errno ? " (" + std::string(std::strerror(errno)) + ")" : std::string()));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw Error(path + ": cannot read the file");
