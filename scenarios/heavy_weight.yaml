@@ -82,6 +82,8 @@ optimisation:
   preset: paper
   max_trials: 30
   seed: 1
+  # Reproduction of the authors' setting, read by the paper preset only (the default preset
+  # chooses its own length scales, initial design and acquisition and does not use it).
   # The authors scaled their data-driven length scales by a per-scenario factor. Measured on
   # this scenario with the paper preset and the closest-approach cost below (first successful
   # trial / trials until 99 %): factor 1 -> 10 / no stop in 30; 2 -> 9 / no stop in 30;

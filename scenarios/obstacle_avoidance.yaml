@@ -51,6 +51,8 @@ optimisation:
   preset: paper
   max_trials: 30
   seed: 1
+  # Reproduction of the authors' setting, read by the paper preset only (the default preset
+  # chooses its own length scales, initial design and acquisition and does not use it).
   # The authors scaled their data-driven length scales by a per-scenario factor. Measured on
   # this scenario with the paper preset: factor 1 does not reach 99 % confidence in 30 trials,
   # 2 stops after 15 trials, 4 after 6, 8 after 5.

@@ -11,5 +11,7 @@ wbtune_add_test(test_bo
     test_bad_input.cpp
     test_grid_posterior.cpp
     test_output_transform.cpp
+    test_failure_imputation.cpp
+    test_no_collapse.cpp
   DEPS wbtune_bo
   TIMEOUT 120)

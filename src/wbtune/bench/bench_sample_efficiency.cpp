@@ -3,6 +3,7 @@
 // optimiser (evaluation/sample_efficiency.hpp describes the protocol and the files).
 #include "wbtune/cli/bench_output.hpp"
 #include "wbtune/cli/command_registry.hpp"
+#include "wbtune/common/error.hpp"
 #include "wbtune/evaluation/benchmark_run.hpp"
 #include "wbtune/evaluation/sample_efficiency.hpp"
 
@@ -23,6 +24,10 @@ struct Args {
   std::string out;
   bool full_budget = false;
   int check_levels = 0;
+  bool held_out = false;
+  double failure_cost = 0.0;  // 0: the scenario's
+  std::string reuse_checks;
+  std::string bo_overrides;
   bool json = false;
 };
 
@@ -44,6 +49,16 @@ void run(const Args& args) {
   options.out_dir = args.out;
   options.full_budget = args.full_budget;
   options.check_levels = args.check_levels;
+  options.held_out = args.held_out;
+  if (args.failure_cost > 0.0) options.failure_cost = args.failure_cost;
+  options.reuse_checks = args.reuse_checks;
+  if (!args.bo_overrides.empty()) {
+    try {
+      options.bo_overrides = nlohmann::json::parse(args.bo_overrides);
+    } catch (const nlohmann::json::exception& e) {
+      throw wbtune::Error("--bo-overrides is not JSON: " + args.bo_overrides + " (" + e.what() + ")");
+    }
+  }
   options.progress = &std::cout;
   const nlohmann::json summary = wbtune::evaluation::run_sample_efficiency(options);
   std::ifstream table(std::filesystem::path(args.out) / "summary.md");
@@ -85,6 +100,17 @@ const wbtune::cli::RegisterCommand reg{
        app.add_option("--check-levels", args.check_levels,
                       "Grid levels per variable of the instance check (default: 5 obstacle, 3 weight)")
            ->check(CLI::Range(2, 50));
+       app.add_option("--failure-cost", args.failure_cost,
+                      "Cost given to a fallen or failed trial (default: the scenario's termination.failure_cost)")
+           ->check(CLI::PositiveNumber);
+       app.add_option("--reuse-checks", args.reuse_checks,
+                      "An earlier run's instances.jsonl: instance checks found there (same scenario, parameters and "
+                      "levels) are not simulated again");
+       app.add_option("--bo-overrides", args.bo_overrides,
+                      "JSON object merged into the scenario's bo settings for every BO run (for ablations), e.g. "
+                      "'{\"failures\": \"none\"}'");
+       app.add_flag("--held-out", args.held_out,
+                    "Draw the instances from the held-out range (seed + 2^63), kept apart from the tuning range");
        app.add_flag("--full-budget", args.full_budget, "Keep running after the first success (for the best-cost curves)");
        app.add_flag("--json", args.json, "print the summary as one JSON object on the last line");
        app.callback([] { run(args); });

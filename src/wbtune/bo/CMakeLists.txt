@@ -19,6 +19,7 @@ wbtune_add_module(bo
     marginal_likelihood.cpp
     hyperparameter_policy.cpp
     output_transform.cpp
+    failure_imputation.cpp
     acquisition.cpp
     acquisition_search.cpp
     stopping_criteria.cpp

@@ -69,24 +69,31 @@ int BayesianOptimizer::iteration_count() const {
   return std::max(0, static_cast<int>(ys_.size()) - initial_count());
 }
 
+std::vector<double> BayesianOptimizer::modelled_costs() const { return imputed_costs(ys_, failed_, settings_.failures); }
+
 Eigen::VectorXd BayesianOptimizer::gp_targets() const {
-  Eigen::VectorXd t(static_cast<Eigen::Index>(ys_.size()));
-  for (std::size_t i = 0; i < ys_.size(); ++i) t[static_cast<Eigen::Index>(i)] = output_.to_gp(ys_[i]);
+  const std::vector<double> costs = modelled_costs();
+  Eigen::VectorXd t(static_cast<Eigen::Index>(costs.size()));
+  for (std::size_t i = 0; i < costs.size(); ++i) t[static_cast<Eigen::Index>(i)] = output_.to_gp(costs[i]);
   return t;
 }
 
 void BayesianOptimizer::update_output_transform() {
+  const std::vector<double> costs = modelled_costs();
   double offset = 0.0;
   if (settings_.mean == MeanType::constant) offset = settings_.mean_value;
   // A learned mean is fitted on top of the centred outputs.
-  if ((settings_.mean == MeanType::data_mean || settings_.mean == MeanType::learned) && !ys_.empty()) {
+  if ((settings_.mean == MeanType::data_mean || settings_.mean == MeanType::learned) && !costs.empty()) {
     double sum = 0.0;
-    for (double y : ys_) sum += y;
-    offset = sum / static_cast<double>(ys_.size());
+    for (double y : costs) sum += y;
+    offset = sum / static_cast<double>(costs.size());
   }
   const OutputTransform transform =
-      OutputTransform::fit(ys_, offset, settings_.standardize_outputs, settings_.output_warping);
-  if (!(transform == output_)) {
+      OutputTransform::fit(costs, offset, settings_.standardize_outputs, settings_.output_warping);
+  // Imputed costs of earlier failures move with each new success, even under the same transform.
+  const bool imputing = settings_.failures != FailureImputation::none &&
+                        std::find(failed_.begin(), failed_.end(), true) != failed_.end();
+  if (!(transform == output_) || imputing) {
     output_ = transform;
     gp_.set_targets(gp_targets(), 0.0);
   }
@@ -97,16 +104,17 @@ void BayesianOptimizer::update_learned_mean() {
   gp_.set_targets(gp_.targets(), gp_.generalized_least_squares_mean());
 }
 
-void BayesianOptimizer::observe(const Eigen::VectorXd& x, double y) {
+void BayesianOptimizer::observe(const Eigen::VectorXd& x, double y, bool failed) {
   space_.check_point(x, "observed x");
   if (!std::isfinite(y)) {
     std::ostringstream msg;
     msg << "bo: observed y is " << y << "; expected a finite cost";
     throw Error(msg.str());
   }
-  observations_.push_back({x, y});
+  observations_.push_back({x, y, failed});
   ys_.push_back(y);
-  gp_.add_sample(space_.to_unit(x), output_.to_gp(y));
+  failed_.push_back(failed);
+  gp_.add_sample(space_.to_unit(x), output_.to_gp(modelled_costs().back()));
   update_output_transform();
   update_learned_mean();
   pending_.reset();
@@ -155,8 +163,20 @@ Eigen::VectorXd BayesianOptimizer::suggest() {
   const bool needs_incumbent = settings_.acquisition.type == AcquisitionType::expected_improvement ||
                                settings_.acquisition.type == AcquisitionType::probability_of_improvement;
   const Acquisition acquisition(settings_.acquisition, iteration, dimension(), needs_incumbent ? incumbent() : 0.0);
-  const AcquisitionMinimum minimum = grid_ ? minimize_on_grid(gp_, acquisition, *grid_)
-                                           : minimize_continuous(gp_, acquisition, settings_.continuous, random_);
+  AcquisitionMinimum minimum = grid_ ? minimize_on_grid(gp_, acquisition, *grid_)
+                                     : minimize_continuous(gp_, acquisition, settings_.continuous, random_);
+  if (repeats_a_sample(minimum.unit_point)) {
+    // The model puts its best guess on a point it has already seen and says noise is not the
+    // reason: it learns nothing there. Go where it knows least instead (GP-LCB with a huge
+    // kappa is the maximum of the posterior variance).
+    AcquisitionSettings explore;
+    explore.type = AcquisitionType::lcb_std;
+    explore.kappa_schedule = KappaSchedule::constant;
+    explore.kappa = 1e8;
+    const Acquisition variance_search(explore, iteration, dimension(), 0.0);
+    minimum = grid_ ? minimize_on_grid(gp_, variance_search, *grid_)
+                    : minimize_continuous(gp_, variance_search, settings_.continuous, random_);
+  }
   // Rounding in from_unit may step a hair outside the box; the point is ours, so pin it.
   Eigen::VectorXd x = space_.from_unit(minimum.unit_point).cwiseMax(space_.lower()).cwiseMin(space_.upper());
   BoSuggestion s;
@@ -173,10 +193,18 @@ Eigen::VectorXd BayesianOptimizer::suggest() {
   return x;
 }
 
+bool BayesianOptimizer::repeats_a_sample(const Eigen::VectorXd& unit_point) const {
+  if (!(settings_.min_suggestion_distance > 0.0) || gp_.sample_count() == 0) return false;
+  if (gp_.noise_variance() >= settings_.repeat_noise_variance) return false;
+  const double nearest = (gp_.inputs().rowwise() - unit_point.transpose()).rowwise().norm().minCoeff();
+  return nearest < settings_.min_suggestion_distance;
+}
+
 Observation BayesianOptimizer::best() const {
   if (ys_.empty()) throw Error("bo: best() needs at least one observation");
-  const auto it = std::min_element(ys_.begin(), ys_.end());
-  return observations_[static_cast<std::size_t>(it - ys_.begin())];
+  const std::vector<double> costs = modelled_costs();
+  const auto it = std::min_element(costs.begin(), costs.end());
+  return observations_[static_cast<std::size_t>(it - costs.begin())];
 }
 
 Eigen::VectorXd BayesianOptimizer::recommendation() const {
@@ -204,7 +232,8 @@ std::string BayesianOptimizer::stop_reason() const {
   state.iterations = iteration_count();
   const int n = static_cast<int>(ys_.size());
   if (n > initial_count()) {
-    const int best_index = static_cast<int>(std::min_element(ys_.begin(), ys_.end()) - ys_.begin());
+    const std::vector<double> costs = modelled_costs();
+    const int best_index = static_cast<int>(std::min_element(costs.begin(), costs.end()) - costs.begin());
     state.iterations_since_improvement = n - 1 - std::max(best_index, initial_count() - 1);
   }
   return bo::stop_reason(settings_.stopping, state);
@@ -242,7 +271,7 @@ nlohmann::json BayesianOptimizer::to_json() const {
   j["design"] = design;
   nlohmann::json xs = nlohmann::json::array();
   for (const auto& o : observations_) xs.push_back(vector_to_json(o.x));
-  j["samples"] = {{"x", xs}, {"y", ys_}};
+  j["samples"] = {{"x", xs}, {"y", ys_}, {"failed", failed_}};
   j["hyperparameters"] = {{"length_scales", vector_to_json(gp_.kernel().length_scales())},
                           {"signal_variance", gp_.kernel().signal_variance()},
                           {"noise_variance", gp_.noise_variance()},
@@ -282,13 +311,19 @@ BayesianOptimizer BayesianOptimizer::from_json(const nlohmann::json& state) {
     const auto& xs = state.at("samples").at("x");
     const auto ys = state.at("samples").at("y").get<std::vector<double>>();
     if (xs.size() != ys.size()) throw Error("bo state: samples.x and samples.y differ in length");
+    // States saved before failure flags existed have none: no trial was flagged.
+    const std::vector<bool> failed = state.at("samples").contains("failed")
+                                         ? state.at("samples").at("failed").get<std::vector<bool>>()
+                                         : std::vector<bool>(ys.size(), false);
+    if (failed.size() != ys.size()) throw Error("bo state: samples.failed and samples.y differ in length");
     Eigen::MatrixXd unit(static_cast<Eigen::Index>(ys.size()), d);
     for (std::size_t i = 0; i < ys.size(); ++i) {
       const Eigen::VectorXd x = vector_from_json(xs[i], d, "samples.x row");
       space.check_point(x, "saved sample x");
       if (!std::isfinite(ys[i])) throw Error("bo state: a saved sample y is not finite");
-      bo.observations_.push_back({x, ys[i]});
+      bo.observations_.push_back({x, ys[i], failed[i]});
       bo.ys_.push_back(ys[i]);
+      bo.failed_.push_back(failed[i]);
       unit.row(static_cast<Eigen::Index>(i)) = space.to_unit(x).transpose();
     }
     const auto& h = state.at("hyperparameters");

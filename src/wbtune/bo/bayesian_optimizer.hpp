@@ -27,6 +27,7 @@ namespace wbtune::bo {
 struct Observation {
   Eigen::VectorXd x;  // real units
   double y;
+  bool failed = false;  // the caller's flag: the trial ended abnormally (settings.failures)
 };
 
 // What the last BO step (not a design point) decided.
@@ -54,14 +55,15 @@ class BayesianOptimizer {
   // Next point to evaluate (real units): first the initial design (default point, then the
   // quasi-random points) until that many samples exist, then the acquisition minimum.
   Eigen::VectorXd suggest();
-  // Adds a sample. Throws for x of the wrong size, outside the box or non-finite, or a
-  // non-finite y.
-  void observe(const Eigen::VectorXd& x, double y);
+  // Adds a sample; `failed` marks a trial that ended abnormally, whose y is a penalty (the GP
+  // sees it per settings.failures). Throws for x of the wrong size, outside the box or
+  // non-finite, or a non-finite y.
+  void observe(const Eigen::VectorXd& x, double y, bool failed = false);
 
   std::size_t evaluation_count() const { return ys_.size(); }
   int iteration_count() const;  // observations after the initial design
   const std::vector<Observation>& observations() const { return observations_; }
-  Observation best() const;                // throws if nothing was observed
+  Observation best() const;                // lowest cost as the GP sees it; throws if nothing was observed
   Eigen::VectorXd recommendation() const;  // per settings.recommendation; throws if nothing was observed
   double confidence() const;               // of the last BO suggestion, percent; 0 before any
   const std::optional<BoSuggestion>& last_bo_suggestion() const { return last_bo_; }
@@ -84,6 +86,8 @@ class BayesianOptimizer {
   void update_hyperparameters();
   double incumbent() const;
   Eigen::VectorXd gp_targets() const;
+  std::vector<double> modelled_costs() const;  // ys_ after settings_.failures
+  bool repeats_a_sample(const Eigen::VectorXd& unit_point) const;
 
   SearchSpace space_;
   Settings settings_;
@@ -91,6 +95,7 @@ class BayesianOptimizer {
   Eigen::MatrixXd design_;  // unit-cube rows: default point first, then quasi-random points
   std::vector<Observation> observations_;
   std::vector<double> ys_;
+  std::vector<bool> failed_;
   GaussianProcess gp_;
   Random random_;
   std::optional<Grid> grid_;

@@ -72,6 +72,12 @@ void check_settings(const LikelihoodFitSettings& settings) {
         << "; expected a finite value > 0";
     throw Error(msg.str());
   }
+  if (!std::isfinite(settings.max_noise_to_signal) || settings.max_noise_to_signal < 0.0) {
+    std::ostringstream msg;
+    msg << "bo: likelihood fit max_noise_to_signal is " << settings.max_noise_to_signal
+        << "; expected a finite value >= 0 (0 = no limit)";
+    throw Error(msg.str());
+  }
   if (!std::isfinite(settings.length_scale_prior_sigma) || settings.length_scale_prior_sigma < 0.0) {
     std::ostringstream msg;
     msg << "bo: likelihood fit length_scale_prior_sigma is " << settings.length_scale_prior_sigma
@@ -106,7 +112,29 @@ struct FitProblem {
   double best_objective = -std::numeric_limits<double>::infinity();
   double best_value = 0.0;  // log likelihood at `best`
   Eigen::VectorXd best;
+  // The same among points whose noise is at most max_noise_to_signal x the signal variance.
+  double max_log_noise_to_signal = std::numeric_limits<double>::infinity();
+  double best_kept_objective = -std::numeric_limits<double>::infinity();
+  double best_kept_value = 0.0;
+  Eigen::VectorXd best_kept;
 };
+
+// Step of negative_log_likelihood: remembers the best point overall and the best one outside
+// the noise-dominated mode.
+void remember(FitProblem& problem, double objective, double value) {
+  if (objective > problem.best_objective) {
+    problem.best_objective = objective;
+    problem.best_value = value;
+    problem.best = problem.full;
+  }
+  const auto m = problem.model.length_scale_count;
+  const bool kept = problem.full[m + 1] - problem.full[m] <= problem.max_log_noise_to_signal;
+  if (kept && objective > problem.best_kept_objective) {
+    problem.best_kept_objective = objective;
+    problem.best_kept_value = value;
+    problem.best_kept = problem.full;
+  }
+}
 
 double negative_log_likelihood(unsigned count, const double* x, double* grad, void* data) {
   auto& problem = *static_cast<FitProblem*>(data);
@@ -127,11 +155,7 @@ double negative_log_likelihood(unsigned count, const double* x, double* grad, vo
       if (grad) gradient[i] -= offset * inverse_variance;
     }
   }
-  if (objective > problem.best_objective) {
-    problem.best_objective = objective;
-    problem.best_value = value;
-    problem.best = problem.full;
-  }
+  remember(problem, objective, value);
   if (grad)
     for (unsigned i = 0; i < count; ++i) grad[i] = -gradient[problem.free_index[i]];
   return -objective;
@@ -151,6 +175,7 @@ FittedHyperparameters fit_maximum_likelihood(const Kernel& start_kernel, double 
   problem.prior_sigma = settings.length_scale_prior_sigma;
   problem.inputs = &unit_inputs;
   problem.residual = &residual;
+  if (settings.max_noise_to_signal > 0.0) problem.max_log_noise_to_signal = std::log(settings.max_noise_to_signal);
   problem.full.resize(m + 2);
   problem.full.head(m + 1) = start_kernel.log_parameters();
   problem.full[m + 1] = std::log(std::max(start_noise_variance, 1e-300));
@@ -195,8 +220,11 @@ FittedHyperparameters fit_maximum_likelihood(const Kernel& start_kernel, double 
     }
   }
   if (problem.best.size() == 0) throw Error("bo: maximum-likelihood fit found no hyperparameters with a finite likelihood");
-  const Eigen::VectorXd& best = problem.best;
-  return {start_kernel.with_log_parameters(best.head(m + 1)), std::exp(best[m + 1]), problem.best_value};
+  // A noise-dominated fit is used only when every point tried was one.
+  const bool use_kept = problem.best_kept.size() != 0;
+  const Eigen::VectorXd& best = use_kept ? problem.best_kept : problem.best;
+  return {start_kernel.with_log_parameters(best.head(m + 1)), std::exp(best[m + 1]),
+          use_kept ? problem.best_kept_value : problem.best_value};
 }
 
 }  // namespace wbtune::bo

@@ -51,6 +51,11 @@ struct LikelihoodFitSettings {
   // likelihood): log l ~ N(log median, sigma^2). sigma = 0 means no prior.
   double length_scale_prior_median = 0.5;
   double length_scale_prior_sigma = 0.0;
+  // Rejects the "everything is noise" mode: a fit whose noise variance exceeds this times
+  // its signal variance is used only when no start found any other (0 = no rule). With
+  // standardised outputs (variance 1) a noise-dominated fit explains the data by a flat mean,
+  // and EI then keeps proposing the same point.
+  double max_noise_to_signal = 0.0;
 };
 
 struct FittedHyperparameters {

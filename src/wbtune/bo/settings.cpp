@@ -20,6 +20,8 @@ Settings paper_settings() {
   s.output_warping = OutputWarping::none;
   s.signal_variance = 1.0;
   s.noise_variance = 0.0;
+  s.failures = FailureImputation::none;  // the scenario's failure_cost enters the GP
+  s.min_suggestion_distance = 0.0;       // a grid point may be proposed again
   s.hyperparameters = HyperparameterPolicy::data_driven_length_scales;
   s.acquisition.type = AcquisitionType::lcb_variance;
   s.acquisition.kappa_schedule = KappaSchedule::paper_text;
@@ -87,6 +89,10 @@ void check_settings(const Settings& s, int dimension) {
     if (s.mean != MeanType::data_mean && s.mean != MeanType::learned)
       throw Error(warping + " needs mean data_mean or learned, not " + to_string(s.mean));
   }
+  if (!std::isfinite(s.min_suggestion_distance) || s.min_suggestion_distance < 0.0)
+    fail("min_suggestion_distance", "a finite value >= 0 (0 = off)", s.min_suggestion_distance);
+  if (!std::isfinite(s.repeat_noise_variance) || s.repeat_noise_variance < 0.0)
+    fail("repeat_noise_variance", "a finite value >= 0", s.repeat_noise_variance);
   check_settings(s.data_driven);
   check_settings(s.likelihood);
   check_settings(s.acquisition);
@@ -229,6 +235,7 @@ nlohmann::json settings_to_json(const Settings& s) {
   j["signal_variance"] = s.signal_variance;
   j["noise_variance"] = s.noise_variance;
   j["jitter"] = s.jitter;
+  j["failures"] = to_string(s.failures);
   j["hyperparameters"] = to_string(s.hyperparameters);
   j["data_driven"] = {{"factor", s.data_driven.factor},
                       {"degenerate_length_scale", s.data_driven.degenerate_length_scale},
@@ -245,7 +252,8 @@ nlohmann::json settings_to_json(const Settings& s) {
                      {"max_noise_variance", l.max_noise_variance},
                      {"refit_every", l.refit_every},
                      {"length_scale_prior_median", l.length_scale_prior_median},
-                     {"length_scale_prior_sigma", l.length_scale_prior_sigma}};
+                     {"length_scale_prior_sigma", l.length_scale_prior_sigma},
+                     {"max_noise_to_signal", l.max_noise_to_signal}};
   const auto& a = s.acquisition;
   j["acquisition"] = {{"type", to_string(a.type)},
                       {"kappa_schedule", to_string(a.kappa_schedule)},
@@ -261,6 +269,8 @@ nlohmann::json settings_to_json(const Settings& s) {
                      {"local_candidates", c.local_candidates},
                      {"local_starts", c.local_starts},
                      {"max_evaluations", c.max_evaluations}};
+  j["min_suggestion_distance"] = s.min_suggestion_distance;
+  j["repeat_noise_variance"] = s.repeat_noise_variance;
   j["initial_design"] = to_string(s.initial_design);
   j["initial_points"] = s.initial_points;
   j["stopping"] = {{"confidence_threshold", s.stopping.confidence_threshold},
@@ -290,6 +300,7 @@ Settings settings_from_json(const nlohmann::json& j, const Settings& base) {
   r.read("signal_variance", s.signal_variance);
   r.read("noise_variance", s.noise_variance);
   r.read("jitter", s.jitter);
+  r.read_enum("failures", s.failures, failure_imputation_from_string);
   r.read_enum("hyperparameters", s.hyperparameters, hyperparameter_policy_from_string);
   if (const auto* d = r.section("data_driven")) {
     Reader rd(*d, "settings.data_driven");
@@ -311,6 +322,7 @@ Settings settings_from_json(const nlohmann::json& j, const Settings& base) {
     rl.read("refit_every", s.likelihood.refit_every);
     rl.read("length_scale_prior_median", s.likelihood.length_scale_prior_median);
     rl.read("length_scale_prior_sigma", s.likelihood.length_scale_prior_sigma);
+    rl.read("max_noise_to_signal", s.likelihood.max_noise_to_signal);
   }
   if (const auto* a = r.section("acquisition")) {
     Reader ra(*a, "settings.acquisition");
@@ -331,6 +343,8 @@ Settings settings_from_json(const nlohmann::json& j, const Settings& base) {
     rc.read("local_starts", s.continuous.local_starts);
     rc.read("max_evaluations", s.continuous.max_evaluations);
   }
+  r.read("min_suggestion_distance", s.min_suggestion_distance);
+  r.read("repeat_noise_variance", s.repeat_noise_variance);
   r.read_enum("initial_design", s.initial_design, initial_design_type_from_string);
   r.read("initial_points", s.initial_points);
   if (const auto* st = r.section("stopping")) {

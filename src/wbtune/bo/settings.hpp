@@ -12,10 +12,14 @@
 //                       by maximum likelihood, refitted every sample, EI optimised
 //                       continuously (no grid), Sobol initial points plus the caller's default
 //                       point, and a plain iteration budget (measurements: settings.cpp).
+//                       Failed trials enter the GP at the worst successful cost; the noise
+//                       is kept below the signal and a tenth of the observed spread, and a
+//                       suggestion never repeats an observed point (no collapse into noise).
 // Settings convert to and from JSON; reading accepts a partial object on top of a preset
 // (key "preset": "paper" | "default") and rejects unknown keys.
 #include "wbtune/bo/acquisition.hpp"
 #include "wbtune/bo/acquisition_search.hpp"
+#include "wbtune/bo/failure_imputation.hpp"
 #include "wbtune/bo/hyperparameter_policy.hpp"
 #include "wbtune/bo/initial_design.hpp"
 #include "wbtune/bo/kernel.hpp"
@@ -55,15 +59,27 @@ struct Settings {
   double noise_variance = 1e-6;     // fixed or starting value (GP output units)
   double jitter = 1e-10;            // diagonal safety term, relative to the signal variance
 
+  // How failed trials (flagged by the caller) enter the GP (failure_imputation.hpp).
+  FailureImputation failures = FailureImputation::worst_success;
+
   HyperparameterPolicy hyperparameters = HyperparameterPolicy::maximum_likelihood;
   DataDrivenLengthScaleSettings data_driven;
-  LikelihoodFitSettings likelihood{.length_scale_prior_median = 0.5, .length_scale_prior_sigma = 1.5};
+  LikelihoodFitSettings likelihood{.max_noise_variance = 0.1,
+                                   .length_scale_prior_median = 0.5,
+                                   .length_scale_prior_sigma = 1.5,
+                                   .max_noise_to_signal = 1.0};
 
   AcquisitionSettings acquisition;
   AcquisitionSearch search = AcquisitionSearch::continuous;
   std::vector<int> grid_steps;       // per dimension; empty = grid_steps_per_dimension for all
   int grid_steps_per_dimension = 20;
   ContinuousSearchSettings continuous;
+  // A suggestion closer than this (Euclidean, unit cube) to an observed point would repeat a
+  // trial the model should already know; unless the fitted noise is at least
+  // repeat_noise_variance (then a repeat can tell noise from signal), the most uncertain
+  // point is suggested instead. 0 switches the guard off.
+  double min_suggestion_distance = 1e-3;
+  double repeat_noise_variance = 0.05;  // GP output units
 
   InitialDesignType initial_design = InitialDesignType::sobol;
   int initial_points = 5;  // in addition to the caller's default point, if one is given

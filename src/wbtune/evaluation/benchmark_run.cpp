@@ -75,13 +75,13 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
     run.trials_to_success = 0;
     run.end_reason = "the nominal trial succeeded";
   } else {
-    opt->observe(nominal.omega, run.trials.back().objective);
+    opt->observe_trial(nominal.omega, run.trials.back().objective, !nominal.failure.empty());
     for (int i = 1; i <= budget; ++i) {
       const Eigen::VectorXd omega = opt->suggest();
       scenario::TrialOutcome outcome = runner.run(omega);
       run.rollout_wall_s += outcome.wall_time;
       const double objective = optim::score_trial(outcome, normaliser, failure_cost).objective;
-      opt->observe(omega, objective);
+      opt->observe_trial(omega, objective, !outcome.failure.empty());
       run.trials.push_back(record(i, outcome, objective));
       if (outcome.success && !run.trials_to_success) {
         run.trials_to_success = i;

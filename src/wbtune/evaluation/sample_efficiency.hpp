@@ -12,12 +12,20 @@
 //   success_rate.png     success rate vs optimisation trials, one line per optimiser (gnuplot;
 //                        success_rate.gp and success_rate.dat stay next to it)
 // Run seeds: every optimiser gets seed + instance index on an instance.
+// Held-out check: the instances used while choosing the default preset's rules (the tuning
+// range: instance seed = --seed) are kept apart from a second range drawn from seed + 2^63
+// (held_out), a stream no tuning seed (0 .. 2^63 - 1) reaches; it is measured only at the end.
+// Instance checks are deterministic (they depend on the scenario file, the instance's
+// parameters and the grid levels, not on the optimisers or the failure cost), so a check
+// found in an earlier run's instances.jsonl (reuse_checks) with the same three is taken
+// from there instead of being simulated again.
 #include "wbtune/evaluation/problem_family.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,9 +42,16 @@ struct SampleEfficiencyOptions {
   std::string out_dir;
   bool full_budget = false;              // keep running after the first success
   int check_levels = 0;                  // grid levels of the instance check; 0: check_levels(family)
+  bool held_out = false;                 // instances from the held-out range (see above)
+  nlohmann::json bo_overrides;           // merged into the scenario's bo block (every BO run); null: none
+  std::optional<double> failure_cost;   // replaces the scenario's termination.failure_cost
+  std::string reuse_checks;              // an earlier instances.jsonl; empty: run every check
   std::string gnuplot = "gnuplot";
   std::ostream* progress = nullptr;      // one line per finished check and run
 };
+
+// The seed the instances are drawn from: `seed` itself, or seed + 2^63 for the held-out range.
+std::uint64_t instance_stream_seed(std::uint64_t seed, bool held_out);
 
 // Returns the summary (also written as summary.json). Throws wbtune::Error for bad options or
 // an unwritable output folder; failed runs are results (errors are counted per optimiser).

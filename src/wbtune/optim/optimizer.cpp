@@ -22,6 +22,7 @@ class BoOptimizer final : public Optimizer {
   std::string name() const override { return "bo-" + bo_.settings().preset; }
   Eigen::VectorXd suggest() override { return bo_.suggest(); }
   void observe(const Eigen::VectorXd& omega, double cost) override { bo_.observe(omega, cost); }
+  void observe_failed(const Eigen::VectorXd& omega, double cost) override { bo_.observe(omega, cost, true); }
   std::string stop_reason() const override { return bo_.stop_reason(); }
   std::optional<double> confidence() const override {
     if (!bo_.last_bo_suggestion()) return std::nullopt;

@@ -20,6 +20,16 @@ class Optimizer {
   // Next omega to try (real units, inside the bounds).
   virtual Eigen::VectorXd suggest() = 0;
   virtual void observe(const Eigen::VectorXd& omega, double cost) = 0;
+  // A trial that ended abnormally (fall, instability, QP failure): `cost` is the scenario's
+  // penalty. BO's default preset models such trials itself (bo/failure_imputation.hpp); the
+  // other optimisers see the penalty as a cost.
+  virtual void observe_failed(const Eigen::VectorXd& omega, double cost) { observe(omega, cost); }
+  void observe_trial(const Eigen::VectorXd& omega, double cost, bool failed) {
+    if (failed)
+      observe_failed(omega, cost);
+    else
+      observe(omega, cost);
+  }
   // Empty while the optimiser wants more trials; otherwise why it is done.
   virtual std::string stop_reason() const { return {}; }
   // BO's confidence in its last suggestion (percent, paper eq. 14); none for other optimisers.

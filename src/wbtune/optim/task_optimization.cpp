@@ -413,7 +413,7 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
     stop_reason = "the nominal trial succeeded: nothing to optimise";
   } else {
     // Lines 6-12: update the optimiser, ask for omega*, execute it, score it.
-    optimizer->observe(trials.front().outcome.omega, trials.front().objective);
+    optimizer->observe_trial(trials.front().outcome.omega, trials.front().objective, !trials.front().outcome.failure.empty());
     for (int i = 1; i <= max_trials; ++i) {
       if (stop_requested()) {
         interrupted = true;
@@ -425,14 +425,14 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
       const double update_s = seconds_since(update_start);
       const std::optional<double> confidence = optimizer->confidence();
       if (std::optional<ScoredTrial> logged = trial(omega, i)) {
-        optimizer->observe(logged->outcome.omega, logged->objective);
+        optimizer->observe_trial(logged->outcome.omega, logged->objective, !logged->outcome.failure.empty());
         if (logged->outcome.success && !trials_to_success) trials_to_success = i;
         keep(std::move(*logged));
       } else {
         ScoredTrial t = run_logged(runner, omega, i, options.out_dir, normaliser, &options);
         t.bo_update_s = update_s;
         t.confidence = confidence;
-        optimizer->observe(omega, t.objective);
+        optimizer->observe_trial(omega, t.objective, !t.outcome.failure.empty());
         if (t.outcome.success && !trials_to_success) trials_to_success = i;
         record(std::move(t));
       }
