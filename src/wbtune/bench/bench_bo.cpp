@@ -1,10 +1,13 @@
 // `wbtune bench bo`: cost of one BO iteration on the paper's grids and without a grid in 20-D,
 // peak memory of the 160,000-point grid, and the default preset's regret on Branin and
-// Hartmann-6 (10 seeds, 10 initial + 40 BO evaluations).
+// Hartmann-6 (10 seeds, 10 initial + 40 BO evaluations). --bo-overrides changes the default
+// preset for the continuous and regret figures, so an ablation is measured in the same run
+// conditions.
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/bo/benchmark_functions.hpp"
 #include "wbtune/cli/bench_output.hpp"
 #include "wbtune/cli/command_registry.hpp"
+#include "wbtune/common/error.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -67,10 +70,11 @@ struct RegretResult {
   double median_ms_per_iteration;
 };
 
-RegretResult regret_protocol(const wbtune::bo::BenchmarkFunction& f, int seeds, int initial, int iterations) {
+RegretResult regret_protocol(const Settings& preset, const wbtune::bo::BenchmarkFunction& f, int seeds, int initial,
+                             int iterations) {
   std::vector<double> regrets, times;
   for (int s = 0; s < seeds; ++s) {
-    Settings settings = wbtune::bo::default_settings();
+    Settings settings = preset;
     settings.seed = 100 + static_cast<std::uint64_t>(s);
     settings.initial_points = initial;
     BayesianOptimizer bo(SearchSpace(f.lower, f.upper), settings);
@@ -86,7 +90,15 @@ RegretResult regret_protocol(const wbtune::bo::BenchmarkFunction& f, int seeds, 
   return {wbtune::cli::quantile(regrets, 0.5), wbtune::cli::quantile(times, 0.5)};
 }
 
-void run(bool json) {
+void run(bool json, const std::string& overrides) {
+  Settings preset = wbtune::bo::default_settings();
+  if (!overrides.empty()) {
+    try {
+      preset = wbtune::bo::settings_from_json(nlohmann::json::parse(overrides), preset);
+    } catch (const nlohmann::json::exception& e) {
+      throw wbtune::Error("--bo-overrides is not JSON: " + overrides + " (" + e.what() + ")");
+    }
+  }
   nlohmann::json figures;
   Settings paper = wbtune::bo::paper_settings();
   paper.stopping.max_iterations = 0;
@@ -95,12 +107,12 @@ void run(bool json) {
   figures["iter_ms_grid160000_n30"] = iteration_ms(paper, 4, 30, 7);
   figures["peak_mb_grid160000"] = peak_rss_mb() - rss_before;
   figures["iter_ms_grid400_n10"] = iteration_ms(paper, 2, 10, 51);
-  Settings continuous = wbtune::bo::default_settings();
+  Settings continuous = preset;
   figures["iter_ms_cont_d20_n100"] = iteration_ms(continuous, 20, 100, 5);
-  const RegretResult branin = regret_protocol(wbtune::bo::branin(), 10, 10, 40);
+  const RegretResult branin = regret_protocol(preset, wbtune::bo::branin(), 10, 10, 40);
   figures["branin_median_regret"] = branin.median_regret;
   figures["branin_median_ms_per_iter"] = branin.median_ms_per_iteration;
-  const RegretResult hartmann6 = regret_protocol(wbtune::bo::hartmann6(), 10, 10, 40);
+  const RegretResult hartmann6 = regret_protocol(preset, wbtune::bo::hartmann6(), 10, 10, 40);
   figures["hartmann6_median_regret"] = hartmann6.median_regret;
   figures["hartmann6_median_ms_per_iter"] = hartmann6.median_ms_per_iteration;
   wbtune::cli::print_bench_result(figures, json);
@@ -110,8 +122,11 @@ const wbtune::cli::RegisterCommand reg{
     {"bench", "bo", "BO iteration cost (paper grids, continuous 20-D), grid memory, regret on Branin/Hartmann-6",
      [](CLI::App& app) {
        static bool json = false;
+       static std::string overrides;
        app.add_flag("--json", json, "print the figures as one JSON object on the last line");
-       app.callback([] { run(json); });
+       app.add_option("--bo-overrides", overrides,
+                      "JSON object applied to the default preset for the continuous and regret figures (ablations)");
+       app.callback([] { run(json, overrides); });
      }}};
 
 }  // namespace

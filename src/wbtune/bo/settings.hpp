@@ -77,8 +77,10 @@ struct Settings {
   // A suggestion closer than this (Euclidean, unit cube) to an observed point would repeat a
   // trial the model should already know; unless the fitted noise is at least
   // repeat_noise_variance (then a repeat can tell noise from signal), the most uncertain
-  // point is suggested instead. 0 switches the guard off.
-  double min_suggestion_distance = 1e-3;
+  // point is suggested instead. 0 switches the guard off. Kept tiny: converging on a minimum
+  // needs samples closer than 1e-3 (Branin's regret 1e-6 is a unit-cube step of ~3e-5), and
+  // 1e-3 cost Branin's median regret a factor of 3 in `bench bo`.
+  double min_suggestion_distance = 1e-5;
   double repeat_noise_variance = 0.05;  // GP output units
 
   InitialDesignType initial_design = InitialDesignType::sobol;
