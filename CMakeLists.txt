@@ -5,12 +5,17 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The module libraries are linked into the Python extension (a shared object) as well as into
+# the executable; always position-independent, so switching WBTUNE_PYTHON or
+# WBTUNE_BUILD_TESTS (scripts/main-job.sh vs scripts/run-tests.sh share build/) recompiles nothing.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 option(WBTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WBTUNE_BUILD_TESTS "Build the test suite" ON)
+option(WBTUNE_PYTHON "Build the Python module wbtune (pybind11, against /usr/bin/python3; python/)" ON)
 option(WBTUNE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; see scripts/run-fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -47,4 +52,13 @@ foreach(module IN LISTS WBTUNE_MODULES)
 endforeach()
 if(WBTUNE_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+# The Python module is off under the sanitizers: an ASan-instrumented extension needs the ASan
+# runtime loaded before the (uninstrumented) interpreter starts, i.e. LD_PRELOAD of libasan for
+# every python process, and then reports CPython's own allocations as leaks. The C++ code it
+# wraps is the same the sanitized C++ tests exercise.
+if(WBTUNE_PYTHON AND NOT WBTUNE_SANITIZE)
+  add_subdirectory(python)
+elseif(WBTUNE_PYTHON)
+  message(STATUS "wbtune: Python module not built under WBTUNE_SANITIZE (see CMakeLists.txt)")
 endif()

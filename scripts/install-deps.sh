@@ -12,6 +12,8 @@ packages=(
   libalglib-dev                       # reference QP solver, linked into the tests only
   libosmesa6-dev libegl-dev libgl-dev libpng-dev   # headless off-screen rendering and PNG output
   gnuplot-nox                         # report figures (pngcairo terminal, run as a subprocess)
+  ffmpeg                              # movies (H.264 MP4; raw frames piped to it as a subprocess)
+  pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module (python/) and its tests
   clang libclang-rt-14-dev            # the scenario-loader fuzzer: clang with libFuzzer (scripts/run-fuzz.sh)
 )
 

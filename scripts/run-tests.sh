@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs dependencies, builds and runs the whole test suite with ctest, in three stages:
-#  1. Release build in build/ (the executable is build/wbtune): every test;
+#  1. Release build in build/ (the executable is build/wbtune, the Python module build/python/):
+#     every test, the Python module's pytest files included (ctest entries python_test_*);
 #  2. AddressSanitizer + UndefinedBehaviorSanitizer build in build-sanitize/ (-O2 -g): every
 #     test except the BO regret statistics (20 seeds x 30 evaluations each; they check the
 #     optimiser's quality, which stage 1 does, and would take minutes under the sanitizers);
@@ -12,11 +13,12 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
 "$root/scripts/install-deps.sh"
 
-"$root/scripts/build.sh" "$root/build"
+# Tests and the Python module on explicitly: scripts/main-job.sh configures the same build/ without them.
+"$root/scripts/build.sh" "$root/build" -DWBTUNE_BUILD_TESTS=ON -DWBTUNE_PYTHON=ON
 (cd "$root/build" && ctest --output-on-failure -j"$jobs")
 
 if [ "${WBTUNE_SKIP_SANITIZERS:-0}" != "1" ]; then
-  "$root/scripts/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWBTUNE_SANITIZE=ON
+  "$root/scripts/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWBTUNE_SANITIZE=ON -DWBTUNE_BUILD_TESTS=ON
   (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
      ctest --output-on-failure -j"$jobs" -E 'MedianRegret')
 fi

@@ -4,10 +4,12 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/optimizer_kinds.hpp"
 #include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/report/movie.hpp"
 #include "wbtune/report/write_report.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -18,6 +20,7 @@ struct OptimizeArgs {
   int max_trials = 0;
   long long seed = -1;
   bool no_report = false;
+  bool no_movie = false;
   bool resume = false;
 };
 
@@ -44,6 +47,7 @@ const wbtune::cli::RegisterCommand optimize_command{{
       app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")
           ->check(wbtune::cli::whole_number(0, std::numeric_limits<long long>::max()));
       app.add_flag("--no-report", args.no_report, "Do not write the figures and report.html");
+      app.add_flag("--no-movie", args.no_movie, "Do not render nominal_vs_optimised.mp4 (needs ffmpeg)");
       app.add_flag("--resume", args.resume,
                    "Continue the interrupted run in --out from its trials.jsonl (same scenario, optimizer, preset, seed)");
       app.callback([] {
@@ -63,6 +67,14 @@ const wbtune::cli::RegisterCommand optimize_command{{
                   << (summary["optimized"]["success"].get<bool>() ? "succeeded" : "failed") << " (goal error "
                   << summary["optimized"]["goal_error_m"].get<double>() << " m) after " << summary["trials"] << " trials, "
                   << summary["wall_s"].get<double>() << " s\n";
+        if (!args.no_movie) {  // before the report, which embeds it; a failure is a warning like the report's
+          try {
+            const auto movie = wbtune::report::write_movie(args.out, std::filesystem::path(args.out) / wbtune::report::kNominalVsOptimisedMovie);
+            std::cout << "optimize: movie " << movie.file.string() << " (" << movie.frames << " frames, " << movie.wall_s << " s)\n";
+          } catch (const wbtune::Error& e) {
+            std::cerr << "optimize: the movie could not be written: " << e.what() << "\n";
+          }
+        }
         if (!args.no_report) {
           // The trials are already safe on disk: a report that cannot be made is a warning, not a failure.
           try {

@@ -384,9 +384,11 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
     trials.push_back(std::move(t));
   };
   const auto record = [&](ScoredTrial t) {
-    log.append(trial_json(t, names));
+    const nlohmann::json line = trial_json(t, names);
+    log.append(line);
     print_progress(options.progress, t, names);
     keep(std::move(t));
+    if (options.on_trial) options.on_trial(line);
   };
   // Trial i from the log when it is there, else run (and log) it.
   const auto trial = [&](const Eigen::VectorXd& omega, int i) -> std::optional<ScoredTrial> {

@@ -33,6 +33,9 @@ struct TaskOptimizationOptions {
   bool resume = false;
   // Test seam (scenario/fault_injection.hpp): the fault forced into trial i, none when unset.
   std::function<scenario::FaultInjection(int trial)> inject_fault;
+  // Called with the trials.jsonl record of each trial run (not of those --resume reads back),
+  // once it is logged; an exception it throws ends the run and propagates (the Python module).
+  std::function<void(const nlohmann::json& trial)> on_trial;
 };
 
 // Asks a running optimize_task to stop after the trial under way (e.g. from a SIGINT handler:

@@ -54,7 +54,7 @@ th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: left; vertic
 th { background: #f0f0f0; } td.num { text-align: right; font-variant-numeric: tabular-nums; }
 tr.success td { background: #eef8ee; } tr.optimized td { font-weight: bold; }
 .ok { color: #1a7f37; font-weight: bold; } .bad { color: #c62828; font-weight: bold; }
-figure { margin: 1em 0 2em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
+figure { margin: 1em 0 2em 0; } figure img, figure video { max-width: 100%; border: 1px solid #ddd; }
 figcaption { color: #444; font-size: 0.92em; margin-top: 0.3em; max-width: 1100px; }
 .warning { background: #fff4e5; border-left: 4px solid #f0a030; padding: 0.4em 0.8em; margin: 0.3em 0; }
 dl { display: grid; grid-template-columns: max-content auto; gap: 0.2em 1em; } dt { font-weight: bold; } dd { margin: 0; }
@@ -115,10 +115,16 @@ std::string render_html(const Summary& s, const TrialLog& log, const std::vector
 
   h << "<h2>Figures</h2>\n";
   if (figures.empty()) h << "<p>No figures were produced.</p>\n";
-  for (const Figure& f : figures)
-    h << "<figure id=\"" << html_escape(f.file) << "\">\n<h3>" << html_escape(f.title) << "</h3>\n<a href=\""
-      << html_escape(f.file) << "\"><img src=\"" << html_escape(f.file) << "\" alt=\"" << html_escape(f.title)
-      << "\"></a>\n<figcaption>" << html_escape(f.caption) << "</figcaption>\n</figure>\n";
+  for (const Figure& f : figures) {
+    h << "<figure id=\"" << html_escape(f.file) << "\">\n<h3>" << html_escape(f.title) << "</h3>\n";
+    if (f.file.ends_with(".mp4"))  // a movie (report/movie.hpp): HTML5 video, with a link for browsers without H.264
+      h << "<video controls preload=metadata src=\"" << html_escape(f.file) << "\"><a href=\"" << html_escape(f.file)
+        << "\">" << html_escape(f.file) << "</a></video>\n";
+    else
+      h << "<a href=\"" << html_escape(f.file) << "\"><img src=\"" << html_escape(f.file) << "\" alt=\"" << html_escape(f.title)
+        << "\"></a>\n";
+    h << "<figcaption>" << html_escape(f.caption) << "</figcaption>\n</figure>\n";
+  }
 
   h << "<h2>Trials</h2>\n";
   if (log.trials.empty()) {

@@ -72,6 +72,11 @@ RgbImage OffscreenRenderer::render(const mjData& data, const CameraView& view, c
   camera.elevation = view.elevation;
   // mjv_updateScene takes non-const pointers but only reads model and data here.
   mjv_updateScene(&model_, const_cast<mjData*>(&data), &option_, nullptr, &camera, mjCAT_ALL, &scene_);
+  for (const Marker& marker : markers_) {
+    if (scene_.ngeom >= scene_.maxgeom) break;
+    const mjtNum size[3] = {marker.radius, marker.radius, marker.radius};
+    mjv_initGeom(&scene_.geoms[scene_.ngeom++], mjGEOM_SPHERE, size, marker.position.data(), nullptr, marker.rgba.data());
+  }
   const mjrRect viewport{0, 0, width_, height_};
   // The bottom caption gets a band of its own under the scene, so it never hides the feet.
   const int band = bottom.empty() ? 0 : std::min(height_ / 3, context_.charHeightBig + 12);

@@ -6,8 +6,11 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace wbtune::report {
 
@@ -25,6 +28,14 @@ class OffscreenRenderer {
   RgbImage render(const mjData& data, const CameraView& camera, const std::string& top_left = "",
                   const std::string& bottom = "");
 
+  // Spheres drawn into every later frame at world positions (e.g. a task's goal); none by default.
+  struct Marker {
+    std::array<double, 3> position{};
+    double radius = 0.02;
+    std::array<float, 4> rgba{0.1f, 0.9f, 0.2f, 0.8f};
+  };
+  void set_markers(std::vector<Marker> markers) { markers_ = std::move(markers); }
+
   // Visualisation options (geom groups, frames...) used by render().
   mjvOption& options() { return option_; }
   int width() const { return width_; }
@@ -38,6 +49,7 @@ class OffscreenRenderer {
   mjvScene scene_;
   mjvOption option_;
   mjrContext context_;
+  std::vector<Marker> markers_;
 };
 
 }  // namespace wbtune::report

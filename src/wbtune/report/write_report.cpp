@@ -5,6 +5,7 @@
 #include "wbtune/report/cost_figure.hpp"
 #include "wbtune/report/csv_table.hpp"
 #include "wbtune/report/html_report.hpp"
+#include "wbtune/report/movie.hpp"
 #include "wbtune/report/offscreen_renderer.hpp"
 #include "wbtune/report/results_reader.hpp"
 #include "wbtune/report/snapshot_strip.hpp"
@@ -139,6 +140,10 @@ ReportResult write_report(const fs::path& dir_argument, const ReportOptions& opt
     }
   }
   if (options.snapshots) write_snapshots(dir, summary, options, result.figures, result.warnings);
+  if (fs::exists(dir / kNominalVsOptimisedMovie))  // written by `wbtune movie` or `optimize` (report/movie.hpp)
+    result.figures.push_back({kNominalVsOptimisedMovie, "Movie, nominal and optimised trials",
+                              "The trials side by side in real time, rendered off-screen with MuJoCo from their qpos logs; "
+                              "the green sphere marks the goal, the time under each panel is the simulated time shown."});
   if (options.plots) {
     if (surrogate) plots.push_back(write_surrogate_figure(context, summary, *surrogate));
     else if (summary.optimizer == "bo") result.warnings.push_back("no surrogate.json: surrogate figure omitted");

@@ -1,0 +1,185 @@
+// wbtune.Scenario: a loaded scenario (its optimisation variables, bounds, nominal omega) and
+// single trials of it (rollout) with their cost components and time series as NumPy arrays.
+#include "bindings.hpp"
+#include "conversions.hpp"
+
+#include "wbtune/common/error.hpp"
+#include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/report/csv_table.hpp"
+#include "wbtune/report/results_reader.hpp"
+#include "wbtune/scenario/scenario_loader.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace wbtune::python {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+// A folder of its own under the system temp folder, removed with this object.
+class TemporaryDir {
+ public:
+  TemporaryDir() {
+    std::string pattern = (fs::temp_directory_path() / "wbtune-rollout-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw Error("cannot create a temporary folder under " + fs::temp_directory_path().string());
+    path_ = pattern;
+  }
+  ~TemporaryDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TemporaryDir(const TemporaryDir&) = delete;
+  TemporaryDir& operator=(const TemporaryDir&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// The columns of trial_0000.csv whose names start with `prefix`, as an N x k array, and their names.
+std::pair<py::array_t<double>, py::list> columns_with_prefix(const report::CsvTable& table, const std::string& prefix) {
+  std::vector<std::size_t> picked;
+  py::list names;
+  for (std::size_t c = 0; c < table.columns.size(); ++c)
+    if (table.columns[c].rfind(prefix, 0) == 0) {
+      picked.push_back(c);
+      names.append(table.columns[c].substr(prefix.size()));
+    }
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(table.rows.size()), static_cast<Eigen::Index>(picked.size()));
+  for (std::size_t r = 0; r < table.rows.size(); ++r)
+    for (std::size_t k = 0; k < picked.size(); ++k)
+      values(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k)) = table.rows[r][picked[k]];
+  return {to_numpy(values), names};
+}
+
+Eigen::MatrixXd columns_named(const report::CsvTable& table, const std::vector<std::string>& names) {
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(table.rows.size()), static_cast<Eigen::Index>(names.size()));
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::size_t c = table.column(names[k]);
+    for (std::size_t r = 0; r < table.rows.size(); ++r)
+      values(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k)) = table.rows[r][c];
+  }
+  return values;
+}
+
+// The per-control-step series of trial_0000.csv (report/ documents the columns).
+py::dict trajectories(const report::CsvTable& table) {
+  py::dict series;
+  series["t"] = to_numpy(Eigen::VectorXd(columns_named(table, {"t"}).col(0)));
+  series["reference"] = to_numpy(columns_named(table, {"ref_x", "ref_y", "ref_z"}));
+  series["actual"] = to_numpy(columns_named(table, {"act_x", "act_y", "act_z"}));
+  series["goal_error"] = to_numpy(Eigen::VectorXd(columns_named(table, {"goal_err"}).col(0)));
+  auto [torques, joints] = columns_with_prefix(table, "tau_");
+  series["torques"] = torques;
+  series["torque_names"] = joints;
+  auto [errors, tasks] = columns_with_prefix(table, "err_");
+  series["task_errors"] = errors;
+  series["task_names"] = tasks;
+  return series;
+}
+
+nlohmann::json first_trial_record(const std::string& dir) {
+  const fs::path path = fs::path(dir) / "trials.jsonl";
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) throw Error(path.string() + ": the rollout wrote no trial record");
+  return nlohmann::json::parse(line);
+}
+
+// The rollout's record as a namespace: cost (j_T), costs (components),
+// success, failure, goal errors, timings, and the trajectories.
+py::object rollout_result(const nlohmann::json& record, const report::CsvTable& table, const std::string& out) {
+  py::dict fields;
+  const std::vector<double> omega = record["omega"].get<std::vector<double>>();
+  fields["omega"] = to_numpy(Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(omega.data(), static_cast<Eigen::Index>(omega.size()))));
+  fields["cost"] = to_python(record["cost"]["j_T"]);
+  fields["costs"] = to_python(record["cost"]);
+  for (const char* key : {"success", "failure", "fell", "goal_error_m", "closest_goal_error_m", "degraded_control_steps", "sim_s",
+                          "rollout_wall_s"})
+    fields[key] = to_python(record[key]);
+  fields["goal"] = to_numpy(Eigen::VectorXd(Eigen::Vector3d(record["goal_m"][0].get<double>(), record["goal_m"][1].get<double>(),
+                                                             record["goal_m"][2].get<double>())));
+  fields["trajectories"] = trajectories(table);
+  fields["out"] = out.empty() ? py::object(py::none()) : py::object(py::str(out));
+  return py::module_::import("types").attr("SimpleNamespace")(**fields);
+}
+
+}  // namespace
+
+Eigen::VectorXd PyScenario::checked_omega(const py::handle& value) const {
+  const std::vector<std::string> names = runner->variable_names();
+  const Eigen::VectorXd omega = to_vector(value, "omega");
+  if (omega.size() != static_cast<Eigen::Index>(names.size()))
+    throw Error("omega: " + std::to_string(omega.size()) + " values; the scenario has " + std::to_string(names.size()) +
+                " optimisation variables (" + joined(names) + ")");
+  try {
+    trajectory::OptimisableTrajectory check = runner->default_trajectory();
+    check.set_omega(omega);
+  } catch (const Error& e) {
+    throw Error(std::string("omega: ") + e.what());
+  }
+  return omega;
+}
+
+py::object PyScenario::rollout(const py::object& omega_value, const py::object& out_value) const {
+  const Eigen::VectorXd omega = omega_value.is_none() ? runner->default_omega() : checked_omega(omega_value);
+  const std::string out = out_value.is_none() ? "" : to_path(out_value, "out");
+  std::optional<TemporaryDir> scratch;
+  if (out.empty()) scratch.emplace();
+  const std::string dir = out.empty() ? scratch->path() : out;
+  nlohmann::json record;
+  report::CsvTable table;
+  {
+    py::gil_scoped_release release;  // the trial only reads the runner
+    optim::rollout_task(*runner, omega, dir, nullptr);
+    record = first_trial_record(dir);
+    table = report::read_csv(report::trial_csv_path(dir, 0));
+  }
+  return rollout_result(record, table, out);
+}
+
+void bind_scenario(py::module_& m) {
+  py::class_<PyScenario>(m, "Scenario", "A scenario YAML file, loaded (scenarios/README.md describes the format).")
+      .def_static(
+          "load",
+          [](const py::object& path) {
+            const std::string file = to_path(path, "path");
+            py::gil_scoped_release release;
+            return PyScenario{std::make_shared<const scenario::TrialRunner>(scenario::load_scenario(file))};
+          },
+          py::arg("path"), "Reads and checks a scenario file; raises wbtune.Error naming file, line, key and value.")
+      .def_property_readonly("name", [](const PyScenario& s) { return s.runner->scenario().name; })
+      .def_property_readonly("file", [](const PyScenario& s) { return s.runner->scenario().file; })
+      .def_property_readonly("description", [](const PyScenario& s) { return s.runner->scenario().description; })
+      .def_property_readonly("variables", [](const PyScenario& s) { return s.runner->variable_names(); },
+                             "Names of the optimisation variables omega, in order.")
+      .def_property_readonly("units", [](const PyScenario& s) { return s.runner->variable_units(); })
+      .def_property_readonly("lower", [](const PyScenario& s) { return to_numpy(s.runner->bounds().lower); })
+      .def_property_readonly("upper", [](const PyScenario& s) { return to_numpy(s.runner->bounds().upper); })
+      .def_property_readonly("bounds", [](const PyScenario& s) {
+        return py::make_tuple(to_numpy(s.runner->bounds().lower), to_numpy(s.runner->bounds().upper));
+      }, "(lower, upper) of omega, real units.")
+      .def_property_readonly("nominal_omega", [](const PyScenario& s) { return to_numpy(s.runner->default_omega()); })
+      .def_property_readonly("grid_steps", [](const PyScenario& s) { return to_numpy(s.runner->grid_steps()); })
+      .def("rollout", &PyScenario::rollout, py::arg("omega") = py::none(), py::arg("out") = py::none(),
+           "One trial at omega (default: the nominal one). Writes its logs into `out` (a temporary folder when\n"
+           "None) and returns a namespace: cost (the task-quality cost j_T, eq. 11; an optimisation divides it by\n"
+           "the nominal trial's), costs (tracking, goal, energy, j_T, and j_T_normalised and objective relative to\n"
+           "this trial alone), success, failure, fell, goal_error_m,\n"
+           "closest_goal_error_m, goal, sim_s, rollout_wall_s, and trajectories: t, reference and actual (N x 3),\n"
+           "goal_error (N), torques (N x joints) with torque_names, task_errors (N x tasks) with task_names.")
+      .def("__repr__", [](const PyScenario& s) {
+        return "<wbtune.Scenario '" + s.runner->scenario().name + "' omega " + joined(s.runner->variable_names()) + ">";
+      });
+}
+
+}  // namespace wbtune::python
