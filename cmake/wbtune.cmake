@@ -3,6 +3,9 @@
 function(wbtune_add_module name)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS" ${ARGN})
   add_library(wbtune_${name} STATIC ${A_SOURCES})
+  # Linked into the Python module (a shared object) as well: always position-independent, so
+  # switching WBTUNE_PYTHON (main-job.sh and run-tests.sh share build/) recompiles nothing.
+  set_target_properties(wbtune_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(wbtune_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(wbtune_${name} PUBLIC ${A_DEPS})
   target_compile_definitions(wbtune_${name} PUBLIC WBTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
