@@ -4,12 +4,14 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/optimizer_kinds.hpp"
 #include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/report/movie.hpp"
 #include "wbtune/report/write_report.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 
 #include <signal.h>
 
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -21,6 +23,7 @@ struct OptimizeArgs {
   int max_trials = 0;
   long long seed = -1;
   bool no_report = false;
+  bool no_movie = false;
   bool resume = false;
   bool overwrite = false;
 };
@@ -63,6 +66,7 @@ const wbtune::cli::RegisterCommand optimize_command{{
       app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")
           ->check(wbtune::cli::whole_number(0, std::numeric_limits<long long>::max()));
       app.add_flag("--no-report", args.no_report, "Do not write the figures and report.html");
+      app.add_flag("--no-movie", args.no_movie, "Do not render nominal_vs_optimised.mp4 (needs ffmpeg)");
       app.add_flag("--resume", args.resume,
                    "Continue the interrupted run in --out from its trials.jsonl (same scenario, optimizer, preset, seed)");
       app.add_flag("--overwrite", args.overwrite,
@@ -91,6 +95,14 @@ const wbtune::cli::RegisterCommand optimize_command{{
           std::cout << ", optimiser's recommendation " << outcome_text(summary["recommended"]);
         std::cout << " after " << summary["trials"] << " trials, " << summary["wall_s"].get<double>() << " s\n";
         if (summary.value("interrupted", false)) wbtune::cli::exit_status() = wbtune::cli::kExitInterrupted;
+        if (!args.no_movie && !already_finished) {  // before the report, which embeds it; a failure is a warning like the report's
+          try {
+            const auto movie = wbtune::report::write_movie(args.out, std::filesystem::path(args.out) / wbtune::report::kNominalVsOptimisedMovie);
+            std::cout << "optimize: movie " << movie.file.string() << " (" << movie.frames << " frames, " << movie.wall_s << " s)\n";
+          } catch (const wbtune::Error& e) {
+            std::cerr << "optimize: the movie could not be written: " << e.what() << "\n";
+          }
+        }
         if (!args.no_report && !already_finished) {
           // The trials are already safe on disk: a report that cannot be made is a warning, not a failure.
           try {
