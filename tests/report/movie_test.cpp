@@ -76,8 +76,9 @@ SceneAndSnapshot snapshots(const fs::path& dir, int width, int height) {
   OffscreenRenderer renderer(*model, width, height);
   const CsvTable table = read_csv(trial_qpos_csv_path(dir, summary.nominal.trial));
   const std::string title = "nominal (trial " + std::to_string(summary.nominal.trial) + ")";
-  return {render_snapshot_strip(renderer, *model, *data, table, {0.0}, *summary.camera, title),
-          render_snapshot_strip(renderer, *model, *data, table, {2.5}, *summary.camera, title)};
+  const CameraView camera = run_camera(summary.camera, *model, *data, map_qpos_columns(*model, table), table.rows.front());
+  return {render_snapshot_strip(renderer, *model, *data, table, {0.0}, camera, title),
+          render_snapshot_strip(renderer, *model, *data, table, {2.5}, camera, title)};
 }
 
 TEST(Movie, TheFirstFrameIsTheSnapshotAtTimeZeroWithinTheCodecLoss) {

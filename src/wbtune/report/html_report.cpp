@@ -1,5 +1,7 @@
 #include "wbtune/report/html_report.hpp"
 
+#include "wbtune/common/markup_escape.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <numeric>
@@ -62,21 +64,7 @@ dl { display: grid; grid-template-columns: max-content auto; gap: 0.2em 1em; } d
 
 }  // namespace
 
-std::string html_escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string html_escape(std::string_view text) { return markup_escape(text); }
 
 std::string render_html(const Summary& s, const TrialLog& log, const std::vector<Figure>& figures,
                         const std::vector<std::string>& warnings) {

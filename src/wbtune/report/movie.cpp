@@ -166,11 +166,8 @@ MovieResult write_movie(const fs::path& dir, const fs::path& file, const MovieOp
     sim_end = std::max(sim_end, panel.table.rows.back()[panel.columns.time]);
     panels.push_back(std::move(panel));
   }
-  std::optional<CameraView> camera = summary.camera;
-  if (!camera) {  // as the snapshots: frame the robot as it stands at the start of the first trial
-    apply_row(*model, *data, panels.front().columns, panels.front().table.rows.front());
-    camera = default_camera(*model, *data);
-  }
+  // As the snapshots: the robot framed as it stands at the start of the first trial.
+  const CameraView camera = run_camera(summary.camera, *model, *data, panels.front().columns, panels.front().table.rows.front());
 
   OffscreenRenderer renderer(*model, options.panel_width, options.panel_height);
   if (summary.goal) renderer.set_markers({{.position = *summary.goal}});
@@ -182,7 +179,7 @@ MovieResult write_movie(const fs::path& dir, const fs::path& file, const MovieOp
   const int n = static_cast<int>(panels.size());
   FfmpegEncoder encoder(file, n * options.panel_width + (n - 1) * kGap, options.panel_height, options.encoder);
   for (long k = 0; k < frames; ++k)
-    encoder.write(render_frame(renderer, *model, *data, panels, *camera, static_cast<double>(k) * options.speed / fps, options.speed));
+    encoder.write(render_frame(renderer, *model, *data, panels, camera, static_cast<double>(k) * options.speed / fps, options.speed));
   encoder.finish();
 
   MovieResult result;

@@ -1,6 +1,7 @@
 #include "wbtune/report/snapshot_strip.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/report/camera_view.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -47,6 +48,13 @@ void apply_row(const mjModel& model, mjData& data, const QposColumns& columns, c
   for (int i = 0; i < model.nq; ++i) data.qpos[i] = row[columns.qpos[static_cast<std::size_t>(i)]];
   for (const auto& m : columns.mocap) data.mocap_pos[3 * m.mocap_id + m.axis] = row[m.column];
   mj_forward(&model, &data);
+}
+
+CameraView run_camera(const CameraSettings& settings, const mjModel& model, mjData& data, const QposColumns& columns,
+                      const std::vector<double>& first_row) {
+  if (settings.complete()) return with_settings(CameraView{}, settings);
+  apply_row(model, data, columns, first_row);
+  return with_settings(default_camera(model, data), settings);
 }
 
 RgbImage render_snapshot_strip(OffscreenRenderer& renderer, const mjModel& model, mjData& data,

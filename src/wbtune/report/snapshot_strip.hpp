@@ -35,6 +35,12 @@ std::size_t nearest_row(const CsvTable& table, const QposColumns& columns, doubl
 // Sets data's qpos (and mocap positions) from one row and runs mj_forward.
 void apply_row(const mjModel& model, mjData& data, const QposColumns& columns, const std::vector<double>& row);
 
+// The view of every picture of a run (snapshots and movie): the scenario's camera keys over the
+// view that frames the robot as it stands in `first_row` (camera_view.hpp). Leaves `data` at
+// that row when it had to frame the robot.
+CameraView run_camera(const CameraSettings& settings, const mjModel& model, mjData& data, const QposColumns& columns,
+                      const std::vector<double>& first_row);
+
 // One frame per time, side by side with a thin gap; `title` is written on the first frame and
 // "t = ... s" (the time of the row shown) under each.
 RgbImage render_snapshot_strip(OffscreenRenderer& renderer, const mjModel& model, mjData& data,

@@ -78,14 +78,7 @@ void write_snapshots(const fs::path& dir, const Summary& summary, const ReportOp
   std::optional<CameraView> camera;
   for (const auto& [trial, table] : tables) {
     const QposColumns columns = map_qpos_columns(*model, table);
-    if (!camera) {  // the scenario's keys over the robot framed at the start, the same for every strip
-      CameraView base;
-      if (!summary.camera.complete()) {
-        apply_row(*model, *data, columns, table.rows.front());
-        base = default_camera(*model, *data);
-      }
-      camera = with_settings(base, summary.camera);
-    }
+    if (!camera) camera = run_camera(summary.camera, *model, *data, columns, table.rows.front());  // the same for every strip
     const std::vector<double> times =
         summary.snapshot_times.empty() ? default_snapshot_times(table) : summary.snapshot_times;
     const std::string title = std::string(trial.label) + " (trial " + std::to_string(trial.outcome->trial) + ")";

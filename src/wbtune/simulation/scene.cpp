@@ -1,6 +1,7 @@
 #include "wbtune/simulation/scene.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/markup_escape.hpp"
 
 #include <cstring>
 #include <filesystem>
@@ -8,20 +9,6 @@
 namespace wbtune::simulation {
 
 namespace {
-
-std::string xml_attribute_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::shared_ptr<const mjModel> shared(mjModel* model) {
   return std::shared_ptr<const mjModel>(model, [](const mjModel* m) { mj_deleteModel(const_cast<mjModel*>(m)); });
@@ -46,7 +33,7 @@ Scene load_scene(const std::string& file) {
   const std::filesystem::path path(file);
   const std::string wrapper_name = "wbtune_simulation_scene.xml";
   const std::string wrapper = "<mujoco><compiler discardvisual=\"true\"/><include file=\"" +
-                              xml_attribute_escaped(path.filename().string()) + "\"/></mujoco>";
+                              markup_escape(path.filename().string()) + "\"/></mujoco>";
   mjVFS vfs;
   mj_defaultVFS(&vfs);
   if (mj_makeEmptyFileVFS(&vfs, wrapper_name.c_str(), static_cast<int>(wrapper.size())) != 0)
