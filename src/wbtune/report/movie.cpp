@@ -40,6 +40,9 @@ struct Panel {
   CsvTable table;
   QposColumns columns;
   std::size_t row = 0;  // the row shown last; frames only move forward in time
+  // Once the trial has ended every later frame shows the same picture (last pose, same
+  // caption): it is drawn once. A successful trial often ends long before the other one.
+  std::optional<RgbImage> ended_picture;
 };
 
 std::string list_text(const std::vector<int>& values) {
@@ -107,6 +110,11 @@ RgbImage render_frame(OffscreenRenderer& renderer, const mjModel& model, mjData&
   RgbImage frame(n * renderer.width() + (n - 1) * kGap, renderer.height(), 40);
   for (int k = 0; k < n; ++k) {
     Panel& panel = panels[static_cast<std::size_t>(k)];
+    const int x = k * (renderer.width() + kGap);
+    if (panel.ended_picture) {
+      frame.paste(*panel.ended_picture, x, 0);
+      continue;
+    }
     pose_panel(panel, model, data, t);
     const double shown = panel.table.rows[panel.row][panel.columns.time];
     const bool ended = panel.row + 1 == panel.table.rows.size() && t > shown + 1e-9;
@@ -115,7 +123,9 @@ RgbImage render_frame(OffscreenRenderer& renderer, const mjModel& model, mjData&
       std::snprintf(caption, sizeof caption, "t = %.2f s%s", shown, ended ? " (ended)" : "");
     else
       std::snprintf(caption, sizeof caption, "t = %.2f s%s  x%.3g", shown, ended ? " (ended)" : "", speed);
-    frame.paste(renderer.render(data, camera, panel.label, caption), k * (renderer.width() + kGap), 0);
+    RgbImage picture = renderer.render(data, camera, panel.label, caption);
+    frame.paste(picture, x, 0);
+    if (ended) panel.ended_picture = std::move(picture);
   }
   return frame;
 }
