@@ -148,6 +148,7 @@ TEST_P(BadCommandLine, FailsWithAMessageNamingFlagAndValue) {
   for (const std::string& part : c.expected(places)) EXPECT_THAT(run.err, HasSubstr(part));
   EXPECT_THAT(run.err, ::testing::Not(HasSubstr("terminate called")));
   EXPECT_THAT(run.err, ::testing::Not(HasSubstr("internal error")));
+  EXPECT_THAT(run.err, ::testing::Not(HasSubstr("179769313486")));  // DBL_MAX written out: a bound nobody set
   EXPECT_FALSE(fs::exists(places.dir / "core"));
   // Nothing was started: no trial ran for a command line that is wrong.
   EXPECT_FALSE(fs::exists(places.dir / "out" / "trials.jsonl"));
@@ -292,6 +293,19 @@ INSTANTIATE_TEST_SUITE_P(
                      return Args{"report", dir};
                    },
                    [](const Places&) { return Args{"trials.jsonl", "not a regular file"}; }},
+        // The benchmark's number flags say the range in words, never CLI11's 309-digit bound.
+        BadCommand{"bench_instances_huge",
+                   [](const Places& p) { return Args{"bench", "sample-efficiency", "--out", p.out(), "--instances", "1e400"}; },
+                   [](const Places&) { return Args{"--instances", "'1e400'", "whole number"}; }},
+        BadCommand{"bench_budget_zero",
+                   [](const Places& p) { return Args{"bench", "sample-efficiency", "--out", p.out(), "--budget", "0"}; },
+                   [](const Places&) { return Args{"--budget", "'0'", "in [1, 2147483647]"}; }},
+        BadCommand{"bench_seed_negative",
+                   [](const Places& p) { return Args{"bench", "sample-efficiency", "--out", p.out(), "--seed", "-2"}; },
+                   [](const Places&) { return Args{"--seed", "'-2'", ">= 0"}; }},
+        BadCommand{"bench_failure_cost_nan",
+                   [](const Places& p) { return Args{"bench", "sample-efficiency", "--out", p.out(), "--failure-cost", "nan"}; },
+                   [](const Places&) { return Args{"--failure-cost", "'nan'", "finite number > 0"}; }},
         BadCommand{"report_missing_dir", [](const Places& p) { return Args{"report", (p.dir / "nowhere").string()}; },
                    [](const Places& p) { return Args{(p.dir / "nowhere").string(), "does not exist"}; }}),
     [](const ::testing::TestParamInfo<BadCommand>& info) { return std::string(info.param.name); });

@@ -3,12 +3,14 @@
 // optimiser (evaluation/sample_efficiency.hpp describes the protocol and the files).
 #include "wbtune/cli/bench_output.hpp"
 #include "wbtune/cli/command_registry.hpp"
+#include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/evaluation/benchmark_run.hpp"
 #include "wbtune/evaluation/sample_efficiency.hpp"
 
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace {
@@ -79,10 +81,10 @@ const wbtune::cli::RegisterCommand reg{
            ->capture_default_str();
        app.add_option("--scenario", args.scenario, "Base scenario YAML (default: the family's shipped scenario)");
        app.add_option("--instances", args.instances, "Instances generated (each checked; invalid ones are dropped)")
-           ->check(CLI::PositiveNumber)
+           ->check(wbtune::cli::whole_number(1, std::numeric_limits<int>::max()))
            ->capture_default_str();
        app.add_option("--budget", args.budget, "Optimisation trials per run after the nominal trial")
-           ->check(CLI::PositiveNumber)
+           ->check(wbtune::cli::whole_number(1, std::numeric_limits<int>::max()))
            ->capture_default_str();
        app.add_option("--optimizers", args.optimizers, "Comma-separated, from: " + joined(wbtune::evaluation::benchmark_optimizers()) +
                                                            " (bo = BO with the default preset)")
@@ -90,10 +92,10 @@ const wbtune::cli::RegisterCommand reg{
            ->check(CLI::IsMember(wbtune::evaluation::benchmark_optimizers()))
            ->capture_default_str();
        app.add_option("--jobs", args.jobs, "Worker processes running checks and runs in parallel")
-           ->check(CLI::PositiveNumber)
+           ->check(wbtune::cli::whole_number(1, std::numeric_limits<int>::max()))
            ->capture_default_str();
        app.add_option("--seed", args.seed, "Seed of the instances and of the optimisers")
-           ->check(CLI::NonNegativeNumber)
+           ->check(wbtune::cli::whole_number(0, std::numeric_limits<long long>::max()))
            ->capture_default_str();
        app.add_option("--out", args.out, "Output directory (instances.jsonl, runs.jsonl, summary.json/csv/md, success_rate.png)")
            ->required();
@@ -102,7 +104,7 @@ const wbtune::cli::RegisterCommand reg{
            ->check(CLI::Range(2, 50));
        app.add_option("--failure-cost", args.failure_cost,
                       "Cost given to a fallen or failed trial (default: the scenario's termination.failure_cost)")
-           ->check(CLI::PositiveNumber);
+           ->check(wbtune::cli::positive_number());
        app.add_option("--reuse-checks", args.reuse_checks,
                       "An earlier run's instances.jsonl: instance checks found there (same scenario, parameters and "
                       "levels) are not simulated again");

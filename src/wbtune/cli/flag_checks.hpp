@@ -32,6 +32,20 @@ inline CLI::Validator whole_number(long long minimum, long long maximum) {
       "INT", "whole_number");
 }
 
+// A finite number > 0 (CLI11's PositiveNumber prints its range as a 309-digit number).
+inline CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0.0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        if (text.empty() || error != std::errc() || stop != end || !std::isfinite(value) || !(value > 0.0))
+          return "expected a finite number > 0, got '" + text + "'";
+        return {};
+      },
+      "NUMBER", "positive_number");
+}
+
 // "a,b,c" -> finite numbers; the message names the flag, the whole value and the bad entry.
 inline Eigen::VectorXd parse_number_list(const std::string& flag, const std::string& text) {
   std::vector<double> values;
