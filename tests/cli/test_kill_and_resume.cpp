@@ -117,7 +117,10 @@ TEST(KillAndResume, SigkillInTheMiddleOfATrialTwiceThenResumeGivesTheSameRun) {
   EXPECT_EQ(summary_of(out)["resumed_trials"].get<int>(), 4);
 }
 
-TEST(KillAndResume, SigintFinishesTheTrialUnderWayThenResumeGivesTheSameRun) {
+// Ctrl-C is honoured within one control period: the 10 s trial 1 under way ends where it is and
+// leaves nothing (not logged, its partial CSV logs removed), the summary says how to go on, and
+// --resume runs trial 1 again from the start, ending with the uninterrupted run's trials.
+TEST(KillAndResume, SigintAbandonsTheTrialUnderWayThenResumeGivesTheSameRun) {
   const fs::path full = uninterrupted("sigint_uninterrupted");
   const fs::path dir = fresh_dir("sigint"), out = dir / "out";
   WbtuneProcess run(optimize_args(out), dir);
@@ -126,15 +129,17 @@ TEST(KillAndResume, SigintFinishesTheTrialUnderWayThenResumeGivesTheSameRun) {
   const Finished stopped = run.wait();
   ASSERT_TRUE(stopped.exited) << "signal " << stopped.signal;
   EXPECT_EQ(stopped.exit_code, 130) << stopped.err;  // an interrupted run says so to scripts
-  // Trial 1 was finished and logged, then the run stopped and said how to go on.
-  EXPECT_EQ(complete_lines(out / "trials.jsonl").size(), 2u);
+  EXPECT_EQ(complete_lines(out / "trials.jsonl").size(), 1u);
+  EXPECT_FALSE(fs::exists(out / "trial_0001.csv"));
+  EXPECT_FALSE(fs::exists(out / "trial_0001_qpos.csv"));
   const nlohmann::json summary = summary_of(out);
   EXPECT_TRUE(summary["interrupted"].get<bool>());
+  EXPECT_THAT(summary["stop_reason"].get<std::string>(), ::testing::HasSubstr("during trial 1"));
   EXPECT_THAT(summary["stop_reason"].get<std::string>(), ::testing::HasSubstr("--resume"));
   const Finished resumed = run_wbtune(resume_args(out), dir);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   expect_same_run(out, full);
-  EXPECT_EQ(summary_of(out)["resumed_trials"].get<int>(), 2);
+  EXPECT_EQ(summary_of(out)["resumed_trials"].get<int>(), 1);
 }
 
 }  // namespace

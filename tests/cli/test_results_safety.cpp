@@ -235,11 +235,12 @@ TEST_F(FinishedRun, ResumeRewritesMissingAndShortCsvLogs) {
   EXPECT_EQ(read_file(out / "trial_0002_qpos.csv"), qpos);
 }
 
-// Issue 18 item 14: SIGTERM and SIGHUP stop the run like SIGINT: the trial under way is
-// finished and logged, the summary written, and the exit status is 130.
+// Issue 18 item 14: SIGTERM and SIGHUP stop the run like SIGINT: the trial under way (or the
+// optimiser's step) ends at once and is not logged, the summary is written, and the exit
+// status is 130.
 class StopSignal : public ::testing::TestWithParam<int> {};
 
-TEST_P(StopSignal, FinishesTheTrialWritesTheSummaryAndExits130) {
+TEST_P(StopSignal, StopsAtOnceWritesTheSummaryAndExits130) {
   const int sig = GetParam();
   const fs::path dir = fresh_dir("safety_signal_" + std::to_string(sig)), out = dir / "out";
   WbtuneProcess run({"optimize", kSource + "/scenarios/obstacle_avoidance.yaml", "--out", out.string(), "--no-report"}, dir);

@@ -2,6 +2,7 @@
 
 #include "wbtune/bo/grid_posterior.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/stop_request.hpp"
 
 #include <nlopt.hpp>
 
@@ -34,6 +35,7 @@ AcquisitionMinimum minimize_on_grid(const GaussianProcess& gp, const Acquisition
   AcquisitionMinimum best;
   best.value = std::numeric_limits<double>::infinity();
   for (std::int64_t first = 0; first < grid.size(); first += chunk) {
+    if (stop_requested()) throw Interrupted("interrupted during the optimiser's grid search (continue with --resume)");
     const auto rows = static_cast<Eigen::Index>(std::min<std::int64_t>(chunk, grid.size() - first));
     posterior.predict(first, rows, mean.head(rows), variance.head(rows));
     for (Eigen::Index r = 0; r < rows; ++r) {

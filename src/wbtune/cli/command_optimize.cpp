@@ -28,8 +28,9 @@ struct OptimizeArgs {
   bool overwrite = false;
 };
 
-// The first SIGINT, SIGTERM or SIGHUP: finish the trial under way, write the summary, stop
-// (exit status kExitInterrupted). A second one of any of them kills at once.
+// The first SIGINT, SIGTERM or SIGHUP: the trial under way ends at its next control period and
+// is dropped, the summary is written, the run stops (exit status kExitInterrupted). A second
+// one of any of them kills at once.
 extern "C" void on_interrupt(int) {
   wbtune::optim::request_stop();
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_DFL);

@@ -1,6 +1,7 @@
 // wbtune command line: `wbtune <command> ...`; every command registers itself (command_registry.hpp).
 #include "wbtune/cli/command_registry.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/stop_request.hpp"
 
 #include <CLI/CLI.hpp>
 #include <mujoco/mujoco.h>
@@ -48,6 +49,9 @@ int main(int argc, char** argv) {
       return e.get_exit_code();
     }
     return app.exit(e);
+  } catch (const wbtune::Interrupted& e) {  // stopped before anything finished (e.g. in the nominal trial)
+    std::cerr << "wbtune: " << e.what() << "\n";
+    return kExitInterrupted;
   } catch (const wbtune::Error& e) {
     std::cerr << "wbtune: error: " << e.what() << "\n";
     return 2;

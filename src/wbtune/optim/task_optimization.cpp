@@ -1,6 +1,7 @@
 #include "wbtune/optim/task_optimization.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/stop_request.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/optim/optimizer.hpp"
 #include "wbtune/optim/results_folder.hpp"
@@ -30,7 +31,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::atomic<bool> stop_flag{false};
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -450,6 +450,13 @@ ScoredTrial run_logged(const scenario::TrialRunner& runner, const Eigen::VectorX
   const scenario::FaultInjection fault =
       options && options->inject_fault ? options->inject_fault(index) : scenario::FaultInjection{};
   scenario::TrialOutcome outcome = runner.run(omega, {stem + ".csv", stem + "_qpos.csv"}, fault);
+  if (outcome.interrupted) {  // no result: nothing of it stays in the folder, --resume runs it again
+    std::error_code ignored;
+    fs::remove(stem + ".csv", ignored);
+    fs::remove(stem + "_qpos.csv", ignored);
+    throw Interrupted("interrupted during trial " + std::to_string(index) + " at t = " + std::to_string(outcome.sim_time) +
+                      " s (continue with --resume)");
+  }
   return score(index, std::move(outcome), normaliser, runner.scenario().termination.failure_cost);
 }
 
@@ -588,12 +595,8 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   } else {
     // Lines 6-12: update the optimiser, ask for omega*, execute it, score it.
     optimizer->observe_trial(trials.front().outcome.omega, trials.front().objective, !trials.front().outcome.failure.empty());
-    for (int i = 1; i <= max_trials; ++i) {
-      if (stop_requested()) {
-        interrupted = true;
-        stop_reason = "interrupted after trial " + std::to_string(i - 1) + " (continue with --resume)";
-        break;
-      }
+    for (int i = 1; i <= max_trials; ++i) try {
+      if (stop_requested()) throw Interrupted("interrupted after trial " + std::to_string(i - 1) + " (continue with --resume)");
       const auto update_start = Clock::now();
       const Eigen::VectorXd omega = optimizer->suggest();
       const double update_s = seconds_since(update_start);
@@ -613,13 +616,17 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
       }
       stop_reason = optimizer->stop_reason();
       if (!stop_reason.empty()) break;
+    } catch (const Interrupted& e) {  // in the trial under way or in the optimiser's step
+      interrupted = true;
+      stop_reason = e.what();
+      break;
     }
     if (stop_reason.empty()) stop_reason = "reached the maximum of " + std::to_string(max_trials) + " trials";
   }
 
   // The optimiser's recommendation (Algorithm 1, line 13); replay it unless that exact omega already ran.
   std::optional<std::size_t> recommended;
-  if (!trials.front().outcome.success && !interrupted) {
+  if (!trials.front().outcome.success && !interrupted) try {
     const Eigen::VectorXd best = optimizer->recommendation();
     const auto same = std::find_if(trials.begin(), trials.end(),
                                    [&](const ScoredTrial& t) { return (t.outcome.omega - best).cwiseAbs().maxCoeff() < 1e-12; });
@@ -636,6 +643,9 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
       }
       recommended = trials.size() - 1;
     }
+  } catch (const Interrupted& e) {
+    interrupted = true;
+    stop_reason = std::string(e.what()) + ", while the optimiser's recommendation was being found or replayed";
   }
   log.close();
   // The result is the best trial observed (a success first, then the lowest cost), whatever
@@ -676,9 +686,9 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   return summary;
 }
 
-void request_stop() { stop_flag = true; }
-bool stop_requested() { return stop_flag; }
-void testing_clear_stop() { stop_flag = false; }
+void request_stop() { wbtune::request_stop(); }
+bool stop_requested() { return wbtune::stop_requested(); }
+void testing_clear_stop() { wbtune::clear_stop_request(); }
 
 nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::optional<Eigen::VectorXd>& omega,
                             const std::string& out_dir, std::ostream* progress, bool overwrite) {

@@ -45,8 +45,12 @@ struct TaskOptimizationOptions {
   std::function<void(const nlohmann::json& trial)> on_trial;
 };
 
-// Asks a running optimize_task to stop after the trial under way (e.g. from a SIGINT handler:
-// it only sets an atomic flag). The summary then says the run was interrupted.
+// Asks a running optimize_task to stop (e.g. from a SIGINT handler: it only sets an atomic
+// flag, common/stop_request.hpp). The trial under way ends at its next control period and is
+// not logged (its partial CSVs are removed; --resume runs it again), a BO step's grid search
+// at its next block of points; the summary then says the run was interrupted. When the
+// nominal trial was under way nothing has finished: optimize_task throws wbtune::Interrupted
+// and writes no summary.
 void request_stop();
 bool stop_requested();
 // Clears a stop request; for tests, which run several optimisations in one process.

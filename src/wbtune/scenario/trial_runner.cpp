@@ -1,6 +1,7 @@
 #include "wbtune/scenario/trial_runner.hpp"
 
 #include "wbtune/bo/grid.hpp"
+#include "wbtune/common/stop_request.hpp"
 #include "wbtune/control/com_task.hpp"
 #include "wbtune/control/orientation_task.hpp"
 #include "wbtune/control/position_task.hpp"
@@ -356,6 +357,10 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
   bool reached = false;
   std::string first_degraded;  // when and why the controller first left its full QP
   const auto after_step = [&](const simulation::StepReport& report) {
+    if (stop_requested()) {  // honoured within one control period
+      outcome.interrupted = true;
+      return false;
+    }
     // A step that failed before its physics (non-finite state, controller exception) sent no
     // new command: its `control` is still the previous step's, already scored.
     if (!report.control || (report.status != simulation::StepStatus::Ok && report.physics_steps == 0)) return false;
@@ -402,7 +407,7 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
     outcome.failure = "qp_failure: the controller could not solve its full QP at " + std::to_string(outcome.degraded_steps) +
                       " of " + std::to_string(outcome.sums.steps) + " control steps, " + first_degraded;
   }
-  outcome.success = reached && outcome.failure.empty();
+  outcome.success = reached && outcome.failure.empty() && !outcome.interrupted;
   outcome.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return outcome;
 }

@@ -31,6 +31,9 @@ struct TrialOutcome {
   double sim_time = 0.0;      // s simulated
   double wall_time = 0.0;     // s of wall clock for the rollout
   int degraded_steps = 0;     // control steps that used a controller fallback
+  // A stop was requested (common/stop_request.hpp): the trial ended at the control period
+  // under way and is no result (not scored, not a success, nothing to log).
+  bool interrupted = false;
 };
 
 // Where to stream a trial's time series (empty = not written); see report/ for the columns.
