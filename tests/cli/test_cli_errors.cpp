@@ -7,10 +7,12 @@
 
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <sstream>
 
 namespace wbtune::cli::testing {
@@ -20,6 +22,28 @@ using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 const std::string kObstacle = std::string(WBTUNE_SOURCE_DIR) + "/scenarios/obstacle_avoidance.yaml";
+
+// The run.json that `optimize` writes for the obstacle scenario (with the hashes of its input
+// files, without which --resume refuses a run), made once per test process by a real
+// one-trial run.
+const std::string& obstacle_run_json() {
+  static const std::string text = [] {
+    // One folder per process: ctest runs the cases of this file in parallel processes.
+    const fs::path dir = fresh_dir("errors_obstacle_run_json_" + std::to_string(::getpid()));
+    const Finished run = run_wbtune({"optimize", kObstacle, "--out", (dir / "run").string(), "--max-trials", "1",
+                                     "--no-movie", "--no-report"},
+                                    dir);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    std::string json;
+    {
+      std::ifstream in(dir / "run" / "run.json");
+      json.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    fs::remove_all(dir);
+    return json;
+  }();
+  return text;
+}
 
 // Paths that the cases refer to, made in the case's own directory.
 struct Places {
@@ -34,8 +58,7 @@ struct Places {
   std::string run_without_log() const {
     const fs::path run = dir / "run_without_log";
     fs::create_directories(run);
-    std::ofstream(run / "run.json") << R"({"scenario_file": ")" << fs::canonical(kObstacle).string()
-                                    << R"(", "optimizer": "bo", "preset": "paper", "seed": 1, "omega_names": ["z'", "t'"]})";
+    std::ofstream(run / "run.json") << obstacle_run_json();
     return run.string();
   }
   // A folder that holds another run's files.

@@ -206,6 +206,21 @@ TEST_F(FinishedRun, ResumeRefusesAScenarioEditedSinceTheRunStarted) {
   EXPECT_THAT(again.err, HasSubstr("has changed since the run started"));
 }
 
+// Issue 18 item 9: taking the hashes out of run.json does not switch the check off.
+TEST_F(FinishedRun, ResumeRefusesARunJsonWithoutItsInputHashes) {
+  const fs::path out = dir_ / "no_inputs";
+  copy_run(dir_ / "run", out);
+  fs::remove(out / "summary.json");
+  nlohmann::json started = json_of(out / "run.json");
+  ASSERT_TRUE(started.contains("inputs"));
+  started.erase("inputs");
+  std::ofstream(out / "run.json", std::ios::trunc) << started.dump();
+  const Finished again = resume(out);
+  EXPECT_EQ(again.exit_code, 2) << again.err;
+  EXPECT_THAT(again.err, HasSubstr("no field 'inputs'"));
+  EXPECT_THAT(again.err, HasSubstr("--overwrite"));
+}
+
 // Issue 18 item 8: a link in the folder is not followed; its target is left as it was.
 TEST_F(FinishedRun, ALinkInTheFolderIsNeverFollowed) {
   const fs::path out = dir_ / "with_link";

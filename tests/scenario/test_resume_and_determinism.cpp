@@ -2,12 +2,14 @@
 // trials.jsonl ends with the same trials and result as an uninterrupted one.
 #include "../common/trial_log.hpp"
 #include "scenario_test_support.hpp"
+#include "wbtune/common/stop_request.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 
 #include <gmock/gmock.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 
 namespace wbtune::scenario {
@@ -74,14 +76,18 @@ TEST_F(ResumeTest, KilledRunWithHalfWrittenLineResumesToTheSameResult) {
   EXPECT_EQ(resumed["stop_reason"], uninterrupted["stop_reason"]);
 }
 
-TEST_F(ResumeTest, StopRequestEndsAfterTheTrialUnderWayAndResumes) {
+// A stop requested while the nominal trial runs (here before it starts, as a signal would):
+// the trial ends at its first control period and is dropped, nothing has finished, so the run
+// throws Interrupted and writes no summary; --resume then starts from the nominal trial and
+// ends with the trials of an uninterrupted run.
+TEST_F(ResumeTest, StopRequestDuringTheNominalTrialLeavesNothingAndResumeStartsOver) {
   const std::string full = temp_dir("stop_full"), stopped = temp_dir("stop_stopped");
   optimize(full);
   optim::request_stop();  // as the SIGINT handler does
-  const nlohmann::json first = optimize(stopped);
-  EXPECT_EQ(first["stop_reason"].get<std::string>(), "interrupted after trial 0 (continue with --resume)");
-  EXPECT_TRUE(first["interrupted"].get<bool>());
-  EXPECT_EQ(log_lines(stopped).size(), 1u);  // the nominal trial ran, nothing after it
+  EXPECT_THROW((void)optimize(stopped), Interrupted);
+  EXPECT_EQ(log_lines(stopped).size(), 0u);
+  EXPECT_FALSE(std::filesystem::exists(stopped + "/summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(stopped + "/trial_0000.csv"));
   optim::testing_clear_stop();  // as a new process starts
   const nlohmann::json resumed = optimize(stopped, true);
   EXPECT_FALSE(resumed["interrupted"].get<bool>());

@@ -367,7 +367,12 @@ void check_same_run(const std::string& run_file, const nlohmann::json& started, 
       throw Error(run_file + ": the run was started with " + key + " = " + started.value(key, nlohmann::json()).dump() +
                   ", this command gives " + value.dump());
   }
-  if (!started.contains("inputs")) return;
+  // Without the hashes nothing tells an edited scenario from the one the run was made with
+  // (removing the field must not switch the check off): such a run cannot be continued.
+  if (!started.contains("inputs"))
+    throw Error(run_file + ": no field 'inputs' (the hashes of the scenario, model and scene files the run was started "
+                "with; runs from before they were recorded lack them), so resuming could mix trials of two scenarios: "
+                "start a new run (or --overwrite this one)");
   if (!started.at("inputs").is_object())
     throw Error(run_file + ": field 'inputs' is " + started.at("inputs").dump() + ", expected an object of file hashes");
   for (const auto& [role, now] : identity.at("inputs").items()) {

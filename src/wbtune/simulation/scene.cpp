@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <memory>
 
 namespace wbtune::simulation {
 
@@ -34,14 +35,15 @@ Scene load_scene(const std::string& file) {
   const std::string wrapper_name = "wbtune_simulation_scene.xml";
   const std::string wrapper = "<mujoco><compiler discardvisual=\"true\"/><include file=\"" +
                               markup_escape(path.filename().string()) + "\"/></mujoco>";
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  if (mj_makeEmptyFileVFS(&vfs, wrapper_name.c_str(), static_cast<int>(wrapper.size())) != 0)
+  // mjVFS holds 2000 file names of 1000 bytes: on the heap, not on a worker thread's stack.
+  const auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), wrapper_name.c_str(), static_cast<int>(wrapper.size())) != 0)
     throw Error("scene '" + file + "': MuJoCo's virtual file system refused the loading wrapper");
-  std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, wrapper_name.c_str())], wrapper.data(), wrapper.size());
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), wrapper_name.c_str())], wrapper.data(), wrapper.size());
   char error[1000] = "";
-  mjModel* model = mj_loadXML((path.parent_path() / wrapper_name).string().c_str(), &vfs, error, sizeof(error));
-  mj_deleteVFS(&vfs);
+  mjModel* model = mj_loadXML((path.parent_path() / wrapper_name).string().c_str(), vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
   if (!model) throw Error("scene '" + file + "': MuJoCo could not load it: " + direct_load_error(file));
   return {file, shared(model)};
 }
