@@ -7,6 +7,9 @@
 #include "wbtune/report/json_fields.hpp"
 #include "wbtune/report/results_reader.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -69,6 +72,16 @@ TEST(CsvTable, BadNumberInsideTheFileNamesLineAndColumn) {
               AllOf(HasSubstr(file.string()), HasSubstr("line 3"), HasSubstr("'a'"), HasSubstr("oops")));
   const fs::path extra = write_file("wbtune_report_wide.csv", "t, a\n0, 1, 5\n0.01, 2\n");
   EXPECT_THAT(error_of([&] { read_csv(extra); }), AllOf(HasSubstr("line 2"), HasSubstr("3 fields, expected 2")));
+}
+
+// A named pipe where a trial's CSV log should be (issue 18): refused without opening it, which
+// would block the report for ever.
+TEST(CsvTable, ANamedPipeIsRefusedWithoutBeingOpened) {
+  const fs::path fifo = fs::temp_directory_path() / ("wbtune_report_fifo_" + std::to_string(::getpid()) + ".csv");
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_THAT(error_of([&] { read_csv(fifo); }), AllOf(HasSubstr(fifo.string()), HasSubstr("not a regular file")));
+  fs::remove(fifo);
 }
 
 TEST(ResultsReader, HalfWrittenLastTrialLineIsSkippedWithAWarning) {

@@ -1,10 +1,14 @@
 #include "png_check.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/report/png_image.hpp"
+#include "wbtune/report/text_file.hpp"
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
+#include <string>
 
 namespace wbtune::report {
 namespace {
@@ -62,6 +66,37 @@ TEST(PngImage, WritingIntoAMissingFolderThrowsNamingTheFile) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("x.png"), std::string::npos) << e.what();
   }
+}
+
+// Issue 18 item 8 for the report's own files: a link planted where report.html or a figure
+// goes is refused, its target left as it was; an ordinary file there is replaced.
+TEST(ResultFiles, AreNeverWrittenThroughASymbolicLink) {
+  const fs::path dir = fs::temp_directory_path() / ("wbtune_result_files_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "victim") << "keep me\n";
+  fs::create_symlink(dir / "victim", dir / "report.html");
+  fs::create_symlink(dir / "victim", dir / "cost.png");
+  const auto message_of = [](const auto& write) -> std::string {
+    try {
+      write();
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message_of([&] { write_text_file(dir / "report.html", "<html></html>"); }).find("symbolic link"), std::string::npos);
+  EXPECT_NE(message_of([&] { write_png(dir / "cost.png", RgbImage(4, 4)); }).find("symbolic link"), std::string::npos);
+  std::ifstream victim(dir / "victim");
+  std::string text;
+  std::getline(victim, text);
+  EXPECT_EQ(text, "keep me");
+  std::ofstream(dir / "plain.html") << "old, longer text\n";
+  write_text_file(dir / "plain.html", "new");
+  std::ifstream plain(dir / "plain.html");
+  std::getline(plain, text);
+  EXPECT_EQ(text, "new");
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 namespace wbtune::report {
@@ -54,6 +55,9 @@ std::vector<double> CsvTable::values(std::string_view name) const {
 }
 
 CsvTable read_csv(const std::filesystem::path& file) {
+  std::error_code ec;  // a named pipe or a device in a results folder would block the report: not opened
+  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec))
+    throw Error(file.string() + ": is not a regular file (a named pipe, a device or a folder is not read)");
   std::ifstream in(file);
   if (!in) throw Error("cannot open " + file.string());
   CsvTable table;

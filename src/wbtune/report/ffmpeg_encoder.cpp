@@ -94,6 +94,8 @@ FfmpegEncoder::FfmpegEncoder(const fs::path& file, int width, int height, const 
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw Error(file.string() + ": cannot write the movie: folder " + dir.string() + " does not exist");
   log_ = file.string() + ".ffmpeg-log.txt";
+  // ffmpeg -y would write through a link planted at its output: remove the link (never a target).
+  if (fs::is_symlink(partial_, ec)) fs::remove(partial_, ec);
 
   char size[32], rate[32], crf[16];
   std::snprintf(size, sizeof size, "%dx%d", width, height);
@@ -114,7 +116,7 @@ FfmpegEncoder::FfmpegEncoder(const fs::path& file, int width, int height, const 
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
   pid_t pid = 0;
   const int spawned = posix_spawn(&pid, ffmpeg_.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);

@@ -1,6 +1,7 @@
 #include "wbtune/report/png_image.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/report/text_file.hpp"
 
 #include <png.h>
 
@@ -56,8 +57,7 @@ void write_png(const std::filesystem::path& file, const RgbImage& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.pixels.size() != 3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
     throw Error("cannot write " + file.string() + ": image buffer does not match its size");
-  FilePtr out(std::fopen(file.c_str(), "wb"));
-  if (!out) throw Error("cannot write " + file.string() + ": " + std::strerror(errno));
+  ResultFile out = open_result_file(file);
   PngErrorState state;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error, on_png_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -76,7 +76,7 @@ void write_png(const std::filesystem::path& file, const RgbImage& image) {
   for (int y = 0; y < image.height; ++y) png_write_row(png, image.at(0, y));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fflush(out.get()) != 0) throw Error("cannot write " + file.string() + ": " + std::strerror(errno));
+  close_result_file(std::move(out), file);
 }
 
 RgbImage read_png(const std::filesystem::path& file) {
