@@ -1,6 +1,8 @@
 // Problem families: deterministic for a seed, each parameter within its range, instance k the
 // same whatever the count, and only the family's parameters differ from the base scenario.
 #include "../common/expect_error.hpp"
+#include "wbtune/scenario/disturbances/obstacle.hpp"
+#include "wbtune/scenario/disturbances/payload.hpp"
 #include "wbtune/evaluation/problem_family.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 
@@ -22,7 +24,7 @@ TEST(ProblemFamily, ObstacleInstancesAreDeterministicAndWithinTheRanges) {
   for (std::size_t k = 0; k < a.size(); ++k) {
     EXPECT_EQ(a[k].index, static_cast<int>(k));
     EXPECT_EQ(a[k].parameters, b[k].parameters);
-    const scenario::ObstacleSpec& plate = a[k].scenario.obstacles.at(0);
+    const scenario::ObstacleSpec& plate = *a[k].scenario.disturbances.of_type<scenario::ObstacleSpec>().at(0);
     EXPECT_GE(plate.offset.z(), 0.08);
     EXPECT_LE(plate.offset.z(), 0.16);
     EXPECT_GE(plate.time, 0.8);
@@ -30,8 +32,8 @@ TEST(ProblemFamily, ObstacleInstancesAreDeterministicAndWithinTheRanges) {
     EXPECT_DOUBLE_EQ(a[k].parameters.at("plate_height_m").get<double>(), plate.offset.z());
     EXPECT_DOUBLE_EQ(a[k].parameters.at("plate_time_s").get<double>(), plate.time);
     // Everything else is the base scenario's.
-    EXPECT_EQ(plate.offset.x(), obstacle.obstacles[0].offset.x());
-    EXPECT_EQ(plate.body, obstacle.obstacles[0].body);
+    EXPECT_EQ(plate.offset.x(), obstacle.disturbances.of_type<scenario::ObstacleSpec>()[0]->offset.x());
+    EXPECT_EQ(plate.body, obstacle.disturbances.of_type<scenario::ObstacleSpec>()[0]->body);
     EXPECT_EQ(a[k].scenario.file, obstacle.file);
     EXPECT_EQ(a[k].scenario.name, obstacle.name + "#" + std::to_string(k));
     heights.insert(plate.offset.z());
@@ -57,7 +59,7 @@ TEST(ProblemFamily, WeightInstancesMoveTheTargetAndSetTheMass) {
   const auto& task = [](const scenario::Scenario& s) -> const scenario::TaskSpec& { return s.task(s.optimisation.task); };
   const Eigen::MatrixXd& base_points = task(weight).trajectory->points;
   for (const ProblemInstance& instance : instances) {
-    const double mass = instance.scenario.payloads.at(0).mass;
+    const double mass = instance.scenario.disturbances.of_type<scenario::PayloadSpec>().at(0)->mass;
     EXPECT_GE(mass, 0.8);
     EXPECT_LE(mass, 1.5);
     EXPECT_DOUBLE_EQ(instance.parameters.at("payload_mass_kg").get<double>(), mass);
@@ -75,11 +77,11 @@ TEST(ProblemFamily, WeightInstancesMoveTheTargetAndSetTheMass) {
 
 TEST(ProblemFamily, MissingPiecesAreErrorsNamingTheScenario) {
   scenario::Scenario no_plate = base(Family::obstacle);
-  no_plate.obstacles.clear();
+  no_plate.disturbances.remove_type<scenario::ObstacleSpec>();
   expect_error_mentioning([&] { generate_instances(Family::obstacle, no_plate, 1, 1); },
                           {"obstacle_avoidance.yaml", "exactly one obstacle"});
   scenario::Scenario no_payload = base(Family::weight);
-  no_payload.payloads.clear();
+  no_payload.disturbances.remove_type<scenario::PayloadSpec>();
   expect_error_mentioning([&] { generate_instances(Family::weight, no_payload, 1, 1); }, {"heavy_weight.yaml", "payload"});
   expect_error_mentioning([&] { generate_instances(Family::weight, base(Family::weight), 1, 0); }, {"--instances", "0"});
   expect_error_mentioning([] { family_from_name("stairs"); }, {"--family", "'stairs'", "obstacle or weight"});

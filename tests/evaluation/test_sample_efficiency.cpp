@@ -4,6 +4,7 @@
 // file with the keys the issue names, consistent with each other.
 #include "../common/expect_error.hpp"
 #include "../report/png_check.hpp"
+#include "wbtune/scenario/disturbances/obstacle.hpp"
 #include "wbtune/evaluation/benchmark_run.hpp"
 #include "wbtune/evaluation/instance_check.hpp"
 #include "wbtune/evaluation/sample_efficiency.hpp"
@@ -44,7 +45,7 @@ ProblemInstance obstacle_instance(int index = 0) {
 
 TEST(InstanceCheck, DropsAnInstanceWhoseNominalTrialSucceeds) {
   ProblemInstance instance = obstacle_instance();
-  instance.scenario.obstacles[0].time = 100.0;  // the plate never appears in time
+  instance.scenario.disturbances.of_type<scenario::ObstacleSpec>()[0]->time = 100.0;  // the plate never appears in time
   const InstanceCheck check = check_instance(instance, 2);
   EXPECT_FALSE(check.valid);
   EXPECT_TRUE(check.nominal_success);

@@ -4,16 +4,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "WBTUNE_FUZZ needs clang (libFuzzer); configure with CXX=clang++ (scripts/run-fuzz.sh)")
 endif()
 
-# The loader alone (YAML reading, bo settings, waypoint timing for its limits), not the
-# simulation behind wbtune_scenario.
-add_library(wbtune_fuzz_scenario_loader STATIC
-  ${PROJECT_SOURCE_DIR}/src/wbtune/scenario/yaml_reader.cpp
-  ${PROJECT_SOURCE_DIR}/src/wbtune/scenario/scenario_loader.cpp)
-target_include_directories(wbtune_fuzz_scenario_loader PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(wbtune_fuzz_scenario_loader PUBLIC wbtune_bo wbtune_trajectory yaml-cpp nlohmann_json::nlohmann_json)
-
+# The loader with its task and disturbance types, which build controller tasks and act on the
+# simulation: the whole scenario module is linked (only load_scenario is fuzzed).
 add_executable(fuzz_scenario_loader fuzz_scenario_loader.cpp)
-target_link_libraries(fuzz_scenario_loader PRIVATE wbtune_fuzz_scenario_loader)
+target_link_libraries(fuzz_scenario_loader PRIVATE wbtune_scenario)
 target_compile_definitions(fuzz_scenario_loader PRIVATE WBTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_options(fuzz_scenario_loader PRIVATE -fsanitize=fuzzer)
 

@@ -6,6 +6,7 @@
 // hand beyond what any omega in the bounds makes up for.
 #include "../common/expect_error.hpp"
 #include "scenario_test_support.hpp"
+#include "wbtune/scenario/disturbances/payload.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
@@ -46,10 +47,11 @@ std::string without_payload_model(const std::vector<std::string>& keep = {}) {
 TEST(HeavyWeightScenario, LoadsAsTheFloatingBaseSetUp) {
   const Scenario s = load_scenario(shipped());
   EXPECT_TRUE(s.contacts);
-  ASSERT_EQ(s.payloads.size(), 1u);
-  EXPECT_EQ(s.payloads[0].mass, 1.0);  // the paper's cube
-  EXPECT_TRUE(s.payloads[0].known_to_controller);
-  EXPECT_EQ(s.payloads[0].modelled_mass, 0.5);  // the arm's rated payload
+  const auto payloads = s.disturbances.of_type<scenario::PayloadSpec>();
+  ASSERT_EQ(payloads.size(), 1u);
+  EXPECT_EQ(payloads[0]->mass, 1.0);  // the paper's cube
+  EXPECT_TRUE(payloads[0]->known_to_controller);
+  EXPECT_EQ(payloads[0]->modelled_mass, 0.5);  // the arm's rated payload
   const TrialRunner runner(s);
   // omega = [x, y, z, t] of the middle waypoint: the paper's (0.10, 0.10, 0.05) m at 3.0 s,
   // the time following from the 0.05 m/s maximum velocity (0.15 m / 0.05 m/s).
@@ -170,8 +172,9 @@ TEST(HeavyWeightScenario, ModelKeysNeedKnownToController) {
 
 TEST(HeavyWeightScenario, KnownPayloadOnAnUnknownFrameNamesIt) {
   const std::string yaml = edited(heavy_weight_yaml(), "    frame: r_hand ", "    frame: r_palm_typo ");
-  const TrialRunner runner(load_scenario(write_temp("heavy_weight_bad_frame.yaml", yaml)));
-  expect_error_mentioning([&] { runner.run(runner.default_omega()); }, {"r_palm_typo", "disturbances"});
+  // Found when the runner prepares its first trial, before any is run, with the entry's line.
+  const Scenario s = load_scenario(write_temp("heavy_weight_bad_frame.yaml", yaml));
+  expect_error_mentioning([&] { TrialRunner runner(s); }, {"heavy_weight_bad_frame.yaml:", "disturbances[0]", "r_palm_typo", "nearest"});
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/scenario/disturbances/obstacle.hpp"
+#include "wbtune/scenario/disturbances/payload.hpp"
 
 #include <algorithm>
 
@@ -20,14 +22,15 @@ std::uint64_t mix(std::uint64_t x) {
 std::uint64_t instance_seed(std::uint64_t seed, int index) { return mix(mix(seed) ^ static_cast<std::uint64_t>(index)); }
 
 ProblemInstance obstacle_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
-  if (base.obstacles.size() != 1)
+  const std::size_t obstacles = base.disturbances.of_type<scenario::ObstacleSpec>().size();
+  if (obstacles != 1)
     throw Error(base.file + ": the obstacle family needs exactly one obstacle disturbance, the scenario has " +
-                std::to_string(base.obstacles.size()));
+                std::to_string(obstacles));
   ProblemInstance instance;
   instance.index = index;
   instance.family = Family::obstacle;
   instance.scenario = base;
-  scenario::ObstacleSpec& plate = instance.scenario.obstacles.front();
+  scenario::ObstacleSpec& plate = *instance.scenario.disturbances.of_type<scenario::ObstacleSpec>().front();
   plate.offset.z() = random.uniform(r.plate_height_min, r.plate_height_max);
   plate.time = random.uniform(r.plate_time_min, r.plate_time_max);
   instance.parameters = {{"plate_height_m", plate.offset.z()}, {"plate_time_s", plate.time}};
@@ -35,7 +38,7 @@ ProblemInstance obstacle_instance(const scenario::Scenario& base, int index, bo:
 }
 
 ProblemInstance weight_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
-  if (base.payloads.empty()) throw Error(base.file + ": the weight family needs a payload disturbance, the scenario has none");
+  if (base.disturbances.of_type<scenario::PayloadSpec>().empty()) throw Error(base.file + ": the weight family needs a payload disturbance, the scenario has none");
   const auto task = std::find_if(base.tasks.begin(), base.tasks.end(),
                                  [&](const scenario::TaskSpec& t) { return t.name == base.optimisation.task; });
   if (task == base.tasks.end() || !task->trajectory || task->trajectory->points.rows() < 2)
@@ -45,7 +48,7 @@ ProblemInstance weight_instance(const scenario::Scenario& base, int index, bo::R
   instance.index = index;
   instance.family = Family::weight;
   instance.scenario = base;
-  scenario::PayloadSpec& payload = instance.scenario.payloads.front();
+  scenario::PayloadSpec& payload = *instance.scenario.disturbances.of_type<scenario::PayloadSpec>().front();
   payload.mass = random.uniform(r.mass_min, r.mass_max);
   Eigen::Vector3d offset;
   for (int axis = 0; axis < 3; ++axis) offset(axis) = random.uniform(-r.target_offset, r.target_offset);

@@ -3,7 +3,10 @@
 #include "wbtune/bo/settings.hpp"
 #include "wbtune/common/optimizer_kinds.hpp"
 #include "wbtune/cost/number_text.hpp"
+#include "wbtune/scenario/disturbance_registry.hpp"
 #include "wbtune/scenario/scenario_limits.hpp"
+#include "wbtune/scenario/scenario_reading.hpp"
+#include "wbtune/scenario/task_registry.hpp"
 #include "wbtune/scenario/yaml_reader.hpp"
 #include "wbtune/trajectory/waypoint_timing.hpp"
 
@@ -18,14 +21,6 @@ namespace fs = std::filesystem;
 using cost::number_text;
 
 namespace {
-
-// Every entry of `v` within [-kMaxLength, kMaxLength] metres.
-void check_lengths(const YamlMap& map, const std::string& key, const Eigen::MatrixXd& v) {
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    if (!(std::abs(v.data()[i]) <= limits::kMaxLength))
-      map.fail(key, "value " + number_text(v.data()[i]) + " is beyond the limit of +-" + number_text(limits::kMaxLength) +
-                        " m (far beyond any robot's reach)");
-}
 
 std::string resolve_file(const YamlMap& map, const std::string& key, const fs::path& base) {
   const std::string value = map.text(key);
@@ -77,91 +72,6 @@ nlohmann::json to_json(const YamlMap& map, const YAML::Node& node, int& budget, 
   if (text == "true") return true;
   if (text == "false") return false;
   return text;
-}
-
-TrajectorySpec read_trajectory(const YamlMap& map) {
-  TrajectorySpec spec;
-  map.limit_entries("waypoints", limits::kMaxWaypoints, "each waypoint is a segment of the reference");
-  spec.points = map.matrix("waypoints", 3);
-  if (spec.points.rows() < 2) map.fail("waypoints", "needs at least 2 waypoints");
-  check_lengths(map, "waypoints", spec.points);
-  const std::string time_limit_why = "a trial simulates at most " + number_text(limits::kMaxSimulatedSeconds) + " s";
-  if (map.has("times")) {
-    if (map.has("max_velocity"))
-      map.fail("max_velocity", "contradicts 'times': give the waypoint times or a maximum velocity to derive them from, not both");
-    spec.times = map.vector("times", static_cast<int>(spec.points.rows()));
-    for (Eigen::Index i = 0; i < spec.times.size(); ++i)
-      if (!(spec.times(i) >= 0.0 && spec.times(i) <= limits::kMaxSimulatedSeconds))
-        map.fail("times", "time " + std::to_string(i) + " (" + number_text(spec.times(i)) + " s) is outside [0, " +
-                              number_text(limits::kMaxSimulatedSeconds) + "] s (" + time_limit_why + ")");
-    for (Eigen::Index i = 1; i < spec.times.size(); ++i)
-      if (!(spec.times(i) > spec.times(i - 1)))
-        map.fail("times", "must increase strictly, but time " + std::to_string(i) + " (" + number_text(spec.times(i)) +
-                              ") is not after time " + std::to_string(i - 1) + " (" + number_text(spec.times(i - 1)) + ")");
-  }
-  spec.max_velocity = map.positive_or("max_velocity", spec.max_velocity);
-  if (!map.has("times")) {
-    const Eigen::VectorXd times = trajectory::times_from_max_speed(spec.points, spec.max_velocity);
-    if (!(times(times.size() - 1) <= limits::kMaxSimulatedSeconds))
-      map.fail(map.has("max_velocity") ? "max_velocity" : "waypoints",
-               "the waypoints take " + number_text(times(times.size() - 1)) + " s at " + number_text(spec.max_velocity) +
-                   " m/s, more than " + number_text(limits::kMaxSimulatedSeconds) + " s (" + time_limit_why + ")");
-  }
-  spec.absolute = map.choice_or("frame", {"start", "world"}, "start") == "world";
-  map.reject_unknown_keys();
-  return spec;
-}
-
-int axis_index(const YamlMap& map, const std::string& key) {
-  const std::string axis = map.choice(key, {"x", "y", "z"});
-  return axis[0] - 'x';
-}
-
-TaskSpec read_task(const YamlMap& map) {
-  TaskSpec task;
-  task.name = map.text("name");
-  const std::string type = map.choice("type", {"position", "orientation", "com", "posture", "joint_posture"});
-  task.kp = map.positive("kp");
-  task.kd = map.has("kd") ? map.number("kd") : -1.0;
-  if (map.has("kd") && task.kd < 0) map.fail("kd", "must be >= 0");
-  task.weights = map.has("weight") ? map.vector("weight") : Eigen::VectorXd::Ones(1);
-  for (Eigen::Index i = 0; i < task.weights.size(); ++i)
-    if (task.weights(i) < 0) map.fail("weight", "weights must be >= 0, got " + number_text(task.weights(i)));
-  if (type == "position" || type == "orientation") {
-    task.type = type == "position" ? TaskType::Position : TaskType::Orientation;
-    task.frame = map.text("frame");
-    task.axes = map.text_or("axes", "xyz");
-    if (type == "position") {
-      if (map.has("offset")) {
-        task.offset = map.vector("offset", 3);
-        check_lengths(map, "offset", task.offset);
-      }
-      if (auto trajectory = map.map_if("trajectory")) task.trajectory = read_trajectory(*trajectory);
-      if (auto modulation = map.map_if("weight_modulation")) {
-        WeightModulation m;
-        m.axis = axis_index(*modulation, "axis");
-        m.min = modulation->number("min");
-        if (m.min < 0 || m.min > 1) modulation->fail("min", "must lie in [0, 1], got " + number_text(m.min));
-        if (task.axes.find(static_cast<char>('x' + m.axis)) == std::string::npos)
-          modulation->fail("axis", "contradicts the task's axes '" + task.axes + "': the modulated axis is not controlled");
-        modulation->reject_unknown_keys();
-        task.weight_modulation = m;
-      }
-    }
-  } else if (type == "com") {
-    task.type = TaskType::Com;
-    task.axes = map.text_or("axes", "xy");
-  } else if (type == "posture") {
-    task.type = TaskType::Posture;
-    if (map.has("joint_weights")) task.joint_weights = map.named_numbers("joint_weights");
-  } else {
-    task.type = TaskType::JointPosture;
-    map.limit_entries("joints", limits::kMaxNamedJoints, "a task names each joint once");
-    task.joints = map.texts("joints");
-    if (map.has("reference")) task.joint_reference = map.vector("reference", static_cast<int>(task.joints.size()));
-  }
-  map.reject_unknown_keys();
-  return task;
 }
 
 OptimisationSpec read_optimisation(const YamlMap& map) {
@@ -255,11 +165,11 @@ std::vector<TaskSpec> read_tasks(const YamlMap& root) {
   for (const YamlMap& task : root.maps("tasks")) {
     TaskSpec spec = read_task(task);
     if (!names.insert(spec.name).second) task.fail("name", "task name '" + spec.name + "' is used twice");
-    const char* fixed = spec.type == TaskType::Com ? "com" : spec.type == TaskType::Posture ? "posture" : nullptr;
-    if (fixed && internal.count(fixed))
-      task.fail("type", "a second " + std::string(fixed) + " task ('" + spec.name + "'); task '" + internal[fixed] +
+    const std::string fixed = spec.definition->controller_name();
+    if (!fixed.empty() && internal.count(fixed))
+      task.fail("type", "a second " + fixed + " task ('" + spec.name + "'); task '" + internal[fixed] +
                             "' is one already and the controller has only one");
-    if (fixed) internal[fixed] = spec.name;
+    if (!fixed.empty()) internal[fixed] = spec.name;
     tasks.push_back(std::move(spec));
   }
   for (const TaskSpec& t : tasks)
@@ -318,55 +228,17 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
 
   const YamlMap optimisation = root.map("optimisation");
   s.optimisation = read_optimisation(optimisation);
-  const auto require_trajectory_task = [&](const YamlMap& where, const std::string& key, const std::string& name) {
-    for (const TaskSpec& t : s.tasks)
-      if (t.name == name) {
-        if (t.type != TaskType::Position || !t.trajectory)
-          where.fail(key, "task '" + name + "' must be a position task with a trajectory");
-        return;
-      }
-    where.fail(key, "no task named '" + name + "'");
-  };
-  require_trajectory_task(optimisation, "task", s.optimisation.task);
-
-  root.limit_entries("disturbances", limits::kMaxDisturbances, "each is applied at every control step");
-  if (root.has("disturbances")) {
-    for (const YamlMap& d : root.maps("disturbances")) {
-      const std::string type = d.choice("type", {"obstacle", "payload"});
-      if (type == "obstacle") {
-        ObstacleSpec o;
-        o.body = d.text("body");
-        o.time = d.number("time");
-        if (o.time < 0) d.fail("time", "must be >= 0");
-        o.task = d.text("relative_to_task");
-        require_trajectory_task(d, "relative_to_task", o.task);
-        o.offset = d.vector("offset", 3);
-        check_lengths(d, "offset", o.offset);
-        s.obstacles.push_back(o);
-      } else {
-        PayloadSpec p;
-        p.body = d.text("body");
-        p.mass = d.positive("mass");
-        p.known_to_controller = d.boolean_or("known_to_controller", false);
-        if (p.known_to_controller) {
-          p.frame = d.text("frame");
-          p.offset = d.vector("offset", 3);
-          check_lengths(d, "offset", p.offset);
-          p.modelled_mass = d.has("modelled_mass") ? d.positive("modelled_mass") : p.mass;
-        } else {
-          for (const char* key : {"frame", "offset", "modelled_mass"})
-            if (d.has(key)) d.fail(key, "only applies with known_to_controller: true");
-        }
-        s.payloads.push_back(p);
-      }
-      d.reject_unknown_keys();
-    }
-  }
+  require_trajectory_task(optimisation, "task", s.optimisation.task, s);
 
   const YamlMap termination = root.map("termination");
   s.termination.task = termination.text_or("task", s.optimisation.task);
-  require_trajectory_task(termination, "task", s.termination.task);
+  require_trajectory_task(termination, "task", s.termination.task, s);
   read_termination(termination, s);
+
+  // After the tasks and the termination, which disturbances refer to.
+  root.limit_entries("disturbances", limits::kMaxDisturbances, "each is applied at every control step");
+  if (root.has("disturbances"))
+    for (const YamlMap& d : root.maps("disturbances")) s.disturbances.add(read_disturbance(d, s));
 
   if (auto cost = root.map_if("cost")) {
     if (auto weights = cost->map_if("weights")) {

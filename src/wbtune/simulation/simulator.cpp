@@ -2,6 +2,7 @@
 
 #include "wbtune/common/error.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -103,6 +104,7 @@ void Simulator::reset(const std::string& scene_keyframe) {
   mj_forward(model_.get(), data_.get());
   for (int i = 0; i < mjNWARNING; ++i) warning_counts_[i] = data_->warning[i].number;
   finished_ = false;
+  command_history_.assign(actuator_map_.size(), {});
   report_ = StepReport{};
   report_.time = data_->time;
 }
@@ -144,12 +146,45 @@ void Simulator::apply_pushes(double t) {
   for (std::size_t i = 0; i < pushes_.size(); ++i) {
     const Push& p = pushes_[i];
     if (t < p.start || t >= p.start + p.duration) continue;
-    mjtNum* wrench = data_->xfrc_applied + 6 * push_bodies_[i];
+    const int body = push_bodies_[i];
+    mjtNum* wrench = data_->xfrc_applied + 6 * body;
+    Eigen::Vector3d force = p.force, torque = p.torque;
+    if (p.body_axes) {  // xmat is the body's rotation, row-major: world = R * body
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rotation(data_->xmat + 9 * body);
+      force = rotation * force;
+      torque = rotation * torque;
+    }
     for (int k = 0; k < 3; ++k) {
-      wrench[k] += p.force[k];
-      wrench[3 + k] += p.torque[k];
+      wrench[k] += force[k];
+      wrench[3 + k] += torque[k];
     }
   }
+}
+
+void Simulator::add_actuator_fault(const ActuatorFault& fault) {
+  const std::vector<std::string>& joints = controller_.model().actuated_joint_names();
+  const auto found = std::find(joints.begin(), joints.end(), fault.joint);
+  if (found == joints.end()) throw Error("simulator: actuator fault on '" + fault.joint + "', which is not an actuated joint");
+  if (!(fault.torque_scale > 0.0 && fault.torque_scale <= 1.0))
+    throw Error("simulator: actuator fault on '" + fault.joint + "': torque_scale must lie in (0, 1]");
+  if (!(fault.torque_limit > 0.0)) throw Error("simulator: actuator fault on '" + fault.joint + "': torque_limit must be > 0");
+  if (fault.delay_periods < 0) throw Error("simulator: actuator fault on '" + fault.joint + "': delay must be >= 0");
+  ActuatorMap& a = actuator_map_[static_cast<std::size_t>(found - joints.begin())];
+  a.torque_scale *= fault.torque_scale;
+  a.torque_limit = std::min(a.torque_limit, fault.torque_limit);
+  a.delay_periods += fault.delay_periods;
+}
+
+double Simulator::delivered_torque(std::size_t j, double tau) {
+  const ActuatorMap& a = actuator_map_[j];
+  if (a.delay_periods > 0) {
+    std::deque<double>& history = command_history_[j];
+    history.push_back(tau);
+    // Until `delay` commands have gone by, the motor still holds the torque of the reset: none.
+    tau = history.size() > static_cast<std::size_t>(a.delay_periods) ? history.front() : 0.0;
+    if (history.size() > static_cast<std::size_t>(a.delay_periods)) history.pop_front();
+  }
+  return std::clamp(a.torque_scale * tau, -a.torque_limit, a.torque_limit);
 }
 
 void Simulator::fail(StepStatus status, std::string message) {
@@ -185,7 +220,8 @@ const StepReport& Simulator::step() {
     const control::ControlOutput& out = controller_.compute(state, data_->time);
     report_.control = &out;
     for (std::size_t j = 0; j < actuator_map_.size(); ++j)
-      data_->ctrl[actuator_map_[j].scene_actuator] = out.tau[static_cast<Eigen::Index>(j)] * actuator_map_[j].ctrl_per_torque;
+      data_->ctrl[actuator_map_[j].scene_actuator] =
+          delivered_torque(j, out.tau[static_cast<Eigen::Index>(j)]) * actuator_map_[j].ctrl_per_torque;
   } catch (const std::exception& e) {
     fail(StepStatus::ControllerFailure, std::string("controller: ") + e.what());
     return report_;

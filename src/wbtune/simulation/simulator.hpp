@@ -16,7 +16,9 @@
 
 #include <Eigen/Core>
 
+#include <deque>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,14 +39,25 @@ struct SimulatorSettings {
   double fall_tilt = 0.7;
 };
 
-// A force/torque applied at a body's centre of mass (MuJoCo xfrc_applied, world axes) during
-// [start, start + duration).
+// A force/torque applied at a body's centre of mass (MuJoCo xfrc_applied) during
+// [start, start + duration), in world axes or in the body's own axes (turning with it).
 struct Push {
   std::string body;
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
   double start = 0.0;
   double duration = 0.0;
+  bool body_axes = false;
+};
+
+// An actuator that is weaker or slower than the controller assumes: the torque reaching the
+// joint is clamp(scale * tau(t - delay periods), -limit, limit), tau being the controller's
+// command. The controller is not told (it keeps its own limits and its own model).
+struct ActuatorFault {
+  std::string joint;         // actuated joint of the robot model
+  double torque_scale = 1.0; // in (0, 1]: fraction of the command delivered
+  double torque_limit = std::numeric_limits<double>::infinity();  // N m, > 0
+  int delay_periods = 0;     // control periods between a command and its effect, >= 0
 };
 
 enum class StepStatus { Ok, MujocoWarning, NonFiniteState, Fallen, ControllerFailure };
@@ -76,6 +89,9 @@ class Simulator {
 
   void add_push(Push push);
   void clear_pushes() { pushes_.clear(); }
+  // Throws Error for a joint without an actuator or values outside the ranges above. Several
+  // faults on one joint compose (scales multiply, the lowest limit holds, delays add).
+  void add_actuator_fault(const ActuatorFault& fault);
 
   // One control period: controller at the current state, then the physics steps with the
   // torques held. Once a step reports a non-Ok status the trial is over (further calls throw).
@@ -103,8 +119,14 @@ class Simulator {
   struct ActuatorMap {
     int scene_actuator;
     double ctrl_per_torque;  // ctrl = tau * this
+    // Weakness and delay (ActuatorFault): identity unless a fault was added.
+    double torque_scale = 1.0;
+    double torque_limit = std::numeric_limits<double>::infinity();
+    int delay_periods = 0;
   };
   void apply_pushes(double t);
+  // The torque of robot actuator j that reaches the joint for the command `tau` of this period.
+  double delivered_torque(std::size_t j, double tau);
   void fail(StepStatus status, std::string message);
   void check_fall();
 
@@ -125,6 +147,8 @@ class Simulator {
   int root_body_ = -1;  // scene body of the floating base, -1 for a fixed robot
   std::vector<Push> pushes_;
   std::vector<int> push_bodies_;
+  // Past commands of delayed actuators, newest last (one entry per control period).
+  std::vector<std::deque<double>> command_history_;
   control::RobotState state_;
   StepReport report_;
   int warning_counts_[mjNWARNING] = {};

@@ -1,0 +1,103 @@
+# A reach whose controller model is wrong (issue 14). The simulated right forearm, wrist and hand
+# are 50 % heavier than in the controller's model (masses and inertias x 1.5), and the
+# controller does not know: its gravity compensation is short, the hand sags and the nominal
+# trial ends 4.8 cm from the goal at 15 s, standing. With the masses doubled the robot leans
+# past the fall threshold. Measured: paper preset, first success at trial 2 (confidence stop
+# after 9 trials); default preset, first success at trial 7 (stop after 15).
+# Shared with heavy_weight.yaml: the floating-base robot stands on its own feet and reaches with
+# its right hand to a target above the table (+0.15 m forward, +0.25 m left, 6.3 s), balancing
+# with a CoM task; omega = [x, y, z, t] of the middle waypoint within +-[0.05, 0.05, 0.02, 1.0].
+# Without the disturbance the nominal trial reaches the goal (models/scene_reach.xml: the table,
+# nothing in the hand). Measured with build/wbtune optimize FILE --preset P --max-trials 15
+# (wbtune 2026-12-18, this 2-core machine).
+name: model_error_reach
+description: Floating-base iCub reaching above the table; its right forearm and hand are 50 % heavier than its controller thinks.
+
+robot:
+  model: ../models/icub_floating.xml
+  scene: ../models/scene_reach.xml
+  keyframe: stand
+  contacts: soles
+  friction: 1.0
+
+control:
+  period: 0.01
+
+tasks:
+  - name: right_hand
+    type: position
+    frame: r_hand
+    axes: xyz
+    kp: 70
+    weight: 0.05
+    trajectory:                          # relative to the hand at t = 0 (x forward, y left, z up)
+      frame: start
+      waypoints: [[0, 0, 0], [0.10, 0.10, 0.05], [0.15, 0.25, 0.0]]
+      max_velocity: 0.05                 # the authors' value: gives t = 0, 3.0, 6.3 s
+  - name: hand_orientation
+    type: orientation
+    frame: r_hand
+    axes: xyz
+    kp: 80
+    weight: 0.05
+  - name: com
+    type: com
+    axes: xy
+    kp: 50
+    weight: 1.0
+  - name: torso
+    type: position
+    frame: torso
+    axes: xy
+    kp: 1
+    kd: 2
+    weight: 0.001
+  - name: posture
+    type: posture
+    kp: 5
+    weight: 1.0e-4
+    joint_weights:
+      r_ankle_pitch: 1.0
+      l_ankle_pitch: 1.0
+      r_hip_roll: 0.1
+      l_hip_roll: 0.1
+      r_hip_yaw: 0.1
+      l_hip_yaw: 0.1
+      torso_pitch: 0.1
+
+optimisation:
+  task: right_hand
+  variables:
+    - {waypoint: 1, coordinates: [x, y, z], time: true}
+  bounds:
+    rule: box
+    half_widths: [0.05, 0.05, 0.02, 1.0]
+  grid: {position: 0.03, time_steps: 20}
+  optimizer: bo
+  preset: paper
+  max_trials: 30
+  seed: 1
+  # The paper preset's length-scale factor, the heavy weight's (the same arm movement, see
+  # heavy_weight.yaml for how it was measured); the default preset does not read it.
+  bo:
+    data_driven: {factor: 8}
+
+disturbances:
+  - type: model_error
+    bodies: [r_forearm, r_wrist_1, r_hand]
+    mass_scale: 1.5                     # inertia scaled with it (same shape, denser)
+
+# Closest approach so far, as in heavy_weight.yaml (a failed trial runs on far past the last waypoint).
+cost:
+  goal_error: closest_so_far
+
+termination:
+  goal_tolerance: 0.03
+  time_limit: 15.0
+  fall_height: 0.45
+  fall_tilt: 0.5
+
+report:
+  snapshot_times: [0.0, 1.5, 3.0, 6.3]
+  camera: {lookat: [0.2, 0.0, 0.55], distance: 1.8, azimuth: 210, elevation: -15}
+  surrogate_dims: [3, 0]

@@ -1,0 +1,51 @@
+#pragma once
+// The two CSV time series of a trial, streamed as it runs (column names in
+// common/trial_log_columns.hpp): per control step the scored task's reference and actual point,
+// the goal error, every torque and every task's error norm; per control step the scene's qpos
+// with the active disturbances' own columns (obstacle positions) for replay and rendering.
+// Each file is checked as it is written (CheckedFile): a failed write ends the trial, and
+// close() throws an Error naming the file and the reason.
+#include "wbtune/control/whole_body_controller.hpp"
+#include "wbtune/scenario/checked_file.hpp"
+#include "wbtune/scenario/disturbance.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wbtune::scenario {
+
+// Where to stream a trial's time series (empty = not written).
+struct TrialLogFiles {
+  std::string series_csv;
+  std::string qpos_csv;
+};
+
+class TrialLog {
+ public:
+  // Opens the files named in `files` and writes their headers.
+  TrialLog(const TrialLogFiles& files, const model::RobotModel& robot, const control::WholeBodyController& controller,
+           const mjModel& scene, const std::vector<std::unique_ptr<ActiveDisturbance>>& disturbances);
+
+  void write_qpos(double t, const mjData& scene_data);
+  void write_step(double t, const Eigen::Vector3d& reference, const Eigen::Vector3d& actual, double goal_error,
+                  const control::ControlOutput& control);
+  bool failed() const;  // a write went wrong: end the trial
+  void close();         // throws Error naming the file and the reason
+
+ private:
+  std::optional<CheckedFile> series_, qpos_;
+  const mjModel& scene_;
+  const std::vector<std::unique_ptr<ActiveDisturbance>>& disturbances_;
+  std::vector<double> extra_;  // scratch for the disturbances' qpos columns
+};
+
+// Column names of a scene's qpos (hinge/slide: joint name; free: name_x..name_qz; ball: name_qw..).
+std::vector<std::string> qpos_names(const mjModel* m);
+
+}  // namespace wbtune::scenario
