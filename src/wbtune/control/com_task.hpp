@@ -1,25 +1,22 @@
 #pragma once
-// Whole-body centre of mass, on a subset of the world axes (x-y keeps a standing robot's
-// CoM over its support polygon).
-#include "wbtune/control/task.hpp"
+// Whole-body centre of mass (m, world coordinates), on a subset of the world axes (x-y keeps
+// a standing robot's CoM over its support polygon); rows and weights per axis as in
+// AxisSubsetTask. The task is always named "com".
+#include "wbtune/control/axis_subset_task.hpp"
 
 namespace wbtune::control {
 
-class ComTask : public Task {
+class ComTask : public AxisSubsetTask {
  public:
   ComTask(const model::RobotModel& model, const std::string& axes, double kp, double kd = -1.0);
 
   void update(const model::RobotModel& model, const model::RobotData& data) override;
   void set_reference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero(),
                      const Eigen::Vector3d& acceleration = Eigen::Vector3d::Zero());
-  const Eigen::Vector3d& position() const { return position_; }
-  const std::vector<int>& axes() const { return axes_; }
+  const Eigen::Vector3d& position() const { return position_; }  // current CoM, world
 
  private:
-  std::vector<int> axes_;
   Eigen::Vector3d reference_position_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d reference_velocity_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d reference_acceleration_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
   model::Matrix3X jacobian_;
 };

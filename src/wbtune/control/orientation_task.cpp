@@ -4,8 +4,6 @@
 
 #include <Eigen/Geometry>
 
-#include <cmath>
-
 namespace wbtune::control {
 
 Eigen::Vector3d rotation_log(const Eigen::Matrix3d& rotation) {
@@ -15,18 +13,15 @@ Eigen::Vector3d rotation_log(const Eigen::Matrix3d& rotation) {
 
 OrientationTask::OrientationTask(const model::RobotModel& model, std::string name, const std::string& frame,
                                  const std::string& axes, double kp, double kd)
-    : Task(name, static_cast<int>(parse_axes(axes, "orientation task '" + name + "'").size()), model.nv(), kp, kd),
-      frame_(model.frame(frame)),
-      axes_(parse_axes(axes, "orientation task '" + name + "'")) {
+    : AxisSubsetTask(name, "orientation task '" + name + "'", axes, model.nv(), kp, kd), frame_(model.frame(frame)) {
   jacobian_.resize(6, model.nv());
 }
 
 void OrientationTask::set_reference(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& angular_velocity,
                                     const Eigen::Vector3d& angular_acceleration) {
-  if (!rotation.allFinite() || !angular_velocity.allFinite() || !angular_acceleration.allFinite())
-    throw Error("orientation task '" + name() + "': reference must be finite");
+  require_finite_reference(rotation, angular_velocity, angular_acceleration);
   if (!(rotation.transpose() * rotation).isApprox(Eigen::Matrix3d::Identity(), 1e-6) || rotation.determinant() < 0.0)
-    throw Error("orientation task '" + name() + "': reference is not a rotation matrix");
+    throw Error(label() + ": reference is not a rotation matrix");
   reference_rotation_ = rotation;
   reference_velocity_ = angular_velocity;
   reference_acceleration_ = angular_acceleration;
@@ -38,8 +33,7 @@ void OrientationTask::update(const model::RobotModel& model, const model::RobotD
   const model::Vector6 velocity = model::frame_velocity(model, data, frame_);
   const model::Vector6 drift = model::frame_drift(model, data, frame_);
   model::frame_jacobian(model, data, frame_, Eigen::Vector3d::Zero(), jacobian_);
-  apply_law_on_axes(axes_, jacobian_.bottomRows<3>(), error, reference_velocity_ - velocity.tail<3>(),
-                    reference_acceleration_, drift.tail<3>());
+  apply_law_on_axes(jacobian_.bottomRows<3>(), error, reference_velocity_ - velocity.tail<3>(), drift.tail<3>());
 }
 
 }  // namespace wbtune::control

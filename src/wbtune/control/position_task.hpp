@@ -1,11 +1,14 @@
 #pragma once
-// Cartesian position of a point fixed on a frame (e.g. 5 cm ahead of the hand), on any
-// subset of the world axes; each selected axis is one row with its own weight.
-#include "wbtune/control/task.hpp"
+// Cartesian position (m) of a point fixed on a frame (e.g. 5 cm ahead of the hand), on any
+// subset of the world axes; each selected axis is one row with its own weight
+// (AxisSubsetTask). References are in world coordinates.
+#include "wbtune/control/axis_subset_task.hpp"
+
+#include <memory>
 
 namespace wbtune::control {
 
-class PositionTask : public Task {
+class PositionTask : public AxisSubsetTask {
  public:
   // `offset` is the point in frame coordinates; `axes` a subset of "xyz" (world axes).
   PositionTask(const model::RobotModel& model, std::string name, const std::string& frame,
@@ -16,22 +19,16 @@ class PositionTask : public Task {
   // Reference in world coordinates (all three axes; unselected ones are ignored).
   void set_reference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero(),
                      const Eigen::Vector3d& acceleration = Eigen::Vector3d::Zero());
-  // Weight of world axis 0/1/2; throws Error when that axis is not part of the task.
-  void set_axis_weight(int axis, double weight);
 
   const Eigen::Vector3d& position() const { return position_; }  // current point, world
   const Eigen::Vector3d& reference_position() const { return reference_position_; }
-  const std::vector<int>& axes() const { return axes_; }
   const model::Frame& frame() const { return frame_; }
   const Eigen::Vector3d& offset() const { return offset_; }
 
  private:
   model::Frame frame_;
   Eigen::Vector3d offset_;
-  std::vector<int> axes_;
   Eigen::Vector3d reference_position_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d reference_velocity_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d reference_acceleration_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
   model::Matrix6X jacobian_;
 };

@@ -25,7 +25,6 @@ class PostureTask : public Task {
 
   const std::vector<std::string>& joint_names() const { return joint_names_; }
   const std::vector<int>& dofs() const { return dofs_; }
-  const Eigen::VectorXd& reference_position() const { return reference_position_; }
 
  private:
   int row_of(const std::string& joint) const;

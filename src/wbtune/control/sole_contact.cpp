@@ -49,9 +49,4 @@ void SoleContact::update(const model::RobotModel& model, const model::RobotData&
   cone_rows_.row(parameters_.faces) = rotation.col(2).transpose();
 }
 
-Eigen::Vector3d SoleContact::point_position(const model::RobotModel& model, const model::RobotData& data,
-                                            int point) const {
-  return model::point_position(model, data, frame_, points_.at(static_cast<std::size_t>(point)));
-}
-
 }  // namespace wbtune::control

@@ -47,7 +47,6 @@ class SoleContact {
   // (faces + 1) x 3 per point, the same for all points of a flat sole: faces rows <= 0, then
   // the normal row >= min_normal_force.
   const Eigen::MatrixXd& cone_rows() const { return cone_rows_; }
-  Eigen::Vector3d point_position(const model::RobotModel& model, const model::RobotData& data, int point) const;
 
  private:
   std::string name_;

@@ -70,35 +70,9 @@ void Task::set_gains(double kp, double kd) {
   kd_ = kd;
 }
 
-void Task::apply_law_on_axes(const std::vector<int>& axes, const Eigen::Ref<const Eigen::MatrixXd>& jacobian,
-                             const Eigen::Vector3d& error, const Eigen::Vector3d& error_rate,
-                             const Eigen::Vector3d& reference_acceleration, const Eigen::Vector3d& drift) {
-  for (std::size_t row = 0; row < axes.size(); ++row) {
-    const int axis = axes[row];
-    const auto r = static_cast<Eigen::Index>(row);
-    A_.row(r) = jacobian.row(axis);
-    error_[r] = error[axis];
-    error_rate_[r] = error_rate[axis];
-    b_[r] = reference_acceleration[axis] + kp_ * error[axis] + kd_ * error_rate[axis] - drift[axis];
-  }
-}
-
 void Task::apply_law(const Eigen::Ref<const Eigen::VectorXd>& reference_acceleration,
                      const Eigen::Ref<const Eigen::VectorXd>& drift) {
   b_ = reference_acceleration + kp_ * error_ + kd_ * error_rate_ - drift;
-}
-
-std::vector<int> parse_axes(const std::string& axes, const std::string& what) {
-  if (axes.empty()) throw Error(what + ": axis list is empty, expected a subset of \"xyz\"");
-  std::vector<int> out;
-  for (char c : axes) {
-    const int axis = c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : -1;
-    if (axis < 0) throw Error(what + ": unknown axis '" + std::string(1, c) + "' in \"" + axes + "\", expected x, y or z");
-    for (int a : out)
-      if (a == axis) throw Error(what + ": axis '" + std::string(1, c) + "' repeated in \"" + axes + "\"");
-    out.push_back(axis);
-  }
-  return out;
 }
 
 }  // namespace wbtune::control

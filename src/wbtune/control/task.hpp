@@ -45,19 +45,13 @@ class Task {
   // Weights may change at every step (the paper modulates the hand z weight over time).
   void set_weight(double weight);                   // same weight on every row
   void set_weights(const Eigen::VectorXd& weights);  // one per row, >= 0
-  void set_row_weight(int row, double weight);
-  void set_gains(double kp, double kd = -1.0);      // kd < 0: critical damping
   double kp() const { return kp_; }
   double kd() const { return kd_; }
 
  protected:
+  // Derived tasks expose rows by meaning (set_axis_weight, set_joint_weight).
+  void set_row_weight(int row, double weight);
   // b = a_ref + Kp e + Kd de - drift, with e/de already in error_/error_rate_.
-  // The same law on chosen world axes of a 3-D task quantity (position, CoM, rotation): row i
-  // of the task is axis axes[i] of the 3 x nv `jacobian`, of the errors, of the reference
-  // acceleration and of the drift.
-  void apply_law_on_axes(const std::vector<int>& axes, const Eigen::Ref<const Eigen::MatrixXd>& jacobian,
-                         const Eigen::Vector3d& error, const Eigen::Vector3d& error_rate,
-                         const Eigen::Vector3d& reference_acceleration, const Eigen::Vector3d& drift);
   void apply_law(const Eigen::Ref<const Eigen::VectorXd>& reference_acceleration,
                  const Eigen::Ref<const Eigen::VectorXd>& drift);
 
@@ -68,14 +62,11 @@ class Task {
 
  private:
   void check_weight(double weight) const;
+  void set_gains(double kp, double kd);  // kd < 0: critical damping
   std::string name_;
   double kp_ = 0.0, kd_ = 0.0;
   mutable Eigen::VectorXd row_;  // scratch for accumulate(), sized once
   mutable std::vector<Eigen::Index> nonzeros_;
 };
-
-// Parses an axis subset such as "xy" or "xyz" into world-axis indices (0, 1, 2), in order;
-// throws Error naming `what` for an empty string, repeated or unknown letters.
-std::vector<int> parse_axes(const std::string& axes, const std::string& what);
 
 }  // namespace wbtune::control

@@ -171,6 +171,23 @@ void WholeBodyController::safe_fallback(const RobotState& state) {
 const ControlOutput& WholeBodyController::compute(const RobotState& state, double time) {
   const double cpu0 = thread_cpu_micros();
   const auto t0 = Clock::now();
+  evaluate_at(state);
+  const auto t1 = Clock::now();
+  output_.time = time;
+  solve_with_fallbacks(state, t1);
+  send_admissible_torques();
+  for (std::size_t i = 0; i < tasks_.size(); ++i) {
+    output_.tasks[i].error = tasks_[i]->error();
+    output_.tasks[i].error_rate = tasks_[i]->error_rate();
+  }
+  const auto t4 = Clock::now();
+  output_.timings.model = micros(t0, t1);
+  output_.timings.total = micros(t0, t4);
+  output_.timings.cpu_total = thread_cpu_micros() - cpu0;
+  return output_;
+}
+
+void WholeBodyController::evaluate_at(const RobotState& state) {
   if (contact_set_dirty_) refresh_contact_set();
   model::set_state(model_, data_, state.qpos, state.qvel);
   model::update(model_, data_);
@@ -182,23 +199,27 @@ const ControlOutput& WholeBodyController::compute(const RobotState& state, doubl
     model::frame_jacobian(model_, data_, k.frame, k.offset, known_force_jacobian_);
     known_generalised_force_.noalias() += known_force_jacobian_.topRows(3).transpose() * k.force;
   }
-  const auto t1 = Clock::now();
+}
 
+void WholeBodyController::build_stage(Stage& stage) {
+  stage.formulation.build(data_, tasks_, active_contacts_, settings_, torque_lower_, torque_upper_,
+                          known_generalised_force_, stage.problem);
+}
+
+void WholeBodyController::solve_with_fallbacks(const RobotState& state, std::chrono::steady_clock::time_point evaluated) {
   // Reduced QP unless disabled or a leg is singular this step; the explicit QP otherwise.
   Stage* stage = settings_.reduce_contact_chains ? &reduced_ : &explicit_;
-  if (!stage->formulation.build(data_, tasks_, active_contacts_, settings_, torque_lower_, torque_upper_, known_generalised_force_,
-                                 stage->problem)) {
+  if (!stage->formulation.build(data_, tasks_, active_contacts_, settings_, torque_lower_, torque_upper_,
+                                known_generalised_force_, stage->problem)) {
     stage = &explicit_;
-    stage->formulation.build(data_, tasks_, active_contacts_, settings_, torque_lower_, torque_upper_, known_generalised_force_,
-                                 stage->problem);
+    build_stage(*stage);
   }
   last_problem_ = &stage->problem;
   const auto t2 = Clock::now();
   qp::QpResult result = stage->solver.solve(stage->problem);
   auto t3 = Clock::now();
-  double build_us = micros(t1, t2), qp_us = micros(t2, t3);
+  double build_us = micros(evaluated, t2), qp_us = micros(t2, t3);
 
-  output_.time = time;
   output_.qp_status = result.status;
   output_.message.clear();
   output_.mode = ControlMode::Optimal;
@@ -206,8 +227,7 @@ const ControlOutput& WholeBodyController::compute(const RobotState& state, doubl
     output_.message = "QP " + qp::to_string(result.status) + (result.message.empty() ? "" : " (" + result.message + ")");
     const auto s0 = Clock::now();
     stage = &softened_;
-    stage->formulation.build(data_, tasks_, active_contacts_, settings_, torque_lower_, torque_upper_, known_generalised_force_,
-                                 stage->problem);
+    build_stage(*stage);
     const auto s1 = Clock::now();
     result = stage->solver.solve(stage->problem);
     t3 = Clock::now();
@@ -228,25 +248,18 @@ const ControlOutput& WholeBodyController::compute(const RobotState& state, doubl
   } else {
     safe_fallback(state);
   }
+  output_.timings.build = build_us;
+  output_.timings.qp = qp_us;
+}
 
-  // The solver meets the torque rows to its tolerance only; project that round-off so the
-  // command is exactly admissible (and make any non-finite value impossible to send).
+// The solver meets the torque rows to its tolerance only; project that round-off so the
+// command is exactly admissible (and make any non-finite value impossible to send).
+void WholeBodyController::send_admissible_torques() {
   for (int j = 0; j < model_.nu(); ++j) {
     double tau = output_.tau[j];
     if (!std::isfinite(tau)) tau = 0.0;
     output_.tau[j] = std::min(std::max(tau, torque_lower_[j]), torque_upper_[j]);
   }
-  for (std::size_t i = 0; i < tasks_.size(); ++i) {
-    output_.tasks[i].error = tasks_[i]->error();
-    output_.tasks[i].error_rate = tasks_[i]->error_rate();
-  }
-  const auto t4 = Clock::now();
-  output_.timings.model = micros(t0, t1);
-  output_.timings.build = build_us;
-  output_.timings.qp = qp_us;
-  output_.timings.total = micros(t0, t4);
-  output_.timings.cpu_total = thread_cpu_micros() - cpu0;
-  return output_;
 }
 
 }  // namespace wbtune::control

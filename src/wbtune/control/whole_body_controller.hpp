@@ -15,6 +15,7 @@
 #include "wbtune/control/whole_body_formulation.hpp"
 #include "wbtune/qp/active_set_solver.hpp"
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -99,11 +100,8 @@ class WholeBodyController {
 
   // One control step. Throws Error for a state of the wrong size or with NaN/inf.
   const ControlOutput& compute(const RobotState& state, double time);
-  const ControlOutput& output() const { return output_; }
 
   const model::RobotModel& model() const { return model_; }
-  const model::RobotData& data() const { return data_; }
-  const ControllerSettings& settings() const { return settings_; }
   // The first QP of the last compute() (e.g. to record it as test data).
   const qp::QpProblem& last_problem() const { return *last_problem_; }
 
@@ -113,8 +111,15 @@ class WholeBodyController {
     model::Frame frame;
     Eigen::Vector3d offset, force;
   };
+  struct Stage;
   void add_task_impl(std::unique_ptr<Task> task);
   void refresh_contact_set();
+  // compute() in steps: model, tasks, contacts and known forces at `state`; the QP with its
+  // fallbacks into output_ (mode, tau, qdd, forces, build/qp timings); torque clamping.
+  void evaluate_at(const RobotState& state);
+  void solve_with_fallbacks(const RobotState& state, std::chrono::steady_clock::time_point evaluated);
+  void build_stage(Stage& stage);  // for a variant whose build() cannot fail
+  void send_admissible_torques();
   static bool solution_usable(const qp::QpResult& result, const qp::QpProblem& problem);
   void safe_fallback(const RobotState& state);
 

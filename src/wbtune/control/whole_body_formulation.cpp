@@ -60,10 +60,15 @@ WholeBodyFormulation::WholeBodyFormulation(const model::RobotModel& model, Varia
 
 void WholeBodyFormulation::resize(const model::RobotModel& model, const std::vector<const SoleContact*>& active_contacts,
                                   const ControllerSettings& settings, qp::QpProblem& problem) {
-  const mjModel* m = model.mj();
   forces_ = 0;
   for (const SoleContact* c : active_contacts) forces_ += 3 * c->point_count();
+  choose_eliminated_chains(model, active_contacts);
+  size_problem_and_scratch(active_contacts, settings, problem);
+}
 
+void WholeBodyFormulation::choose_eliminated_chains(const model::RobotModel& model,
+                                                    const std::vector<const SoleContact*>& active_contacts) {
+  const mjModel* m = model.mj();
   // Which contacts fix a 6-joint chain (Reduced), which stay equality rows.
   eliminations_.clear();
   equality_contacts_.clear();
@@ -100,7 +105,10 @@ void WholeBodyFormulation::resize(const model::RobotModel& model, const std::vec
   }
   for (int d = 0; d < nv_; ++d)
     if (!is_eliminated[static_cast<std::size_t>(d)]) kept_.push_back(d);
+}
 
+void WholeBodyFormulation::size_problem_and_scratch(const std::vector<const SoleContact*>& active_contacts,
+                                                    const ControllerSettings& settings, qp::QpProblem& problem) {
   const int nk = static_cast<int>(kept_.size()), nd = static_cast<int>(eliminated_.size());
   const int n = nk + forces_;
   const int equalities = static_cast<int>(unactuated_dofs_.size()) + 6 * static_cast<int>(equality_contacts_.size());
@@ -131,7 +139,6 @@ void WholeBodyFormulation::resize(const model::RobotModel& model, const std::vec
   M_elim_.setZero(nv_, nd);
   M_d0_.setZero(nv_);
   block6_.setZero(6, nk);
-  torque_q_.setZero(nu_, nv_);
   torque_map_.setZero(nu_, n);
   torque_offset_.setZero(nu_);
   full_rhs_.setZero(nv_);
@@ -142,19 +149,32 @@ bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector
                                  const ControllerSettings& settings, const Eigen::VectorXd& torque_lower,
                                  const Eigen::VectorXd& torque_upper, const Eigen::VectorXd& known_force,
                                  qp::QpProblem& problem) {
-  const int nk = static_cast<int>(kept_.size()), nd = static_cast<int>(eliminated_.size());
-  const int n = nk + forces_;
-  {
-    int points = 0;
-    for (const SoleContact* c : active_contacts) points += c->point_count();
-    if (problem.variables() != n || 3 * points != forces_)
-      throw Error("whole-body formulation: build() called with a contact set it was not resized for");
-  }
-  const Eigen::MatrixXd& M = data.mass_matrix;
-  const Eigen::VectorXd& h = data.bias_forces;
-  const Eigen::VectorXd& passive = data.passive_forces;
+  check_resized_for(active_contacts, problem);
+  if (!solve_eliminated_accelerations(active_contacts, settings)) return false;
+  stack_contact_point_jacobians(active_contacts);
+  accumulate_cost_over_all_accelerations(tasks, active_contacts, settings);
+  write_cost_over_kept_accelerations(problem);
+  express_torques_as_affine_map(data, known_force);
+  add_torque_and_force_regularisation(settings, problem);
+  write_equalities(data, active_contacts, settings, known_force, problem);
+  const int row = write_torque_and_friction_rows(active_contacts, settings, torque_lower, torque_upper, problem);
+  write_joint_limit_bounds(data, settings, row, problem);
+  return true;
+}
 
-  // 1. Eliminated accelerations: qdd_elim = G qdd_kept + d0 (zero rows unless Reduced).
+void WholeBodyFormulation::check_resized_for(const std::vector<const SoleContact*>& active_contacts,
+                                             const qp::QpProblem& problem) const {
+  int points = 0;
+  for (const SoleContact* c : active_contacts) points += c->point_count();
+  if (problem.variables() != static_cast<int>(kept_.size()) + forces_ || 3 * points != forces_)
+    throw Error("whole-body formulation: build() called with a contact set it was not resized for");
+}
+
+// Eliminated accelerations: qdd_elim = G qdd_kept + d0 (no rows unless Reduced). False when a
+// leg block is near singular.
+bool WholeBodyFormulation::solve_eliminated_accelerations(const std::vector<const SoleContact*>& active_contacts,
+                                                          const ControllerSettings& settings) {
+  const int nk = static_cast<int>(kept_.size());
   for (const Elimination& e : eliminations_) {
     const SoleContact& c = *active_contacts[static_cast<std::size_t>(e.contact)];
     Eigen::Matrix<double, 6, 6> leg;
@@ -170,30 +190,36 @@ bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector
     const model::Vector6 target = -c.frame_drift() - settings.contact_velocity_gain * c.frame_velocity();
     d0_.segment<6>(e.first_row) = lu.solve(target);
   }
-  // A row r over all nv accelerations, written over the kept ones: r_kept + r_elim G; the
-  // constant part r_elim d0 is returned.
-  const auto reduce_row = [&](const auto& full_row, auto&& out) {
-    for (int k = 0; k < nk; ++k) out[k] = full_row[kept_[static_cast<std::size_t>(k)]];
-    double constant = 0.0;
-    for (int i = 0; i < nd; ++i) {
-      const double w = full_row[eliminated_[static_cast<std::size_t>(i)]];
-      if (w == 0.0) continue;
-      out += w * G_.row(i);
-      constant += w * d0_[i];
-    }
-    return constant;
-  };
+  return true;
+}
 
-  // 2. Contact point Jacobians, stacked in the order of the force variables.
-  {
-    int row = 0;
-    for (const SoleContact* c : active_contacts) {
-      contact_jacobian_.middleRows(row, 3 * c->point_count()) = c->point_jacobians();
-      row += 3 * c->point_count();
-    }
+template <class FullRow, class ReducedRow>
+double WholeBodyFormulation::reduce_row(const FullRow& full_row, ReducedRow&& reduced) const {
+  const int nk = static_cast<int>(kept_.size()), nd = static_cast<int>(eliminated_.size());
+  for (int k = 0; k < nk; ++k) reduced[k] = full_row[kept_[static_cast<std::size_t>(k)]];
+  double constant = 0.0;
+  for (int i = 0; i < nd; ++i) {
+    const double w = full_row[eliminated_[static_cast<std::size_t>(i)]];
+    if (w == 0.0) continue;
+    reduced += w * G_.row(i);
+    constant += w * d0_[i];
   }
+  return constant;
+}
 
-  // 3. Cost over all accelerations, then expressed over the kept ones.
+// Contact point Jacobians, stacked in the order of the force variables.
+void WholeBodyFormulation::stack_contact_point_jacobians(const std::vector<const SoleContact*>& active_contacts) {
+  int row = 0;
+  for (const SoleContact* c : active_contacts) {
+    contact_jacobian_.middleRows(row, 3 * c->point_count()) = c->point_jacobians();
+    row += 3 * c->point_count();
+  }
+}
+
+// The cost over all nv accelerations (H_full_, g_full_, both triangles).
+void WholeBodyFormulation::accumulate_cost_over_all_accelerations(const std::vector<std::unique_ptr<Task>>& tasks,
+                                                                  const std::vector<const SoleContact*>& active_contacts,
+                                                                  const ControllerSettings& settings) {
   H_full_.setZero();
   g_full_.setZero();
   for (const auto& task : tasks) task->accumulate(H_full_, g_full_);  // lower triangles
@@ -206,9 +232,14 @@ bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector
     }
   }
   mirror_lower_triangle(H_full_);
-  // P' H P with P = [I; G] (kept rows, eliminated rows): H_kk + H_kd G + G' H_dk + G' H_dd G.
-  // The blocks are gathered first so that the products run on contiguous columns; G only has
-  // the floating-base columns (a foot's Jacobian involves the base and its own leg only).
+}
+
+// P' H P with P = [I; G] (kept rows, eliminated rows): H_kk + H_kd G + G' H_dk + G' H_dd G,
+// into the kept-acceleration block of problem.H (and g); the force blocks are cleared.
+// The blocks are gathered first so that the products run on contiguous columns; G only has
+// the floating-base columns (a foot's Jacobian involves the base and its own leg only).
+void WholeBodyFormulation::write_cost_over_kept_accelerations(qp::QpProblem& problem) {
+  const int nk = static_cast<int>(kept_.size()), nd = static_cast<int>(eliminated_.size());
   problem.g.setZero();
   auto H_y = problem.H.topLeftCorner(nk, nk);
   auto g_y = problem.g.head(nk);
@@ -236,9 +267,17 @@ bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector
   for (int i = 0; i < nd; ++i) g_y.noalias() += full_rhs_[eliminated_[static_cast<std::size_t>(i)]] * G_.row(i).transpose();
   problem.H.rightCols(forces_).setZero();
   problem.H.bottomLeftCorner(forces_, nk).setZero();
+}
 
-  // 4. Torques as an affine function of x: actuated rows of  M qdd + h - passive - Jc' f,
-  //    with M qdd = M P y + M_elim d0 (MP = M_kept + M_elim G).
+// Torques as an affine function of x, tau = torque_map_ x + torque_offset_: actuated rows of
+// M qdd + h - passive - known - Jc' f over the gears, with M qdd = M P y + M_elim d0
+// (MP = M_kept + M_elim G).
+void WholeBodyFormulation::express_torques_as_affine_map(const model::RobotData& data,
+                                                         const Eigen::VectorXd& known_force) {
+  const int nk = static_cast<int>(kept_.size()), nd = static_cast<int>(eliminated_.size());
+  const Eigen::MatrixXd& M = data.mass_matrix;
+  const Eigen::VectorXd& h = data.bias_forces;
+  const Eigen::VectorXd& passive = data.passive_forces;
   for (int k = 0; k < nk; ++k) MP_.col(k) = M.col(kept_[static_cast<std::size_t>(k)]);
   M_d0_.setZero();
   if (nd > 0) {
@@ -253,6 +292,11 @@ bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector
     if (forces_ > 0) torque_map_.row(j).tail(forces_) = -inv_gear * contact_jacobian_.col(dof).transpose();
     torque_offset_[j] = inv_gear * (h[dof] - passive[dof] - known_force[dof] + M_d0_[dof]);
   }
+}
+
+// reg_tau |tau|^2 and reg_f |f|^2 added to the cost; problem.H is complete (mirrored) after.
+void WholeBodyFormulation::add_torque_and_force_regularisation(const ControllerSettings& settings,
+                                                               qp::QpProblem& problem) {
   if (settings.torque_regularisation > 0.0) {
     // T' T over the rows of T, lower triangle only (mirrored below): a torque depends on the
     // accelerations of its own branch of the tree and the base, so the rows are sparse.
@@ -264,9 +308,17 @@ bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector
   }
   if (forces_ > 0) problem.H.diagonal().tail(forces_).array() += settings.force_regularisation;
   mirror_lower_triangle(problem.H);
+}
 
-  // 5. Equalities: unactuated dynamics rows  M_u qdd - Jc_u' f = passive_u - h_u, then the
-  //    sole accelerations of the contacts that were not eliminated.
+// Equalities: unactuated dynamics rows  M_u qdd - Jc_u' f = passive_u + known_u - h_u, then
+// the sole accelerations of the contacts that were not eliminated.
+void WholeBodyFormulation::write_equalities(const model::RobotData& data,
+                                            const std::vector<const SoleContact*>& active_contacts,
+                                            const ControllerSettings& settings, const Eigen::VectorXd& known_force,
+                                            qp::QpProblem& problem) {
+  const int nk = static_cast<int>(kept_.size());
+  const Eigen::VectorXd& h = data.bias_forces;
+  const Eigen::VectorXd& passive = data.passive_forces;
   int eq = 0;
   for (const int dof : unactuated_dofs_) {
     problem.A_eq.row(eq).head(nk) = MP_.row(dof);
@@ -283,8 +335,14 @@ bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector
       ++eq;
     }
   }
+}
 
-  // 6. Inequality rows: torque limits, friction cones, limits of eliminated joints.
+// Inequality rows: torque limits, then the friction cone and minimum normal force of each point.
+int WholeBodyFormulation::write_torque_and_friction_rows(const std::vector<const SoleContact*>& active_contacts,
+                                                         const ControllerSettings& settings,
+                                                         const Eigen::VectorXd& torque_lower,
+                                                         const Eigen::VectorXd& torque_upper,
+                                                         qp::QpProblem& problem) const {
   int row = 0;
   if (settings.torque_limits) {
     problem.C.topRows(nu_) = torque_map_;
@@ -292,7 +350,7 @@ bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector
     problem.c_upper.head(nu_) = torque_upper - torque_offset_;
     row = nu_;
   }
-  int force = nk;
+  int force = static_cast<int>(kept_.size());
   for (const SoleContact* c : active_contacts) {
     const int faces = c->parameters().faces;
     for (int p = 0; p < c->point_count(); ++p) {
@@ -305,48 +363,56 @@ bool WholeBodyFormulation::build(const model::RobotData& data, const std::vector
       force += 3;
     }
   }
+  return row;
+}
 
-  // 7. Joint limits as acceleration bounds over the horizon: variable bounds on kept dofs,
-  //    rows on eliminated ones.
+// A joint may approach a limit no faster than exponentially with time constant tau: its
+// velocity is steered towards (limit - q) / tau within tau / 4. Critically damped (no
+// overshoot, unlike the bound  q + qd h + qdd h^2 / 2 <= limit, which lets the joint arrive
+// with speed and measurably overshot by 1 degree at 100 Hz), and robust to the zero-order
+// hold as long as the control period is below tau / 4.
+void WholeBodyFormulation::joint_acceleration_bounds(const mjData* d, int dof, const ControllerSettings& settings,
+                                                     double& lower, double& upper) const {
+  const double tau = settings.limit_horizon, response = 0.25 * settings.limit_horizon;
+  lower = -kInf;
+  upper = kInf;
+  const int qadr = dof_qpos_[static_cast<std::size_t>(dof)];
+  if (qadr < 0) return;
+  const double q = d->qpos[qadr], v = d->qvel[dof];
+  if (std::isfinite(position_lower_[dof])) lower = ((position_lower_[dof] - q) / tau - v) / response;
+  if (std::isfinite(position_upper_[dof])) upper = ((position_upper_[dof] - q) / tau - v) / response;
+  const double vmax = velocity_limit_[dof];
+  if (std::isfinite(vmax)) {
+    const double vel_lower = (-vmax - v) / response, vel_upper = (vmax - v) / response;
+    // The two limits conflict only when already past one of them; the position limit is
+    // the one that protects the hardware, so it wins.
+    if (std::max(lower, vel_lower) <= std::min(upper, vel_upper)) {
+      lower = std::max(lower, vel_lower);
+      upper = std::min(upper, vel_upper);
+    }
+  }
+}
+
+// Joint limits as acceleration bounds over the horizon: variable bounds on kept dofs, rows
+// (from `first_row` on) on eliminated ones. Without joint limits the bounds are infinite.
+void WholeBodyFormulation::write_joint_limit_bounds(const model::RobotData& data, const ControllerSettings& settings,
+                                                    int first_row, qp::QpProblem& problem) const {
   problem.x_lower.setConstant(-kInf);
   problem.x_upper.setConstant(kInf);
-  if (!settings.joint_limits || variant_ == Variant::Softened) return true;
-  // A joint may approach a limit no faster than exponentially with time constant tau: its
-  // velocity is steered towards (limit - q) / tau within tau / 4. Critically damped (no
-  // overshoot, unlike the bound  q + qd h + qdd h^2 / 2 <= limit, which lets the joint arrive
-  // with speed and measurably overshot by 1 degree at 100 Hz), and robust to the zero-order
-  // hold as long as the control period is below tau / 4.
-  const double tau = settings.limit_horizon, response = 0.25 * settings.limit_horizon;
+  if (!settings.joint_limits || variant_ == Variant::Softened) return;
+  const int nk = static_cast<int>(kept_.size());
   const mjData* d = data.mj();
-  const auto bounds = [&](int dof, double& lower, double& upper) {
-    lower = -kInf;
-    upper = kInf;
-    const int qadr = dof_qpos_[static_cast<std::size_t>(dof)];
-    if (qadr < 0) return;
-    const double q = d->qpos[qadr], v = d->qvel[dof];
-    if (std::isfinite(position_lower_[dof])) lower = ((position_lower_[dof] - q) / tau - v) / response;
-    if (std::isfinite(position_upper_[dof])) upper = ((position_upper_[dof] - q) / tau - v) / response;
-    const double vmax = velocity_limit_[dof];
-    if (std::isfinite(vmax)) {
-      const double vel_lower = (-vmax - v) / response, vel_upper = (vmax - v) / response;
-      // The two limits conflict only when already past one of them; the position limit is
-      // the one that protects the hardware, so it wins.
-      if (std::max(lower, vel_lower) <= std::min(upper, vel_upper)) {
-        lower = std::max(lower, vel_lower);
-        upper = std::min(upper, vel_upper);
-      }
-    }
-  };
-  for (int k = 0; k < nk; ++k) bounds(kept_[static_cast<std::size_t>(k)], problem.x_lower[k], problem.x_upper[k]);
+  for (int k = 0; k < nk; ++k)
+    joint_acceleration_bounds(d, kept_[static_cast<std::size_t>(k)], settings, problem.x_lower[k], problem.x_upper[k]);
+  int row = first_row;
   for (int i = 0; i < limit_rows_; ++i) {
     double lower = 0.0, upper = 0.0;
-    bounds(eliminated_[static_cast<std::size_t>(i)], lower, upper);
+    joint_acceleration_bounds(d, eliminated_[static_cast<std::size_t>(i)], settings, lower, upper);
     problem.C.row(row).head(nk) = G_.row(i);
     problem.c_lower[row] = lower - d0_[i];
     problem.c_upper[row] = upper - d0_[i];
     ++row;
   }
-  return true;
 }
 
 void WholeBodyFormulation::unpack(const Eigen::VectorXd& x, Eigen::VectorXd& qdd, Eigen::VectorXd& forces,

@@ -59,9 +59,6 @@ class WholeBodyFormulation {
   void unpack(const Eigen::VectorXd& x, Eigen::VectorXd& qdd, Eigen::VectorXd& forces, Eigen::VectorXd& tau) const;
 
   Variant variant() const { return variant_; }
-  int nv() const { return nv_; }
-  int nu() const { return nu_; }
-  int eliminated_dofs() const { return static_cast<int>(eliminated_.size()); }
   const std::vector<int>& actuated_dofs() const { return actuated_dofs_; }
   const Eigen::VectorXd& actuator_gears() const { return gears_; }
 
@@ -71,6 +68,42 @@ class WholeBodyFormulation {
     std::vector<int> dofs;        // the 6 chain dofs, eliminated
     int first_row = 0;            // their position in eliminated_
   };
+
+  // resize(), in two parts: which sole contacts eliminate a leg (Reduced) and the resulting
+  // variable layout; then the problem and scratch sizes.
+  void choose_eliminated_chains(const model::RobotModel& model, const std::vector<const SoleContact*>& active_contacts);
+  void size_problem_and_scratch(const std::vector<const SoleContact*>& active_contacts,
+                                const ControllerSettings& settings, qp::QpProblem& problem);
+
+  // build(), one method per step, in the order build() calls them: each reads the layout of
+  // resize() and the scratch the steps before it filled.
+  void check_resized_for(const std::vector<const SoleContact*>& active_contacts, const qp::QpProblem& problem) const;
+  bool solve_eliminated_accelerations(const std::vector<const SoleContact*>& active_contacts,
+                                      const ControllerSettings& settings);
+  void stack_contact_point_jacobians(const std::vector<const SoleContact*>& active_contacts);
+  void accumulate_cost_over_all_accelerations(const std::vector<std::unique_ptr<Task>>& tasks,
+                                              const std::vector<const SoleContact*>& active_contacts,
+                                              const ControllerSettings& settings);
+  void write_cost_over_kept_accelerations(qp::QpProblem& problem);
+  void express_torques_as_affine_map(const model::RobotData& data, const Eigen::VectorXd& known_force);
+  void add_torque_and_force_regularisation(const ControllerSettings& settings, qp::QpProblem& problem);
+  void write_equalities(const model::RobotData& data, const std::vector<const SoleContact*>& active_contacts,
+                        const ControllerSettings& settings, const Eigen::VectorXd& known_force,
+                        qp::QpProblem& problem);
+  // Returns the first inequality row after the torque and friction rows.
+  int write_torque_and_friction_rows(const std::vector<const SoleContact*>& active_contacts,
+                                     const ControllerSettings& settings, const Eigen::VectorXd& torque_lower,
+                                     const Eigen::VectorXd& torque_upper, qp::QpProblem& problem) const;
+  void write_joint_limit_bounds(const model::RobotData& data, const ControllerSettings& settings, int first_row,
+                                qp::QpProblem& problem) const;
+
+  // A row over all nv accelerations written over the kept ones (r_kept + r_elim G) into
+  // `reduced`; returns the constant part r_elim d0.
+  template <class FullRow, class ReducedRow>
+  double reduce_row(const FullRow& full_row, ReducedRow&& reduced) const;
+  // Acceleration bounds of one dof from its position and velocity limits (infinite if none).
+  void joint_acceleration_bounds(const mjData* d, int dof, const ControllerSettings& settings, double& lower,
+                                 double& upper) const;
 
   Variant variant_;
   int nv_ = 0, nu_ = 0;
@@ -103,7 +136,6 @@ class WholeBodyFormulation {
   Eigen::MatrixXd M_elim_;            // nv x eliminated: columns of M
   Eigen::VectorXd M_d0_;              // nv: M_elim d0
   Eigen::MatrixXd block6_;            // 6 x kept scratch
-  Eigen::MatrixXd torque_q_;          // nu x nv: d tau / d qdd
   Eigen::MatrixXd torque_map_;        // nu x n
   Eigen::VectorXd torque_offset_;     // nu
   Eigen::VectorXd full_rhs_;          // nv scratch
