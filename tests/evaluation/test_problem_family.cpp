@@ -1,7 +1,10 @@
 // Problem families: deterministic for a seed, each parameter within its range, instance k the
 // same whatever the count, and only the family's parameters differ from the base scenario.
 #include "../common/expect_error.hpp"
+#include "wbtune/scenario/disturbances/actuator_fault.hpp"
+#include "wbtune/scenario/disturbances/model_error.hpp"
 #include "wbtune/scenario/disturbances/obstacle.hpp"
+#include "wbtune/scenario/disturbances/push.hpp"
 #include "wbtune/scenario/disturbances/payload.hpp"
 #include "wbtune/evaluation/problem_family.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
@@ -84,7 +87,57 @@ TEST(ProblemFamily, MissingPiecesAreErrorsNamingTheScenario) {
   no_payload.disturbances.remove_type<scenario::PayloadSpec>();
   expect_error_mentioning([&] { generate_instances(Family::weight, no_payload, 1, 1); }, {"heavy_weight.yaml", "payload"});
   expect_error_mentioning([&] { generate_instances(Family::weight, base(Family::weight), 1, 0); }, {"--instances", "0"});
-  expect_error_mentioning([] { family_from_name("stairs"); }, {"--family", "'stairs'", "obstacle or weight"});
+  expect_error_mentioning([] { family_from_name("stairs"); }, {"--family", "'stairs'", "obstacle, weight, push, model_error, actuator"});
+}
+
+TEST(ProblemFamily, DisturbanceFamiliesDrawTheirParameterWithinTheRangesAndEditOnlyIt) {
+  const FamilyRanges r;
+  for (const Family family : {Family::push, Family::model_error, Family::actuator}) {
+    const scenario::Scenario base = scenario::load_scenario(default_family_scenario(family));
+    const auto instances = generate_instances(family, base, 7, 6);
+    const auto again = generate_instances(family, base, 7, 6);
+    std::set<double> drawn;
+    for (std::size_t k = 0; k < instances.size(); ++k) {
+      const scenario::Scenario& s = instances[k].scenario;
+      EXPECT_EQ(instances[k].parameters, again[k].parameters);
+      ASSERT_EQ(s.disturbances.size(), base.disturbances.size());
+      if (family == Family::push) {
+        const scenario::PushSpec& push = *s.disturbances.of_type<scenario::PushSpec>().at(0);
+        const scenario::PushSpec& shipped = *base.disturbances.of_type<scenario::PushSpec>().at(0);
+        EXPECT_GE(push.force.norm(), r.push_force_min - 1e-12);
+        EXPECT_LE(push.force.norm(), r.push_force_max + 1e-12);
+        EXPECT_NEAR(push.force.normalized().dot(shipped.force.normalized()), 1.0, 1e-12);  // direction kept
+        EXPECT_GE(push.time, r.push_time_min);
+        EXPECT_LE(push.time, r.push_time_max);
+        EXPECT_GE(push.time + push.duration, base.termination.time_limit - 1e-9);  // lasts to the end
+        drawn.insert(push.force.norm());
+      } else if (family == Family::model_error) {
+        const double scale = s.disturbances.of_type<scenario::ModelErrorSpec>().at(0)->mass_scale;
+        EXPECT_GE(scale, r.mass_scale_min);
+        EXPECT_LE(scale, r.mass_scale_max);
+        EXPECT_EQ(s.disturbances.of_type<scenario::ModelErrorSpec>().at(0)->inertia_scale, scale);
+        drawn.insert(scale);
+      } else {
+        const double scale = s.disturbances.of_type<scenario::ActuatorFaultSpec>().at(0)->torque_scale;
+        EXPECT_GE(scale, r.torque_scale_min);
+        EXPECT_LE(scale, r.torque_scale_max);
+        drawn.insert(scale);
+      }
+      // The base scenario is untouched (the copy is deep).
+      EXPECT_EQ(base.disturbances.all().at(0)->type(), s.disturbances.all().at(0)->type());
+    }
+    EXPECT_EQ(drawn.size(), instances.size()) << family_name(family);
+    EXPECT_EQ(family_from_name(family_name(family)), family);
+  }
+  const scenario::Scenario shipped = scenario::load_scenario(default_family_scenario(Family::model_error));
+  EXPECT_EQ(shipped.disturbances.of_type<scenario::ModelErrorSpec>().at(0)->mass_scale, 1.5);
+}
+
+TEST(ProblemFamily, DisturbanceFamilyWithoutItsDisturbanceIsAnErrorNamingTheScenario) {
+  const scenario::Scenario obstacle = scenario::load_scenario(default_family_scenario(Family::obstacle));
+  for (const Family family : {Family::push, Family::model_error, Family::actuator})
+    expect_error_mentioning([&] { generate_instances(family, obstacle, 1, 1); },
+                            {"obstacle_avoidance.yaml", "the " + family_name(family) + " family needs exactly one"});
 }
 
 }  // namespace

@@ -105,3 +105,87 @@ TEST(Simulator, MujocoWarningEndsTheTrial) {
 
 }  // namespace
 }  // namespace wbtune::simulation
+
+namespace wbtune::simulation {
+namespace {
+
+// A fixed iCub holding its posture in the obstacle scene, stepped at 10 ms.
+struct HoldingRobot {
+  model::RobotModel robot = model::RobotModel::load(testing::model_path("icub_fixed.xml"));
+  control::WholeBodyController controller{robot};
+  std::unique_ptr<Simulator> sim;
+  HoldingRobot() {
+    control::add_fixed_base_reaching_tasks(robot, controller, robot.keyframe_qpos("home"));
+    sim = std::make_unique<Simulator>(testing::model_path("scene_obstacle.xml"), controller);
+    sim->reset("home");
+  }
+  int actuator(const std::string& joint) const { return mj_name2id(sim->scene_model(), mjOBJ_ACTUATOR, joint.c_str()); }
+  int robot_index(const std::string& joint) const {
+    const auto& names = robot.actuated_joint_names();
+    return static_cast<int>(std::find(names.begin(), names.end(), joint) - names.begin());
+  }
+  // The torque the scene's motor on `joint` applies (ctrl times gain times gear).
+  double applied(const std::string& joint) const {
+    const mjModel* m = sim->scene_model();
+    const int a = actuator(joint);
+    return sim->scene_data()->ctrl[a] * m->actuator_gainprm[a * mjNGAIN] * m->actuator_gear[6 * a];
+  }
+};
+
+TEST(Simulator, ActuatorFaultScalesLimitsAndDelaysTheCommandedTorque) {
+  HoldingRobot scaled, limited, delayed;
+  scaled.sim->add_actuator_fault({"r_shoulder_pitch", 0.5});
+  limited.sim->add_actuator_fault({"r_shoulder_pitch", 1.0, 0.2});
+  delayed.sim->add_actuator_fault({"r_shoulder_pitch", 1.0, std::numeric_limits<double>::infinity(), 3});
+  const int j = scaled.robot_index("r_shoulder_pitch");
+  std::vector<double> commanded;
+  for (int k = 0; k < 8; ++k) {
+    const StepReport& s = scaled.sim->step();
+    ASSERT_EQ(s.status, StepStatus::Ok) << s.message;
+    EXPECT_NEAR(scaled.applied("r_shoulder_pitch"), 0.5 * s.control->tau(j), 1e-9);
+    const StepReport& l = limited.sim->step();
+    EXPECT_LE(std::abs(limited.applied("r_shoulder_pitch")), 0.2 + 1e-12);
+    EXPECT_NEAR(limited.applied("r_shoulder_pitch"), std::clamp(l.control->tau(j), -0.2, 0.2), 1e-9);
+    const StepReport& d = delayed.sim->step();
+    commanded.push_back(d.control->tau(j));
+    // Nothing arrives for 3 periods, then the command of 3 periods before.
+    EXPECT_NEAR(delayed.applied("r_shoulder_pitch"), k < 3 ? 0.0 : commanded[static_cast<std::size_t>(k - 3)], 1e-9);
+  }
+  // The holding torque against gravity is well above the limit: the limit really clipped.
+  EXPECT_GT(std::abs(commanded.back()), 0.2);
+}
+
+TEST(Simulator, ActuatorFaultRejectsUnknownJointsAndBadValues) {
+  HoldingRobot r;
+  EXPECT_THROW(r.sim->add_actuator_fault({"r_shoulder_pich", 0.5}), Error);
+  EXPECT_THROW(r.sim->add_actuator_fault({"r_shoulder_pitch", 0.0}), Error);
+  EXPECT_THROW(r.sim->add_actuator_fault({"r_shoulder_pitch", 1.5}), Error);
+  EXPECT_THROW(r.sim->add_actuator_fault({"r_shoulder_pitch", 1.0, 0.0}), Error);
+  EXPECT_THROW(r.sim->add_actuator_fault({"r_shoulder_pitch", 1.0, 1.0, -1}), Error);
+}
+
+TEST(Simulator, PushInBodyAxesTurnsWithTheBody) {
+  HoldingRobot world, local;
+  const Eigen::Vector3d force(0.0, 0.0, 3.0), torque(0.1, 0.0, 0.0);
+  world.sim->add_push({"r_hand", force, torque, 0.0, 1.0, false});
+  local.sim->add_push({"r_hand", force, torque, 0.0, 1.0, true});
+  world.sim->step();
+  local.sim->step();
+  const int hand = world.sim->scene_body("r_hand");
+  const mjData* w = world.sim->scene_data();
+  const mjData* l = local.sim->scene_data();
+  // The wrench of the last physics step: world axes as given, body axes rotated by the hand's
+  // orientation at that step (the hand is not aligned with the world at keyframe home).
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rotation(l->xmat + 9 * hand);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_DOUBLE_EQ(w->xfrc_applied[6 * hand + k], force(k));
+    EXPECT_DOUBLE_EQ(w->xfrc_applied[6 * hand + 3 + k], torque(k));
+  }
+  const Eigen::Vector3d applied_force(l->xfrc_applied + 6 * hand), applied_torque(l->xfrc_applied + 6 * hand + 3);
+  EXPECT_LT((applied_force - rotation * force).norm(), 1e-3);  // the hand turned a little during the step
+  EXPECT_LT((applied_torque - rotation * torque).norm(), 1e-4);
+  EXPECT_GT((applied_force - force).norm(), 0.5);  // really rotated
+}
+
+}  // namespace
+}  // namespace wbtune::simulation

@@ -76,8 +76,8 @@ const wbtune::cli::RegisterCommand reg{
      "Trials to first success of every optimiser on a family of problem instances (BO vs CMA-ES, NLopt, random)",
      [](CLI::App& app) {
        static Args args;
-       app.add_option("--family", args.family, "Problem family: obstacle or weight")
-           ->check(CLI::IsMember({"obstacle", "weight"}))
+       app.add_option("--family", args.family, "Problem family")
+           ->check(CLI::IsMember(wbtune::evaluation::family_names()))
            ->capture_default_str();
        app.add_option("--scenario", args.scenario, "Base scenario YAML (default: the family's shipped scenario)");
        app.add_option("--instances", args.instances, "Instances generated (each checked; invalid ones are dropped)")
@@ -100,7 +100,7 @@ const wbtune::cli::RegisterCommand reg{
        app.add_option("--out", args.out, "Output directory (instances.jsonl, runs.jsonl, summary.json/csv/md, success_rate.png)")
            ->required();
        app.add_option("--check-levels", args.check_levels,
-                      "Grid levels per variable of the instance check (default: 5 obstacle, 3 weight)")
+                      "Grid levels per variable of the instance check (default: 5 for obstacle, 3 for the 4-variable families)")
            ->check(CLI::Range(2, 50));
        app.add_option("--failure-cost", args.failure_cost,
                       "Cost given to a fallen or failed trial (default: the scenario's termination.failure_cost)")

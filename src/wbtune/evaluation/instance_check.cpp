@@ -26,7 +26,7 @@ Eigen::VectorXd grid_point(long flat, int levels, const Eigen::VectorXd& lower, 
 
 }  // namespace
 
-int check_levels(Family family) { return family == Family::obstacle ? 5 : 3; }
+int check_levels(Family family) { return family_check_levels(family); }
 
 InstanceCheck check_instance(const ProblemInstance& instance, int levels) {
   if (levels < 2) throw Error("instance check: grid levels must be >= 2, got " + std::to_string(levels));

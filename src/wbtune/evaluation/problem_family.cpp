@@ -2,8 +2,11 @@
 
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/scenario/disturbances/actuator_fault.hpp"
+#include "wbtune/scenario/disturbances/model_error.hpp"
 #include "wbtune/scenario/disturbances/obstacle.hpp"
 #include "wbtune/scenario/disturbances/payload.hpp"
+#include "wbtune/scenario/disturbances/push.hpp"
 
 #include <algorithm>
 
@@ -63,19 +66,105 @@ ProblemInstance weight_instance(const scenario::Scenario& base, int index, bo::R
   return instance;
 }
 
+// The one disturbance of type T that a family edits, in the instance's copy of the scenario.
+template <class T>
+T& only_disturbance(ProblemInstance& instance, const std::string& family, const std::string& type) {
+  const auto found = instance.scenario.disturbances.of_type<T>();
+  if (found.size() != 1)
+    throw Error(instance.scenario.file + ": the " + family + " family needs exactly one " + type + " disturbance, the scenario has " +
+                std::to_string(found.size()));
+  return *found.front();
+}
+
+ProblemInstance blank_instance(const scenario::Scenario& base, int index, Family family) {
+  ProblemInstance instance;
+  instance.index = index;
+  instance.family = family;
+  instance.scenario = base;
+  return instance;
+}
+
+ProblemInstance push_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
+  ProblemInstance instance = blank_instance(base, index, Family::push);
+  scenario::PushSpec& push = only_disturbance<scenario::PushSpec>(instance, "push", "push");
+  if (!(push.force.norm() > 0.0)) throw Error(base.file + ": the push family scales the push's force, which is zero");
+  const double force = random.uniform(r.push_force_min, r.push_force_max);
+  push.force *= force / push.force.norm();
+  push.time = random.uniform(r.push_time_min, r.push_time_max);
+  push.duration = std::max(push.duration, base.termination.time_limit - push.time);  // to the end, as shipped
+  instance.parameters = {{"push_force_n", force}, {"push_time_s", push.time}};
+  return instance;
+}
+
+ProblemInstance model_error_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
+  ProblemInstance instance = blank_instance(base, index, Family::model_error);
+  scenario::ModelErrorSpec& error = only_disturbance<scenario::ModelErrorSpec>(instance, "model_error", "model_error");
+  if (error.bodies.empty()) throw Error(base.file + ": the model_error family scales body masses; the model error names no body");
+  error.mass_scale = random.uniform(r.mass_scale_min, r.mass_scale_max);
+  error.inertia_scale = error.mass_scale;
+  instance.parameters = {{"mass_scale", error.mass_scale}};
+  return instance;
+}
+
+ProblemInstance actuator_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
+  ProblemInstance instance = blank_instance(base, index, Family::actuator);
+  scenario::ActuatorFaultSpec& fault = only_disturbance<scenario::ActuatorFaultSpec>(instance, "actuator", "actuator");
+  fault.torque_scale = random.uniform(r.torque_scale_min, r.torque_scale_max);
+  instance.parameters = {{"torque_scale", fault.torque_scale}};
+  return instance;
+}
+
+using InstanceGenerator = ProblemInstance (*)(const scenario::Scenario&, int, bo::Random&, const FamilyRanges&);
+
+struct FamilyDefinition {
+  Family family;
+  const char* name;
+  const char* scenario;  // under scenarios/
+  int check_levels;      // 5^2 points for 2 variables, 3^4 for 4
+  InstanceGenerator generate;
+};
+
+// The one list of families.
+const std::vector<FamilyDefinition>& families() {
+  static const std::vector<FamilyDefinition> table{
+      {Family::obstacle, "obstacle", "obstacle_avoidance.yaml", 5, obstacle_instance},
+      {Family::weight, "weight", "heavy_weight.yaml", 3, weight_instance},
+      {Family::push, "push", "push_reach.yaml", 3, push_instance},
+      {Family::model_error, "model_error", "model_error_reach.yaml", 3, model_error_instance},
+      {Family::actuator, "actuator", "weak_arm_reach.yaml", 3, actuator_instance},
+  };
+  return table;
+}
+
+const FamilyDefinition& definition(Family family) {
+  for (const FamilyDefinition& d : families())
+    if (d.family == family) return d;
+  throw Error("problem family " + std::to_string(static_cast<int>(family)) + " is not registered");
+}
+
 }  // namespace
 
-Family family_from_name(const std::string& name) {
-  if (name == "obstacle") return Family::obstacle;
-  if (name == "weight") return Family::weight;
-  throw Error("--family '" + name + "' is unknown; expected obstacle or weight");
+std::vector<std::string> family_names() {
+  std::vector<std::string> names;
+  for (const FamilyDefinition& d : families()) names.emplace_back(d.name);
+  return names;
 }
 
-std::string family_name(Family family) { return family == Family::obstacle ? "obstacle" : "weight"; }
+Family family_from_name(const std::string& name) {
+  for (const FamilyDefinition& d : families())
+    if (name == d.name) return d.family;
+  std::string choices;
+  for (const std::string& n : family_names()) choices += (choices.empty() ? "" : ", ") + n;
+  throw Error("--family '" + name + "' is unknown; expected one of " + choices);
+}
+
+std::string family_name(Family family) { return definition(family).name; }
 
 std::string default_family_scenario(Family family) {
-  return std::string(WBTUNE_SOURCE_DIR) + (family == Family::obstacle ? "/scenarios/obstacle_avoidance.yaml" : "/scenarios/heavy_weight.yaml");
+  return std::string(WBTUNE_SOURCE_DIR) + "/scenarios/" + definition(family).scenario;
 }
+
+int family_check_levels(Family family) { return definition(family).check_levels; }
 
 std::vector<ProblemInstance> generate_instances(Family family, const scenario::Scenario& base, std::uint64_t seed, int count,
                                                 const FamilyRanges& ranges) {
@@ -83,8 +172,7 @@ std::vector<ProblemInstance> generate_instances(Family family, const scenario::S
   std::vector<ProblemInstance> instances;
   for (int k = 0; k < count; ++k) {
     bo::Random random(instance_seed(seed, k));
-    instances.push_back(family == Family::obstacle ? obstacle_instance(base, k, random, ranges)
-                                                   : weight_instance(base, k, random, ranges));
+    instances.push_back(definition(family).generate(base, k, random, ranges));
     instances.back().scenario.name = base.name + "#" + std::to_string(k);
   }
   return instances;

@@ -4,7 +4,14 @@
 //   obstacle  scenarios/obstacle_avoidance.yaml with the plate's height above the hand's start
 //             (its offset z) in [0.08, 0.16] m and the time it appears in [0.8, 1.2] s;
 //   weight    scenarios/heavy_weight.yaml with the payload (cube) mass in [0.8, 1.5] kg and the
-//             target, the last waypoint of the optimised task, moved by up to 3 cm per axis.
+//             target, the last waypoint of the optimised task, moved by up to 3 cm per axis;
+//   push      scenarios/push_reach.yaml with the push's force scaled to [3.5, 5] N (its
+//             direction kept) and its start in [1.0, 2.0] s;
+//   model_error  scenarios/model_error_reach.yaml with the bodies' mass (and inertia) scale in
+//             [1.4, 1.7];
+//   actuator  scenarios/weak_arm_reach.yaml with the motors' torque scale in [0.75, 0.85].
+// Every family is one row of the table in problem_family.cpp: its name, its scenario, how many
+// grid levels the instance check uses and how an instance is drawn.
 // Instance k draws its parameters from its own stream (seed, k), so it is the same whatever
 // the number of instances asked for.
 #include "wbtune/scenario/scenario.hpp"
@@ -18,10 +25,11 @@
 
 namespace wbtune::evaluation {
 
-enum class Family { obstacle, weight };
+enum class Family { obstacle, weight, push, model_error, actuator };
 
-// "obstacle" | "weight"; throws wbtune::Error naming the value otherwise.
+// A family by its name; throws wbtune::Error naming the value and the choices otherwise.
 Family family_from_name(const std::string& name);
+std::vector<std::string> family_names();
 std::string family_name(Family family);
 // The shipped scenario file a family is built on (absolute).
 std::string default_family_scenario(Family family);
@@ -31,6 +39,10 @@ struct FamilyRanges {
   double plate_time_min = 0.8, plate_time_max = 1.2;        // s
   double mass_min = 0.8, mass_max = 1.5;                    // kg
   double target_offset = 0.03;                              // m, per axis, either sign
+  double push_force_min = 3.5, push_force_max = 5.0;        // N, magnitude
+  double push_time_min = 1.0, push_time_max = 2.0;          // s
+  double mass_scale_min = 1.4, mass_scale_max = 1.7;
+  double torque_scale_min = 0.75, torque_scale_max = 0.85;
 };
 
 struct ProblemInstance {
@@ -40,8 +52,12 @@ struct ProblemInstance {
   scenario::Scenario scenario;
 };
 
+// Grid levels per variable of the instance check (instance_check.hpp) for this family.
+int family_check_levels(Family family);
+
 // Throws wbtune::Error when the base scenario lacks what the family edits (one obstacle; a
-// payload and a trajectory on the optimised task), naming the scenario file.
+// payload and a trajectory on the optimised task; a push; a model error; an actuator fault),
+// naming the scenario file.
 std::vector<ProblemInstance> generate_instances(Family family, const scenario::Scenario& base, std::uint64_t seed, int count,
                                                 const FamilyRanges& ranges = {});
 
