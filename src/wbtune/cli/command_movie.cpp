@@ -1,6 +1,7 @@
 // `wbtune movie DIR [--trials 0,5] --out FILE.mp4 [--speed X]`: trials of a results directory
 // rendered off-screen side by side and encoded by ffmpeg (report/movie.hpp).
 #include "wbtune/cli/command_registry.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/report/movie.hpp"
@@ -58,8 +59,7 @@ const wbtune::cli::RegisterCommand movie_command{{
           if (!args.trials.empty() && what.rfind("trial ", 0) == 0) throw wbtune::Error("--trials " + args.trials + ": " + what);
           throw;
         }
-        std::string shown;
-        for (const int trial : movie.trials) shown += (shown.empty() ? "" : ", ") + std::to_string(trial);
+        const std::string shown = joined(movie.trials);
         std::cout << "movie: wrote " << movie.file.string() << " (trials " << shown << ", " << movie.frames << " frames, "
                   << movie.width << " x " << movie.height << ", " << movie.duration_s << " s of movie for " << movie.sim_s
                   << " s simulated) in " << movie.wall_s << " s\n";

@@ -1,5 +1,6 @@
 // `wbtune rollout SCENARIO [--omega a,b,...] --out DIR`: one trial, logged like an optimisation trial.
 #include "wbtune/cli/command_registry.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/optim/task_optimization.hpp"
@@ -13,12 +14,6 @@ struct RolloutArgs {
   std::string scenario, out, omega;
   bool overwrite = false;
 };
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& name : names) out += (out.empty() ? "" : ", ") + name;
-  return out;
-}
 
 const wbtune::cli::RegisterCommand rollout_command{{
     "", "rollout", "Run one trial of a scenario at a given omega (default: the nominal one)",

@@ -1,5 +1,6 @@
 // wbtune command line: `wbtune <command> ...`; every command registers itself (command_registry.hpp).
 #include "wbtune/cli/command_registry.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/stop_request.hpp"
 
@@ -9,6 +10,7 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <ranges>
 
 namespace wbtune::cli {
 std::vector<CommandSpec>& command_registry() {
@@ -41,10 +43,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // CLI11 only says "A subcommand is required" for `wbtune frobnicate`: name the word instead.
     if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
-      std::string commands;
       const CLI::App& top = app;
-      for (const CLI::App* sub : top.get_subcommands([](const CLI::App*) { return true; }))
-        commands += (commands.empty() ? "" : ", ") + sub->get_name();
+      const std::string commands = joined(top.get_subcommands([](const CLI::App*) { return true; }) |
+                                          std::views::transform([](const CLI::App* sub) { return sub->get_name(); }));
       std::cerr << "wbtune: unknown command '" << argv[1] << "' (commands: " << commands << ")\n";
       return e.get_exit_code();
     }

@@ -1,4 +1,5 @@
 #include "wbtune/control/whole_body_controller.hpp"
+#include "wbtune/common/text.hpp"
 
 #include "wbtune/common/error.hpp"
 #include "wbtune/model/kinematics.hpp"
@@ -6,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <ranges>
 
 namespace wbtune::control {
 
@@ -68,8 +70,7 @@ void WholeBodyController::add_task_impl(std::unique_ptr<Task> task) {
 Task& WholeBodyController::task(const std::string& name) {
   for (const auto& t : tasks_)
     if (t->name() == name) return *t;
-  std::string known;
-  for (const auto& t : tasks_) known += (known.empty() ? "" : ", ") + t->name();
+  const std::string known = joined(tasks_ | std::views::transform([](const auto& t) { return t->name(); }));
   throw Error("whole-body controller: no task named '" + name + "' (tasks: " + known + ")");
 }
 

@@ -1,7 +1,7 @@
 #include "wbtune/cost/cost_accumulator.hpp"
 
 #include "wbtune/common/error.hpp"
-#include "wbtune/cost/number_text.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <algorithm>
 #include <cmath>

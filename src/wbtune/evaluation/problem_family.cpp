@@ -1,4 +1,5 @@
 #include "wbtune/evaluation/problem_family.hpp"
+#include "wbtune/common/text.hpp"
 
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
@@ -153,9 +154,7 @@ std::vector<std::string> family_names() {
 Family family_from_name(const std::string& name) {
   for (const FamilyDefinition& d : families())
     if (name == d.name) return d.family;
-  std::string choices;
-  for (const std::string& n : family_names()) choices += (choices.empty() ? "" : ", ") + n;
-  throw Error("--family '" + name + "' is unknown; expected one of " + choices);
+  throw Error("--family '" + name + "' is unknown; expected one of " + joined(family_names()));
 }
 
 std::string family_name(Family family) { return definition(family).name; }

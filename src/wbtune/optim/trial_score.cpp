@@ -1,6 +1,6 @@
 #include "wbtune/optim/trial_score.hpp"
 
-#include "wbtune/cost/number_text.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +21,7 @@ TrialScore score_trial(scenario::TrialOutcome& outcome, cost::CostNormaliser& no
     s.objective = failure_cost;
     outcome.success = false;
     const std::string why = "too_short: the trial ended at its first control step (" + std::to_string(outcome.sums.steps) +
-                            " steps over " + cost::number_text(outcome.sums.duration) + " s), so it has no cost (eq. 11)";
+                            " steps over " + number_text(outcome.sums.duration) + " s), so it has no cost (eq. 11)";
     outcome.failure = outcome.failure.empty() ? why : why + "; " + outcome.failure;
     return s;
   }

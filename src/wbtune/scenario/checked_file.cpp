@@ -13,21 +13,22 @@
 
 namespace wbtune::scenario {
 
+std::string file_kind(const std::string& path, LinkPolicy links) {
+  struct stat st {};
+  const int status = links == LinkPolicy::Follow ? stat(path.c_str(), &st) : lstat(path.c_str(), &st);
+  if (status != 0) return "";  // missing: the caller says so
+  if (S_ISREG(st.st_mode)) return "";
+  if (S_ISLNK(st.st_mode)) return "a symbolic link";
+  if (S_ISDIR(st.st_mode)) return "a directory";
+  if (S_ISFIFO(st.st_mode)) return "a named pipe (FIFO)";
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "a device";
+  if (S_ISSOCK(st.st_mode)) return "a socket";
+  return "not a regular file";
+}
+
 namespace {
 
 std::string reason(int error) { return std::strerror(error); }
-
-// What stands at `path` when it cannot be opened as a file, in words.
-std::string what_is_there(const std::string& path) {
-  struct stat st {};
-  if (lstat(path.c_str(), &st) != 0) return "";
-  if (S_ISLNK(st.st_mode)) return "a symbolic link";
-  if (S_ISDIR(st.st_mode)) return "a directory";
-  if (S_ISFIFO(st.st_mode)) return "a named pipe";
-  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "a device";
-  if (S_ISSOCK(st.st_mode)) return "a socket";
-  return "";
-}
 
 // A stream buffer over a file descriptor that remembers the first failed write's errno.
 class FdBuffer : public std::streambuf {
@@ -86,13 +87,13 @@ CheckedFile::CheckedFile(std::string path, Mode mode) {
   const int fd = ::open(path.c_str(), flags | O_NONBLOCK, 0644);
   if (fd < 0) {
     const int e = errno;
-    const std::string there = what_is_there(path);
+    const std::string there = file_kind(path, LinkPolicy::Describe);
     throw Error(path + ": cannot create the file (" + (there.empty() ? reason(e) : there + " is in its place; not followed") + ")");
   }
   struct stat st {};
   if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
-    throw Error(path + ": cannot create the file (" + what_is_there(path) + " is in its place)");
+    throw Error(path + ": cannot create the file (" + file_kind(path, LinkPolicy::Describe) + " is in its place)");
   }
   fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   state_ = std::make_unique<State>(std::move(path), fd);

@@ -10,6 +10,12 @@
 
 namespace wbtune::scenario {
 
+// What stands at `path` when it is not a regular file, in words ("a directory", "a named pipe
+// (FIFO)", "a device", "a socket", or with Describe "a symbolic link"), found without opening
+// it; empty for a regular file or nothing at all.
+enum class LinkPolicy { Follow, Describe };
+std::string file_kind(const std::string& path, LinkPolicy links);
+
 class CheckedFile {
  public:
   enum class Mode {

@@ -2,7 +2,7 @@
 
 #include "wbtune/bo/settings.hpp"
 #include "wbtune/common/optimizer_kinds.hpp"
-#include "wbtune/cost/number_text.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/scenario/disturbance_registry.hpp"
 #include "wbtune/scenario/scenario_limits.hpp"
 #include "wbtune/scenario/scenario_reading.hpp"
@@ -14,11 +14,11 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <ranges>
 
 namespace wbtune::scenario {
 
 namespace fs = std::filesystem;
-using cost::number_text;
 
 namespace {
 
@@ -144,12 +144,9 @@ OptimisationSpec read_optimisation(const YamlMap& map) {
 }  // namespace
 
 const TaskSpec& Scenario::task(const std::string& task_name) const {
-  std::string names;
-  for (const TaskSpec& t : tasks) {
+  for (const TaskSpec& t : tasks)
     if (t.name == task_name) return t;
-    names += (names.empty() ? "" : ", ") + t.name;
-  }
-  throw Error(file + ": no task named '" + task_name + "' (tasks: " + names + ")");
+  throw Error(file + ": no task named '" + task_name + "' (tasks: " + joined(tasks | std::views::transform(&TaskSpec::name)) + ")");
 }
 
 namespace {
@@ -201,14 +198,8 @@ void read_termination(const YamlMap& termination, Scenario& s) {
   termination.reject_unknown_keys();
 }
 
-// Everything below the top-level mapping; `base` is where relative model paths start.
-Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::path& base) {
-  Scenario s;
-  s.file = file;
-  s.name = root.text("name");
-  s.description = root.text_or("description", "");
-
-  const YamlMap robot = root.map("robot");
+// The robot section: model and scene files, keyframe, contacts, friction, torque limit.
+void read_robot(const YamlMap& robot, const fs::path& base, Scenario& s) {
   s.robot_model = resolve_file(robot, "model", base);
   s.scene = resolve_file(robot, "scene", base);
   s.keyframe = robot.text_or("keyframe", "");
@@ -216,14 +207,78 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
   s.friction = robot.positive_or("friction", s.friction);
   if (robot.has("torque_limit")) s.torque_limit = robot.positive("torque_limit");
   robot.reject_unknown_keys();
+}
 
+void read_cost(const YamlMap& cost, cost::CostOptions& options) {
+  if (auto weights = cost.map_if("weights")) {
+    const auto weight = [&](const char* key) {
+      return weights->has(key) ? weights->bounded(key, 0.0, limits::kMaxCost, "a cost weight; the sum stays finite") : 1.0;
+    };
+    options.weights.tracking = weight("tracking");
+    options.weights.goal = weight("goal");
+    options.weights.energy = weight("energy");
+    weights->reject_unknown_keys();
+  }
+  options.averaging = cost.choice_or("averaging", {"paper_sum", "integral"}, "paper_sum") == "integral"
+                          ? cost::TimeAveraging::Integral
+                          : cost::TimeAveraging::PaperSum;
+  options.goal_error = cost.choice_or("goal_error", {"instantaneous", "closest_so_far"}, "instantaneous") == "closest_so_far"
+                           ? cost::GoalError::ClosestSoFar
+                           : cost::GoalError::Instantaneous;
+  cost.reject_unknown_keys();
+}
+
+nlohmann::json read_camera(const YamlMap& camera) {
+  nlohmann::json out = nlohmann::json::object();
+  if (camera.has("lookat")) {
+    const Eigen::VectorXd lookat = camera.vector("lookat", 3);
+    out["lookat"] = std::vector<double>(lookat.data(), lookat.data() + 3);
+  }
+  if (camera.has("distance")) out["distance"] = camera.positive("distance");
+  if (camera.has("azimuth")) out["azimuth"] = camera.number("azimuth");
+  if (camera.has("elevation")) out["elevation"] = camera.number("elevation");
+  camera.reject_unknown_keys();
+  return out;
+}
+
+// The report section, after the termination (snapshots must fall within the trial).
+void read_report(const YamlMap& report, Scenario& s) {
+  if (report.has("snapshot_times")) {
+    report.limit_entries("snapshot_times", limits::kMaxSnapshots, "each snapshot is a rendered image in the report");
+    const Eigen::VectorXd t = report.vector("snapshot_times");
+    for (Eigen::Index i = 0; i < t.size(); ++i)
+      if (!(t(i) >= 0.0 && t(i) <= s.termination.time_limit))
+        report.fail("snapshot_times", "time " + number_text(t(i)) + " s is outside the trial, [0, time_limit " +
+                                          number_text(s.termination.time_limit) + "] s");
+    s.report.snapshot_times.assign(t.data(), t.data() + t.size());
+  }
+  if (report.has("camera")) s.report.camera = read_camera(report.map("camera"));
+  if (report.has("surrogate_dims")) {
+    const Eigen::VectorXd dims = report.vector("surrogate_dims", 2);
+    for (Eigen::Index i = 0; i < 2; ++i)
+      if (dims(i) != std::floor(dims(i)) || dims(i) < 0 || dims(i) > 1000)
+        report.fail("surrogate_dims", "expected two omega indices (whole numbers >= 0), got " + number_text(dims(i)));
+    if (dims(0) == dims(1)) report.fail("surrogate_dims", "the two omega indices must differ");
+    s.report.surrogate_dims = {static_cast<int>(dims(0)), static_cast<int>(dims(1))};
+  }
+  report.reject_unknown_keys();
+}
+
+// Everything below the top-level mapping; `base` is where relative model paths start. Sections
+// are read in dependency order: tasks before what names them, the termination before the
+// disturbances and snapshots that are checked against the trial's length.
+Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::path& base) {
+  Scenario s;
+  s.file = file;
+  s.name = root.text("name");
+  s.description = root.text_or("description", "");
+  read_robot(root.map("robot"), base, s);
   if (auto control = root.map_if("control")) {
     if (control->has("period"))
       s.control_period = control->bounded("period", limits::kMinControlPeriod, limits::kMaxControlPeriod,
                                           "seconds between controller updates");
     control->reject_unknown_keys();
   }
-
   s.tasks = read_tasks(root);
 
   const YamlMap optimisation = root.map("optimisation");
@@ -235,61 +290,12 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
   require_trajectory_task(termination, "task", s.termination.task, s);
   read_termination(termination, s);
 
-  // After the tasks and the termination, which disturbances refer to.
   root.limit_entries("disturbances", limits::kMaxDisturbances, "each is applied at every control step");
   if (root.has("disturbances"))
     for (const YamlMap& d : root.maps("disturbances")) s.disturbances.add(read_disturbance(d, s));
 
-  if (auto cost = root.map_if("cost")) {
-    if (auto weights = cost->map_if("weights")) {
-      const auto weight = [&](const char* key) {
-        return weights->has(key) ? weights->bounded(key, 0.0, limits::kMaxCost, "a cost weight; the sum stays finite") : 1.0;
-      };
-      s.cost.weights.tracking = weight("tracking");
-      s.cost.weights.goal = weight("goal");
-      s.cost.weights.energy = weight("energy");
-      weights->reject_unknown_keys();
-    }
-    s.cost.averaging = cost->choice_or("averaging", {"paper_sum", "integral"}, "paper_sum") == "integral"
-                           ? cost::TimeAveraging::Integral
-                           : cost::TimeAveraging::PaperSum;
-    s.cost.goal_error = cost->choice_or("goal_error", {"instantaneous", "closest_so_far"}, "instantaneous") == "closest_so_far"
-                            ? cost::GoalError::ClosestSoFar
-                            : cost::GoalError::Instantaneous;
-    cost->reject_unknown_keys();
-  }
-
-  if (auto report = root.map_if("report")) {
-    if (report->has("snapshot_times")) {
-      report->limit_entries("snapshot_times", limits::kMaxSnapshots, "each snapshot is a rendered image in the report");
-      const Eigen::VectorXd t = report->vector("snapshot_times");
-      for (Eigen::Index i = 0; i < t.size(); ++i)
-        if (!(t(i) >= 0.0 && t(i) <= s.termination.time_limit))
-          report->fail("snapshot_times", "time " + number_text(t(i)) + " s is outside the trial, [0, time_limit " +
-                                             number_text(s.termination.time_limit) + "] s");
-      s.report.snapshot_times.assign(t.data(), t.data() + t.size());
-    }
-    if (report->has("camera")) {
-      const YamlMap camera = report->map("camera");
-      if (camera.has("lookat")) {
-        const Eigen::VectorXd lookat = camera.vector("lookat", 3);
-        s.report.camera["lookat"] = std::vector<double>(lookat.data(), lookat.data() + 3);
-      }
-      if (camera.has("distance")) s.report.camera["distance"] = camera.positive("distance");
-      if (camera.has("azimuth")) s.report.camera["azimuth"] = camera.number("azimuth");
-      if (camera.has("elevation")) s.report.camera["elevation"] = camera.number("elevation");
-      camera.reject_unknown_keys();
-    }
-    if (report->has("surrogate_dims")) {
-      const Eigen::VectorXd dims = report->vector("surrogate_dims", 2);
-      for (Eigen::Index i = 0; i < 2; ++i)
-        if (dims(i) != std::floor(dims(i)) || dims(i) < 0 || dims(i) > 1000)
-          report->fail("surrogate_dims", "expected two omega indices (whole numbers >= 0), got " + cost::number_text(dims(i)));
-      if (dims(0) == dims(1)) report->fail("surrogate_dims", "the two omega indices must differ");
-      s.report.surrogate_dims = {static_cast<int>(dims(0)), static_cast<int>(dims(1))};
-    }
-    report->reject_unknown_keys();
-  }
+  if (auto cost = root.map_if("cost")) read_cost(*cost, s.cost);
+  if (auto report = root.map_if("report")) read_report(*report, s);
   root.reject_unknown_keys();
   return s;
 }

@@ -1,14 +1,14 @@
 #include "wbtune/scenario/scenario_reading.hpp"
 
-#include "wbtune/cost/number_text.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/scenario/scenario_limits.hpp"
 #include "wbtune/trajectory/waypoint_timing.hpp"
 
 #include <cmath>
+#include <ranges>
 
 namespace wbtune::scenario {
 
-using cost::number_text;
 
 void check_lengths(const YamlMap& map, const std::string& key, const Eigen::MatrixXd& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i)
@@ -82,9 +82,7 @@ void require_trajectory_task(const YamlMap& map, const std::string& key, const s
       if (!t.trajectory) map.fail(key, "task '" + name + "' must be a position task with a trajectory");
       return;
     }
-  std::string names;
-  for (const TaskSpec& t : s.tasks) names += (names.empty() ? "" : ", ") + t.name;
-  map.fail(key, "no task named '" + name + "' (tasks: " + names + ")");
+  map.fail(key, "no task named '" + name + "' (tasks: " + joined(s.tasks | std::views::transform(&TaskSpec::name)) + ")");
 }
 
 }  // namespace wbtune::scenario

@@ -1,6 +1,6 @@
 #include "wbtune/scenario/task_registry.hpp"
 
-#include "wbtune/cost/number_text.hpp"
+#include "wbtune/common/text.hpp"
 
 namespace wbtune::scenario {
 
@@ -32,7 +32,7 @@ TaskSpec read_task(const YamlMap& map) {
   if (map.has("kd") && task.kd < 0) map.fail("kd", "must be >= 0");
   task.weights = map.has("weight") ? map.vector("weight") : Eigen::VectorXd::Ones(1);
   for (Eigen::Index i = 0; i < task.weights.size(); ++i)
-    if (task.weights(i) < 0) map.fail("weight", "weights must be >= 0, got " + cost::number_text(task.weights(i)));
+    if (task.weights(i) < 0) map.fail("weight", "weights must be >= 0, got " + number_text(task.weights(i)));
   for (const TaskType& type : task_types())
     if (type.name == task.type) task.definition = type.read(map, task);
   map.reject_unknown_keys();

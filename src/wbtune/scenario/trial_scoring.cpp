@@ -1,6 +1,6 @@
 #include "wbtune/scenario/trial_scoring.hpp"
 
-#include "wbtune/cost/number_text.hpp"
+#include "wbtune/common/text.hpp"
 
 namespace wbtune::scenario {
 
@@ -32,7 +32,7 @@ TrialScoring::TrialScoring(const Scenario& s, const TrialTasks& tasks)
 
 void TrialScoring::add_step(double t, const control::ControlOutput& c) {
   if (c.mode != control::ControlMode::Optimal && degraded_steps_++ == 0)
-    first_degraded_ = "first at t = " + cost::number_text(t) + " s: " + c.message;
+    first_degraded_ = "first at t = " + number_text(t) + " s: " + c.message;
   const control::PositionTask& scored = *tasks_.scored().task;
   const std::vector<int>& axes = scored.axes();
   accumulator_.add_step(t, select_axes(scored.reference_position(), axes), select_axes(scored.position(), axes),

@@ -1,6 +1,7 @@
 #include "wbtune/scenario/yaml_reader.hpp"
 
-#include "wbtune/cost/number_text.hpp"
+#include "wbtune/common/text.hpp"
+#include "wbtune/scenario/checked_file.hpp"
 
 #include <sys/stat.h>
 
@@ -23,23 +24,11 @@ std::string describe(const YAML::Node& node) {
   return "nothing";
 }
 
-std::string joined(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
-  return out;
-}
-
 }  // namespace
 
 std::string not_a_regular_file(const std::string& path) {
-  struct stat st {};
-  if (stat(path.c_str(), &st) != 0) return "";  // missing: the caller says so
-  if (S_ISREG(st.st_mode)) return "";
-  if (S_ISDIR(st.st_mode)) return "is a directory";
-  if (S_ISFIFO(st.st_mode)) return "is a named pipe (FIFO)";
-  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "is a device";
-  if (S_ISSOCK(st.st_mode)) return "is a socket";
-  return "is not a regular file";
+  const std::string kind = file_kind(path, LinkPolicy::Follow);
+  return kind.empty() ? "" : "is " + kind;
 }
 
 void reject_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
@@ -147,7 +136,7 @@ double YamlMap::number_or(const std::string& key, double fallback) const {
 
 double YamlMap::positive(const std::string& key) const {
   const double value = number(key);
-  if (!(value > 0.0)) fail(key, "expected a number > 0, got " + cost::number_text(value));
+  if (!(value > 0.0)) fail(key, "expected a number > 0, got " + number_text(value));
   return value;
 }
 
@@ -294,7 +283,7 @@ void YamlMap::limit_entries(const std::string& key, std::size_t most, const std:
 double YamlMap::bounded(const std::string& key, double lowest, double highest, const std::string& why) const {
   const double value = number(key);
   if (!(value >= lowest && value <= highest))
-    fail(key, "expected a number in [" + cost::number_text(lowest) + ", " + cost::number_text(highest) + "], got " +
+    fail(key, "expected a number in [" + number_text(lowest) + ", " + number_text(highest) + "], got " +
                   describe(node_[key]) + " (" + why + ")");
   return value;
 }

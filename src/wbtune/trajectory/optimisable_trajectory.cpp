@@ -1,4 +1,5 @@
 #include "wbtune/trajectory/optimisable_trajectory.hpp"
+#include "wbtune/common/text.hpp"
 
 #include "wbtune/common/error.hpp"
 #include "wbtune/trajectory/waypoint_validation.hpp"
@@ -89,8 +90,7 @@ void OptimisableTrajectory::select(int waypoint, const std::vector<std::string>&
   for (const std::string& coordinate : coordinates) {
     const auto found = std::find(names.begin(), names.end(), coordinate);
     if (found == names.end()) {
-      std::string available;
-      for (const auto& name : names) available += (available.empty() ? "" : ", ") + name;
+      const std::string available = joined(names);
       throw Error("optimisation variables: waypoint " + std::to_string(waypoint) + " has no coordinate \"" +
                   coordinate + "\"; available: " + available);
     }

@@ -7,13 +7,6 @@
 
 namespace wbtune::trajectory {
 
-std::string number_text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
-
 void validate_waypoint_times(const Eigen::VectorXd& times) {
   if (times.size() < 2) {
     throw Error("trajectory: needs at least 2 waypoints (start and goal), got " +

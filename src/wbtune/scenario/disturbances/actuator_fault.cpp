@@ -1,6 +1,6 @@
 #include "wbtune/scenario/disturbances/actuator_fault.hpp"
 
-#include "wbtune/cost/number_text.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/model/name_suggestions.hpp"
 #include "wbtune/scenario/disturbance_registry.hpp"
 #include "wbtune/scenario/scenario.hpp"
@@ -40,9 +40,9 @@ DisturbanceType actuator_disturbance_type() {
               if (a->delay_periods < 0) d.fail("delay", "must be >= 0 control periods");
               if (a->delay_periods >= steps)
                 d.fail("delay", std::to_string(a->delay_periods) + " control periods (" +
-                                    cost::number_text(a->delay_periods * s.control_period) +
+                                    number_text(a->delay_periods * s.control_period) +
                                     " s) is not shorter than the trial (termination.time_limit " +
-                                    cost::number_text(s.termination.time_limit) + " s): no command would ever arrive");
+                                    number_text(s.termination.time_limit) + " s): no command would ever arrive");
             }
             return a;
           }};

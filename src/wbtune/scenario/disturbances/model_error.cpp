@@ -1,6 +1,6 @@
 #include "wbtune/scenario/disturbances/model_error.hpp"
 
-#include "wbtune/cost/number_text.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/scenario/disturbance_registry.hpp"
 #include "wbtune/scenario/disturbances/scene_names.hpp"
 #include "wbtune/scenario/scenario_limits.hpp"
@@ -8,7 +8,6 @@
 
 namespace wbtune::scenario {
 
-using cost::number_text;
 
 namespace {
 

@@ -1,6 +1,6 @@
 #include "wbtune/scenario/disturbances/push.hpp"
 
-#include "wbtune/cost/number_text.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/scenario/disturbance_registry.hpp"
 #include "wbtune/scenario/disturbances/scene_names.hpp"
 #include "wbtune/scenario/scenario.hpp"
@@ -35,8 +35,8 @@ DisturbanceType push_disturbance_type() {
               p->torque = read_bounded_vector3(d, "torque", kMaxTorque, "N m", "far beyond any push a robot survives");
             p->time = d.number("time");
             if (!(p->time >= 0.0 && p->time < s.termination.time_limit))
-              d.fail("time", cost::number_text(p->time) + " s is outside the trial, [0, termination.time_limit " +
-                                 cost::number_text(s.termination.time_limit) + ") s");
+              d.fail("time", number_text(p->time) + " s is outside the trial, [0, termination.time_limit " +
+                                 number_text(s.termination.time_limit) + ") s");
             p->duration = d.positive("duration");
             p->body_axes = d.choice_or("axes", {"world", "body"}, "world") == "body";
             return p;

@@ -1,6 +1,6 @@
 // Task type "position": a point of a robot frame on chosen world axes, optionally driven along
 // waypoints (the tasks the optimiser tunes).
-#include "wbtune/cost/number_text.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/scenario/scenario_reading.hpp"
 #include "wbtune/scenario/task_registry.hpp"
 
@@ -33,7 +33,7 @@ std::optional<WeightModulation> read_modulation(const YamlMap& task, const std::
   WeightModulation m;
   m.axis = axis_index(*modulation, "axis");
   m.min = modulation->number("min");
-  if (m.min < 0 || m.min > 1) modulation->fail("min", "must lie in [0, 1], got " + cost::number_text(m.min));
+  if (m.min < 0 || m.min > 1) modulation->fail("min", "must lie in [0, 1], got " + number_text(m.min));
   if (axes.find(static_cast<char>('x' + m.axis)) == std::string::npos)
     modulation->fail("axis", "contradicts the task's axes '" + axes + "': the modulated axis is not controlled");
   modulation->reject_unknown_keys();
