@@ -4,6 +4,8 @@
 #include "conversions.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/trial_log_columns.hpp"
+#include "wbtune/record/trial_record.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/report/csv_table.hpp"
 #include "wbtune/report/results_reader.hpp"
@@ -11,7 +13,7 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <string_view>
 
 namespace wbtune::python {
 
@@ -46,7 +48,7 @@ class TemporaryDir {
 };
 
 // The columns of trial_0000.csv whose names start with `prefix`, as an N x k array, and their names.
-std::pair<py::array_t<double>, py::list> columns_with_prefix(const report::CsvTable& table, const std::string& prefix) {
+std::pair<py::array_t<double>, py::list> columns_with_prefix(const report::CsvTable& table, std::string_view prefix) {
   std::vector<std::size_t> picked;
   py::list names;
   for (std::size_t c = 0; c < table.columns.size(); ++c)
@@ -61,7 +63,7 @@ std::pair<py::array_t<double>, py::list> columns_with_prefix(const report::CsvTa
   return {to_numpy(values), names};
 }
 
-Eigen::MatrixXd columns_named(const report::CsvTable& table, const std::vector<std::string>& names) {
+Eigen::MatrixXd columns_named(const report::CsvTable& table, const std::vector<std::string_view>& names) {
   Eigen::MatrixXd values(static_cast<Eigen::Index>(table.rows.size()), static_cast<Eigen::Index>(names.size()));
   for (std::size_t k = 0; k < names.size(); ++k) {
     const std::size_t c = table.column(names[k]);
@@ -71,43 +73,47 @@ Eigen::MatrixXd columns_named(const report::CsvTable& table, const std::vector<s
   return values;
 }
 
-// The per-control-step series of trial_0000.csv (report/ documents the columns).
+// The per-control-step series of trial_0000.csv, by the column names of
+// common/trial_log_columns.hpp.
 py::dict trajectories(const report::CsvTable& table) {
+  namespace columns = trial_log;
+  const auto three = [](const std::array<std::string_view, 3>& names) { return std::vector<std::string_view>(names.begin(), names.end()); };
   py::dict series;
-  series["t"] = to_numpy(Eigen::VectorXd(columns_named(table, {"t"}).col(0)));
-  series["reference"] = to_numpy(columns_named(table, {"ref_x", "ref_y", "ref_z"}));
-  series["actual"] = to_numpy(columns_named(table, {"act_x", "act_y", "act_z"}));
-  series["goal_error"] = to_numpy(Eigen::VectorXd(columns_named(table, {"goal_err"}).col(0)));
-  auto [torques, joints] = columns_with_prefix(table, "tau_");
+  series["t"] = to_numpy(Eigen::VectorXd(columns_named(table, {columns::kTime}).col(0)));
+  series["reference"] = to_numpy(columns_named(table, three(columns::kReference)));
+  series["actual"] = to_numpy(columns_named(table, three(columns::kActual)));
+  series["goal_error"] = to_numpy(Eigen::VectorXd(columns_named(table, {columns::kGoalError}).col(0)));
+  auto [torques, joints] = columns_with_prefix(table, columns::kTorquePrefix);
   series["torques"] = torques;
   series["torque_names"] = joints;
-  auto [errors, tasks] = columns_with_prefix(table, "err_");
+  auto [errors, tasks] = columns_with_prefix(table, columns::kTaskErrorPrefix);
   series["task_errors"] = errors;
   series["task_names"] = tasks;
   return series;
 }
 
-nlohmann::json first_trial_record(const std::string& dir) {
+// The rollout's trials.jsonl record, read like every other reader does (record/trial_record.hpp).
+record::TrialRecord first_trial_record(const std::string& dir) {
   const fs::path path = fs::path(dir) / "trials.jsonl";
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) throw Error(path.string() + ": the rollout wrote no trial record");
-  return nlohmann::json::parse(line);
+  const record::TrialLogFile log = record::read_trial_log(path);
+  if (log.records.empty()) throw Error(path.string() + ": the rollout wrote no trial record");
+  return log.records.front();
 }
 
 // The rollout's record as a namespace: cost (j_T), costs (components),
 // success, failure, goal errors, timings, and the trajectories.
-py::object rollout_result(const nlohmann::json& record, const report::CsvTable& table, const std::string& out) {
+py::object rollout_result(const record::TrialRecord& trial, const report::CsvTable& table, const std::string& out) {
   py::dict fields;
-  const std::vector<double> omega = record["omega"].get<std::vector<double>>();
+  const nlohmann::json json = record::to_json(trial);
+  const std::vector<double>& omega = trial.omega;
   fields["omega"] = to_numpy(Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(omega.data(), static_cast<Eigen::Index>(omega.size()))));
-  fields["cost"] = to_python(record["cost"]["j_T"]);
-  fields["costs"] = to_python(record["cost"]);
+  fields["cost"] = to_python(json["cost"]["j_T"]);
+  fields["costs"] = to_python(json["cost"]);
   for (const char* key : {"success", "failure", "fell", "goal_error_m", "closest_goal_error_m", "degraded_control_steps", "sim_s",
                           "rollout_wall_s"})
-    fields[key] = to_python(record[key]);
-  fields["goal"] = to_numpy(Eigen::VectorXd(Eigen::Vector3d(record["goal_m"][0].get<double>(), record["goal_m"][1].get<double>(),
-                                                             record["goal_m"][2].get<double>())));
+    fields[key] = to_python(json[key]);
+  const std::array<double, 3> goal = trial.goal_m.value();  // always written by a rollout
+  fields["goal"] = to_numpy(Eigen::VectorXd(Eigen::Vector3d(goal[0], goal[1], goal[2])));
   fields["trajectories"] = trajectories(table);
   fields["out"] = out.empty() ? py::object(py::none()) : py::object(py::str(out));
   return py::module_::import("types").attr("SimpleNamespace")(**fields);
@@ -136,15 +142,15 @@ py::object PyScenario::rollout(const py::object& omega_value, const py::object& 
   std::optional<TemporaryDir> scratch;
   if (out.empty()) scratch.emplace();
   const std::string dir = out.empty() ? scratch->path() : out;
-  nlohmann::json record;
+  record::TrialRecord trial;
   report::CsvTable table;
   {
     py::gil_scoped_release release;  // the trial only reads the runner
     optim::rollout_task(*runner, omega, dir, nullptr);
-    record = first_trial_record(dir);
+    trial = first_trial_record(dir);
     table = report::read_csv(report::trial_csv_path(dir, 0));
   }
-  return rollout_result(record, table, out);
+  return rollout_result(trial, table, out);
 }
 
 void bind_scenario(py::module_& m) {

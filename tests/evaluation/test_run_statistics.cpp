@@ -19,9 +19,9 @@ BenchmarkRun run(int instance, std::vector<double> objectives, std::optional<int
   r.optimizer = "x";
   r.budget = budget;
   for (std::size_t k = 0; k < objectives.size(); ++k) {
-    RunTrial t;
+    record::TrialRecord t;
     t.trial = static_cast<int>(k);
-    t.objective = objectives[k];
+    t.cost.objective = objectives[k];
     t.success = success && static_cast<int>(k) == *success;
     r.trials.push_back(t);
   }

@@ -75,11 +75,11 @@ TEST(BenchmarkRun, CountsTrialsLikeOptimizeAndIsReproducible) {
   const Eigen::VectorXd nominal = runner.default_omega();
   EXPECT_EQ(a.trials[0].omega, std::vector<double>(nominal.data(), nominal.data() + nominal.size()));
   EXPECT_FALSE(a.trials[0].success);
-  EXPECT_DOUBLE_EQ(a.trials[0].objective, 1.0);  // the cost is normalised by the nominal trial
+  EXPECT_DOUBLE_EQ(a.trials[0].cost.objective, 1.0);  // the cost is normalised by the nominal trial
   for (std::size_t k = 0; k < a.trials.size(); ++k) {
     EXPECT_EQ(a.trials[k].trial, static_cast<int>(k));
     EXPECT_EQ(a.trials[k].omega, b.trials[k].omega);
-    EXPECT_EQ(a.trials[k].objective, b.trials[k].objective);
+    EXPECT_EQ(a.trials[k].cost.objective, b.trials[k].cost.objective);
   }
   EXPECT_EQ(a.trials_to_success, b.trials_to_success);
   if (a.trials_to_success) {

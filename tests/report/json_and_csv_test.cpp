@@ -110,7 +110,7 @@ TEST(ResultsReader, MalformedTrialLineBeforeTheLastIsAnErrorWithItsLineNumber) {
   std::ofstream out(dir / "trials.jsonl");
   for (const auto& line : lines) out << line << "\n";
   out.close();
-  EXPECT_THAT(error_of([&] { read_trials(dir); }), AllOf(HasSubstr("trials.jsonl line 3"), HasSubstr("malformed JSON")));
+  EXPECT_THAT(error_of([&] { read_trials(dir); }), AllOf(HasSubstr("trials.jsonl:3"), HasSubstr("malformed JSON")));
 }
 
 TEST(ResultsReader, SummaryErrorsNameTheFileAndField) {

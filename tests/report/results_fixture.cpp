@@ -148,20 +148,27 @@ fs::path make_results_dir(const std::string& name, const FixtureOptions& options
   for (int trial = 0; trial < kTrials; ++trial) {
     const bool success = trial == kOptimizedTrial;
     const double cost = success ? 0.35 : 1.0 + 0.5 * std::sin(1.7 * trial) + (trial == 3 ? 6.0 : 0.0);
+    // Every field `wbtune optimize` writes (record/trial_record.hpp), as it writes them.
     json record = {{"trial", trial},
                    {"omega", omega_of_trial(trial, n)},
+                   {"omega_names", names},
                    {"cost", {{"tracking", 0.4 * cost}, {"goal", 0.5 * cost}, {"energy", 0.1 * cost}, {"j_T", 12.0 * cost},
-                             {"j_T_normalised", cost}}},
+                             {"j_T_normalised", cost}, {"objective", cost}}},
                    {"success", success},
                    {"goal_error_m", success ? 0.02 : 0.1 + 0.01 * trial},
+                   {"goal_m", {0.3, -0.1, 0.9}},
                    {"fell", false},
                    {"failure", success ? json(nullptr) : json(trial == 3 ? "hand stuck under the <plate>" : "goal not reached in 10 s")},
+                   {"degraded_control_steps", 0},
                    {"sim_s", success ? 2.2 : 10.0},
                    {"rollout_wall_s", success ? 0.08 : 0.33},
-                   {"bo_update_s", trial == 0 ? json(nullptr) : json(0.01 * trial)},
-                   {"confidence", trial < 2 ? json(nullptr) : json(50.0 + 7.0 * trial)}};
-    // Trial 0 without the closest approach, as in logs written before it was logged.
+                   {"bo_update_s", trial == 0 ? 0.0 : 0.01 * trial},
+                   {"confidence", trial < 2 ? json(nullptr) : json(50.0 + 7.0 * trial)},
+                   {"replay", false},
+                   {"cost_scalings", {{"first_trial_max_energy", 250.0}, {"first_trial_total", 12.0}}}};
+    // Trial 0 without the closest approach and the goal, as in logs written before they were logged.
     if (trial > 0) record["closest_goal_error_m"] = success ? 0.02 : 0.05 + 0.001 * trial;
+    if (trial == 0) record.erase("goal_m");
     lines += record.dump() + "\n";
   }
   if (options.half_written_last_line) lines += R"({"trial": 8, "omega": [0.1, 1.0], "cost": {"track)";

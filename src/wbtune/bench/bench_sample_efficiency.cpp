@@ -20,7 +20,7 @@ struct Args {
   std::string scenario;
   int instances = 10;
   int budget = 30;
-  std::vector<std::string> optimizers{"bo", "bo-paper", "cmaes", "random", "bobyqa", "sbplx", "neldermead", "crs2", "direct-l"};
+  std::vector<std::string> optimizers = wbtune::evaluation::benchmark_optimizers();  // every one
   int jobs = 1;
   long long seed = 1;
   std::string out;

@@ -2,7 +2,7 @@
 #include "wbtune/cli/command_registry.hpp"
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
-#include "wbtune/common/optimizer_kinds.hpp"
+#include "wbtune/optim/optimizer_registry.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/report/movie.hpp"
 #include "wbtune/report/write_report.hpp"
@@ -59,9 +59,8 @@ const wbtune::cli::RegisterCommand optimize_command{{
       app.add_option("--preset", args.preset, "BO preset: paper or default (overrides the scenario)")
           ->check(CLI::IsMember({"paper", "default"}));
       app.add_option("--optimizer", args.optimizer,
-                     "Optimiser (overrides the scenario): bo (with --preset), bo-paper, bo-default, cmaes, random, "
-                     "bobyqa, sbplx, neldermead, crs2, direct-l")
-          ->check(CLI::IsMember(wbtune::optimizer_kinds()));
+                     "Optimiser (overrides the scenario), one of:" + wbtune::optim::optimizer_kinds_help())
+          ->check(CLI::IsMember(wbtune::optim::optimizer_kind_names()));
       app.add_option("--max-trials", args.max_trials, "Maximum optimisation trials after the nominal one")
           ->check(wbtune::cli::whole_number(1, 100000));
       app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")

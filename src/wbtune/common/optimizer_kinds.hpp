@@ -1,6 +1,9 @@
 #pragma once
-// The names of the optimisers that optim::make_optimizer builds. Kept here, below every module,
-// so that the scenario loader and the command line can check a name without depending on optim.
+// The names of the optimisers, for the modules below optim/ that check a name without
+// depending on optim (the scenario loader; optim depends on scenario, not the other way):
+// the one name list of optim/optimizer_registry.hpp's table, which registers each kind with its
+// description and factory. The table checks itself against this list the first time it is
+// used, and tests/optim asserts that they agree; a new optimiser adds its name here too.
 #include <string>
 #include <vector>
 

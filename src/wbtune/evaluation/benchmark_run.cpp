@@ -4,6 +4,7 @@
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/optim/trial_score.hpp"
 #include "wbtune/optim/optimizer.hpp"
+#include "wbtune/optim/optimizer_registry.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
 #include <algorithm>
@@ -16,21 +17,19 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-RunTrial record(int index, const scenario::TrialOutcome& outcome, double objective) {
-  RunTrial t;
-  t.trial = index;
-  t.omega.assign(outcome.omega.data(), outcome.omega.data() + outcome.omega.size());
-  t.objective = objective;
-  t.success = outcome.success;
-  t.goal_error = outcome.goal_error;
-  t.fell = outcome.fell;
-  t.failure = outcome.failure;
-  return t;
+// The benchmark keeps a trial as its trials.jsonl record, without the per-trial log fields
+// (omega_names: the instance's scenario names them).
+record::TrialRecord scored(int index, scenario::TrialOutcome& outcome, cost::CostNormaliser& normaliser, double failure_cost) {
+  const optim::TrialScore score = optim::score_trial(outcome, normaliser, failure_cost);
+  return optim::make_trial_record(index, outcome, score, {});
 }
 
 }  // namespace
 
-const std::vector<std::string>& benchmark_optimizers() { return optim::optimizer_kinds(); }
+const std::vector<std::string>& benchmark_optimizers() {
+  static const std::vector<std::string> names = optim::non_alias_kind_names();
+  return names;
+}
 
 void check_benchmark_optimizer(const std::string& name) {
   const std::vector<std::string>& names = benchmark_optimizers();
@@ -69,20 +68,18 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
   const double failure_cost = s.termination.failure_cost;
   scenario::TrialOutcome nominal = runner.run(runner.default_omega());
   run.rollout_wall_s += nominal.wall_time;
-  const double nominal_objective = optim::score_trial(nominal, normaliser, failure_cost).objective;
-  run.trials.push_back(record(0, nominal, nominal_objective));
+  run.trials.push_back(scored(0, nominal, normaliser, failure_cost));
   if (nominal.success) {
     run.trials_to_success = 0;
     run.end_reason = "the nominal trial succeeded";
   } else {
-    opt->observe_trial(nominal.omega, run.trials.back().objective, !nominal.failure.empty());
+    opt->observe_trial(nominal.omega, run.trials.back().cost.objective, !nominal.failure.empty());
     for (int i = 1; i <= budget; ++i) {
       const Eigen::VectorXd omega = opt->suggest();
       scenario::TrialOutcome outcome = runner.run(omega);
       run.rollout_wall_s += outcome.wall_time;
-      const double objective = optim::score_trial(outcome, normaliser, failure_cost).objective;
-      opt->observe_trial(omega, objective, !outcome.failure.empty());
-      run.trials.push_back(record(i, outcome, objective));
+      run.trials.push_back(scored(i, outcome, normaliser, failure_cost));
+      opt->observe_trial(omega, run.trials.back().cost.objective, !outcome.failure.empty());
       if (outcome.success && !run.trials_to_success) {
         run.trials_to_success = i;
         if (!full_budget) {
@@ -103,14 +100,7 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
 
 nlohmann::json to_json(const BenchmarkRun& run) {
   nlohmann::json trials = nlohmann::json::array();
-  for (const RunTrial& t : run.trials)
-    trials.push_back({{"trial", t.trial},
-                      {"omega", t.omega},
-                      {"objective", t.objective},
-                      {"success", t.success},
-                      {"goal_error_m", t.goal_error},
-                      {"fell", t.fell},
-                      {"failure", t.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.failure)}});
+  for (const record::TrialRecord& t : run.trials) trials.push_back(record::to_json(t));
   nlohmann::json j = {{"instance", run.instance},
                       {"optimizer", run.optimizer},
                       {"seed", run.seed},
@@ -135,17 +125,10 @@ BenchmarkRun run_from_json(const nlohmann::json& j) {
   run.end_reason = j.at("end_reason").get<std::string>();
   run.wall_s = j.at("wall_s").get<double>();
   run.rollout_wall_s = j.at("rollout_wall_s").get<double>();
-  for (const nlohmann::json& t : j.at("trials")) {
-    RunTrial trial;
-    trial.trial = t.at("trial").get<int>();
-    trial.omega = t.at("omega").get<std::vector<double>>();
-    trial.objective = t.at("objective").get<double>();
-    trial.success = t.at("success").get<bool>();
-    trial.goal_error = t.at("goal_error_m").get<double>();
-    trial.fell = t.at("fell").get<bool>();
-    trial.failure = t.at("failure").is_null() ? "" : t.at("failure").get<std::string>();
-    run.trials.push_back(std::move(trial));
-  }
+  const nlohmann::json& trials = j.at("trials");
+  for (std::size_t k = 0; k < trials.size(); ++k)
+    run.trials.push_back(record::from_json(trials.at(k), "benchmark run of " + run.optimizer + " on instance " +
+                                                             std::to_string(run.instance) + ", trials[" + std::to_string(k) + "]"));
   run.error = j.value("error", "");
   return run;
 }
@@ -154,7 +137,7 @@ std::vector<double> best_objective_after(const BenchmarkRun& run) {
   std::vector<double> best(static_cast<std::size_t>(run.budget) + 1, std::numeric_limits<double>::quiet_NaN());
   double so_far = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < best.size(); ++k) {
-    if (k < run.trials.size()) so_far = std::min(so_far, run.trials[k].objective);
+    if (k < run.trials.size()) so_far = std::min(so_far, run.trials[k].cost.objective);
     if (!run.trials.empty()) best[k] = so_far;
   }
   return best;

@@ -8,6 +8,7 @@
 // of restarts). BO's own stopping rules (99 % confidence, iteration cap) are switched off, so
 // BO is never stopped before the budget without a success.
 #include "wbtune/evaluation/problem_family.hpp"
+#include "wbtune/record/trial_record.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -18,29 +19,19 @@
 
 namespace wbtune::evaluation {
 
-// Benchmark optimiser names: "bo" is BO with the default preset; every other name is an
-// optim::make_optimizer kind (bo-paper, bo-default, cmaes, random, bobyqa, sbplx, neldermead,
-// crs2, direct-l).
+// Benchmark optimiser names: the registry's kinds that are not aliases
+// (optim/optimizer_registry.hpp), "bo" being BO with the default preset (the alias bo-default
+// is left out).
 const std::vector<std::string>& benchmark_optimizers();
 // Throws wbtune::Error naming the value when it is not one of benchmark_optimizers().
 void check_benchmark_optimizer(const std::string& name);
-
-struct RunTrial {
-  int trial = 0;
-  std::vector<double> omega;
-  double objective = 0.0;
-  bool success = false;
-  double goal_error = 0.0;
-  bool fell = false;
-  std::string failure;
-};
 
 struct BenchmarkRun {
   int instance = 0;
   std::string optimizer;
   std::uint64_t seed = 0;
   int budget = 0;
-  std::vector<RunTrial> trials;  // trial 0 (nominal) first
+  std::vector<record::TrialRecord> trials;  // trial 0 (nominal) first, as trials.jsonl records
   std::optional<int> trials_to_success;
   std::string end_reason;
   double wall_s = 0.0;
@@ -52,6 +43,8 @@ struct BenchmarkRun {
 BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& optimizer, int budget, std::uint64_t seed,
                            bool full_budget = false);
 
+// One runs.jsonl line; each trial in the form of a trials.jsonl record (record/trial_record.hpp),
+// read back strictly (an Error names the run, the trial and the field).
 nlohmann::json to_json(const BenchmarkRun& run);
 BenchmarkRun run_from_json(const nlohmann::json& j);
 

@@ -4,8 +4,8 @@
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/optimizer_kinds.hpp"
-#include "wbtune/optim/cmaes.hpp"
-#include "wbtune/optim/nlopt_optimizer.hpp"
+#include "wbtune/optim/builtin_optimizers.hpp"
+#include "wbtune/optim/optimizer_registry.hpp"
 
 #include <cmath>
 #include <limits>
@@ -71,31 +71,11 @@ class RandomSearch final : public Optimizer {
   double best_cost_ = std::numeric_limits<double>::infinity();
 };
 
-// The caller's nominal point, when it gave one.
-std::optional<Eigen::VectorXd> optional_point(const Eigen::VectorXd& point) {
-  if (point.size() == 0) return std::nullopt;
-  return point;
-}
-
 }  // namespace
 
-const std::vector<std::string>& optimizer_kinds() { return wbtune::optimizer_kinds(); }
+std::unique_ptr<Optimizer> make_random_search(const OptimizerRequest& r) { return std::make_unique<RandomSearch>(r); }
 
-std::unique_ptr<Optimizer> make_optimizer(const OptimizerRequest& r) {
-  if (r.kind == "random") return std::make_unique<RandomSearch>(r);
-  if (r.kind == "cmaes") return std::make_unique<CmaEs>(r.lower, r.upper, optional_point(r.default_point), r.seed);
-  if (const std::optional<NloptAlgorithm> algorithm = nlopt_algorithm_from_name(r.kind))
-    return std::make_unique<NloptOptimizer>(*algorithm, r.lower, r.upper, optional_point(r.default_point), r.seed);
-  std::string preset;
-  if (r.kind == "bo") {
-    preset = r.preset;
-  } else if (r.kind == "bo-paper" || r.kind == "bo-default") {
-    preset = r.kind.substr(3);
-  } else {
-    std::string expected;
-    for (const std::string& kind : optimizer_kinds()) expected += (expected.empty() ? "" : ", ") + kind;
-    throw Error("unknown optimizer '" + r.kind + "' (expected one of " + expected + ")");
-  }
+std::unique_ptr<Optimizer> make_bo_optimizer(const OptimizerRequest& r, const std::string& preset) {
   nlohmann::json j = r.bo_overrides.is_null() ? nlohmann::json::object() : r.bo_overrides;
   bo::Settings settings = bo::settings_from_json(j, bo::preset_settings(preset));
   settings.preset = preset;
@@ -107,6 +87,15 @@ std::unique_ptr<Optimizer> make_optimizer(const OptimizerRequest& r) {
           std::max(2, static_cast<int>(std::lround((r.upper(i) - r.lower(i)) / r.grid_steps(i))) + 1));
   }
   return std::make_unique<BoOptimizer>(r, std::move(settings));
+}
+
+const std::vector<std::string>& optimizer_kinds() { return wbtune::optimizer_kinds(); }
+
+std::unique_ptr<Optimizer> make_optimizer(const OptimizerRequest& r) {
+  if (const OptimizerKind* kind = find_optimizer_kind(r.kind)) return kind->make(r);
+  std::string expected;
+  for (const std::string& name : optimizer_kind_names()) expected += (expected.empty() ? "" : ", ") + name;
+  throw Error("unknown optimizer '" + r.kind + "' (expected one of " + expected + ")");
 }
 
 }  // namespace wbtune::optim

@@ -52,15 +52,12 @@ struct OptimizerRequest {
   std::uint64_t seed = 1;
 };
 
-// Every kind make_optimizer accepts:
-//   bo, bo-paper, bo-default  Bayesian optimisation (bo/) with the request's preset, or a fixed one
-//   cmaes                     (mu/mu_w, lambda)-CMA-ES (cmaes.hpp), mean started at default_point
-//   random                    uniform random search within the bounds
-//   bobyqa, sbplx, neldermead, crs2, direct-l   NLopt's derivative-free algorithms (nlopt_optimizer.hpp)
-// Every one uses `seed` for all its randomness, so a run is reproducible.
+// The names of every kind make_optimizer accepts (common/optimizer_kinds.hpp); each is
+// registered, with its description and factory, in optimizer_registry.hpp. Every one uses
+// `seed` for all its randomness, so a run is reproducible.
 const std::vector<std::string>& optimizer_kinds();
 
-// Throws wbtune::Error for an unknown kind or preset.
+// The registry's factory for request.kind; throws wbtune::Error for an unknown kind or preset.
 std::unique_ptr<Optimizer> make_optimizer(const OptimizerRequest& request);
 
 }  // namespace wbtune::optim

@@ -1,11 +1,13 @@
 #include "wbtune/optim/task_optimization.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/trial_log_columns.hpp"
 #include "wbtune/common/stop_request.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/optim/optimizer.hpp"
 #include "wbtune/optim/results_folder.hpp"
 #include "wbtune/optim/trial_score.hpp"
+#include "wbtune/record/trial_record.hpp"
 #include "wbtune/scenario/checked_file.hpp"
 #include "wbtune/scenario/yaml_reader.hpp"
 
@@ -22,6 +24,7 @@
 #include <limits>
 #include <ostream>
 #include <sstream>
+#include <string_view>
 
 namespace wbtune::optim {
 
@@ -64,130 +67,31 @@ class TrialLog {
   CheckedFile out_;
 };
 
-struct ScoredTrial {
-  int index = 0;
-  scenario::TrialOutcome outcome;
-  cost::TrialCost cost;
-  double objective = 0.0;  // what the optimiser sees: normalised j_T, raised for failed trials
-  std::optional<double> confidence;
-  double bo_update_s = 0.0;
-  bool replay = false;
-};
+using record::TrialRecord;
 
-nlohmann::json trial_json(const ScoredTrial& t, const std::vector<std::string>& names) {
-  nlohmann::json j;
-  j["trial"] = t.index;
-  j["omega"] = to_std(t.outcome.omega);
-  j["omega_names"] = names;
-  j["cost"] = {{"tracking", t.cost.tracking}, {"goal", t.cost.goal},     {"energy", t.cost.energy},
-               {"j_T", t.cost.total},         {"j_T_normalised", t.cost.normalised}, {"objective", t.objective}};
-  j["success"] = t.outcome.success;
-  j["goal_error_m"] = t.outcome.goal_error;
-  // Of the scored task; null for a trial that ended before its first control step.
-  j["closest_goal_error_m"] = t.outcome.sums.steps > 0 ? nlohmann::json(std::sqrt(t.outcome.sums.min_goal_error_sq))
-                                                       : nlohmann::json(nullptr);
-  j["goal_m"] = to_std(t.outcome.goal);
-  j["fell"] = t.outcome.fell;
-  j["failure"] = t.outcome.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.outcome.failure);
-  j["degraded_control_steps"] = t.outcome.degraded_steps;
-  j["sim_s"] = t.outcome.sim_time;
-  j["rollout_wall_s"] = t.outcome.wall_time;
-  j["bo_update_s"] = t.bo_update_s;
-  j["confidence"] = t.confidence ? nlohmann::json(*t.confidence) : nlohmann::json(nullptr);
-  j["replay"] = t.replay;
-  j["cost_scalings"] = {{"first_trial_max_energy", t.cost.scalings.first_trial_max_energy},
-                        {"first_trial_total", t.cost.scalings.first_trial_total}};
-  return j;
+Eigen::Map<const Eigen::VectorXd> as_vector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-// A number of a trials.jsonl line; JSON has no NaN or infinity, so those were written as null.
-double number_or_nan(const nlohmann::json& j) {
-  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
-}
+bool failed(const TrialRecord& t) { return t.failure.has_value(); }
 
-// A finished trial read back from its trials.jsonl line (for --resume).
-ScoredTrial trial_from_json(const nlohmann::json& j) {
-  ScoredTrial t;
-  // A number out of int's range would be undefined behaviour to convert: check it first.
-  const nlohmann::json& index = j.at("trial");
-  if (!index.is_number_integer() || index.get<long long>() < 0 || index.get<long long>() > 1000000)
-    throw Error("\"trial\" is " + index.dump() + ", expected a whole number in [0, 1000000]");
-  t.index = index.get<int>();
-  const std::vector<double> omega = j.at("omega").get<std::vector<double>>();
-  t.outcome.omega = Eigen::Map<const Eigen::VectorXd>(omega.data(), static_cast<Eigen::Index>(omega.size()));
-  const nlohmann::json& c = j.at("cost");
-  t.cost.tracking = number_or_nan(c.at("tracking"));
-  t.cost.goal = number_or_nan(c.at("goal"));
-  t.cost.energy = number_or_nan(c.at("energy"));
-  t.cost.total = number_or_nan(c.at("j_T"));
-  t.cost.normalised = number_or_nan(c.at("j_T_normalised"));
-  t.objective = number_or_nan(c.at("objective"));
-  t.cost.scalings.first_trial_max_energy = number_or_nan(j.at("cost_scalings").at("first_trial_max_energy"));
-  t.cost.scalings.first_trial_total = number_or_nan(j.at("cost_scalings").at("first_trial_total"));
-  t.outcome.success = j.at("success").get<bool>();
-  t.outcome.goal_error = number_or_nan(j.at("goal_error_m"));
-  if (j.contains("closest_goal_error_m")) {  // absent in logs written before it was logged
-    const double closest = number_or_nan(j.at("closest_goal_error_m"));
-    t.outcome.sums.min_goal_error_sq = closest * closest;
-  }
-  if (j.contains("goal_m")) {  // absent in logs written before it was logged
-    const std::vector<double> goal = j.at("goal_m").get<std::vector<double>>();
-    if (goal.size() == 3) t.outcome.goal = Eigen::Vector3d(goal[0], goal[1], goal[2]);
-  }
-  t.outcome.fell = j.at("fell").get<bool>();
-  t.outcome.failure = j.at("failure").is_null() ? "" : j.at("failure").get<std::string>();
-  t.outcome.degraded_steps = j.at("degraded_control_steps").get<int>();
-  t.outcome.sim_time = j.at("sim_s").get<double>();
-  t.outcome.wall_time = j.at("rollout_wall_s").get<double>();
-  t.bo_update_s = j.at("bo_update_s").get<double>();
-  if (!j.at("confidence").is_null()) t.confidence = j.at("confidence").get<double>();
-  t.replay = j.at("replay").get<bool>();
-  return t;
-}
-
-struct FinishedTrials {
-  std::vector<ScoredTrial> trials;
-  std::vector<std::string> lines;  // as read, to be written back
-};
-
-// Reads back trials.jsonl. The last line may be half-written (the run was killed while writing
-// it): it is dropped. Any other unreadable line means a corrupt log: an Error naming the line.
 // A file of the run to be read back must be a regular file: a named pipe would block the read.
 void require_regular(const std::string& path) {
   if (const std::string what = scenario::not_a_regular_file(path); !what.empty())
     throw Error(path + ": " + what + ", expected a file written by wbtune; it is not opened");
 }
 
-FinishedTrials read_finished_trials(const std::string& dir, std::ostream* progress) {
+// Reads back trials.jsonl (record::read_trial_log: a half-written last line is dropped, any
+// other bad line is an Error naming it); the trials must be numbered 0, 1, 2, ... in order.
+record::TrialLogFile read_finished_trials(const std::string& dir, std::ostream* progress) {
   const std::string path = (fs::path(dir) / "trials.jsonl").string();
   require_regular(path);
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot read the log of the run to resume");
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) lines.push_back(line);
-  FinishedTrials done;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    try {
-      ScoredTrial t;
-      try {
-        t = trial_from_json(nlohmann::json::parse(lines[i]));
-      } catch (const Error& e) {
-        throw Error(path + ":" + std::to_string(i + 1) + ": " + e.what());
-      }
-      if (t.index != static_cast<int>(i))
-        throw Error(path + ":" + std::to_string(i + 1) + ": trial " + std::to_string(t.index) + " where trial " +
-                    std::to_string(i) + " was expected");
-      done.trials.push_back(std::move(t));
-      done.lines.push_back(lines[i]);
-    } catch (const nlohmann::json::exception& e) {
-      if (i + 1 == lines.size()) {
-        if (progress) *progress << "resume: dropped the half-written last line " << i + 1 << " of " << path << std::endl;
-        break;
-      }
-      throw Error(path + ":" + std::to_string(i + 1) + ": not a complete trial record (" + e.what() + ")");
-    }
-  }
+  record::TrialLogFile done = record::read_trial_log(path);
+  for (std::size_t i = 0; i < done.records.size(); ++i)
+    if (done.records[i].trial != static_cast<int>(i))
+      throw Error(path + ":" + std::to_string(done.line_numbers[i]) + ": trial " + std::to_string(done.records[i].trial) +
+                  " where trial " + std::to_string(i) + " was expected");
+  if (done.dropped && progress) *progress << "resume: " << *done.dropped << std::endl;
   return done;
 }
 
@@ -200,36 +104,25 @@ nlohmann::json run_identity(const scenario::TrialRunner& runner, const Optimizer
           {"omega_names", runner.variable_names()}};
 }
 
-void print_progress(std::ostream* out, const ScoredTrial& t, const std::vector<std::string>& names) {
+void print_progress(std::ostream* out, const TrialRecord& t, const std::vector<std::string>& names) {
   if (!out) return;
   std::ostringstream line;
-  line << std::fixed << std::setprecision(4) << "trial " << std::setw(2) << t.index << (t.replay ? " (replay)" : "") << "  omega [";
-  for (Eigen::Index i = 0; i < t.outcome.omega.size(); ++i)
-    line << (i ? ", " : "") << names[static_cast<std::size_t>(i)] << "=" << t.outcome.omega(i);
-  line << "]  cost " << t.objective << "  success " << (t.outcome.success ? "yes" : "no ") << "  goal error "
-       << std::setprecision(3) << t.outcome.goal_error << " m";
+  line << std::fixed << std::setprecision(4) << "trial " << std::setw(2) << t.trial << (t.replay ? " (replay)" : "") << "  omega [";
+  for (std::size_t i = 0; i < t.omega.size(); ++i) line << (i ? ", " : "") << names[i] << "=" << t.omega[i];
+  line << "]  cost " << t.cost.objective << "  success " << (t.success ? "yes" : "no ") << "  goal error "
+       << std::setprecision(3) << t.goal_error_m.value_or(std::numeric_limits<double>::quiet_NaN()) << " m";
   line << "  confidence ";
   if (t.confidence)
     line << std::setprecision(1) << *t.confidence << " %";
   else
     line << "-";
-  line << std::setprecision(2) << "  " << t.outcome.wall_time + t.bo_update_s << " s";
-  if (!t.outcome.failure.empty()) line << "  [" << t.outcome.failure << "]";
+  line << std::setprecision(2) << "  " << t.rollout_wall_s + t.bo_update_s << " s";
+  if (t.failure) line << "  [" << *t.failure << "]";
   *out << line.str() << std::endl;
 }
 
-ScoredTrial score(int index, scenario::TrialOutcome outcome, cost::CostNormaliser& normaliser, double failure_cost) {
-  ScoredTrial t;
-  t.index = index;
-  const TrialScore s = score_trial(outcome, normaliser, failure_cost);
-  t.cost = s.cost;
-  t.objective = s.objective;
-  t.outcome = std::move(outcome);
-  return t;
-}
-
 nlohmann::json surrogate_json(const Optimizer& optimizer, const scenario::TrialRunner& runner,
-                              const std::vector<ScoredTrial>& trials, const Eigen::VectorXd& optimum) {
+                              const std::vector<TrialRecord>& trials, const Eigen::VectorXd& optimum) {
   const int dim = static_cast<int>(optimum.size());
   if (dim < 2) return nullptr;
   std::vector<int> dims = runner.scenario().report.surrogate_dims;
@@ -271,10 +164,10 @@ nlohmann::json surrogate_json(const Optimizer& optimizer, const scenario::TrialR
   j["mean"] = mean_rows;
   j["std"] = std_rows;
   nlohmann::json samples = nlohmann::json::array(), costs = nlohmann::json::array();
-  for (const ScoredTrial& t : trials) {
+  for (const TrialRecord& t : trials) {
     if (t.replay) continue;
-    samples.push_back(to_std(t.outcome.omega));
-    costs.push_back(t.objective);
+    samples.push_back(t.omega);
+    costs.push_back(t.cost.objective);
   }
   j["samples"] = samples;
   j["costs"] = costs;
@@ -310,13 +203,13 @@ void write_json(const std::string& path, const nlohmann::json& j) {
   }
 }
 
-nlohmann::json outcome_json(const ScoredTrial& t) {
-  return {{"trial", t.index},
-          {"success", t.outcome.success},
-          {"goal_error_m", t.outcome.goal_error},
-          {"omega", to_std(t.outcome.omega)},
-          {"cost", t.objective},
-          {"fell", t.outcome.fell}};
+nlohmann::json outcome_json(const TrialRecord& t) {
+  return {{"trial", t.trial},
+          {"success", t.success},
+          {"goal_error_m", t.goal_error_m ? nlohmann::json(*t.goal_error_m) : nlohmann::json(nullptr)},
+          {"omega", t.omega},
+          {"cost", t.cost.objective},
+          {"fell", t.fell}};
 }
 
 nlohmann::json base_summary(const scenario::TrialRunner& runner) {
@@ -388,68 +281,95 @@ void check_same_run(const std::string& run_file, const nlohmann::json& started, 
 
 // A replayed record must be one this program could have written: finite, non-negative
 // costs, a success consistent with the goal error, the tolerance and the failure.
-void check_replayed_record(const ScoredTrial& t, const scenario::Scenario& s, const std::string& where) {
+void check_replayed_record(const TrialRecord& t, const scenario::Scenario& s, const std::string& where) {
   const auto bad = [&](const std::string& what) {
-    throw Error(where + ": trial " + std::to_string(t.index) + ": " + what +
+    throw Error(where + ": trial " + std::to_string(t.trial) + ": " + what +
                 "; the record was edited or corrupted (start a new run, or --overwrite this one)");
   };
-  if (!std::isfinite(t.objective) || t.objective < 0.0) bad("objective " + std::to_string(t.objective) + " is not a finite number >= 0");
-  const bool failed = !t.outcome.failure.empty();
-  if (failed && t.objective < s.termination.failure_cost)
-    bad("failed (" + t.outcome.failure + ") but its objective " + std::to_string(t.objective) + " is below the failure cost " +
+  const double objective = t.cost.objective;
+  const double normalised = t.cost.j_T_normalised.value_or(std::numeric_limits<double>::quiet_NaN());
+  const double goal_error = t.goal_error_m.value_or(std::numeric_limits<double>::quiet_NaN());
+  const std::string failure = t.failure.value_or("");
+  if (!std::isfinite(objective) || objective < 0.0) bad("objective " + std::to_string(objective) + " is not a finite number >= 0");
+  const bool failed = t.failure.has_value();
+  if (failed && objective < s.termination.failure_cost)
+    bad("failed (" + failure + ") but its objective " + std::to_string(objective) + " is below the failure cost " +
         std::to_string(s.termination.failure_cost));
-  if (!failed && !(std::abs(t.objective - t.cost.normalised) <= 1e-9 * (1.0 + std::abs(t.cost.normalised))))
-    bad("objective " + std::to_string(t.objective) + " differs from its normalised cost " + std::to_string(t.cost.normalised));
-  if (t.outcome.success && (failed || t.outcome.fell || !(t.outcome.goal_error <= s.termination.goal_tolerance)))
-    bad("says success with goal error " + std::to_string(t.outcome.goal_error) + " m (tolerance " +
-        std::to_string(s.termination.goal_tolerance) + " m)" + (failed ? " and failure '" + t.outcome.failure + "'" : ""));
-  if (t.outcome.fell && !failed) bad("says it fell but names no failure");
-  if (!(t.outcome.sim_time >= 0.0) || t.outcome.sim_time > s.termination.time_limit + s.control_period)
-    bad("simulated " + std::to_string(t.outcome.sim_time) + " s, outside [0, time_limit " +
+  if (!failed && !(std::abs(objective - normalised) <= 1e-9 * (1.0 + std::abs(normalised))))
+    bad("objective " + std::to_string(objective) + " differs from its normalised cost " + std::to_string(normalised));
+  if (t.success && (failed || t.fell || !(goal_error <= s.termination.goal_tolerance)))
+    bad("says success with goal error " + std::to_string(goal_error) + " m (tolerance " +
+        std::to_string(s.termination.goal_tolerance) + " m)" + (failed ? " and failure '" + failure + "'" : ""));
+  if (t.fell && !failed) bad("says it fell but names no failure");
+  if (!(t.sim_s >= 0.0) || t.sim_s > s.termination.time_limit + s.control_period)
+    bad("simulated " + std::to_string(t.sim_s) + " s, outside [0, time_limit " +
         std::to_string(s.termination.time_limit) + " s]");
 }
 
-// The first field of the last complete line of a CSV log; nullopt when the file is missing,
-// empty, a header only or does not end in a newline (a trial cut short).
+// The index of column `name` in a CSV header line, or nullopt.
+std::optional<std::size_t> csv_column(const std::string& header, std::string_view name) {
+  std::size_t index = 0;
+  for (std::size_t start = 0;; ++index) {
+    const std::size_t end = header.find(',', start);
+    if (std::string_view(header).substr(start, end == std::string::npos ? std::string::npos : end - start) == name) return index;
+    if (end == std::string::npos) return std::nullopt;
+    start = end + 1;
+  }
+}
+
+// The time (column trial_log::kTime, found by name in the header) of the last complete line of
+// a CSV log; nullopt when the file is missing, has no time column, holds the header only or
+// does not end in a newline (a trial cut short).
 std::optional<double> last_logged_time(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
+  std::string header;
+  if (!in || !std::getline(in, header)) return std::nullopt;
+  const std::optional<std::size_t> column = csv_column(header, trial_log::kTime);
+  if (!column) return std::nullopt;
+  in.clear();
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
-  if (size <= 0) return std::nullopt;
   const std::streamoff start = std::max<std::streamoff>(0, size - 65536);
   in.seekg(start);
   std::string tail(static_cast<std::size_t>(size - start), '\0');
   in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
   if (tail.empty() || tail.back() != '\n') return std::nullopt;
   tail.pop_back();
-  const std::string line = tail.substr(tail.rfind('\n') == std::string::npos ? 0 : tail.rfind('\n') + 1);
+  const std::size_t line_start = tail.rfind('\n') == std::string::npos ? 0 : tail.rfind('\n') + 1;
+  if (start + static_cast<std::streamoff>(line_start) == 0) return std::nullopt;  // the header: no step logged
+  std::string_view field = std::string_view(tail).substr(line_start);
+  for (std::size_t k = 0; k < *column; ++k) {
+    const std::size_t comma = field.find(',');
+    if (comma == std::string_view::npos) return std::nullopt;
+    field.remove_prefix(comma + 1);
+  }
+  const std::string text(field.substr(0, field.find(',')));
   char* end = nullptr;
-  const double t = std::strtod(line.c_str(), &end);
-  if (end == line.c_str()) return std::nullopt;  // the header: no step logged
+  const double t = std::strtod(text.c_str(), &end);
+  if (end == text.c_str()) return std::nullopt;
   return t;
 }
 
 // A replayed trial's CSV logs are whole when both end at the trial's last control step.
-bool logs_complete(const std::string& stem, const ScoredTrial& t, double control_period) {
+bool logs_complete(const std::string& stem, const TrialRecord& t, double control_period) {
   const std::optional<double> series = last_logged_time(stem + ".csv");
   const std::optional<double> qpos = last_logged_time(stem + "_qpos.csv");
-  if (t.outcome.sim_time == 0.0) return fs::exists(stem + ".csv") && fs::exists(stem + "_qpos.csv");
-  const double tol = 1e-6 + 1e-9 * t.outcome.sim_time;
-  return series && qpos && std::abs(*series - t.outcome.sim_time) <= tol && *qpos >= t.outcome.sim_time - control_period - tol;
+  if (t.sim_s == 0.0) return fs::exists(stem + ".csv") && fs::exists(stem + "_qpos.csv");
+  const double tol = 1e-6 + 1e-9 * t.sim_s;
+  return series && qpos && std::abs(*series - t.sim_s) <= tol && *qpos >= t.sim_s - control_period - tol;
 }
 
 // The best trial observed: a success before a failure, then the lower objective, then the earlier.
-const ScoredTrial& best_observed(const std::vector<ScoredTrial>& trials) {
-  const ScoredTrial* best = &trials.front();
-  for (const ScoredTrial& t : trials)
-    if ((t.outcome.success && !best->outcome.success) ||
-        (t.outcome.success == best->outcome.success && t.objective < best->objective))
+const TrialRecord& best_observed(const std::vector<TrialRecord>& trials) {
+  const TrialRecord* best = &trials.front();
+  for (const TrialRecord& t : trials)
+    if ((t.success && !best->success) || (t.success == best->success && t.cost.objective < best->cost.objective))
       best = &t;
   return *best;
 }
 
-ScoredTrial run_logged(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index, const std::string& dir,
+// Runs trial `index` at omega with its CSV logs in dir and scores it.
+TrialRecord run_logged(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index, const std::string& dir,
                        cost::CostNormaliser& normaliser, const TaskOptimizationOptions* options = nullptr) {
   const std::string stem = trial_stem(dir, index);
   const scenario::FaultInjection fault =
@@ -462,14 +382,16 @@ ScoredTrial run_logged(const scenario::TrialRunner& runner, const Eigen::VectorX
     throw Interrupted("interrupted during trial " + std::to_string(index) + " at t = " + std::to_string(outcome.sim_time) +
                       " s (continue with --resume)");
   }
-  return score(index, std::move(outcome), normaliser, runner.scenario().termination.failure_cost);
+  const TrialScore score = score_trial(outcome, normaliser, runner.scenario().termination.failure_cost);
+  return make_trial_record(index, outcome, score, runner.variable_names());
 }
 
 // The run in the results folder, for --resume: run.json must match this command and its
 // input files' hashes, every logged record must be consistent. Fills `finished`; returns the
 // summary of a run that had finished (nothing to resume), else nullopt.
 std::optional<nlohmann::json> read_run_to_resume(const TaskOptimizationOptions& options, const scenario::Scenario& s,
-                                                 const nlohmann::json& identity, int max_trials, FinishedTrials& finished) {
+                                                 const nlohmann::json& identity, int max_trials,
+                                                 record::TrialLogFile& finished) {
   const std::string run_file = (fs::path(options.out_dir) / "run.json").string();
   const std::string summary_file = (fs::path(options.out_dir) / "summary.json").string();
   require_regular(run_file);
@@ -485,16 +407,16 @@ std::optional<nlohmann::json> read_run_to_resume(const TaskOptimizationOptions& 
   if (!started.is_object()) throw Error(run_file + ": unreadable (expected a JSON object)");
   check_same_run(run_file, started, identity);
   finished = read_finished_trials(options.out_dir, options.progress);
-  if (static_cast<int>(finished.trials.size()) > max_trials + 2)
-    throw Error(options.out_dir + ": the log holds " + std::to_string(finished.trials.size()) +
+  if (static_cast<int>(finished.records.size()) > max_trials + 2)
+    throw Error(options.out_dir + ": the log holds " + std::to_string(finished.records.size()) +
                 " trials, more than --max-trials " + std::to_string(max_trials) + " allows");
-  for (const ScoredTrial& t : finished.trials) check_replayed_record(t, s, (fs::path(options.out_dir) / "trials.jsonl").string());
+  for (const TrialRecord& t : finished.records) check_replayed_record(t, s, (fs::path(options.out_dir) / "trials.jsonl").string());
   // A run that finished keeps its summary and its figures: there is nothing to resume.
   if (std::ifstream previous{summary_file}) {
     try {
       nlohmann::json done = nlohmann::json::parse(previous);
       if (done.is_object() && done.value("interrupted", true) == false && done.value("trials", -1) >= 1 &&
-          static_cast<std::size_t>(done.value("trials", 0)) <= finished.trials.size()) {
+          static_cast<std::size_t>(done.value("trials", 0)) <= finished.records.size()) {
         if (options.progress)
           *options.progress << "resume: the run in " << options.out_dir << " finished already ("
                             << done.value("stop_reason", std::string("?")) << "); its results are kept as they are"
@@ -509,14 +431,9 @@ std::optional<nlohmann::json> read_run_to_resume(const TaskOptimizationOptions& 
   return std::nullopt;
 }
 
-}  // namespace
-
-nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
-  const auto wall_start = Clock::now();
+// What the optimiser is asked for, from the scenario and the command's overrides.
+OptimizerRequest optimizer_request(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
   const scenario::Scenario& s = runner.scenario();
-  const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, {s.file, s.robot_model, s.scene}});
-  const std::vector<std::string> names = runner.variable_names();
-
   OptimizerRequest request;
   request.kind = options.optimizer.value_or(s.optimisation.optimizer);
   request.preset = options.preset.value_or(s.optimisation.preset);
@@ -526,168 +443,235 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   request.grid_steps = runner.grid_steps();
   request.default_point = runner.default_omega();
   request.seed = options.seed.value_or(s.optimisation.seed);
+  return request;
+}
+
+// Algorithm 1 on one results folder: every trial either read back from the log of a resumed
+// run (checked against what the optimiser proposes now) or run, logged and reported.
+class TrialLoop {
+ public:
+  TrialLoop(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options, Optimizer& optimizer,
+            const record::TrialLogFile& finished)
+      : runner_(runner), options_(options), optimizer_(optimizer), finished_(finished), log_(options.out_dir, finished.lines),
+        normaliser_(runner.scenario().cost), names_(runner.variable_names()) {}
+
+  // Algorithm 1, lines 1-3: the nominal trial.
+  void nominal() {
+    if (std::optional<TrialRecord> logged = read_back(runner_.default_omega(), 0)) {
+      restore_scalings(*logged);
+      keep(std::move(*logged));
+    } else {
+      log_and_keep(run_logged(runner_, runner_.default_omega(), 0, options_.out_dir, normaliser_, &options_));
+    }
+    if (trials_.front().success) {
+      trials_to_success_ = 0;
+      stop_reason_ = "the nominal trial succeeded: nothing to optimise";
+    }
+  }
+
+  // Lines 6-12: update the optimiser, ask for omega*, execute it, score it; until it stops,
+  // max_trials are spent or a stop is requested.
+  void optimise(int max_trials) {
+    const TrialRecord& first = trials_.front();
+    optimizer_.observe_trial(as_vector(first.omega), first.cost.objective, failed(first));
+    for (int i = 1; i <= max_trials; ++i) try {
+      if (stop_requested()) throw Interrupted("interrupted after trial " + std::to_string(i - 1) + " (continue with --resume)");
+      step(i);
+      stop_reason_ = optimizer_.stop_reason();
+      if (!stop_reason_.empty()) break;
+    } catch (const Interrupted& e) {  // in the trial under way or in the optimiser's step
+      interrupted_ = true;
+      stop_reason_ = e.what();
+      break;
+    }
+    if (stop_reason_.empty()) stop_reason_ = "reached the maximum of " + std::to_string(max_trials) + " trials";
+  }
+
+  // Line 13: the optimiser's recommendation, replayed unless that exact omega already ran.
+  void settle() {
+    try {
+      const Eigen::VectorXd best = optimizer_.recommendation();
+      const auto same = std::find_if(trials_.begin(), trials_.end(), [&](const TrialRecord& t) {
+        return (as_vector(t.omega) - best).cwiseAbs().maxCoeff() < 1e-12;
+      });
+      if (same != trials_.end()) {
+        recommended_ = static_cast<std::size_t>(same - trials_.begin());
+        return;
+      }
+      const int index = static_cast<int>(trials_.size());
+      if (std::optional<TrialRecord> logged = read_back(best, index)) {
+        keep(std::move(*logged));
+      } else {
+        TrialRecord replay = run_logged(runner_, best, index, options_.out_dir, normaliser_, &options_);
+        replay.replay = true;
+        log_and_keep(std::move(replay));
+      }
+      recommended_ = trials_.size() - 1;
+    } catch (const Interrupted& e) {
+      interrupted_ = true;
+      stop_reason_ = std::string(e.what()) + ", while the optimiser's recommendation was being found or replayed";
+    }
+  }
+
+  void close_log() { log_.close(); }
+  bool nominal_succeeded() const { return trials_.front().success; }
+  bool interrupted() const { return interrupted_; }
+  const std::vector<TrialRecord>& trials() const { return trials_; }
+
+  // The summary's fields about the trials (optimize_task adds the run's).
+  nlohmann::json outcome_summary() const;
+
+ private:
+  // Trial i: the optimiser's suggestion, read back from the log or run.
+  void step(int i) {
+    const auto update_start = Clock::now();
+    const Eigen::VectorXd omega = optimizer_.suggest();
+    const double update_s = seconds_since(update_start);
+    const std::optional<double> confidence = optimizer_.confidence();
+    if (std::optional<TrialRecord> logged = read_back(omega, i)) {
+      restore_scalings(*logged);
+      optimizer_.observe_trial(as_vector(logged->omega), logged->cost.objective, failed(*logged));
+      if (logged->success && !trials_to_success_) trials_to_success_ = i;
+      keep(std::move(*logged));
+      return;
+    }
+    TrialRecord t = run_logged(runner_, omega, i, options_.out_dir, normaliser_, &options_);
+    t.bo_update_s = update_s;
+    t.confidence = confidence;
+    optimizer_.observe_trial(omega, t.cost.objective, failed(t));
+    if (t.success && !trials_to_success_) trials_to_success_ = i;
+    log_and_keep(std::move(t));
+  }
+
+  void keep(TrialRecord t) {
+    sim_seconds_ += t.sim_s;
+    rollout_seconds_ += t.rollout_wall_s;
+    trials_.push_back(std::move(t));
+  }
+
+  void log_and_keep(TrialRecord t) {
+    const nlohmann::json line = to_json(t);
+    log_.append(line);
+    print_progress(options_.progress, t, names_);
+    keep(std::move(t));
+    if (options_.on_trial) options_.on_trial(line);
+  }
+
+  // Trial i from the log when it is there (else nullopt: run it). A logged trial whose CSV logs
+  // are missing or cut short (a full disk, a kill) is run again to rewrite them; the same omega
+  // gives the same trial, which is checked.
+  std::optional<TrialRecord> read_back(const Eigen::VectorXd& omega, int i) {
+    if (i >= static_cast<int>(finished_.records.size())) return std::nullopt;
+    const TrialRecord& t = finished_.records[static_cast<std::size_t>(i)];
+    const std::string log_file = options_.out_dir + "/trials.jsonl: trial " + std::to_string(i);
+    if ((as_vector(t.omega) - omega).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + omega.cwiseAbs().maxCoeff()))
+      throw Error(log_file + " does not match what the optimiser proposes now; was the run made with another build or scenario?");
+    if (!logs_complete(trial_stem(options_.out_dir, i), t, runner_.scenario().control_period)) {
+      const TrialRecord again = run_logged(runner_, omega, i, options_.out_dir, normaliser_, &options_);
+      if (std::abs(again.cost.objective - t.cost.objective) > 1e-9 * (1.0 + std::abs(t.cost.objective)))
+        throw Error(log_file + " run again to rewrite its CSV logs cost " + std::to_string(again.cost.objective) +
+                    ", the log says " + std::to_string(t.cost.objective));
+      if (options_.progress)
+        *options_.progress << "resume: the CSV logs of trial " << i << " were missing or short; rewritten" << std::endl;
+    }
+    return t;
+  }
+
+  // The first replayed trial that has first-trial scalings gives them back to the normaliser.
+  void restore_scalings(const TrialRecord& t) {
+    const record::CostScalings& c = t.cost_scalings;
+    if (!normaliser_.has_scalings() && c.first_trial_max_energy && c.first_trial_total)
+      normaliser_.restore({*c.first_trial_max_energy, *c.first_trial_total});
+  }
+
+  const scenario::TrialRunner& runner_;
+  const TaskOptimizationOptions& options_;
+  Optimizer& optimizer_;
+  const record::TrialLogFile& finished_;
+  TrialLog log_;
+  cost::CostNormaliser normaliser_;
+  const std::vector<std::string> names_;
+  std::vector<TrialRecord> trials_;
+  double sim_seconds_ = 0.0, rollout_seconds_ = 0.0;
+  std::optional<int> trials_to_success_;
+  std::string stop_reason_;
+  bool interrupted_ = false;
+  std::optional<std::size_t> recommended_;
+};
+
+nlohmann::json TrialLoop::outcome_summary() const {
+  const TrialRecord& nominal = trials_.front();
+  nlohmann::json summary;
+  summary["goal"] = nominal.goal_m ? nlohmann::json(*nominal.goal_m) : nlohmann::json(nullptr);
+  summary["nominal"] = outcome_json(nominal);
+  // The result is the best trial observed (a success first, then the lowest cost), whatever
+  // stopped the run; the optimiser's own recommendation is kept beside it.
+  summary["optimized"] = outcome_json(best_observed(trials_));
+  summary["recommended"] = recommended_ ? outcome_json(trials_[*recommended_]) : nlohmann::json(nullptr);
+  summary["trials"] = static_cast<int>(std::count_if(trials_.begin(), trials_.end(), [](const TrialRecord& t) { return !t.replay; }));
+  summary["trials_to_success"] = trials_to_success_ ? nlohmann::json(*trials_to_success_) : nlohmann::json(nullptr);
+  const std::optional<double> confidence = optimizer_.confidence();
+  summary["confidence"] = confidence ? nlohmann::json(*confidence) : nlohmann::json(nullptr);
+  summary["converged"] = stop_reason_.find("confidence") != std::string::npos || nominal.success;
+  summary["stop_reason"] = stop_reason_;
+  summary["interrupted"] = interrupted_;
+  summary["resumed_trials"] = static_cast<int>(finished_.records.size());
+  summary["sim_s"] = sim_seconds_;
+  summary["rollout_wall_s"] = rollout_seconds_;
+  summary["rollout_realtime_factor"] = rollout_seconds_ > 0 ? sim_seconds_ / rollout_seconds_ : 0.0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const cost::CostScalings scalings = normaliser_.has_scalings() ? normaliser_.scalings() : cost::CostScalings{nan, nan};
+  summary["cost_scalings"] = {{"first_trial_max_energy", scalings.first_trial_max_energy},
+                              {"first_trial_total", scalings.first_trial_total}};
+  return summary;
+}
+
+// For --resume: the finished trials of the run in the folder, or the summary of a run that
+// had finished (then there is nothing to do). Otherwise records what the run is started with.
+std::optional<nlohmann::json> start_or_resume(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options,
+                                              const OptimizerRequest& request, int max_trials,
+                                              record::TrialLogFile& finished) {
+  nlohmann::json identity = run_identity(runner, request);
+  identity["inputs"] = input_hashes(runner.scenario());
+  if (options.resume) return read_run_to_resume(options, runner.scenario(), identity, max_trials, finished);
+  write_json((fs::path(options.out_dir) / "run.json").string(), identity);
+  return std::nullopt;
+}
+
+}  // namespace
+
+nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
+  const auto wall_start = Clock::now();
+  const scenario::Scenario& s = runner.scenario();
+  const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, {s.file, s.robot_model, s.scene}});
+  const OptimizerRequest request = optimizer_request(runner, options);
   const int max_trials = options.max_trials.value_or(s.optimisation.max_trials);
   if (max_trials < 1) throw Error("--max-trials must be >= 1, got " + std::to_string(max_trials));
   std::unique_ptr<Optimizer> optimizer = make_optimizer(request);
 
   // A resumed run replays its finished trials instead of running them again.
-  const std::string run_file = (fs::path(options.out_dir) / "run.json").string();
-  const std::string summary_file = (fs::path(options.out_dir) / "summary.json").string();
-  nlohmann::json identity = run_identity(runner, request);
-  identity["inputs"] = input_hashes(s);
-  FinishedTrials finished;
-  if (options.resume) {
-    if (std::optional<nlohmann::json> done = read_run_to_resume(options, s, identity, max_trials, finished)) return *done;
-  } else {
-    write_json(run_file, identity);
+  record::TrialLogFile finished;
+  if (std::optional<nlohmann::json> done = start_or_resume(runner, options, request, max_trials, finished)) return *done;
+  TrialLoop loop(runner, options, *optimizer, finished);
+  loop.nominal();
+  if (!loop.nominal_succeeded()) {
+    loop.optimise(max_trials);
+    if (!loop.interrupted()) loop.settle();
   }
-  TrialLog log(options.out_dir, finished.lines);
-
-  cost::CostNormaliser normaliser(s.cost);
-  std::vector<ScoredTrial> trials;
-  double sim_seconds = 0.0, rollout_seconds = 0.0;
-  const auto keep = [&](ScoredTrial t) {
-    sim_seconds += t.outcome.sim_time;
-    rollout_seconds += t.outcome.wall_time;
-    trials.push_back(std::move(t));
-  };
-  const auto record = [&](ScoredTrial t) {
-    const nlohmann::json line = trial_json(t, names);
-    log.append(line);
-    print_progress(options.progress, t, names);
-    keep(std::move(t));
-    if (options.on_trial) options.on_trial(line);
-  };
-  // Trial i from the log when it is there, else run (and log) it. A logged trial whose CSV logs
-  // are missing or cut short (a full disk, a kill) is run again to rewrite them; the same
-  // omega gives the same trial, which is checked.
-  const auto trial = [&](const Eigen::VectorXd& omega, int i) -> std::optional<ScoredTrial> {
-    if (i >= static_cast<int>(finished.trials.size())) return std::nullopt;
-    ScoredTrial t = finished.trials[static_cast<std::size_t>(i)];
-    if ((t.outcome.omega - omega).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + omega.cwiseAbs().maxCoeff()))
-      throw Error(options.out_dir + "/trials.jsonl: trial " + std::to_string(i) +
-                  " does not match what the optimiser proposes now; was the run made with another build or scenario?");
-    if (!logs_complete(trial_stem(options.out_dir, i), t, s.control_period)) {
-      const ScoredTrial again = run_logged(runner, omega, i, options.out_dir, normaliser, &options);
-      if (std::abs(again.objective - t.objective) > 1e-9 * (1.0 + std::abs(t.objective)))
-        throw Error(options.out_dir + "/trials.jsonl: trial " + std::to_string(i) + " run again to rewrite its CSV logs cost " +
-                    std::to_string(again.objective) + ", the log says " + std::to_string(t.objective));
-      if (options.progress)
-        *options.progress << "resume: the CSV logs of trial " << i << " were missing or short; rewritten" << std::endl;
-    }
-    return t;
-  };
-  // The first replayed trial that has first-trial scalings gives them back to the normaliser.
-  const auto restore_scalings = [&](const ScoredTrial& t) {
-    if (!normaliser.has_scalings() && std::isfinite(t.cost.scalings.first_trial_max_energy) &&
-        std::isfinite(t.cost.scalings.first_trial_total))
-      normaliser.restore(t.cost.scalings);
-  };
-
-  // Algorithm 1, lines 1-3: the nominal trial.
-  if (std::optional<ScoredTrial> nominal = trial(runner.default_omega(), 0)) {
-    restore_scalings(*nominal);
-    keep(std::move(*nominal));
-  } else {
-    record(run_logged(runner, runner.default_omega(), 0, options.out_dir, normaliser, &options));
-  }
-  std::optional<int> trials_to_success;
-  std::string stop_reason;
-  bool interrupted = false;
-  if (trials.front().outcome.success) {
-    trials_to_success = 0;
-    stop_reason = "the nominal trial succeeded: nothing to optimise";
-  } else {
-    // Lines 6-12: update the optimiser, ask for omega*, execute it, score it.
-    optimizer->observe_trial(trials.front().outcome.omega, trials.front().objective, !trials.front().outcome.failure.empty());
-    for (int i = 1; i <= max_trials; ++i) try {
-      if (stop_requested()) throw Interrupted("interrupted after trial " + std::to_string(i - 1) + " (continue with --resume)");
-      const auto update_start = Clock::now();
-      const Eigen::VectorXd omega = optimizer->suggest();
-      const double update_s = seconds_since(update_start);
-      const std::optional<double> confidence = optimizer->confidence();
-      if (std::optional<ScoredTrial> logged = trial(omega, i)) {
-        restore_scalings(*logged);
-        optimizer->observe_trial(logged->outcome.omega, logged->objective, !logged->outcome.failure.empty());
-        if (logged->outcome.success && !trials_to_success) trials_to_success = i;
-        keep(std::move(*logged));
-      } else {
-        ScoredTrial t = run_logged(runner, omega, i, options.out_dir, normaliser, &options);
-        t.bo_update_s = update_s;
-        t.confidence = confidence;
-        optimizer->observe_trial(omega, t.objective, !t.outcome.failure.empty());
-        if (t.outcome.success && !trials_to_success) trials_to_success = i;
-        record(std::move(t));
-      }
-      stop_reason = optimizer->stop_reason();
-      if (!stop_reason.empty()) break;
-    } catch (const Interrupted& e) {  // in the trial under way or in the optimiser's step
-      interrupted = true;
-      stop_reason = e.what();
-      break;
-    }
-    if (stop_reason.empty()) stop_reason = "reached the maximum of " + std::to_string(max_trials) + " trials";
-  }
-
-  // The optimiser's recommendation (Algorithm 1, line 13); replay it unless that exact omega already ran.
-  std::optional<std::size_t> recommended;
-  if (!trials.front().outcome.success && !interrupted) try {
-    const Eigen::VectorXd best = optimizer->recommendation();
-    const auto same = std::find_if(trials.begin(), trials.end(),
-                                   [&](const ScoredTrial& t) { return (t.outcome.omega - best).cwiseAbs().maxCoeff() < 1e-12; });
-    if (same != trials.end()) {
-      recommended = static_cast<std::size_t>(same - trials.begin());
-    } else {
-      const int index = static_cast<int>(trials.size());
-      if (std::optional<ScoredTrial> logged = trial(best, index)) {
-        keep(std::move(*logged));
-      } else {
-        ScoredTrial replay = run_logged(runner, best, index, options.out_dir, normaliser, &options);
-        replay.replay = true;
-        record(std::move(replay));
-      }
-      recommended = trials.size() - 1;
-    }
-  } catch (const Interrupted& e) {
-    interrupted = true;
-    stop_reason = std::string(e.what()) + ", while the optimiser's recommendation was being found or replayed";
-  }
-  log.close();
-  // The result is the best trial observed (a success first, then the lowest cost), whatever
-  // stopped the run; the optimiser's own recommendation is kept beside it.
-  const ScoredTrial& optimized = best_observed(trials);
+  loop.close_log();
 
   nlohmann::json summary = base_summary(runner);
   summary["preset"] = request.kind == "bo" ? request.preset : request.kind.rfind("bo-", 0) == 0 ? request.kind.substr(3) : "";
   summary["optimizer"] = optimizer->name();
   summary["seed"] = request.seed;
-  summary["goal"] = to_std(trials.front().outcome.goal);
-  summary["nominal"] = outcome_json(trials.front());
-  summary["optimized"] = outcome_json(optimized);
-  summary["recommended"] = recommended ? outcome_json(trials[*recommended]) : nlohmann::json(nullptr);
-  summary["trials"] = static_cast<int>(std::count_if(trials.begin(), trials.end(), [](const ScoredTrial& t) { return !t.replay; }));
-  summary["trials_to_success"] = trials_to_success ? nlohmann::json(*trials_to_success) : nlohmann::json(nullptr);
-  const std::optional<double> confidence = optimizer->confidence();
-  summary["confidence"] = confidence ? nlohmann::json(*confidence) : nlohmann::json(nullptr);
-  summary["converged"] = stop_reason.find("confidence") != std::string::npos || trials.front().outcome.success;
-  summary["stop_reason"] = stop_reason;
-  summary["interrupted"] = interrupted;
-  summary["resumed_trials"] = static_cast<int>(finished.trials.size());
-  summary["sim_s"] = sim_seconds;
-  summary["rollout_wall_s"] = rollout_seconds;
-  summary["rollout_realtime_factor"] = rollout_seconds > 0 ? sim_seconds / rollout_seconds : 0.0;
-  const cost::CostScalings scalings = normaliser.has_scalings()
-                                          ? normaliser.scalings()
-                                          : cost::CostScalings{std::numeric_limits<double>::quiet_NaN(),
-                                                               std::numeric_limits<double>::quiet_NaN()};
-  summary["cost_scalings"] = {{"first_trial_max_energy", scalings.first_trial_max_energy},
-                              {"first_trial_total", scalings.first_trial_total}};
-  if (!trials.front().outcome.success) {
-    const nlohmann::json surrogate = surrogate_json(*optimizer, runner, trials, optimized.outcome.omega);
+  summary.update(loop.outcome_summary());
+  if (!loop.nominal_succeeded()) {
+    const Eigen::VectorXd optimum = as_vector(best_observed(loop.trials()).omega);
+    const nlohmann::json surrogate = surrogate_json(*optimizer, runner, loop.trials(), optimum);
     if (!surrogate.is_null()) write_json((fs::path(options.out_dir) / "surrogate.json").string(), surrogate);
   }
   summary["wall_s"] = seconds_since(wall_start);
-  write_json(summary_file, summary);
+  write_json((fs::path(options.out_dir) / "summary.json").string(), summary);
   return summary;
 }
 
@@ -703,23 +687,23 @@ nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::opti
   TrialLog log(out_dir);
   const std::vector<std::string> names = runner.variable_names();
   cost::CostNormaliser normaliser(runner.scenario().cost);
-  const ScoredTrial t = run_logged(runner, omega.value_or(runner.default_omega()), 0, out_dir, normaliser);
-  log.append(trial_json(t, names));
+  const TrialRecord t = run_logged(runner, omega.value_or(runner.default_omega()), 0, out_dir, normaliser);
+  log.append(to_json(t));
   log.close();
   print_progress(progress, t, names);
   nlohmann::json summary = base_summary(runner);
   summary["preset"] = "";
   summary["optimizer"] = "rollout";
-  summary["goal"] = to_std(t.outcome.goal);
+  summary["goal"] = t.goal_m ? nlohmann::json(*t.goal_m) : nlohmann::json(nullptr);
   summary["nominal"] = outcome_json(t);
   summary["optimized"] = outcome_json(t);
   summary["trials"] = 1;
-  summary["trials_to_success"] = t.outcome.success ? nlohmann::json(0) : nlohmann::json(nullptr);
+  summary["trials_to_success"] = t.success ? nlohmann::json(0) : nlohmann::json(nullptr);
   summary["confidence"] = nullptr;
   summary["converged"] = false;
-  summary["sim_s"] = t.outcome.sim_time;
-  summary["rollout_wall_s"] = t.outcome.wall_time;
-  summary["rollout_realtime_factor"] = t.outcome.wall_time > 0 ? t.outcome.sim_time / t.outcome.wall_time : 0.0;
+  summary["sim_s"] = t.sim_s;
+  summary["rollout_wall_s"] = t.rollout_wall_s;
+  summary["rollout_realtime_factor"] = t.rollout_wall_s > 0 ? t.sim_s / t.rollout_wall_s : 0.0;
   summary["wall_s"] = seconds_since(wall_start);
   write_json((fs::path(out_dir) / "summary.json").string(), summary);
   return summary;

@@ -2,8 +2,10 @@
 // The paper's Algorithm 1 around a scenario: run the nominal trial; if it failed, let the
 // optimiser propose omegas and run them until it is confident (or out of trials); then settle
 // on its recommendation. Everything is written to the output directory as it happens:
-//   trials.jsonl           one JSON object per finished trial, appended and flushed
-//   trial_NNNN.csv         the trial's time series (reference, actual, torques, task errors)
+//   trials.jsonl           one JSON object per finished trial, appended and flushed (its
+//                          form: record/trial_record.hpp, read back by --resume the same way)
+//   trial_NNNN.csv         the trial's time series (reference, actual, torques, task errors;
+//                          columns: common/trial_log_columns.hpp)
 //   trial_NNNN_qpos.csv    the scene's qpos per control step (for rendering snapshots)
 //   surrogate.json         the surrogate mean/std on a 2-D grid (BO only)
 //   run.json               what the run was started with (checked on --resume)

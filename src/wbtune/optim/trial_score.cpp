@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace wbtune::optim {
@@ -34,6 +35,39 @@ TrialScore score_trial(scenario::TrialOutcome& outcome, cost::CostNormaliser& no
   }
   if (!outcome.failure.empty()) s.objective = std::max(s.objective, failure_cost);
   return s;
+}
+
+namespace {
+
+std::optional<double> finite(double x) { return std::isfinite(x) ? std::optional<double>(x) : std::nullopt; }
+
+}  // namespace
+
+record::TrialRecord make_trial_record(int index, const scenario::TrialOutcome& outcome, const TrialScore& score,
+                                      const std::vector<std::string>& omega_names) {
+  record::TrialRecord r;
+  r.trial = index;
+  r.omega.assign(outcome.omega.data(), outcome.omega.data() + outcome.omega.size());
+  r.omega_names = omega_names;
+  r.cost.tracking = finite(score.cost.tracking);
+  r.cost.goal = finite(score.cost.goal);
+  r.cost.energy = finite(score.cost.energy);
+  r.cost.j_T = finite(score.cost.total);
+  r.cost.j_T_normalised = finite(score.cost.normalised);
+  r.cost.objective = score.objective;
+  r.success = outcome.success;
+  r.goal_error_m = finite(outcome.goal_error);
+  // Of the scored task; unknown for a trial that ended before its first control step.
+  if (outcome.sums.steps > 0) r.closest_goal_error_m = finite(std::sqrt(outcome.sums.min_goal_error_sq));
+  r.goal_m = std::array<double, 3>{outcome.goal.x(), outcome.goal.y(), outcome.goal.z()};
+  r.fell = outcome.fell;
+  if (!outcome.failure.empty()) r.failure = outcome.failure;
+  r.degraded_control_steps = outcome.degraded_steps;
+  r.sim_s = outcome.sim_time;
+  r.rollout_wall_s = outcome.wall_time;
+  r.cost_scalings.first_trial_max_energy = finite(score.cost.scalings.first_trial_max_energy);
+  r.cost_scalings.first_trial_total = finite(score.cost.scalings.first_trial_total);
+  return r;
 }
 
 }  // namespace wbtune::optim

@@ -66,6 +66,65 @@ dl { display: grid; grid-template-columns: max-content auto; gap: 0.2em 1em; } d
 
 std::string html_escape(std::string_view text) { return markup_escape(text); }
 
+namespace {
+
+// One row per trials.jsonl record.
+void trials_table(std::ostream& h, const Summary& s, const TrialLog& log) {
+  h << "<h2>Trials</h2>\n";
+  if (log.trials.empty()) {
+    h << "<p>No trials recorded.</p>\n";
+  } else {
+    h << "<table>\n<tr><th>trial</th><th>omega</th><th>j_T (normalised)</th><th>j_T</th><th>tracking</th>"
+         "<th>goal</th><th>energy</th><th>success</th><th>goal error</th><th>closest approach</th><th>fell</th><th>failure</th>"
+         "<th>sim time</th><th>rollout wall</th><th>BO update</th><th>confidence</th></tr>\n";
+    for (const TrialRecord& r : log.trials) {
+      const bool optimized = r.trial == s.optimized.trial;
+      h << "<tr class=\"" << (r.success ? "success" : "") << (optimized ? " optimized" : "") << "\" id=\"trial-"
+        << r.trial << "\"><td class=num>" << r.trial << "</td><td>" << omega_text(r.omega, s) << "</td><td class=num>"
+        << optional_number(r.cost.j_T_normalised) << "</td><td class=num>" << optional_number(r.cost.j_T)
+        << "</td><td class=num>" << optional_number(r.cost.tracking) << "</td><td class=num>"
+        << optional_number(r.cost.goal) << "</td><td class=num>" << optional_number(r.cost.energy) << "</td><td>"
+        << yes_no(r.success) << "</td><td class=num>"
+        << millimetres(r.goal_error_m) << "</td><td class=num>" << millimetres(r.closest_goal_error_m) << "</td><td>"
+        << (r.fell ? "<span class=bad>fell</span>" : "no") << "</td><td>"
+        << (r.failure ? html_escape(*r.failure) : "") << "</td><td class=num>" << optional_number(r.sim_s, " s")
+        << "</td><td class=num>" << optional_number(r.rollout_wall_s, " s") << "</td><td class=num>"
+        << optional_number(r.bo_update_s, " s") << "</td><td class=num>"
+        << (r.confidence ? fixed(*r.confidence, 1) + " %" : "&ndash;") << "</td></tr>\n";
+    }
+    h << "</table>\n";
+  }
+
+}
+
+// Wall, simulated and BO update times, summed over the trials.
+void timings_list(std::ostream& h, const Summary& s, const TrialLog& log) {
+  h << "<h2>Timings</h2>\n<dl>\n";
+  if (s.wall_s) h << "<dt>wall time</dt><dd>" << fixed(*s.wall_s, 1) << " s</dd>\n";
+  if (s.rollout_realtime_factor)
+    h << "<dt>rollout realtime factor</dt><dd>" << general(*s.rollout_realtime_factor)
+      << " (simulated seconds per wall-clock second)</dd>\n";
+  const auto total = [&](double TrialRecord::*member) {
+    std::vector<double> v;
+    for (const TrialRecord& r : log.trials) v.push_back(r.*member);
+    return v;
+  };
+  const std::vector<double> sim = total(&TrialRecord::sim_s);
+  const std::vector<double> rollout = total(&TrialRecord::rollout_wall_s);
+  const std::vector<double> bo = total(&TrialRecord::bo_update_s);
+  const auto sum = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); };
+  if (!sim.empty()) h << "<dt>simulated time</dt><dd>" << fixed(sum(sim), 2) << " s in " << sim.size() << " rollouts</dd>\n";
+  if (!rollout.empty())
+    h << "<dt>rollout wall time</dt><dd>" << fixed(sum(rollout), 2) << " s total, "
+      << fixed(sum(rollout) / static_cast<double>(rollout.size()), 3) << " s per rollout</dd>\n";
+  if (!bo.empty())
+    h << "<dt>BO update time</dt><dd>" << fixed(sum(bo), 3) << " s total, mean "
+      << fixed(sum(bo) / static_cast<double>(bo.size()) * 1000.0, 1) << " ms, max "
+      << fixed(*std::max_element(bo.begin(), bo.end()) * 1000.0, 1) << " ms over " << bo.size() << " updates</dd>\n";
+}
+
+}  // namespace
+
 std::string render_html(const Summary& s, const TrialLog& log, const std::vector<Figure>& figures,
                         const std::vector<std::string>& warnings) {
   std::ostringstream h;
@@ -114,54 +173,8 @@ std::string render_html(const Summary& s, const TrialLog& log, const std::vector
     h << "<figcaption>" << html_escape(f.caption) << "</figcaption>\n</figure>\n";
   }
 
-  h << "<h2>Trials</h2>\n";
-  if (log.trials.empty()) {
-    h << "<p>No trials recorded.</p>\n";
-  } else {
-    h << "<table>\n<tr><th>trial</th><th>omega</th><th>j_T (normalised)</th><th>j_T</th><th>tracking</th>"
-         "<th>goal</th><th>energy</th><th>success</th><th>goal error</th><th>closest approach</th><th>fell</th><th>failure</th>"
-         "<th>sim time</th><th>rollout wall</th><th>BO update</th><th>confidence</th></tr>\n";
-    for (const TrialRecord& r : log.trials) {
-      const bool optimized = r.trial == s.optimized.trial;
-      h << "<tr class=\"" << (r.success ? "success" : "") << (optimized ? " optimized" : "") << "\" id=\"trial-"
-        << r.trial << "\"><td class=num>" << r.trial << "</td><td>" << omega_text(r.omega, s) << "</td><td class=num>"
-        << optional_number(r.cost.j_T_normalised) << "</td><td class=num>" << optional_number(r.cost.j_T)
-        << "</td><td class=num>" << optional_number(r.cost.tracking) << "</td><td class=num>"
-        << optional_number(r.cost.goal) << "</td><td class=num>" << optional_number(r.cost.energy) << "</td><td>"
-        << yes_no(r.success) << "</td><td class=num>"
-        << millimetres(r.goal_error_m) << "</td><td class=num>" << millimetres(r.closest_goal_error_m) << "</td><td>"
-        << (r.fell ? "<span class=bad>fell</span>" : "no") << "</td><td>"
-        << (r.failure ? html_escape(*r.failure) : "") << "</td><td class=num>" << optional_number(r.sim_s, " s")
-        << "</td><td class=num>" << optional_number(r.rollout_wall_s, " s") << "</td><td class=num>"
-        << optional_number(r.bo_update_s, " s") << "</td><td class=num>"
-        << (r.confidence ? fixed(*r.confidence, 1) + " %" : "&ndash;") << "</td></tr>\n";
-    }
-    h << "</table>\n";
-  }
-
-  h << "<h2>Timings</h2>\n<dl>\n";
-  if (s.wall_s) h << "<dt>wall time</dt><dd>" << fixed(*s.wall_s, 1) << " s</dd>\n";
-  if (s.rollout_realtime_factor)
-    h << "<dt>rollout realtime factor</dt><dd>" << general(*s.rollout_realtime_factor)
-      << " (simulated seconds per wall-clock second)</dd>\n";
-  const auto total = [&](auto member) {
-    std::vector<double> v;
-    for (const TrialRecord& r : log.trials)
-      if (r.*member) v.push_back(*(r.*member));
-    return v;
-  };
-  const std::vector<double> sim = total(&TrialRecord::sim_s);
-  const std::vector<double> rollout = total(&TrialRecord::rollout_wall_s);
-  const std::vector<double> bo = total(&TrialRecord::bo_update_s);
-  const auto sum = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); };
-  if (!sim.empty()) h << "<dt>simulated time</dt><dd>" << fixed(sum(sim), 2) << " s in " << sim.size() << " rollouts</dd>\n";
-  if (!rollout.empty())
-    h << "<dt>rollout wall time</dt><dd>" << fixed(sum(rollout), 2) << " s total, "
-      << fixed(sum(rollout) / static_cast<double>(rollout.size()), 3) << " s per rollout</dd>\n";
-  if (!bo.empty())
-    h << "<dt>BO update time</dt><dd>" << fixed(sum(bo), 3) << " s total, mean "
-      << fixed(sum(bo) / static_cast<double>(bo.size()) * 1000.0, 1) << " ms, max "
-      << fixed(*std::max_element(bo.begin(), bo.end()) * 1000.0, 1) << " ms over " << bo.size() << " updates</dd>\n";
+  trials_table(h, s, log);
+  timings_list(h, s, log);
   h << "</dl>\n<p style=\"color:#888;font-size:0.8em\">Generated by wbtune report. Figures are drawn by gnuplot "
        "from the scripts and data in report_files/.</p>\n</body>\n</html>\n";
   return h.str();

@@ -1,7 +1,9 @@
 #pragma once
 // In-memory form of an optimisation results directory (summary.json, trials.jsonl,
 // surrogate.json). Field meanings follow the results-directory contract written by the
-// optimisation command.
+// optimisation command; a trials.jsonl line is record::TrialRecord.
+#include "wbtune/record/trial_record.hpp"
+
 #include <array>
 #include <filesystem>
 #include <map>
@@ -58,21 +60,9 @@ struct Summary {
   std::optional<std::array<double, 3>> goal;  // optional: the task's goal point in world coordinates
 };
 
-struct TrialCost {
-  std::optional<double> tracking, goal, energy, j_T, j_T_normalised;
-};
-
-struct TrialRecord {
-  int trial = 0;
-  std::vector<double> omega;
-  TrialCost cost;
-  bool success = false;
-  std::optional<double> goal_error_m;
-  std::optional<double> closest_goal_error_m;  // absent in logs written before it was logged
-  bool fell = false;
-  std::optional<std::string> failure;
-  std::optional<double> sim_s, rollout_wall_s, bo_update_s, confidence;
-};
+// One trials.jsonl line: the one record type of the writer and every reader (record/).
+using record::TrialCost;
+using record::TrialRecord;
 
 struct TrialLog {
   std::vector<TrialRecord> trials;

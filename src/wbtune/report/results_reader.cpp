@@ -1,6 +1,7 @@
 #include "wbtune/report/results_reader.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/record/trial_record.hpp"
 #include "wbtune/report/json_fields.hpp"
 
 #include <algorithm>
@@ -115,53 +116,13 @@ TrialLog read_trials(const fs::path& dir) {
   TrialLog log;
   const fs::path file = dir / "trials.jsonl";
   std::error_code ec;
-  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
-    throw Error(file.string() + ": is not a regular file (a named pipe or a device would block the report)");
-  std::ifstream in(file);
-  if (!in) {
+  if (!fs::exists(file, ec)) {
     log.warnings.push_back("no trials.jsonl in " + dir.string() + ": trials table and cost figure omitted");
     return log;
   }
-  std::vector<std::pair<int, std::string>> lines;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number)
-    if (line.find_first_not_of(" \t\r") != std::string::npos) lines.emplace_back(number, line);
-
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const auto& [number, text] = lines[i];
-    const std::string where = file.string() + " line " + std::to_string(number);
-    nlohmann::json json;
-    try {
-      json = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      if (i + 1 == lines.size()) {  // a run killed while writing leaves a half line at the end
-        log.warnings.push_back(where + " does not parse (half-written last line?) and was skipped");
-        break;
-      }
-      throw Error(where + ": malformed JSON: " + e.what());
-    }
-    const JsonFields f(json, where);
-    TrialRecord r;
-    r.trial = f.integer("trial");
-    r.omega = f.numbers("omega");
-    if (const auto cost = f.optional_object("cost")) {
-      r.cost.tracking = cost->optional_number("tracking");
-      r.cost.goal = cost->optional_number("goal");
-      r.cost.energy = cost->optional_number("energy");
-      r.cost.j_T = cost->optional_number("j_T");
-      r.cost.j_T_normalised = cost->optional_number("j_T_normalised");
-    }
-    r.success = f.boolean("success");
-    r.goal_error_m = f.optional_number("goal_error_m");
-    r.closest_goal_error_m = f.optional_number("closest_goal_error_m");
-    r.fell = f.optional_boolean("fell").value_or(false);
-    r.failure = f.optional_string("failure");
-    r.sim_s = f.optional_number("sim_s");
-    r.rollout_wall_s = f.optional_number("rollout_wall_s");
-    r.bo_update_s = f.optional_number("bo_update_s");
-    r.confidence = f.optional_number("confidence");
-    log.trials.push_back(std::move(r));
-  }
+  record::TrialLogFile read = record::read_trial_log(file);
+  log.trials = std::move(read.records);
+  if (read.dropped) log.warnings.push_back(*read.dropped);
   return log;
 }
 

@@ -11,8 +11,9 @@ namespace wbtune::report {
 // DIR/summary.json (required).
 Summary read_summary(const std::filesystem::path& dir);
 
-// DIR/trials.jsonl; empty log with a warning when the file is absent. A last line that does
-// not parse (a run killed while writing) is skipped with a warning; any other bad line throws.
+// DIR/trials.jsonl, read by record::read_trial_log (the reader --resume uses too); empty log
+// with a warning when the file is absent. A last line that does not parse (a run killed while
+// writing) is skipped with a warning; any other bad line throws, naming file, line and field.
 TrialLog read_trials(const std::filesystem::path& dir);
 
 // DIR/surrogate.json, or nullopt when absent.

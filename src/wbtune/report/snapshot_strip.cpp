@@ -1,31 +1,30 @@
 #include "wbtune/report/snapshot_strip.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/trial_log_columns.hpp"
 #include "wbtune/report/camera_view.hpp"
 
 #include <cmath>
 #include <cstdio>
-#include <string_view>
+#include <optional>
 
 namespace wbtune::report {
 
 QposColumns map_qpos_columns(const mjModel& model, const CsvTable& table) {
   QposColumns columns;
-  columns.time = table.column("t");
+  columns.time = table.column(trial_log::kTime);
   for (std::size_t c = 0; c < table.columns.size(); ++c) {
     if (c == columns.time) continue;
-    const std::string_view name = table.columns[c];
-    if (name.starts_with("mocap_") && name.size() > 8 && name[name.size() - 2] == '_' &&
-        std::string_view("xyz").find(name.back()) != std::string_view::npos) {
-      const std::string body(name.substr(6, name.size() - 8));
-      const int id = mj_name2id(&model, mjOBJ_BODY, body.c_str());
+    const std::string& name = table.columns[c];
+    if (const std::optional<trial_log::MocapColumn> mocap = trial_log::parse_mocap_column(name)) {
+      const int id = mj_name2id(&model, mjOBJ_BODY, mocap->body.c_str());
       if (id < 0)
-        throw Error(table.file.string() + ": column '" + std::string(name) + "' names body '" + body +
+        throw Error(table.file.string() + ": column '" + name + "' names body '" + mocap->body +
                     "', which the scene model does not have");
       if (model.body_mocapid[id] < 0)
-        throw Error(table.file.string() + ": column '" + std::string(name) + "' names body '" + body +
+        throw Error(table.file.string() + ": column '" + name + "' names body '" + mocap->body +
                     "', which is not a mocap body in the scene model");
-      columns.mocap.push_back({c, model.body_mocapid[id], static_cast<int>(name.back() - 'x')});
+      columns.mocap.push_back({c, model.body_mocapid[id], mocap->axis});
     } else {
       columns.qpos.push_back(c);
     }

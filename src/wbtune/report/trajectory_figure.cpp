@@ -1,6 +1,7 @@
 #include "wbtune/report/trajectory_figure.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/trial_log_columns.hpp"
 #include "wbtune/report/gnuplot.hpp"
 #include "wbtune/report/text_file.hpp"
 
@@ -8,29 +9,33 @@
 #include <array>
 #include <cstdio>
 #include <sstream>
+#include <string_view>
 
 namespace wbtune::report {
 
 namespace {
 
+namespace columns = trial_log;
+
 const std::array<std::string, 3> kAxes{"x", "y", "z"};
 
-// t, ref_x, ref_y, ref_z, act_x, act_y, act_z, goal_err of one trial, for gnuplot.
+// t, reference x y z, actual x y z, goal error of one trial (trial_log's columns, looked up by
+// name), for gnuplot: columns 1, 2-4, 5-7 and 8 of the .dat file, as the script below uses them.
 void write_trial_data(const std::filesystem::path& file, const CsvTable& table) {
-  std::vector<std::size_t> columns{table.column("t")};
-  for (const char* prefix : {"ref_", "act_"})
-    for (const std::string& axis : kAxes) columns.push_back(table.column(prefix + axis));
-  columns.push_back(table.column("goal_err"));
+  std::vector<std::size_t> picked{table.column(columns::kTime)};
+  for (const auto* axes : {&columns::kReference, &columns::kActual})
+    for (const std::string_view name : *axes) picked.push_back(table.column(name));
+  picked.push_back(table.column(columns::kGoalError));
   std::ostringstream out;
   out << "# t ref_x ref_y ref_z act_x act_y act_z goal_err (from " << table.file.filename().string() << ")\n";
   for (const auto& row : table.rows) {
-    for (std::size_t k = 0; k < columns.size(); ++k) out << (k ? " " : "") << gnuplot_number(row[columns[k]]);
+    for (std::size_t k = 0; k < picked.size(); ++k) out << (k ? " " : "") << gnuplot_number(row[picked[k]]);
     out << '\n';
   }
   write_text_file(file, out.str());
 }
 
-double range(const CsvTable& table, const std::string& column) {
+double range(const CsvTable& table, std::string_view column) {
   const std::vector<double> v = table.values(column);
   if (v.empty()) return 0.0;
   const auto [low, high] = std::minmax_element(v.begin(), v.end());
@@ -50,7 +55,9 @@ Figure write_trajectory_figure(const FigureContext& context, const Summary& summ
   // a coordinate held still carries no information.
   std::vector<int> shown;
   for (int k = 0; k < 3; ++k)
-    if (std::max(range(nominal, "ref_" + kAxes[k]), range(optimized, "ref_" + kAxes[k])) > 1e-3) shown.push_back(k);
+    if (std::max(range(nominal, columns::kReference[static_cast<std::size_t>(k)]),
+                 range(optimized, columns::kReference[static_cast<std::size_t>(k)])) > 1e-3)
+      shown.push_back(k);
   if (shown.empty()) shown = {0, 1, 2};
 
   std::array<double, 3> goal{};
@@ -59,7 +66,7 @@ Figure write_trajectory_figure(const FigureContext& context, const Summary& summ
     goal = *summary.goal;
   } else {
     const auto& last = optimized.rows.back();
-    for (int k = 0; k < 3; ++k) goal[static_cast<std::size_t>(k)] = last[optimized.column("ref_" + kAxes[k])];
+    for (std::size_t k = 0; k < 3; ++k) goal[k] = last[optimized.column(columns::kReference[k])];
   }
 
   const int panels = static_cast<int>(shown.size()) + 1;

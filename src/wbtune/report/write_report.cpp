@@ -1,6 +1,7 @@
 #include "wbtune/report/write_report.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/trial_log_columns.hpp"
 #include "wbtune/report/camera_view.hpp"
 #include "wbtune/report/cost_figure.hpp"
 #include "wbtune/report/csv_table.hpp"
@@ -33,7 +34,7 @@ struct DataDeleter {
 
 // Four evenly spaced times over the trial when summary.json names none.
 std::vector<double> default_snapshot_times(const CsvTable& table) {
-  const std::size_t t = table.column("t");
+  const std::size_t t = table.column(trial_log::kTime);
   const double start = table.rows.front()[t], end = table.rows.back()[t];
   std::vector<double> times;
   for (int k = 0; k < 4; ++k) times.push_back(start + (end - start) * k / 3.0);

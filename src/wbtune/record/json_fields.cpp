@@ -1,4 +1,4 @@
-#include "wbtune/report/json_fields.hpp"
+#include "wbtune/record/json_fields.hpp"
 
 #include "wbtune/common/error.hpp"
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <limits>
 
-namespace wbtune::report {
+namespace wbtune::record {
 
 nlohmann::json read_json_file(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -33,6 +33,13 @@ std::string JsonFields::field_name(std::string_view key) const {
 bool JsonFields::has(std::string_view key) const {
   const auto it = object_->find(key);
   return it != object_->end() && !it->is_null();
+}
+
+bool JsonFields::contains(std::string_view key) const { return object_->find(key) != object_->end(); }
+
+std::optional<double> JsonFields::nullable_number(std::string_view key) const {
+  if (!contains(key)) throw Error(where_ + ": missing field '" + field_name(key) + "'");
+  return optional_number(key);
 }
 
 const nlohmann::json& JsonFields::required(std::string_view key) const {
@@ -147,4 +154,4 @@ std::optional<JsonFields> JsonFields::optional_object(std::string_view key) cons
   return object(key);
 }
 
-}  // namespace wbtune::report
+}  // namespace wbtune::record
