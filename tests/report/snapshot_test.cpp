@@ -127,6 +127,39 @@ TEST(SnapshotStrip, FramesSitSideBySideAndShowDifferentPoses) {
   EXPECT_GT(differing_pixels(first, second), 300);
 }
 
+// A pose log's qpos columns are found by their names (common/trial_log_columns.hpp), in
+// whatever order they come; a column named after no joint of the model is an error naming it.
+TEST(SnapshotStrip, QposColumnsAreFoundByNameInAnyOrder) {
+  Scene scene = load_scene();
+  const mjModel& m = *scene.model;
+  ASSERT_EQ(m.nq, m.njnt);  // the scene's joints are hinges: one qpos entry each
+  const fs::path file = fs::temp_directory_path() / "wbtune_report_reordered_qpos.csv";
+  {
+    std::ofstream out(file);
+    out << "t";
+    for (int j = m.njnt - 1; j >= 0; --j) out << "," << mj_id2name(&m, mjOBJ_JOINT, j);
+    out << "\n0";
+    for (int j = m.njnt - 1; j >= 0; --j) out << "," << j;
+    out << "\n";
+  }
+  const CsvTable table = read_csv(file);
+  const QposColumns columns = map_qpos_columns(m, table);
+  for (int j = 0; j < m.njnt; ++j)
+    EXPECT_EQ(table.rows[0][columns.qpos[static_cast<std::size_t>(m.jnt_qposadr[j])]], j) << mj_id2name(&m, mjOBJ_JOINT, j);
+  {
+    std::ofstream out(file);
+    out << "t";
+    for (int i = 0; i < m.nq; ++i) out << ",not_a_joint_" << i;
+    out << "\n";
+  }
+  try {
+    map_qpos_columns(m, read_csv(file));
+    FAIL() << "expected wbtune::Error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr(file.string()), HasSubstr("no column '")));
+  }
+}
+
 TEST(SnapshotStrip, QposColumnsThatDoNotMatchTheModelAreReported) {
   Scene scene = load_scene();
   const fs::path file = fs::temp_directory_path() / "wbtune_report_short_qpos.csv";

@@ -6,6 +6,7 @@
 //   trial_NNN.csv       t, ref_x, ref_y, ref_z, act_x, act_y, act_z, goal_err,
 //                       tau_<actuated joint>..., err_<task>...    (one row per control step)
 //   trial_NNN_qpos.csv  t, <scene qpos names>..., mocap_<body>_x, mocap_<body>_y, mocap_<body>_z...
+//                       (qpos names: qpos_column below)
 //
 // Readers look columns up by these names, never by position.
 #include <array>
@@ -39,6 +40,16 @@ inline std::optional<MocapColumn> parse_mocap_column(std::string_view name) {
   const std::size_t axis = std::string_view("xyz").find(name.back());
   if (axis == std::string_view::npos) return {};
   return MocapColumn{std::string(name.substr(kMocapPrefix.size(), name.size() - kMocapPrefix.size() - 2)), static_cast<int>(axis)};
+}
+
+// The qpos columns of trial_NNNN_qpos.csv, one per scene qpos entry, named after its joint
+// (an unnamed joint: "joint<id>"): a hinge or slide joint's one entry by the joint's name, a
+// free joint's seven and a ball joint's four by the joint's name and these suffixes.
+inline constexpr std::array<std::string_view, 7> kFreeJointSuffixes{"_x", "_y", "_z", "_qw", "_qx", "_qy", "_qz"};
+inline constexpr std::array<std::string_view, 4> kBallJointSuffixes{"_qw", "_qx", "_qy", "_qz"};
+inline std::string unnamed_joint(int id) { return "joint" + std::to_string(id); }
+inline std::string qpos_column(std::string_view joint, std::string_view suffix = "") {
+  return std::string(joint) + std::string(suffix);
 }
 
 }  // namespace wbtune::trial_log

@@ -42,7 +42,7 @@ struct CostScalings {
 struct TrialRecord {
   int trial = 0;  // 0 .. 1000000
   std::vector<double> omega;
-  std::vector<std::string> omega_names;  // empty when absent (it was always written)
+  std::vector<std::string> omega_names;  // the scenario's names of the omega entries
   TrialCost cost;
   bool success = false;
   std::optional<double> goal_error_m;

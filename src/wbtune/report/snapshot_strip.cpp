@@ -7,11 +7,52 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace wbtune::report {
 
+namespace {
+
+// The scene model's qpos column names, in qpos order (common/trial_log_columns.hpp).
+std::vector<std::string> qpos_column_names(const mjModel& model) {
+  std::vector<std::string> names(static_cast<std::size_t>(model.nq));
+  for (int j = 0; j < model.njnt; ++j) {
+    const char* raw = mj_id2name(&model, mjOBJ_JOINT, j);
+    const std::string joint = raw ? raw : trial_log::unnamed_joint(j);
+    const auto entry = [&](int k) -> std::string& { return names[static_cast<std::size_t>(model.jnt_qposadr[j] + k)]; };
+    if (model.jnt_type[j] == mjJNT_FREE) {
+      for (std::size_t k = 0; k < trial_log::kFreeJointSuffixes.size(); ++k)
+        entry(static_cast<int>(k)) = trial_log::qpos_column(joint, trial_log::kFreeJointSuffixes[k]);
+    } else if (model.jnt_type[j] == mjJNT_BALL) {
+      for (std::size_t k = 0; k < trial_log::kBallJointSuffixes.size(); ++k)
+        entry(static_cast<int>(k)) = trial_log::qpos_column(joint, trial_log::kBallJointSuffixes[k]);
+    } else {
+      entry(0) = trial_log::qpos_column(joint);
+    }
+  }
+  return names;
+}
+
+// The column of each qpos entry, looked up by its name.
+std::vector<std::size_t> qpos_columns_by_name(const mjModel& model, const CsvTable& table) {
+  std::vector<std::size_t> columns;
+  const std::vector<std::string> names = qpos_column_names(model);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::optional<std::size_t> c = table.find_column(names[i]);
+    if (!c)
+      throw Error(table.file.string() + ": no column '" + names[i] + "' for qpos entry " + std::to_string(i) +
+                  " of the scene model (a pose log names its qpos columns after the model's joints)");
+    columns.push_back(*c);
+  }
+  return columns;
+}
+
+}  // namespace
+
 QposColumns map_qpos_columns(const mjModel& model, const CsvTable& table) {
   QposColumns columns;
+  std::size_t qpos_count = 0;  // columns that are neither the time nor a mocap position
   columns.time = table.column(trial_log::kTime);
   for (std::size_t c = 0; c < table.columns.size(); ++c) {
     if (c == columns.time) continue;
@@ -26,12 +67,13 @@ QposColumns map_qpos_columns(const mjModel& model, const CsvTable& table) {
                     "', which is not a mocap body in the scene model");
       columns.mocap.push_back({c, model.body_mocapid[id], mocap->axis});
     } else {
-      columns.qpos.push_back(c);
+      ++qpos_count;
     }
   }
-  if (columns.qpos.size() != static_cast<std::size_t>(model.nq))
-    throw Error(table.file.string() + ": " + std::to_string(columns.qpos.size()) +
-                " qpos columns, but the scene model has nq = " + std::to_string(model.nq));
+  if (qpos_count != static_cast<std::size_t>(model.nq))
+    throw Error(table.file.string() + ": " + std::to_string(qpos_count) + " qpos columns, but the scene model has nq = " +
+                std::to_string(model.nq));
+  columns.qpos = qpos_columns_by_name(model, table);
   if (table.rows.empty()) throw Error(table.file.string() + ": no data rows");
   return columns;
 }
