@@ -59,7 +59,7 @@ const wbtune::cli::RegisterCommand movie_command{{
           if (!args.trials.empty() && what.rfind("trial ", 0) == 0) throw wbtune::Error("--trials " + args.trials + ": " + what);
           throw;
         }
-        const std::string shown = joined(movie.trials);
+        const std::string shown = wbtune::joined(movie.trials);
         std::cout << "movie: wrote " << movie.file.string() << " (trials " << shown << ", " << movie.frames << " frames, "
                   << movie.width << " x " << movie.height << ", " << movie.duration_s << " s of movie for " << movie.sim_s
                   << " s simulated) in " << movie.wall_s << " s\n";

@@ -31,7 +31,7 @@ const wbtune::cli::RegisterCommand rollout_command{{
           const std::vector<std::string> names = runner.variable_names();
           if (omega->size() != static_cast<Eigen::Index>(names.size()))
             throw wbtune::Error("--omega " + args.omega + ": " + std::to_string(omega->size()) + " values; the scenario has " +
-                                std::to_string(names.size()) + " optimisation variables (" + joined(names) + ")");
+                                std::to_string(names.size()) + " optimisation variables (" + wbtune::joined(names) + ")");
           try {
             wbtune::trajectory::OptimisableTrajectory check = runner.default_trajectory();
             check.set_omega(*omega);

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     // CLI11 only says "A subcommand is required" for `wbtune frobnicate`: name the word instead.
     if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
       const CLI::App& top = app;
-      const std::string commands = joined(top.get_subcommands([](const CLI::App*) { return true; }) |
+      const std::string commands = wbtune::joined(top.get_subcommands([](const CLI::App*) { return true; }) |
                                           std::views::transform([](const CLI::App* sub) { return sub->get_name(); }));
       std::cerr << "wbtune: unknown command '" << argv[1] << "' (commands: " << commands << ")\n";
       return e.get_exit_code();

@@ -2,27 +2,22 @@
 
 #include "wbtune/common/trial_log_columns.hpp"
 
-#include <array>
 
 namespace wbtune::scenario {
 
 std::vector<std::string> qpos_names(const mjModel* m) {
-  static const std::array<const char*, 7> free_suffixes{"_x", "_y", "_z", "_qw", "_qx", "_qy", "_qz"};
-  static const std::array<const char*, 4> ball_suffixes{"_qw", "_qx", "_qy", "_qz"};
   std::vector<std::string> names(static_cast<std::size_t>(m->nq));
   for (int j = 0; j < m->njnt; ++j) {
     const char* raw = mj_id2name(m, mjOBJ_JOINT, j);
-    const std::string name = raw ? raw : "joint" + std::to_string(j);
+    const std::string name = raw ? raw : trial_log::unnamed_joint(j);
     const auto adr = static_cast<std::size_t>(m->jnt_qposadr[j]);
+    const auto name_entries = [&](const auto& suffixes) {
+      for (std::size_t k = 0; k < suffixes.size(); ++k) names[adr + k] = trial_log::qpos_column(name, suffixes[k]);
+    };
     switch (m->jnt_type[j]) {
-      case mjJNT_FREE:
-        for (std::size_t k = 0; k < free_suffixes.size(); ++k) names[adr + k] = name + free_suffixes[k];
-        break;
-      case mjJNT_BALL:
-        for (std::size_t k = 0; k < ball_suffixes.size(); ++k) names[adr + k] = name + ball_suffixes[k];
-        break;
-      default:
-        names[adr] = name;
+      case mjJNT_FREE: name_entries(trial_log::kFreeJointSuffixes); break;
+      case mjJNT_BALL: name_entries(trial_log::kBallJointSuffixes); break;
+      default: names[adr] = trial_log::qpos_column(name);
     }
   }
   return names;
