@@ -14,6 +14,7 @@ packages=(
   gnuplot-nox                         # report figures (pngcairo terminal, run as a subprocess)
   ffmpeg                              # movies (H.264 MP4; raw frames piped to it as a subprocess)
   pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module (python/) and its tests
+  libopenmpi-dev openmpi-bin           # optional: sweeps over MPI ranks (mpirun; CMake option WBTUNE_MPI)
   clang libclang-rt-14-dev            # the scenario-loader fuzzer: clang with libFuzzer (scripts/run-fuzz.sh)
 )
 

@@ -72,6 +72,77 @@ nlohmann::json collect(const fs::path& file, int status, const std::string& name
 
 }  // namespace
 
+ChildJob start_child(const Job& job, int index, const fs::path& scratch_dir, const std::string& name) {
+  ChildJob child{-1, index, name, result_file(scratch_dir, name, index)};
+  std::error_code ec;
+  fs::remove(child.file, ec);
+  std::cout.flush();  // a child must not inherit (and later repeat) buffered output
+  std::cerr.flush();
+  std::fflush(nullptr);
+  child.pid = fork();
+  if (child.pid < 0) throw Error(std::string("fork() failed for a benchmark worker: ") + std::strerror(errno));
+  if (child.pid == 0) run_child(job, index, child.file);
+  return child;
+}
+
+namespace {
+
+nlohmann::json collect_and_remove(const ChildJob& child, int status) {
+  const nlohmann::json result = collect(child.file, status, child.name, child.index);
+  std::error_code ec;
+  fs::remove(child.file, ec);
+  return result;
+}
+
+}  // namespace
+
+std::optional<nlohmann::json> poll_child(const ChildJob& child) {
+  int status = 0;
+  pid_t pid = 0;
+  while ((pid = waitpid(child.pid, &status, WNOHANG)) < 0 && errno == EINTR) {
+  }
+  if (pid == 0) return std::nullopt;
+  if (pid < 0) return nlohmann::json{{"error", std::string("waitpid() failed for the worker process of ") + child.name + " job " +
+                                                   std::to_string(child.index) + ": " + std::strerror(errno)}};
+  return collect_and_remove(child, status);
+}
+
+nlohmann::json wait_child(const ChildJob& child) {
+  int status = 0;
+  pid_t pid = 0;
+  while ((pid = waitpid(child.pid, &status, 0)) < 0 && errno == EINTR) {
+  }
+  if (pid < 0) return {{"error", std::string("waitpid() failed for the worker process of ") + child.name + " job " +
+                                     std::to_string(child.index) + ": " + std::strerror(errno)}};
+  return collect_and_remove(child, status);
+}
+
+void stop_child(const ChildJob& child) {
+  if (child.pid <= 0) return;
+  kill(child.pid, SIGTERM);
+  int status = 0;
+  while (waitpid(child.pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::error_code ec;
+  fs::remove(child.file, ec);
+}
+
+JobDone in_item_order(JobDone on_done) {
+  struct State {
+    int next = 0;
+    std::map<int, nlohmann::json> held;
+  };
+  auto state = std::make_shared<State>();
+  return [state, on_done = std::move(on_done)](int index, const nlohmann::json& result) {
+    state->held[index] = result;
+    for (auto it = state->held.find(state->next); it != state->held.end(); it = state->held.find(state->next)) {
+      const nlohmann::json ready = std::move(it->second);
+      state->held.erase(it);
+      on_done(state->next++, ready);
+    }
+  };
+}
+
 int worker_count(int requested, std::ostream* note) {
   if (requested < 1) throw Error("--jobs must be >= 1, got " + std::to_string(requested));
   const long online = sysconf(_SC_NPROCESSORS_ONLN);

@@ -6,11 +6,18 @@
 // completion. Simulations in separate processes cannot disturb each other, and a crash takes
 // down one job, not the benchmark. The calling process should hold no threads of its own
 // while the pool runs (fork copies only the calling thread).
+// One job in one child process (start_child / poll_child / wait_child / stop_child) is the
+// same step the pool takes, for callers that wait for other things too (mpi_pool.hpp).
+// in_item_order turns a completion-order JobDone into one called in job order 0, 1, 2, ...
 #include <nlohmann/json.hpp>
+
+#include <sys/types.h>
 
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <memory>
+#include <optional>
 #include <string>
 
 namespace wbtune::evaluation {
@@ -28,5 +35,29 @@ int worker_count(int requested, std::ostream* note);
 // or fork() fails. Reaps every child it started before returning or throwing.
 void run_in_processes(int count, int workers, const std::filesystem::path& scratch_dir, const std::string& name,
                       const Job& job, const JobDone& on_done);
+
+// A job running in a forked child; its result file is `file`.
+struct ChildJob {
+  pid_t pid = -1;
+  int index = -1;
+  std::string name;
+  std::filesystem::path file;
+};
+
+// Forks a child that runs job(index) and writes its result below scratch_dir (which must exist).
+// Throws wbtune::Error when fork() fails.
+ChildJob start_child(const Job& job, int index, const std::filesystem::path& scratch_dir, const std::string& name);
+// The child's result ({"error": ...} as in run_in_processes) once it has ended, reaping it;
+// nullopt while it runs. Never blocks.
+std::optional<nlohmann::json> poll_child(const ChildJob& child);
+// Waits for the child to end and returns its result.
+nlohmann::json wait_child(const ChildJob& child);
+// Sends SIGTERM and reaps the child (for cleanup after an error).
+void stop_child(const ChildJob& child);
+
+// A JobDone that hands results to `on_done` in index order 0, 1, 2, ... : a result that ends
+// early is held until every result before it has been handed on. Files written by `on_done`
+// are then the same whatever the order of completion.
+JobDone in_item_order(JobDone on_done);
 
 }  // namespace wbtune::evaluation

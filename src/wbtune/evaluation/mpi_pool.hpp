@@ -1,0 +1,70 @@
+#pragma once
+// Work items spread over the ranks of an MPI job (`mpirun -np K wbtune ...`, one host or many).
+// Every rank runs the same program with the same options, so each can compute any item from a
+// description (a JSON value) alone. Rank 0 hands out item descriptions one at a time to the
+// ranks that are free (itself included), collects each result (a JSON string over MPI) and
+// hands it to on_done in item order 0, 1, 2, ..., not completion order, so the files rank 0
+// writes are the same as with the process pool (process_pool.hpp). Ranks other than 0 write
+// no files; they serve items until rank 0 ends the job.
+// On every rank an item runs in a forked child process (start_child), so a crash of the
+// simulation kills the child only and the rank reports the item as {"error": "..."}. The death
+// of a rank process itself ends the whole job: Open MPI aborts all ranks (files written so far
+// by rank 0 stay).
+// Built without MPI (WBTUNE_MPI=OFF) MpiWorld's constructor throws wbtune::Error; the launcher
+// detection still works, so a caller can refuse to run a whole sweep on every rank.
+#include "wbtune/evaluation/process_pool.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace wbtune::evaluation {
+
+// Whether this build has MPI (the WBTUNE_MPI CMake option).
+bool mpi_built_in();
+
+// The number of ranks an MPI launcher announced in the environment: OMPI_COMM_WORLD_SIZE
+// (Open MPI's mpirun), PMI_SIZE (MPICH, srun --mpi=pmi2), SLURM_STEP_NUM_TASKS with PMIX_RANK
+// (srun --mpi=pmix); 0 when none. The environment variable WBTUNE_MPI=0 makes it 0.
+int mpi_launcher_size();
+
+// Whether the environment asks for MPI explicitly (WBTUNE_MPI=1).
+bool mpi_requested();
+
+// Computes the result of one item from its description; runs in a forked child.
+using ItemJob = std::function<nlohmann::json(const nlohmann::json& item)>;
+
+// MPI for the life of this object: MPI_Init on construction, MPI_Finalize on destruction (on
+// rank 0 after telling the other ranks to stop and taking in their last results). At most one
+// per process. Throws wbtune::Error when MPI is not built in, was already started, or fails.
+class MpiWorld {
+ public:
+  MpiWorld();
+  ~MpiWorld();
+  MpiWorld(const MpiWorld&) = delete;
+  MpiWorld& operator=(const MpiWorld&) = delete;
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  const std::string& host() const { return host_; }
+
+  // Rank 0 only: items 0..n-1 over all ranks; results to on_done in item order. A result is
+  // {"error": "..."} when the item threw, its child crashed or the message was unreadable.
+  void run_items(const std::string& name, const std::vector<nlohmann::json>& items, const ItemJob& job, const JobDone& on_done);
+  // Ranks > 0: runs the items rank 0 sends until it says stop.
+  void serve(const ItemJob& job);
+
+ private:
+  void stop_workers() noexcept;
+  int rank_ = 0;
+  int size_ = 1;
+  std::string host_;
+  std::filesystem::path scratch_;  // per rank, below the system's temporary folder
+  std::vector<int> busy_;          // rank 0: the item each rank works on, -1 when free
+  bool stopped_ = false;
+};
+
+}  // namespace wbtune::evaluation
