@@ -1,10 +1,15 @@
 #pragma once
 // The sample-efficiency benchmark (`wbtune bench sample-efficiency`): instances of a problem
 // family are generated and checked (instance_check.hpp), then every optimiser runs on every
-// valid instance (benchmark_run.hpp), in worker processes (process_pool.hpp). Written to the
-// output folder:
-//   instances.jsonl      one line per generated instance as its check ends: parameters, verdict
-//   runs.jsonl           one line per run as it ends: every trial's omega, objective, success
+// valid instance (benchmark_run.hpp), in worker processes (process_pool.hpp) or, under
+// `mpirun -np K` (K > 1) with MPI built in, on K MPI ranks (mpi_pool.hpp; the other ranks
+// compute, then end their process inside this call; rank 0 alone writes and returns). Results
+// are written in item order, so both ways give the same files apart from wall-clock fields.
+// Written to the output folder:
+//   instances.jsonl      one line per generated instance (reused checks first, then the others
+//                        in instance order, each once it and those before it have ended)
+//   runs.jsonl           one line per run, in run order (instance, then optimiser), as soon as
+//                        it and the runs before it have ended: every trial's omega, objective, success
 //   summary.json         per optimiser: success_rate, median_trials_to_success, quartiles,
 //                        success rate and median best cost after k trials, wall time; the rules
 //   summary.csv          one row per optimiser (the scalar figures)
@@ -53,8 +58,10 @@ struct SampleEfficiencyOptions {
 // The seed the instances are drawn from: `seed` itself, or seed + 2^63 for the held-out range.
 std::uint64_t instance_stream_seed(std::uint64_t seed, bool held_out);
 
-// Returns the summary (also written as summary.json). Throws wbtune::Error for bad options or
-// an unwritable output folder; failed runs are results (errors are counted per optimiser).
+// Returns the summary (also written as summary.json). Throws wbtune::Error for bad options, an
+// unwritable output folder, or an MPI launcher with K > 1 ranks when MPI is not built in;
+// failed runs are results (errors are counted per optimiser). options.jobs is ignored on MPI
+// ranks (each runs one item at a time).
 nlohmann::json run_sample_efficiency(const SampleEfficiencyOptions& options);
 
 }  // namespace wbtune::evaluation
