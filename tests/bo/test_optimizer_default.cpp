@@ -21,9 +21,10 @@ double median(std::vector<double> v) {
 }
 
 // Best value found minus the known minimum, after `evaluations` evaluations, no default point.
-double regret(const BenchmarkFunction& function, std::uint64_t seed, int evaluations) {
+double regret(const BenchmarkFunction& function, std::uint64_t seed, int evaluations, int initial_points = -1) {
   Settings settings = default_settings();
   settings.seed = seed;
+  if (initial_points >= 0) settings.initial_points = initial_points;
   BayesianOptimizer bo(SearchSpace(function.lower, function.upper), settings);
   for (int i = 0; i < evaluations; ++i) {
     const Eigen::VectorXd x = bo.suggest();
@@ -53,6 +54,19 @@ TEST(DefaultPreset, BraninMedianRegretAfter30Evaluations) {
   const double r = median_regret(branin(), kSeeds, 30);
   RecordProperty("median_regret", std::to_string(r));
   EXPECT_LT(r, kBraninThreshold);
+}
+
+// Convergence into a minimum, `bench bo`'s protocol (10 Sobol + 40 BO evaluations) on its
+// first 5 seeds. Regret below 1e-6 needs the GP to resolve cost differences far below the
+// old diagonal floor (noise 1e-8 + jitter 1e-10, i.e. posterior sd ~1e-3 in Branin's units)
+// and the acquisition search to find the narrow EI peak beside the incumbent. Measured
+// median: 2.6e-7 (before both fixes: 3.1e-6). About 5 s.
+TEST(DefaultPreset, BraninConvergesBelow1e6With10Plus40Evaluations) {
+  std::vector<double> regrets;
+  for (std::uint64_t seed = 100; seed < 105; ++seed) regrets.push_back(regret(branin(), seed, 50, 10));
+  const double r = median(regrets);
+  RecordProperty("median_regret", std::to_string(r));
+  EXPECT_LT(r, 1e-6);
 }
 
 TEST(DefaultPreset, SixHumpCamelMedianRegretAfter30Evaluations) {

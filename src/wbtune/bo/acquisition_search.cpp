@@ -7,6 +7,7 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -100,33 +101,48 @@ void run_search(nlopt::algorithm algorithm, std::vector<double>& x, int max_eval
   }
 }
 
+// Perturbation scales around the best samples (unit cube), drawn log-uniformly: the EI peak
+// beside the incumbent narrows as the posterior sharpens near a minimum, and fixed scales
+// (formerly 0.02 and 0.1) almost never land in it late in a run, so L-BFGS started from a flat
+// EI region and the search missed the peak (Branin, `bench bo` seed 109: in 9 of the last 20
+// steps a dense search found 1.4-10x more EI than the polished point had). 1e-4 is about the
+// unit-cube distance that a 1e-7 regret corresponds to on Branin-like curvatures.
+constexpr double kMinPerturbation = 1e-4;
+constexpr double kMaxPerturbation = 0.1;
+
+// Uniform random candidates, then Gaussian perturbations of the (up to) five best samples:
+// the acquisition minimum is often just beside them.
+Eigen::MatrixXd candidate_points(const GaussianProcess& gp, const ContinuousSearchSettings& settings, Random& random) {
+  const int dim = gp.dimension();
+  const Eigen::Index n = gp.sample_count();
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::sort(order.begin(), order.end(),
+            [&](Eigen::Index a, Eigen::Index b) { return gp.targets()[a] < gp.targets()[b]; });
+  const Eigen::Index anchors = std::min<Eigen::Index>(n, 5);
+  Eigen::MatrixXd candidates(settings.candidates + anchors * settings.local_candidates, dim);
+  for (Eigen::Index i = 0; i < settings.candidates; ++i)
+    for (int d = 0; d < dim; ++d) candidates(i, d) = random.uniform();
+  const double log_min = std::log(kMinPerturbation), log_max = std::log(kMaxPerturbation);
+  Eigen::Index row = settings.candidates;
+  for (Eigen::Index a = 0; a < anchors; ++a) {
+    const auto anchor = gp.inputs().row(order[static_cast<std::size_t>(a)]);
+    for (int c = 0; c < settings.local_candidates; ++c, ++row) {
+      const double scale = std::exp(random.uniform(log_min, log_max));
+      for (int d = 0; d < dim; ++d) candidates(row, d) = std::clamp(anchor[d] + scale * random.normal(), 0.0, 1.0);
+    }
+  }
+  return candidates;
+}
+
 }  // namespace
 
 AcquisitionMinimum minimize_continuous(const GaussianProcess& gp, const Acquisition& acquisition,
                                        const ContinuousSearchSettings& settings, Random& random) {
   check_settings(settings);
   const int dim = gp.dimension();
-  const Eigen::Index n = gp.sample_count();
-
-  // Perturb the best samples at two scales: the minimum is often just beside them.
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
-  std::iota(order.begin(), order.end(), Eigen::Index{0});
-  std::sort(order.begin(), order.end(),
-            [&](Eigen::Index a, Eigen::Index b) { return gp.targets()[a] < gp.targets()[b]; });
-  const Eigen::Index anchors = std::min<Eigen::Index>(n, 5);
-  const Eigen::Index total = settings.candidates + anchors * settings.local_candidates;
-  Eigen::MatrixXd candidates(total, dim);
-  for (Eigen::Index i = 0; i < settings.candidates; ++i)
-    for (int d = 0; d < dim; ++d) candidates(i, d) = random.uniform();
-  Eigen::Index row = settings.candidates;
-  for (Eigen::Index a = 0; a < anchors; ++a) {
-    for (int c = 0; c < settings.local_candidates; ++c, ++row) {
-      const double scale = c % 2 == 0 ? 0.02 : 0.1;
-      for (int d = 0; d < dim; ++d)
-        candidates(row, d) = std::clamp(gp.inputs()(order[static_cast<std::size_t>(a)], d) + scale * random.normal(), 0.0, 1.0);
-    }
-  }
-
+  const Eigen::MatrixXd candidates = candidate_points(gp, settings, random);
+  const Eigen::Index total = candidates.rows();
   Eigen::VectorXd mean(total), variance(total), score(total);
   gp.predict(candidates, mean, variance);
   for (Eigen::Index i = 0; i < total; ++i) score[i] = acquisition.value(mean[i], variance[i]);

@@ -3,7 +3,8 @@
 //  on a grid   - exhaustive argmin over every grid point (the paper), walked in blocks by
 //                GridPosterior (per-axis kernel tables for the squared exponential);
 //  continuous  - no grid: score many random candidates (plus perturbations of the best
-//                samples, where the optimum usually is) in one vectorised batch, then polish
+//                samples, where the optimum usually is, at log-uniform scales from 1e-4 to
+//                0.1 of the unit cube) in one vectorised batch, then polish
 //                the best few with bounded L-BFGS on the analytic acquisition gradient, or run
 //                DIRECT-L (derivative free, global) followed by the same polish.
 #include "wbtune/bo/acquisition.hpp"
@@ -35,7 +36,7 @@ ContinuousMethod continuous_method_from_string(const std::string& name);
 struct ContinuousSearchSettings {
   ContinuousMethod method = ContinuousMethod::lbfgs;
   int candidates = 2000;      // uniform random candidates scored in one batch
-  int local_candidates = 20;  // Gaussian perturbations around each of the best samples
+  int local_candidates = 20;  // Gaussian perturbations around each of the five best samples
   int local_starts = 4;       // best candidates polished by L-BFGS
   int max_evaluations = 150;  // per local search (and for DIRECT-L)
 };

@@ -20,6 +20,7 @@ Settings paper_settings() {
   s.output_warping = OutputWarping::none;
   s.signal_variance = 1.0;
   s.noise_variance = 0.0;
+  s.jitter = 1e-10;  // as before the default preset's floor came down (see default_settings)
   s.failures = FailureImputation::none;  // the scenario's failure_cost enters the GP
   s.min_suggestion_distance = 0.0;       // a grid point may be proposed again
   s.hyperparameters = HyperparameterPolicy::data_driven_length_scales;
@@ -54,6 +55,17 @@ Settings paper_settings() {
 //  - learned noise, Matern 5/2, EI: fixed noise, the squared exponential, 8 or 10 fit
 //    starts, a 5x larger acquisition search, EI margins xi 0.01-0.1, a signal-variance floor
 //    and GP-LCB with kappa 1-16, paper or Srinivas schedules were equal or worse.
+//  - diagonal floor (learned noise >= 1e-12, jitter 1e-12 x signal variance; formerly 1e-8
+//    and 1e-10): on deterministic costs the fitted noise sits on its floor, and the posterior
+//    sd at the samples is then about sqrt(floor) output spreads. With 1e-8 that was 1e-4 GP
+//    units, 5e-4 to 9e-4 in Branin's units at the best sample, and the posterior mean near
+//    the minimum was off by 1-3e-5: samples 1e-4 apart could not be told apart, and the
+//    median regret stalled at 3e-6 (10 seeds, 10 + 40 evaluations). Lowering only one of
+//    the two terms, or only the floor without the acquisition search's finer perturbations
+//    (acquisition_search.cpp), did not help (2.5e-6 to 7e-6). Both together, `bench bo`:
+//    Branin 3.1e-6 -> 2.6e-7, Hartmann-6 6.5e-5 -> 3.3e-6 (30 seeds: 2.8e-6 -> 2.0e-7 and
+//    4.2e-5 -> 3.3e-6, the same 11 of 30 Hartmann-6 seeds in the local minimum), CPU time
+//    +15 %. Noisy costs are unaffected: their noise is learned above the floor.
 // Result: Hartmann-6 median 2.8e-5 (before: 0.12), 37/60 seeds ok (before: 26/60). The rest
 // end in the local minimum (regret 0.119); which seeds do is set by the initial design: the
 // same seeds end there with every setting above.

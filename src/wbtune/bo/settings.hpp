@@ -57,14 +57,18 @@ struct Settings {
   double length_scale = 0.3;        // fixed or starting value (unit-cube units)
   double signal_variance = 1.0;     // fixed or starting value (GP output units)
   double noise_variance = 1e-6;     // fixed or starting value (GP output units)
-  double jitter = 1e-10;            // diagonal safety term, relative to the signal variance
+  // Diagonal safety term, relative to the signal variance. Together with the learned
+  // noise's floor it bounds how finely the GP resolves a minimum: the posterior sd at a
+  // sample is about sqrt(noise + jitter) output spreads (settings.cpp, "diagonal floor").
+  double jitter = 1e-12;
 
   // How failed trials (flagged by the caller) enter the GP (failure_imputation.hpp).
   FailureImputation failures = FailureImputation::worst_success;
 
   HyperparameterPolicy hyperparameters = HyperparameterPolicy::maximum_likelihood;
   DataDrivenLengthScaleSettings data_driven;
-  LikelihoodFitSettings likelihood{.max_noise_variance = 0.1,
+  LikelihoodFitSettings likelihood{.min_noise_variance = 1e-12,
+                                   .max_noise_variance = 0.1,
                                    .length_scale_prior_median = 0.5,
                                    .length_scale_prior_sigma = 1.5,
                                    .max_noise_to_signal = 1.0};
