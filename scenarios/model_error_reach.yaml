@@ -3,7 +3,7 @@
 # controller does not know: its gravity compensation is short, the hand sags and the nominal
 # trial ends 4.8 cm from the goal at 15 s, standing. With the masses doubled the robot leans
 # past the fall threshold. Measured: paper preset, first success at trial 2 (confidence stop
-# after 9 trials); default preset, first success at trial 7 (stop after 15).
+# after 9 trials); default preset, first success at trial 7 (stop after 17 trials).
 # Shared with heavy_weight.yaml: the floating-base robot stands on its own feet and reaches with
 # its right hand to a target above the table (+0.15 m forward, +0.25 m left, 6.3 s), balancing
 # with a CoM task; omega = [x, y, z, t] of the middle waypoint within +-[0.05, 0.05, 0.02, 1.0].

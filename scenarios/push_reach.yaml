@@ -2,11 +2,12 @@
 # 4 N (a push for the rest of the trial, world axes). The controller does not know it: the hand
 # sags below its reference and the nominal trial ends 3.8 cm from the goal at 15 s (tolerance
 # 3 cm), standing. Measured: paper preset, first success at trial 2 (confidence stop after 9
-# trials); default preset, first success at trial 6 (stop after 14). A horizontal push of the
-# same size against the movement ([0, -4, 0] N) misses by 4.1 cm and is fixed by the paper
-# preset at trial 6, while the default preset stops on a plateau after 9 trials without a
-# success; a 25 N shove of the chest for 0.2 s at t = 2 s is survived by every omega tried and
-# 30 N topples every one (no waypoint of the hand saves a fall), so neither is shipped.
+# trials, the nominal one included); default preset, first success at trial 6 (stop after 21).
+# A horizontal push of the same size against the movement ([0, -4, 0] N) misses by 4.1 cm and
+# is fixed by the paper preset at trial 6, while the default preset stops on a plateau after 9
+# trials without a success; a 25 N shove of the chest for 0.2 s at t = 2 s is survived by every
+# omega tried and 30 N topples every one (no waypoint of the hand saves a fall), so neither is
+# shipped.
 # Shared with heavy_weight.yaml: the floating-base robot stands on its own feet and reaches with
 # its right hand to a target above the table (+0.15 m forward, +0.25 m left, 6.3 s), balancing
 # with a CoM task; omega = [x, y, z, t] of the middle waypoint within +-[0.05, 0.05, 0.02, 1.0].

@@ -1,7 +1,7 @@
 # A reach with a weak right arm (issue 14). The shoulder (pitch, roll, yaw) and elbow motors
 # deliver 80 % of the torque the controller commands; the controller assumes full strength.
 # The nominal trial ends 3.8 cm from the goal at 15 s, standing. Measured: default preset, first
-# success at trial 3 (stop after 15 trials); the paper preset does NOT fix it: its second
+# success at trial 3 (stop after 17 trials); the paper preset does NOT fix it: its second
 # trial, the fast corner of its initial grid (t' = 2 s), topples the robot, it has no treatment
 # of failed trials (cost 10 enters its GP as is), and it stops at 99 % confidence after 8 trials
 # without a success (also with termination.failure_cost 1.5). Weaker set-ups behave alike: the

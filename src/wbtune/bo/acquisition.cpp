@@ -1,6 +1,7 @@
 #include "wbtune/bo/acquisition.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,38 +10,36 @@
 
 namespace wbtune::bo {
 
-std::string to_string(AcquisitionType type) {
-  switch (type) {
-    case AcquisitionType::lcb_variance: return "lcb_variance";
-    case AcquisitionType::lcb_std: return "lcb_std";
-    case AcquisitionType::expected_improvement: return "expected_improvement";
-    case AcquisitionType::probability_of_improvement: return "probability_of_improvement";
-  }
-  return "?";
+namespace {
+const EnumNames<AcquisitionType>& acquisition_type_names() {
+  static const EnumNames<AcquisitionType> names{{AcquisitionType::lcb_variance, "lcb_variance"},
+                                                {AcquisitionType::lcb_std, "lcb_std"},
+                                                {AcquisitionType::expected_improvement, "expected_improvement"},
+                                                {AcquisitionType::probability_of_improvement, "probability_of_improvement"}};
+  return names;
 }
+}  // namespace
+
+std::string to_string(AcquisitionType value) { return acquisition_type_names().name(value); }
 
 AcquisitionType acquisition_type_from_string(const std::string& name) {
-  for (auto type : {AcquisitionType::lcb_variance, AcquisitionType::lcb_std, AcquisitionType::expected_improvement,
-                    AcquisitionType::probability_of_improvement})
-    if (to_string(type) == name) return type;
-  throw Error("bo: acquisition '" + name +
-              "' is unknown; expected lcb_variance, lcb_std, expected_improvement or probability_of_improvement");
+  return acquisition_type_names().parse(name, "bo: acquisition");
 }
 
-std::string to_string(KappaSchedule schedule) {
-  switch (schedule) {
-    case KappaSchedule::paper_text: return "paper_text";
-    case KappaSchedule::authors_code: return "authors_code";
-    case KappaSchedule::srinivas: return "srinivas";
-    case KappaSchedule::constant: return "constant";
-  }
-  return "?";
+namespace {
+const EnumNames<KappaSchedule>& kappa_schedule_names() {
+  static const EnumNames<KappaSchedule> names{{KappaSchedule::paper_text, "paper_text"},
+                                              {KappaSchedule::authors_code, "authors_code"},
+                                              {KappaSchedule::srinivas, "srinivas"},
+                                              {KappaSchedule::constant, "constant"}};
+  return names;
 }
+}  // namespace
+
+std::string to_string(KappaSchedule value) { return kappa_schedule_names().name(value); }
 
 KappaSchedule kappa_schedule_from_string(const std::string& name) {
-  for (auto s : {KappaSchedule::paper_text, KappaSchedule::authors_code, KappaSchedule::srinivas, KappaSchedule::constant})
-    if (to_string(s) == name) return s;
-  throw Error("bo: kappa schedule '" + name + "' is unknown; expected paper_text, authors_code, srinivas or constant");
+  return kappa_schedule_names().parse(name, "bo: kappa schedule");
 }
 
 void check_settings(const AcquisitionSettings& settings) {

@@ -1,5 +1,6 @@
 #include "wbtune/bo/acquisition_search.hpp"
 
+#include "wbtune/common/text.hpp"
 #include "wbtune/bo/grid_posterior.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/stop_request.hpp"
@@ -14,12 +15,18 @@
 
 namespace wbtune::bo {
 
-std::string to_string(ContinuousMethod method) { return method == ContinuousMethod::lbfgs ? "lbfgs" : "direct_l"; }
+namespace {
+const EnumNames<ContinuousMethod>& continuous_method_names() {
+  static const EnumNames<ContinuousMethod> names{{ContinuousMethod::lbfgs, "lbfgs"},
+                                                 {ContinuousMethod::direct_l, "direct_l"}};
+  return names;
+}
+}  // namespace
+
+std::string to_string(ContinuousMethod value) { return continuous_method_names().name(value); }
 
 ContinuousMethod continuous_method_from_string(const std::string& name) {
-  if (name == "lbfgs") return ContinuousMethod::lbfgs;
-  if (name == "direct_l") return ContinuousMethod::direct_l;
-  throw Error("bo: continuous acquisition search '" + name + "' is unknown; expected lbfgs or direct_l");
+  return continuous_method_names().parse(name, "bo: continuous acquisition search");
 }
 
 void check_settings(const ContinuousSearchSettings& settings) {

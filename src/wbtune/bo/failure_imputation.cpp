@@ -1,18 +1,25 @@
 #include "wbtune/bo/failure_imputation.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <algorithm>
 #include <limits>
 
 namespace wbtune::bo {
 
-std::string to_string(FailureImputation rule) { return rule == FailureImputation::none ? "none" : "worst_success"; }
+namespace {
+const EnumNames<FailureImputation>& failure_imputation_names() {
+  static const EnumNames<FailureImputation> names{{FailureImputation::none, "none"},
+                                                  {FailureImputation::worst_success, "worst_success"}};
+  return names;
+}
+}  // namespace
+
+std::string to_string(FailureImputation value) { return failure_imputation_names().name(value); }
 
 FailureImputation failure_imputation_from_string(const std::string& name) {
-  if (name == "none") return FailureImputation::none;
-  if (name == "worst_success") return FailureImputation::worst_success;
-  throw Error("bo settings: failures '" + name + "' is unknown; expected none or worst_success");
+  return failure_imputation_names().parse(name, "bo settings: failures");
 }
 
 std::vector<double> imputed_costs(const std::vector<double>& costs, const std::vector<bool>& failed, FailureImputation rule) {

@@ -1,6 +1,7 @@
 #include "wbtune/bo/hyperparameter_policy.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <nlopt.hpp>
 
@@ -12,21 +13,19 @@
 
 namespace wbtune::bo {
 
-std::string to_string(HyperparameterPolicy policy) {
-  switch (policy) {
-    case HyperparameterPolicy::fixed: return "fixed";
-    case HyperparameterPolicy::data_driven_length_scales: return "data_driven_length_scales";
-    case HyperparameterPolicy::maximum_likelihood: return "maximum_likelihood";
-  }
-  return "?";
+namespace {
+const EnumNames<HyperparameterPolicy>& hyperparameter_policy_names() {
+  static const EnumNames<HyperparameterPolicy> names{{HyperparameterPolicy::fixed, "fixed"},
+                                                     {HyperparameterPolicy::data_driven_length_scales, "data_driven_length_scales"},
+                                                     {HyperparameterPolicy::maximum_likelihood, "maximum_likelihood"}};
+  return names;
 }
+}  // namespace
+
+std::string to_string(HyperparameterPolicy value) { return hyperparameter_policy_names().name(value); }
 
 HyperparameterPolicy hyperparameter_policy_from_string(const std::string& name) {
-  for (auto policy : {HyperparameterPolicy::fixed, HyperparameterPolicy::data_driven_length_scales,
-                      HyperparameterPolicy::maximum_likelihood})
-    if (to_string(policy) == name) return policy;
-  throw Error("bo: hyperparameter policy '" + name +
-              "' is unknown; expected fixed, data_driven_length_scales or maximum_likelihood");
+  return hyperparameter_policy_names().parse(name, "bo: hyperparameter policy");
 }
 
 namespace {

@@ -1,5 +1,6 @@
 #include "wbtune/bo/initial_design.hpp"
 
+#include "wbtune/common/text.hpp"
 #include "wbtune/bo/sobol_sequence.hpp"
 #include "wbtune/common/error.hpp"
 
@@ -8,21 +9,20 @@
 
 namespace wbtune::bo {
 
-std::string to_string(InitialDesignType type) {
-  switch (type) {
-    case InitialDesignType::none: return "none";
-    case InitialDesignType::sobol: return "sobol";
-    case InitialDesignType::latin_hypercube: return "latin_hypercube";
-    case InitialDesignType::uniform_random: return "uniform_random";
-  }
-  return "?";
+namespace {
+const EnumNames<InitialDesignType>& initial_design_type_names() {
+  static const EnumNames<InitialDesignType> names{{InitialDesignType::none, "none"},
+                                                  {InitialDesignType::sobol, "sobol"},
+                                                  {InitialDesignType::latin_hypercube, "latin_hypercube"},
+                                                  {InitialDesignType::uniform_random, "uniform_random"}};
+  return names;
 }
+}  // namespace
+
+std::string to_string(InitialDesignType value) { return initial_design_type_names().name(value); }
 
 InitialDesignType initial_design_type_from_string(const std::string& name) {
-  for (auto type : {InitialDesignType::none, InitialDesignType::sobol, InitialDesignType::latin_hypercube,
-                    InitialDesignType::uniform_random})
-    if (to_string(type) == name) return type;
-  throw Error("bo: initial design '" + name + "' is unknown; expected none, sobol, latin_hypercube or uniform_random");
+  return initial_design_type_names().parse(name, "bo: initial design");
 }
 
 Eigen::MatrixXd make_initial_design(InitialDesignType type, int count, int dimension, Random& random) {

@@ -1,21 +1,24 @@
 #include "wbtune/bo/kernel.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <cmath>
 #include <sstream>
 
 namespace wbtune::bo {
 
-std::string to_string(KernelType type) {
-  return type == KernelType::squared_exponential ? "squared_exponential" : "matern52";
+namespace {
+const EnumNames<KernelType>& kernel_type_names() {
+  static const EnumNames<KernelType> names{{KernelType::squared_exponential, "squared_exponential"},
+                                           {KernelType::matern52, "matern52"}};
+  return names;
 }
+}  // namespace
 
-KernelType kernel_type_from_string(const std::string& name) {
-  if (name == "squared_exponential") return KernelType::squared_exponential;
-  if (name == "matern52") return KernelType::matern52;
-  throw Error("bo: kernel '" + name + "' is unknown; expected squared_exponential or matern52");
-}
+std::string to_string(KernelType value) { return kernel_type_names().name(value); }
+
+KernelType kernel_type_from_string(const std::string& name) { return kernel_type_names().parse(name, "bo: kernel"); }
 
 Kernel::Kernel(KernelType type, Eigen::VectorXd length_scales, double signal_variance)
     : type_(type), length_scales_(std::move(length_scales)), signal_variance_(signal_variance) {

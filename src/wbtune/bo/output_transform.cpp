@@ -1,6 +1,7 @@
 #include "wbtune/bo/output_transform.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,12 +9,18 @@
 
 namespace wbtune::bo {
 
-std::string to_string(OutputWarping warping) { return warping == OutputWarping::none ? "none" : "yeo_johnson"; }
+namespace {
+const EnumNames<OutputWarping>& output_warping_names() {
+  static const EnumNames<OutputWarping> names{{OutputWarping::none, "none"},
+                                              {OutputWarping::yeo_johnson, "yeo_johnson"}};
+  return names;
+}
+}  // namespace
+
+std::string to_string(OutputWarping value) { return output_warping_names().name(value); }
 
 OutputWarping output_warping_from_string(const std::string& name) {
-  if (name == "none") return OutputWarping::none;
-  if (name == "yeo_johnson") return OutputWarping::yeo_johnson;
-  throw Error("bo settings: output_warping '" + name + "' is unknown; expected none or yeo_johnson");
+  return output_warping_names().parse(name, "bo settings: output_warping");
 }
 
 namespace {

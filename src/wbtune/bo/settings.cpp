@@ -1,6 +1,7 @@
 #include "wbtune/bo/settings.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <cmath>
 #include <limits>
@@ -127,47 +128,49 @@ void check_settings(const Settings& s, int dimension) {
     fail("initial_design sobol dimension", "at most 21 (use latin_hypercube)", dimension);
 }
 
-std::string to_string(MeanType type) {
-  switch (type) {
-    case MeanType::zero: return "zero";
-    case MeanType::constant: return "constant";
-    case MeanType::data_mean: return "data_mean";
-    case MeanType::learned: return "learned";
-  }
-  return "?";
+namespace {
+const EnumNames<MeanType>& mean_type_names() {
+  static const EnumNames<MeanType> names{{MeanType::zero, "zero"},
+                                         {MeanType::constant, "constant"},
+                                         {MeanType::data_mean, "data_mean"},
+                                         {MeanType::learned, "learned"}};
+  return names;
 }
+}  // namespace
 
-std::string to_string(AcquisitionSearch search) { return search == AcquisitionSearch::grid ? "grid" : "continuous"; }
+std::string to_string(MeanType value) { return mean_type_names().name(value); }
 
-std::string to_string(RecommendationType type) {
-  switch (type) {
-    case RecommendationType::best_observed: return "best_observed";
-    case RecommendationType::posterior_mean_at_samples: return "posterior_mean_at_samples";
-    case RecommendationType::acquisition_argmin: return "acquisition_argmin";
-  }
-  return "?";
+namespace {
+const EnumNames<AcquisitionSearch>& acquisition_search_names() {
+  static const EnumNames<AcquisitionSearch> names{{AcquisitionSearch::grid, "grid"},
+                                                  {AcquisitionSearch::continuous, "continuous"}};
+  return names;
 }
+}  // namespace
+
+std::string to_string(AcquisitionSearch value) { return acquisition_search_names().name(value); }
+
+namespace {
+const EnumNames<RecommendationType>& recommendation_type_names() {
+  static const EnumNames<RecommendationType> names{{RecommendationType::best_observed, "best_observed"},
+                                                   {RecommendationType::posterior_mean_at_samples, "posterior_mean_at_samples"},
+                                                   {RecommendationType::acquisition_argmin, "acquisition_argmin"}};
+  return names;
+}
+}  // namespace
+
+std::string to_string(RecommendationType value) { return recommendation_type_names().name(value); }
 
 namespace {
 
-MeanType mean_type_from_string(const std::string& name) {
-  for (auto t : {MeanType::zero, MeanType::constant, MeanType::data_mean, MeanType::learned})
-    if (to_string(t) == name) return t;
-  throw Error("bo settings: mean '" + name + "' is unknown; expected zero, constant, data_mean or learned");
-}
+MeanType mean_type_from_string(const std::string& name) { return mean_type_names().parse(name, "bo settings: mean"); }
 
 AcquisitionSearch search_from_string(const std::string& name) {
-  if (name == "grid") return AcquisitionSearch::grid;
-  if (name == "continuous") return AcquisitionSearch::continuous;
-  throw Error("bo settings: search '" + name + "' is unknown; expected grid or continuous");
+  return acquisition_search_names().parse(name, "bo settings: search");
 }
 
 RecommendationType recommendation_from_string(const std::string& name) {
-  for (auto t : {RecommendationType::best_observed, RecommendationType::posterior_mean_at_samples,
-                 RecommendationType::acquisition_argmin})
-    if (to_string(t) == name) return t;
-  throw Error("bo settings: recommendation '" + name +
-              "' is unknown; expected best_observed, posterior_mean_at_samples or acquisition_argmin");
+  return recommendation_type_names().parse(name, "bo settings: recommendation");
 }
 
 // Reads the keys of one JSON object, rejecting keys nobody asked for.

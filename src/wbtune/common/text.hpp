@@ -5,7 +5,10 @@
 //                        std::to_string, which prints -1e-9 as "-0.000000")
 //   joined({"a", "b"}) -> "a, b"
 //   EnumNames<E>{{E::x, "x"}, ...}: name(E::x) -> "x", value("x") -> E::x (nothing when unknown),
-//                        names() -> "x, y" for "expected one of ..." messages.
+//                        parse("w", "bo: kernel") -> throws Error "bo: kernel 'w' is unknown;
+//                        expected x, y or z"; choices() -> "x, y or z".
+#include "wbtune/common/error.hpp"
+
 #include <initializer_list>
 #include <optional>
 #include <sstream>
@@ -59,6 +62,19 @@ class EnumNames {
     return out;
   }
   std::string names() const { return joined(list()); }
+  // "a, b or c".
+  std::string choices() const {
+    std::vector<std::string> all = list();
+    if (all.size() < 2) return joined(all);
+    const std::string last = all.back();
+    all.pop_back();
+    return joined(all) + " or " + last;
+  }
+  // The value named `name`; throws Error("<what> '<name>' is unknown; expected a, b or c").
+  Enum parse(std::string_view name, const std::string& what) const {
+    if (const auto v = value(name)) return *v;
+    throw Error(what + " '" + std::string(name) + "' is unknown; expected " + choices());
+  }
 
  private:
   std::vector<std::pair<Enum, const char*>> table_;

@@ -1,6 +1,7 @@
 #include "wbtune/control/friction_cone.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -12,7 +13,7 @@ void linearised_friction_cone(const Eigen::Matrix3d& contact_frame, double frict
                               Eigen::Ref<Eigen::MatrixXd> rows) {
   if (faces < 3) throw Error("friction cone: " + std::to_string(faces) + " faces, expected at least 3");
   if (!std::isfinite(friction) || friction <= 0.0)
-    throw Error("friction cone: friction coefficient " + std::to_string(friction) + " must be finite and > 0");
+    throw Error("friction cone: friction coefficient " + number_text(friction) + " must be finite and > 0");
   if (rows.rows() != faces || rows.cols() != 3) throw Error("friction cone: row block has the wrong size");
   const Eigen::Vector3d t1 = contact_frame.col(0), t2 = contact_frame.col(1), n = contact_frame.col(2);
   // Face k has its outward normal at angle 2 pi k / faces in the tangent plane; the inscribed

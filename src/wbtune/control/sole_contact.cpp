@@ -1,6 +1,7 @@
 #include "wbtune/control/sole_contact.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/control/friction_cone.hpp"
 
 #include <cmath>
@@ -26,7 +27,7 @@ SoleContact::SoleContact(const model::RobotModel& model, std::string name, const
   for (const Eigen::Vector3d& p : points_)
     if (!p.allFinite()) throw Error("contact '" + name_ + "': contact point is not finite");
   if (!std::isfinite(parameters_.min_normal_force) || parameters_.min_normal_force < 0.0)
-    throw Error("contact '" + name_ + "': min_normal_force " + std::to_string(parameters_.min_normal_force) +
+    throw Error("contact '" + name_ + "': min_normal_force " + number_text(parameters_.min_normal_force) +
                 " must be finite and >= 0");
   frame_jacobian_.resize(6, model.nv());
   point_jacobians_.resize(3 * point_count(), model.nv());

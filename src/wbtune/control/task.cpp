@@ -1,6 +1,7 @@
 #include "wbtune/control/task.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/control/zero_skipping_products.hpp"
 
 #include <cmath>
@@ -37,7 +38,7 @@ void Task::accumulate(Eigen::Ref<Eigen::MatrixXd> hessian, Eigen::Ref<Eigen::Vec
 
 void Task::check_weight(double weight) const {
   if (!std::isfinite(weight) || weight < 0.0)
-    throw Error("task '" + name_ + "': weight " + std::to_string(weight) + " must be finite and >= 0");
+    throw Error("task '" + name_ + "': weight " + number_text(weight) + " must be finite and >= 0");
 }
 
 void Task::set_weight(double weight) {
@@ -63,7 +64,7 @@ void Task::set_row_weight(int row, double weight) {
 
 void Task::set_gains(double kp, double kd) {
   if (!std::isfinite(kp) || kp < 0.0)
-    throw Error("task '" + name_ + "': Kp " + std::to_string(kp) + " must be finite and >= 0");
+    throw Error("task '" + name_ + "': Kp " + number_text(kp) + " must be finite and >= 0");
   if (kd < 0.0) kd = critical_damping(kp);
   if (!std::isfinite(kd)) throw Error("task '" + name_ + "': Kd must be finite");
   kp_ = kp;

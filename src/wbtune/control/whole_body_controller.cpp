@@ -42,7 +42,7 @@ WholeBodyController::WholeBodyController(const model::RobotModel& model, Control
       explicit_{WholeBodyFormulation(model, Variant::Explicit), {}, qp::ActiveSetSolver(settings.qp)},
       softened_{WholeBodyFormulation(model, Variant::Softened), {}, qp::ActiveSetSolver(settings.qp)} {
   if (!(settings_.limit_horizon > 0.0) || !std::isfinite(settings_.limit_horizon))
-    throw Error("controller settings: limit_horizon " + std::to_string(settings_.limit_horizon) + " must be > 0");
+    throw Error("controller settings: limit_horizon " + number_text(settings_.limit_horizon) + " must be > 0");
   for (double reg : {settings_.acceleration_regularisation, settings_.force_regularisation})
     if (!(reg > 0.0) || !std::isfinite(reg))
       throw Error("controller settings: acceleration/force regularisation must be finite and > 0 (H must be positive definite)");
@@ -116,7 +116,7 @@ void WholeBodyController::set_known_force(const std::string& name, const std::st
 
 void WholeBodyController::set_payload(const std::string& frame, const Eigen::Vector3d& offset, double mass) {
   if (!std::isfinite(mass) || mass < 0.0)
-    throw Error("whole-body controller: payload mass " + std::to_string(mass) + " must be finite and >= 0");
+    throw Error("whole-body controller: payload mass " + number_text(mass) + " must be finite and >= 0");
   const mjtNum* g = model_.mj()->opt.gravity;
   set_known_force("payload", frame, offset, mass * Eigen::Vector3d(g[0], g[1], g[2]));
 }
@@ -128,7 +128,7 @@ void WholeBodyController::set_torque_limits(const Eigen::VectorXd& lower, const 
   for (int j = 0; j < model_.nu(); ++j)
     if (std::isnan(lower[j]) || std::isnan(upper[j]) || lower[j] > 0.0 || upper[j] < 0.0)
       throw Error("whole-body controller: torque limits of actuator " + std::to_string(j) + " are [" +
-                  std::to_string(lower[j]) + ", " + std::to_string(upper[j]) + "], expected lower <= 0 <= upper");
+                  number_text(lower[j]) + ", " + number_text(upper[j]) + "], expected lower <= 0 <= upper");
   torque_lower_ = lower;
   torque_upper_ = upper;
 }

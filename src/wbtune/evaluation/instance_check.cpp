@@ -1,6 +1,7 @@
 #include "wbtune/evaluation/instance_check.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
 #include <chrono>
@@ -46,7 +47,7 @@ InstanceCheck check_instance(const ProblemInstance& instance, int levels) {
   check.grid_points = static_cast<int>(points);
   const std::string grid = std::to_string(levels) + "^" + std::to_string(lower.size()) + " grid";
   if (outcome.success) {
-    check.reason = "dropped: the nominal trial succeeds (goal error " + std::to_string(outcome.goal_error) + " m)";
+    check.reason = "dropped: the nominal trial succeeds (goal error " + number_text(outcome.goal_error) + " m)";
   } else {
     for (long k = 0; k < points && !check.success_omega; ++k) {
       const Eigen::VectorXd omega = grid_point(k, levels, lower, upper);

@@ -1,6 +1,7 @@
 #include "wbtune/evaluation/run_statistics.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,7 +24,7 @@ std::optional<double> finite_or_none(double x) {
 
 double censored_quantile(std::vector<double> values, double q) {
   if (values.empty()) throw Error("quantile of no values");
-  if (!(q >= 0.0 && q <= 1.0)) throw Error("quantile level " + std::to_string(q) + " is outside [0, 1]");
+  if (!(q >= 0.0 && q <= 1.0)) throw Error("quantile level " + number_text(q) + " is outside [0, 1]");
   std::sort(values.begin(), values.end());
   const double h = q * static_cast<double>(values.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(h));

@@ -2,6 +2,7 @@
 
 #include "wbtune/bo/settings.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/evaluation/benchmark_run.hpp"
 #include "wbtune/evaluation/instance_check.hpp"
 #include "wbtune/evaluation/mpi_pool.hpp"
@@ -141,7 +142,7 @@ Sweep prepare_sweep(const SampleEfficiencyOptions& options) {
   scenario::Scenario& base = sweep.base;
   if (options.failure_cost) {
     if (!std::isfinite(*options.failure_cost) || !(*options.failure_cost > 0.0))
-      throw Error("--failure-cost must be a finite value > 0, got " + std::to_string(*options.failure_cost));
+      throw Error("--failure-cost must be a finite value > 0, got " + number_text(*options.failure_cost));
     base.termination.failure_cost = *options.failure_cost;
   }
   if (!options.bo_overrides.is_null()) {

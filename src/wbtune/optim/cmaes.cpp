@@ -1,6 +1,7 @@
 #include "wbtune/optim/cmaes.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -36,7 +37,7 @@ CmaEs::CmaEs(Eigen::VectorXd lower, Eigen::VectorXd upper, std::optional<Eigen::
   check_box(lower_, upper_);
   const int n = static_cast<int>(lower_.size());
   if (!std::isfinite(settings_.initial_sigma) || !(settings_.initial_sigma > 0.0))
-    throw Error("cmaes: initial_sigma is " + std::to_string(settings_.initial_sigma) + "; expected a finite value > 0");
+    throw Error("cmaes: initial_sigma is " + number_text(settings_.initial_sigma) + "; expected a finite value > 0");
   if (settings_.population != 0 && settings_.population < 2)
     throw Error("cmaes: population is " + std::to_string(settings_.population) + "; expected 0 (default) or >= 2");
   if (settings_.max_resamples < 1)

@@ -2,6 +2,7 @@
 
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <nlopt.h>
 
@@ -89,7 +90,7 @@ NloptOptimizer::NloptOptimizer(NloptAlgorithm algorithm, Eigen::VectorXd lower, 
   if (algorithm_ == NloptAlgorithm::bobyqa && lower_.size() < 2)
     throw Error(who + "needs at least 2 variables, got " + std::to_string(lower_.size()));
   if (!(settings_.initial_step > 0.0 && settings_.initial_step <= 0.5))
-    throw Error(who + "initial_step is " + std::to_string(settings_.initial_step) + "; expected a value in (0, 0.5]");
+    throw Error(who + "initial_step is " + number_text(settings_.initial_step) + "; expected a value in (0, 0.5]");
   if (start) {
     if (start->size() != lower_.size())
       throw Error(who + "start point has " + std::to_string(start->size()) + " values, expected " + std::to_string(lower_.size()));

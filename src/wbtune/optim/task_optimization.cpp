@@ -1,6 +1,7 @@
 #include "wbtune/optim/task_optimization.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/common/trial_log_columns.hpp"
 #include "wbtune/common/stop_request.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
@@ -290,20 +291,20 @@ void check_replayed_record(const TrialRecord& t, const scenario::Scenario& s, co
   const double normalised = t.cost.j_T_normalised.value_or(std::numeric_limits<double>::quiet_NaN());
   const double goal_error = t.goal_error_m.value_or(std::numeric_limits<double>::quiet_NaN());
   const std::string failure = t.failure.value_or("");
-  if (!std::isfinite(objective) || objective < 0.0) bad("objective " + std::to_string(objective) + " is not a finite number >= 0");
+  if (!std::isfinite(objective) || objective < 0.0) bad("objective " + number_text(objective) + " is not a finite number >= 0");
   const bool failed = t.failure.has_value();
   if (failed && objective < s.termination.failure_cost)
-    bad("failed (" + failure + ") but its objective " + std::to_string(objective) + " is below the failure cost " +
-        std::to_string(s.termination.failure_cost));
+    bad("failed (" + failure + ") but its objective " + number_text(objective) + " is below the failure cost " +
+        number_text(s.termination.failure_cost));
   if (!failed && !(std::abs(objective - normalised) <= 1e-9 * (1.0 + std::abs(normalised))))
-    bad("objective " + std::to_string(objective) + " differs from its normalised cost " + std::to_string(normalised));
+    bad("objective " + number_text(objective) + " differs from its normalised cost " + number_text(normalised));
   if (t.success && (failed || t.fell || !(goal_error <= s.termination.goal_tolerance)))
-    bad("says success with goal error " + std::to_string(goal_error) + " m (tolerance " +
-        std::to_string(s.termination.goal_tolerance) + " m)" + (failed ? " and failure '" + failure + "'" : ""));
+    bad("says success with goal error " + number_text(goal_error) + " m (tolerance " +
+        number_text(s.termination.goal_tolerance) + " m)" + (failed ? " and failure '" + failure + "'" : ""));
   if (t.fell && !failed) bad("says it fell but names no failure");
   if (!(t.sim_s >= 0.0) || t.sim_s > s.termination.time_limit + s.control_period)
-    bad("simulated " + std::to_string(t.sim_s) + " s, outside [0, time_limit " +
-        std::to_string(s.termination.time_limit) + " s]");
+    bad("simulated " + number_text(t.sim_s) + " s, outside [0, time_limit " +
+        number_text(s.termination.time_limit) + " s]");
 }
 
 // The index of column `name` in a CSV header line, or nullopt.
@@ -379,7 +380,7 @@ TrialRecord run_logged(const scenario::TrialRunner& runner, const Eigen::VectorX
     std::error_code ignored;
     fs::remove(stem + ".csv", ignored);
     fs::remove(stem + "_qpos.csv", ignored);
-    throw Interrupted("interrupted during trial " + std::to_string(index) + " at t = " + std::to_string(outcome.sim_time) +
+    throw Interrupted("interrupted during trial " + std::to_string(index) + " at t = " + number_text(outcome.sim_time) +
                       " s (continue with --resume)");
   }
   const TrialScore score = score_trial(outcome, normaliser, runner.scenario().termination.failure_cost);
@@ -569,8 +570,8 @@ class TrialLoop {
     if (!logs_complete(trial_stem(options_.out_dir, i), t, runner_.scenario().control_period)) {
       const TrialRecord again = run_logged(runner_, omega, i, options_.out_dir, normaliser_, &options_);
       if (std::abs(again.cost.objective - t.cost.objective) > 1e-9 * (1.0 + std::abs(t.cost.objective)))
-        throw Error(log_file + " run again to rewrite its CSV logs cost " + std::to_string(again.cost.objective) +
-                    ", the log says " + std::to_string(t.cost.objective));
+        throw Error(log_file + " run again to rewrite its CSV logs cost " + number_text(again.cost.objective) +
+                    ", the log says " + number_text(t.cost.objective));
       if (options_.progress)
         *options_.progress << "resume: the CSV logs of trial " << i << " were missing or short; rewritten" << std::endl;
     }

@@ -38,6 +38,8 @@
 // counts add/drop steps of the main iteration only (neither start is an iteration).
 #include "wbtune/qp/active_set_solver.hpp"
 
+#include "wbtune/common/text.hpp"
+
 #include "wbtune/qp/active_set_kkt.hpp"
 #include "wbtune/qp/dense_cholesky.hpp"
 
@@ -169,7 +171,7 @@ std::string check_bounds(const char* lower_name, const Eigen::VectorXd& lower,
 
 std::string validate(const QpProblem& p, const ActiveSetSettings& settings) {
   if (!(settings.tolerance > 0.0) || !std::isfinite(settings.tolerance))
-    return "settings.tolerance = " + std::to_string(settings.tolerance) + ", expected a positive number";
+    return "settings.tolerance = " + number_text(settings.tolerance) + ", expected a positive number";
   if (settings.max_iterations < 0)
     return "settings.max_iterations = " + std::to_string(settings.max_iterations) + ", expected >= 0";
   const Eigen::Index n = p.H.rows();
@@ -338,7 +340,7 @@ class DualActiveSet {
         if (!(pivot > threshold)) {
           ok = false;
           result.message = "H is not positive definite: Cholesky pivot " + std::to_string(i) + " is " +
-                           std::to_string(pivot) + " (at or below rounding level)";
+                           number_text(pivot) + " (at or below rounding level)";
         }
       }
     } else {

@@ -1,6 +1,7 @@
 #include "wbtune/qp/random_qp.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 
 #include <algorithm>
@@ -44,7 +45,7 @@ KnownOptimumQp make_known_optimum_qp(const RandomQpSpec& spec, std::mt19937_64& 
     throw Error("RandomQpSpec: inconsistent sizes (variables " + std::to_string(n) + ", equalities " +
                 std::to_string(spec.equalities) + ", rows " + std::to_string(spec.inequality_rows) + ", bounded " +
                 std::to_string(spec.bounded_variables) + ", active " + std::to_string(chosen) + ", condition " +
-                std::to_string(spec.condition) + ")");
+                number_text(spec.condition) + ")");
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto between = [&](double a, double b) { return a + (b - a) * unit(rng); };
   constexpr double inf = std::numeric_limits<double>::infinity();

@@ -1,6 +1,7 @@
 #include "wbtune/report/ffmpeg_encoder.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -85,7 +86,7 @@ FfmpegEncoder::FfmpegEncoder(const fs::path& file, int width, int height, const 
   if (width <= 0 || height <= 0 || width % 2 || height % 2)
     throw Error("movie frame size must be positive and even, got " + std::to_string(width) + " x " + std::to_string(height));
   if (!(settings.fps > 0.0 && settings.fps <= 240.0))
-    throw Error("movie frame rate must be in (0, 240] frames per second, got " + std::to_string(settings.fps));
+    throw Error("movie frame rate must be in (0, 240] frames per second, got " + number_text(settings.fps));
   ffmpeg_ = find_executable(settings.ffmpeg);
   if (ffmpeg_.empty())
     throw Error("'" + settings.ffmpeg + "' not found" + (settings.ffmpeg.find('/') == std::string::npos ? " on PATH" : "") +

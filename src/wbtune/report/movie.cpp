@@ -1,6 +1,7 @@
 #include "wbtune/report/movie.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/report/camera_view.hpp"
 #include "wbtune/report/csv_table.hpp"
 #include "wbtune/report/offscreen_renderer.hpp"
@@ -54,7 +55,7 @@ std::string list_text(const std::vector<int>& values) {
 void check_options(const MovieOptions& options) {
   if (!(std::isfinite(options.speed) && options.speed > 0.0 && options.speed <= 1000.0))
     throw Error("movie speed must be a number in (0, 1000] (simulated seconds per movie second), got " +
-                std::to_string(options.speed));
+                number_text(options.speed));
   if (options.panel_width < 16 || options.panel_height < 16 || options.panel_width % 2 || options.panel_height % 2)
     throw Error("movie panel size must be even and at least 16 x 16 pixels, got " + std::to_string(options.panel_width) + " x " +
                 std::to_string(options.panel_height));
@@ -184,8 +185,8 @@ MovieResult write_movie(const fs::path& dir, const fs::path& file, const MovieOp
   const double fps = options.encoder.fps;
   const long frames = static_cast<long>(std::floor(sim_end / options.speed * fps + 1e-9)) + 1;
   if (frames > kMaxFrames)
-    throw Error("the movie would have " + std::to_string(frames) + " frames (" + std::to_string(sim_end) + " s at speed " +
-                std::to_string(options.speed) + "); at most " + std::to_string(kMaxFrames) + ": raise the speed");
+    throw Error("the movie would have " + std::to_string(frames) + " frames (" + number_text(sim_end) + " s at speed " +
+                number_text(options.speed) + "); at most " + std::to_string(kMaxFrames) + ": raise the speed");
   const int n = static_cast<int>(panels.size());
   FfmpegEncoder encoder(file, n * options.panel_width + (n - 1) * kGap, options.panel_height, options.encoder);
   for (long k = 0; k < frames; ++k)

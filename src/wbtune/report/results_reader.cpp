@@ -1,6 +1,7 @@
 #include "wbtune/report/results_reader.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/report/json_fields.hpp"
 
@@ -99,7 +100,7 @@ Summary read_summary(const fs::path& dir) {
     s.camera.distance = camera->optional_number("distance");
     if (s.camera.distance && *s.camera.distance <= 0.0)
       throw Error(file.string() + ": field 'camera.distance' must be positive, got " +
-                  std::to_string(*s.camera.distance));
+                  number_text(*s.camera.distance));
     s.camera.azimuth = camera->optional_number("azimuth");
     s.camera.elevation = camera->optional_number("elevation");
   }

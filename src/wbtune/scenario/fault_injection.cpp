@@ -1,6 +1,7 @@
 #include "wbtune/scenario/fault_injection.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <cmath>
 #include <limits>
@@ -8,14 +9,12 @@
 namespace wbtune::scenario {
 
 std::string to_string(FaultKind kind) {
-  switch (kind) {
-    case FaultKind::None: return "none";
-    case FaultKind::NonFiniteState: return "non_finite_state";
-    case FaultKind::InfeasibleQp: return "infeasible_qp";
-    case FaultKind::UnstableSimulation: return "unstable_simulation";
-    case FaultKind::Fall: return "fall";
-  }
-  return "unknown";
+  static const EnumNames<FaultKind> names{{FaultKind::None, "none"},
+                                          {FaultKind::NonFiniteState, "non_finite_state"},
+                                          {FaultKind::InfeasibleQp, "infeasible_qp"},
+                                          {FaultKind::UnstableSimulation, "unstable_simulation"},
+                                          {FaultKind::Fall, "fall"}};
+  return names.name(kind);
 }
 
 namespace {
@@ -35,7 +34,7 @@ FaultInjector::FaultInjector(const FaultInjection& fault, const model::RobotMode
     : fault_(fault), robot_(robot), sim_(sim), controller_(controller) {
   if (fault_.kind == FaultKind::None) return;
   if (!std::isfinite(fault_.time) || fault_.time < 0.0)
-    throw Error("fault injection: time " + std::to_string(fault_.time) + " must be finite and >= 0");
+    throw Error("fault injection: time " + number_text(fault_.time) + " must be finite and >= 0");
   const mjModel* rm = robot_.mj();
   const std::vector<int>& dofs = robot_.actuated_dofs();
   if (dofs.empty()) throw Error("fault injection: the robot has no actuated joint");

@@ -1,6 +1,7 @@
 #include "wbtune/simulation/simulator.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,14 +15,12 @@ int joint_dof_size(int type) { return type == mjJNT_FREE ? 6 : type == mjJNT_BAL
 }  // namespace
 
 std::string to_string(StepStatus status) {
-  switch (status) {
-    case StepStatus::Ok: return "ok";
-    case StepStatus::MujocoWarning: return "mujoco_warning";
-    case StepStatus::NonFiniteState: return "non_finite_state";
-    case StepStatus::Fallen: return "fallen";
-    case StepStatus::ControllerFailure: return "controller_failure";
-  }
-  return "unknown";
+  static const EnumNames<StepStatus> names{{StepStatus::Ok, "ok"},
+                                           {StepStatus::MujocoWarning, "mujoco_warning"},
+                                           {StepStatus::NonFiniteState, "non_finite_state"},
+                                           {StepStatus::Fallen, "fallen"},
+                                           {StepStatus::ControllerFailure, "controller_failure"}};
+  return names.name(status);
 }
 
 Simulator::Simulator(const std::string& scene_file, control::WholeBodyController& controller, SimulatorSettings settings)
@@ -37,8 +36,8 @@ Simulator::Simulator(const Scene& scene, control::WholeBodyController& controlle
   const double dt = model_->opt.timestep;
   const double ratio = settings_.control_period / dt;
   if (!(settings_.control_period > 0.0) || std::abs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1.0)
-    throw Error("simulator: control_period " + std::to_string(settings_.control_period) +
-                " s must be a positive multiple of the scene's timestep " + std::to_string(dt) + " s");
+    throw Error("simulator: control_period " + number_text(settings_.control_period) +
+                " s must be a positive multiple of the scene's timestep " + number_text(dt) + " s");
   steps_per_control_ = static_cast<int>(std::round(ratio));
   control_period_ = steps_per_control_ * dt;
   if (!(settings_.fall_height >= 0.0) || !(settings_.fall_tilt > 0.0))
@@ -198,10 +197,10 @@ void Simulator::check_fall() {
   const double height = data_->xpos[3 * root_body_ + 2];
   const double cos_tilt = std::clamp(data_->xmat[9 * root_body_ + 8], -1.0, 1.0);
   if (height < settings_.fall_height)
-    fail(StepStatus::Fallen, "root height " + std::to_string(height) + " m below " + std::to_string(settings_.fall_height));
+    fail(StepStatus::Fallen, "root height " + number_text(height) + " m below " + number_text(settings_.fall_height));
   else if (std::acos(cos_tilt) > settings_.fall_tilt)
-    fail(StepStatus::Fallen, "root tilted " + std::to_string(std::acos(cos_tilt)) + " rad past " +
-                                 std::to_string(settings_.fall_tilt));
+    fail(StepStatus::Fallen, "root tilted " + number_text(std::acos(cos_tilt)) + " rad past " +
+                                 number_text(settings_.fall_tilt));
 }
 
 const StepReport& Simulator::step() {
@@ -213,7 +212,7 @@ const StepReport& Simulator::step() {
 
   const control::RobotState& state = robot_state();
   if (!state.qpos.allFinite() || !state.qvel.allFinite()) {
-    fail(StepStatus::NonFiniteState, "robot state is not finite at t = " + std::to_string(data_->time));
+    fail(StepStatus::NonFiniteState, "robot state is not finite at t = " + number_text(data_->time));
     return report_;
   }
   try {
@@ -237,7 +236,7 @@ const StepReport& Simulator::step() {
       if (data_->warning[i].number == warning_counts_[i]) continue;
       warning_counts_[i] = data_->warning[i].number;
       fail(StepStatus::MujocoWarning, "MuJoCo warning " + std::to_string(i) + " (info " +
-                                          std::to_string(data_->warning[i].lastinfo) + ") at t = " + std::to_string(before));
+                                          std::to_string(data_->warning[i].lastinfo) + ") at t = " + number_text(before));
     }
     // MuJoCo resets the state (time back to 0) after a bad acceleration.
     if (!finished_ && data_->time <= before) fail(StepStatus::MujocoWarning, "MuJoCo reset the simulation state");
@@ -246,7 +245,7 @@ const StepReport& Simulator::step() {
     for (int i = 0; i < model_->nq && finite; ++i) finite = std::isfinite(data_->qpos[i]);
     for (int i = 0; i < model_->nv && finite; ++i) finite = std::isfinite(data_->qvel[i]);
     if (!finite) {
-      fail(StepStatus::NonFiniteState, "scene state is not finite at t = " + std::to_string(data_->time));
+      fail(StepStatus::NonFiniteState, "scene state is not finite at t = " + number_text(data_->time));
       break;
     }
   }
