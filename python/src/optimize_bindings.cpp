@@ -2,10 +2,12 @@
 // `wbtune optimize` (trials, summary, movie, report), and wbtune.movie() as `wbtune movie`.
 // The C++ work runs without the GIL; on_trial and Ctrl-C are handled between trials.
 #include "bindings.hpp"
+
 #include "conversions.hpp"
 
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/optimizer_kinds.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/report/movie.hpp"
 #include "wbtune/report/write_report.hpp"
@@ -29,12 +31,9 @@ void warn(const std::string& message) {
 std::string checked_choice(const py::object& value, const std::string& name, const std::vector<std::string>& choices) {
   if (!py::isinstance<py::str>(value)) throw py::type_error(name + ": expected a str, got " + std::string(py::str(value.get_type().attr("__name__"))));
   const std::string text = value.cast<std::string>();
-  std::string list;
-  for (const auto& c : choices) {
+  for (const auto& c : choices)
     if (c == text) return text;
-    list += (list.empty() ? "" : ", ") + c;
-  }
-  throw Error(name + ": '" + text + "' is not one of " + list);
+  throw Error(name + ": '" + text + "' is not one of " + wbtune::joined(choices));
 }
 
 long long checked_int(const py::object& value, const std::string& name, long long minimum) {

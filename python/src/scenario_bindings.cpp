@@ -1,9 +1,11 @@
 // wbtune.Scenario: a loaded scenario (its optimisation variables, bounds, nominal omega) and
 // single trials of it (rollout) with their cost components and time series as NumPy arrays.
 #include "bindings.hpp"
+
 #include "conversions.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/common/trial_log_columns.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/optim/task_optimization.hpp"
@@ -20,12 +22,6 @@ namespace wbtune::python {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& name : names) out += (out.empty() ? "" : ", ") + name;
-  return out;
-}
 
 // A folder of its own under the system temp folder, removed with this object.
 class TemporaryDir {

@@ -1,9 +1,9 @@
 #include "wbtune/bo/acquisition_search.hpp"
 
-#include "wbtune/common/text.hpp"
 #include "wbtune/bo/grid_posterior.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/stop_request.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <nlopt.hpp>
 

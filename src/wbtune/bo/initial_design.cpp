@@ -1,8 +1,8 @@
 #include "wbtune/bo/initial_design.hpp"
 
-#include "wbtune/common/text.hpp"
 #include "wbtune/bo/sobol_sequence.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <numeric>
 #include <vector>

@@ -1,9 +1,9 @@
 // `wbtune movie DIR [--trials 0,5] --out FILE.mp4 [--speed X]`: trials of a results directory
 // rendered off-screen side by side and encoded by ffmpeg (report/movie.hpp).
 #include "wbtune/cli/command_registry.hpp"
-#include "wbtune/common/text.hpp"
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/report/movie.hpp"
 
 #include <cmath>

@@ -1,8 +1,8 @@
 // `wbtune rollout SCENARIO [--omega a,b,...] --out DIR`: one trial, logged like an optimisation trial.
 #include "wbtune/cli/command_registry.hpp"
-#include "wbtune/common/text.hpp"
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 

@@ -1,8 +1,8 @@
 // wbtune command line: `wbtune <command> ...`; every command registers itself (command_registry.hpp).
 #include "wbtune/cli/command_registry.hpp"
-#include "wbtune/common/text.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/stop_request.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <CLI/CLI.hpp>
 #include <mujoco/mujoco.h>

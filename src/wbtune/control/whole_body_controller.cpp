@@ -1,7 +1,7 @@
 #include "wbtune/control/whole_body_controller.hpp"
-#include "wbtune/common/text.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/model/kinematics.hpp"
 
 #include <chrono>

@@ -1,6 +1,7 @@
 #include "wbtune/evaluation/benchmark_run.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/optim/trial_score.hpp"
 #include "wbtune/optim/optimizer.hpp"
@@ -34,8 +35,7 @@ const std::vector<std::string>& benchmark_optimizers() {
 void check_benchmark_optimizer(const std::string& name) {
   const std::vector<std::string>& names = benchmark_optimizers();
   if (std::find(names.begin(), names.end(), name) != names.end()) return;
-  std::string expected;
-  for (const std::string& n : names) expected += (expected.empty() ? "" : ", ") + n;
+  const std::string expected = joined(names);
   throw Error("--optimizers: '" + name + "' is not a benchmark optimiser; expected one of " + expected);
 }
 

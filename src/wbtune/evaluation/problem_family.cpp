@@ -1,8 +1,8 @@
 #include "wbtune/evaluation/problem_family.hpp"
-#include "wbtune/common/text.hpp"
 
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/scenario/disturbances/actuator_fault.hpp"
 #include "wbtune/scenario/disturbances/model_error.hpp"
 #include "wbtune/scenario/disturbances/obstacle.hpp"

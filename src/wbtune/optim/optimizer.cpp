@@ -4,6 +4,7 @@
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/optimizer_kinds.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/optim/builtin_optimizers.hpp"
 #include "wbtune/optim/optimizer_registry.hpp"
 
@@ -93,8 +94,7 @@ const std::vector<std::string>& optimizer_kinds() { return wbtune::optimizer_kin
 
 std::unique_ptr<Optimizer> make_optimizer(const OptimizerRequest& r) {
   if (const OptimizerKind* kind = find_optimizer_kind(r.kind)) return kind->make(r);
-  std::string expected;
-  for (const std::string& name : optimizer_kind_names()) expected += (expected.empty() ? "" : ", ") + name;
+  const std::string expected = joined(optimizer_kind_names());
   throw Error("unknown optimizer '" + r.kind + "' (expected one of " + expected + ")");
 }
 

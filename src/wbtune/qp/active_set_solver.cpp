@@ -39,7 +39,6 @@
 #include "wbtune/qp/active_set_solver.hpp"
 
 #include "wbtune/common/text.hpp"
-
 #include "wbtune/qp/active_set_kkt.hpp"
 #include "wbtune/qp/dense_cholesky.hpp"
 

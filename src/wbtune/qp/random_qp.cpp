@@ -3,7 +3,6 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,6 +1,7 @@
 #include "wbtune/report/csv_table.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -41,8 +42,7 @@ std::optional<std::size_t> CsvTable::find_column(std::string_view name) const {
 
 std::size_t CsvTable::column(std::string_view name) const {
   if (const auto index = find_column(name)) return *index;
-  std::string known;
-  for (const std::string& c : columns) known += (known.empty() ? "" : ", ") + c;
+  const std::string known = joined(columns);
   throw Error(file.string() + ": no column '" + std::string(name) + "' (columns: " + known + ")");
 }
 

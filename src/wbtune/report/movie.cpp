@@ -46,12 +46,6 @@ struct Panel {
   std::optional<RgbImage> ended_picture;
 };
 
-std::string list_text(const std::vector<int>& values) {
-  std::string text;
-  for (const int v : values) text += (text.empty() ? "" : ", ") + std::to_string(v);
-  return text;
-}
-
 void check_options(const MovieOptions& options) {
   if (!(std::isfinite(options.speed) && options.speed > 0.0 && options.speed <= 1000.0))
     throw Error("movie speed must be a number in (0, 1000] (simulated seconds per movie second), got " +
@@ -61,7 +55,7 @@ void check_options(const MovieOptions& options) {
                 std::to_string(options.panel_height));
   if (options.trials.size() > static_cast<std::size_t>(kMaxPanels))
     throw Error("a movie shows at most " + std::to_string(kMaxPanels) + " trials side by side, got " +
-                std::to_string(options.trials.size()) + " (" + list_text(options.trials) + ")");
+                std::to_string(options.trials.size()) + " (" + joined(options.trials) + ")");
 }
 
 // The trials to show: as asked (each must have a qpos log), else nominal and optimised.
@@ -76,7 +70,7 @@ std::vector<int> choose_trials(const fs::path& dir, const Summary& summary, cons
     if (!std::binary_search(logged.begin(), logged.end(), trial))
       throw Error("trial " + std::to_string(trial) + ": " + dir.string() + " has no " +
                   trial_qpos_csv_path(dir, std::max(trial, 0)).filename().string() +
-                  (trial < 0 ? " (trial numbers start at 0)" : "") + "; trials with qpos logs: " + list_text(logged));
+                  (trial < 0 ? " (trial numbers start at 0)" : "") + "; trials with qpos logs: " + joined(logged));
   return trials;
 }
 

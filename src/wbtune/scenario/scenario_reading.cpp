@@ -9,7 +9,6 @@
 
 namespace wbtune::scenario {
 
-
 void check_lengths(const YamlMap& map, const std::string& key, const Eigen::MatrixXd& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i)
     if (!(std::abs(v.data()[i]) <= limits::kMaxLength))

@@ -39,7 +39,6 @@ Simulator::Simulator(const Scene& scene, control::WholeBodyController& controlle
     throw Error("simulator: control_period " + number_text(settings_.control_period) +
                 " s must be a positive multiple of the scene's timestep " + number_text(dt) + " s");
   steps_per_control_ = static_cast<int>(std::round(ratio));
-  control_period_ = steps_per_control_ * dt;
   if (!(settings_.fall_height >= 0.0) || !(settings_.fall_tilt > 0.0))
     throw Error("simulator: fall_height must be >= 0 and fall_tilt > 0");
 

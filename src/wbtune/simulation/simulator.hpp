@@ -88,7 +88,6 @@ class Simulator {
   const control::RobotState& robot_state();
 
   void add_push(Push push);
-  void clear_pushes() { pushes_.clear(); }
   // Throws Error for a joint without an actuator or values outside the ranges above. Several
   // faults on one joint compose (scales multiply, the lowest limit holds, delays add).
   void add_actuator_fault(const ActuatorFault& fault);
@@ -103,7 +102,6 @@ class Simulator {
                         const std::function<bool(const StepReport&)>& after_step = {});
 
   double time() const { return data_->time; }
-  double control_period() const { return control_period_; }
   int physics_steps_per_control() const { return steps_per_control_; }
   const mjModel* scene_model() const { return model_.get(); }
   // For disturbances that change the scene's parameters (e.g. a payload's mass) before reset().
@@ -140,7 +138,6 @@ class Simulator {
   std::unique_ptr<mjData, DataDeleter> data_;
   control::WholeBodyController& controller_;
   SimulatorSettings settings_;
-  double control_period_ = 0.0;
   int steps_per_control_ = 1;
   std::vector<Range> qpos_map_, qvel_map_;
   std::vector<ActuatorMap> actuator_map_;

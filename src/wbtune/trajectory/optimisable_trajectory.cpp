@@ -1,7 +1,7 @@
 #include "wbtune/trajectory/optimisable_trajectory.hpp"
-#include "wbtune/common/text.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/trajectory/waypoint_validation.hpp"
 
 #include <algorithm>

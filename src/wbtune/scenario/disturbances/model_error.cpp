@@ -8,7 +8,6 @@
 
 namespace wbtune::scenario {
 
-
 namespace {
 
 void change_body(mjModel& scene, const ModelErrorSpec& e, const std::string& name) {
