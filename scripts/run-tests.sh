@@ -2,7 +2,7 @@
 # Installs dependencies, builds and runs the whole test suite with ctest, in three stages:
 #  1. Release build in build/ (the executable is build/wbtune, the Python module build/python/):
 #     every test, the Python module's pytest files included (ctest entries python_test_*);
-#  2. AddressSanitizer + UndefinedBehaviorSanitizer build in build-sanitize/ (-O2 -g): every
+#  2. AddressSanitizer + UndefinedBehaviorSanitizer build in build-sanitize/ (-O2 -g, MPI off): every
 #     test except the BO regret statistics (20 seeds x 30 evaluations each; they check the
 #     optimiser's quality, which stage 1 does, and would take minutes under the sanitizers);
 #  3. the scenario loader fuzzed for 60 s by libFuzzer (clang, ASan + UBSan) in build-fuzz/
@@ -18,7 +18,11 @@ jobs=$(nproc)
 (cd "$root/build" && ctest --output-on-failure -j"$jobs")
 
 if [ "${WBTUNE_SKIP_SANITIZERS:-0}" != "1" ]; then
-  "$root/scripts/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWBTUNE_SANITIZE=ON -DWBTUNE_BUILD_TESTS=ON
+  # MPI off here: Open MPI's own start-up allocations are never freed (LeakSanitizer reports
+  # about 40 of them at MPI_Finalize, many from dlopen'ed components that a suppression cannot
+  # name), so the sanitizer stage tests the build without MPI; stage 1 runs the MPI tests.
+  "$root/scripts/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWBTUNE_SANITIZE=ON -DWBTUNE_BUILD_TESTS=ON \
+    -DWBTUNE_MPI=OFF
   (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
      ctest --output-on-failure -j"$jobs" -E 'MedianRegret')
 fi
