@@ -7,6 +7,7 @@
 #include "wbtune/evaluation/mpi_pool.hpp"
 #include "wbtune/evaluation/process_pool.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -96,7 +97,11 @@ TEST(ChildJob, PollsWithoutBlockingAndReportsACrash) {
   const ChildJob crash = start_child([](int) -> nlohmann::json { raise(SIGSEGV); return {}; }, 1, dir, "crash");
   const nlohmann::json r = wait_child(crash);
   ASSERT_TRUE(r.contains("error")) << r.dump();
-  EXPECT_NE(r["error"].get<std::string>().find("signal 11"), std::string::npos) << r.dump();
+  // SIGSEGV (11), or SIGABRT (6) under AddressSanitizer, whose handler reports the fault and
+  // aborts: either way the crash is reported as the job's error, naming the job.
+  const std::string error = r["error"].get<std::string>();
+  EXPECT_THAT(error, ::testing::HasSubstr("crash job 1"));
+  EXPECT_THAT(error, ::testing::AnyOf(::testing::HasSubstr("signal 11"), ::testing::HasSubstr("signal 6")));
 }
 
 TEST(MpiLauncher, ReadsTheLaunchersEnvironment) {
