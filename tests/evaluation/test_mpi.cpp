@@ -40,7 +40,7 @@ std::string read_text(const fs::path& file) {
   return text.str();
 }
 
-std::vector<nlohmann::json> read_lines(const fs::path& file) {
+[[maybe_unused]] std::vector<nlohmann::json> read_lines(const fs::path& file) {  // used by the MPI tests only
   std::ifstream in(file);
   std::vector<nlohmann::json> lines;
   for (std::string line; std::getline(in, line);)
