@@ -10,7 +10,6 @@
 #include <exception>
 #include <iostream>
 #include <map>
-#include <ranges>
 
 namespace wbtune::cli {
 std::vector<CommandSpec>& command_registry() {
@@ -44,8 +43,8 @@ int main(int argc, char** argv) {
     // CLI11 only says "A subcommand is required" for `wbtune frobnicate`: name the word instead.
     if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
       const CLI::App& top = app;
-      const std::string commands = wbtune::joined(top.get_subcommands([](const CLI::App*) { return true; }) |
-                                          std::views::transform([](const CLI::App* sub) { return sub->get_name(); }));
+      const std::string commands = wbtune::joined(top.get_subcommands([](const CLI::App*) { return true; }),
+                                                  [](const CLI::App* sub) { return sub->get_name(); });
       std::cerr << "wbtune: unknown command '" << argv[1] << "' (commands: " << commands << ")\n";
       return e.get_exit_code();
     }

@@ -3,7 +3,7 @@
 // and enum <-> name tables. Used by every module's error messages and logs.
 //   number_text(0.1)  -> "0.1", number_text(-1e-9) -> "-1e-09" (12 significant digits; unlike
 //                        std::to_string, which prints -1e-9 as "-0.000000")
-//   joined({"a", "b"}) -> "a, b"
+//   joined({"a", "b"}) -> "a, b"; joined(tasks, [](const T& t) { return t.name; }) -> "x, y"
 //   EnumNames<E>{{E::x, "x"}, ...}: name(E::x) -> "x", value("x") -> E::x (nothing when unknown),
 //                        parse("w", "bo: kernel") -> throws Error "bo: kernel 'w' is unknown;
 //                        expected x, y or z"; choices() -> "x, y or z".
@@ -34,6 +34,19 @@ std::string joined(const Range& items, std::string_view separator = ", ") {
   for (const auto& item : items) {
     if (!first) out << separator;
     out << item;
+    first = false;
+  }
+  return out.str();
+}
+// The same with each item passed through `project` first (e.g. a member's name). Written as a
+// loop, not with std::views: clang 14, which builds the fuzzer, rejects libstdc++ 12's ranges.
+template <class Range, class Projection>
+std::string joined(const Range& items, Projection project, std::string_view separator = ", ") {
+  std::ostringstream out;
+  bool first = true;
+  for (const auto& item : items) {
+    if (!first) out << separator;
+    out << project(item);
     first = false;
   }
   return out.str();

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <ranges>
 
 namespace wbtune::control {
 
@@ -70,7 +69,7 @@ void WholeBodyController::add_task_impl(std::unique_ptr<Task> task) {
 Task& WholeBodyController::task(const std::string& name) {
   for (const auto& t : tasks_)
     if (t->name() == name) return *t;
-  const std::string known = joined(tasks_ | std::views::transform([](const auto& t) { return t->name(); }));
+  const std::string known = joined(tasks_, [](const auto& t) { return t->name(); });
   throw Error("whole-body controller: no task named '" + name + "' (tasks: " + known + ")");
 }
 

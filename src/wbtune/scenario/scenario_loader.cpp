@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <map>
 #include <set>
-#include <ranges>
 
 namespace wbtune::scenario {
 
@@ -146,7 +145,7 @@ OptimisationSpec read_optimisation(const YamlMap& map) {
 const TaskSpec& Scenario::task(const std::string& task_name) const {
   for (const TaskSpec& t : tasks)
     if (t.name == task_name) return t;
-  throw Error(file + ": no task named '" + task_name + "' (tasks: " + joined(tasks | std::views::transform(&TaskSpec::name)) + ")");
+  throw Error(file + ": no task named '" + task_name + "' (tasks: " + joined(tasks, [](const TaskSpec& t) { return t.name; }) + ")");
 }
 
 namespace {

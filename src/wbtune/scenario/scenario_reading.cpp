@@ -5,7 +5,6 @@
 #include "wbtune/trajectory/waypoint_timing.hpp"
 
 #include <cmath>
-#include <ranges>
 
 namespace wbtune::scenario {
 
@@ -81,7 +80,7 @@ void require_trajectory_task(const YamlMap& map, const std::string& key, const s
       if (!t.trajectory) map.fail(key, "task '" + name + "' must be a position task with a trajectory");
       return;
     }
-  map.fail(key, "no task named '" + name + "' (tasks: " + joined(s.tasks | std::views::transform(&TaskSpec::name)) + ")");
+  map.fail(key, "no task named '" + name + "' (tasks: " + joined(s.tasks, [](const TaskSpec& t) { return t.name; }) + ")");
 }
 
 }  // namespace wbtune::scenario
