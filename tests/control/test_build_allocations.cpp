@@ -3,6 +3,7 @@
 // resize() has sized the problem for the contact set. This binary counts every malloc by
 // interposing glibc's allocator entry points (Eigen and operator new both end there), so it
 // is kept apart from test_control; sanitizer builds own malloc, so there the test is skipped.
+#include "../common/malloc_counter.hpp"
 #include "test_helpers.hpp"
 #include "wbtune/control/com_task.hpp"
 #include "wbtune/control/orientation_task.hpp"
@@ -12,38 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstddef>
-
-#if defined(__SANITIZE_ADDRESS__)
-#define WBTUNE_COUNT_MALLOC 0
-#else
-#define WBTUNE_COUNT_MALLOC 1
-#endif
-
-namespace {
-std::atomic<long> heap_calls{0};
-}  // namespace
-
-#if WBTUNE_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* malloc(std::size_t size) {
-  ++heap_calls;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  ++heap_calls;
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) {
-  ++heap_calls;
-  return __libc_realloc(p, size);
-}
-}
-#endif
+using wbtune::testing::heap_calls;
 
 namespace wbtune::control {
 namespace {

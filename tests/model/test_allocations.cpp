@@ -2,6 +2,7 @@
 // the heap. The test binary counts every malloc (Eigen and operator new both end there) by
 // interposing glibc's allocator entry points; sanitizer builds own malloc, so there the test
 // is skipped.
+#include "../common/malloc_counter.hpp"
 #include "model_test_support.hpp"
 
 #include "wbtune/model/dynamics.hpp"
@@ -9,38 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstddef>
-
-#if defined(__SANITIZE_ADDRESS__)
-#define WBTUNE_COUNT_MALLOC 0
-#else
-#define WBTUNE_COUNT_MALLOC 1
-#endif
-
-namespace {
-std::atomic<long> allocation_count{0};
-}  // namespace
-
-#if WBTUNE_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* malloc(std::size_t size) {
-  ++allocation_count;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  ++allocation_count;
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) {
-  ++allocation_count;
-  return __libc_realloc(p, size);
-}
-}
-#endif
+using wbtune::testing::heap_calls;
 
 namespace wbtune::model::test {
 namespace {
@@ -59,7 +29,7 @@ TEST(Allocations, UpdateAndGettersDoNotAllocate) {
   Eigen::VectorXd qddot = Eigen::VectorXd::Ones(model.nv()), force(model.nv());
   double sink = 0.0;
 
-  const long before = allocation_count.load();
+  const long before = heap_calls.load();
   for (int repeat = 0; repeat < 3; ++repeat) {
     set_state(model, data, qpos, qvel);
     update(model, data);
@@ -73,12 +43,12 @@ TEST(Allocations, UpdateAndGettersDoNotAllocate) {
     inverse_dynamics(model, data, qddot, force);
     sink += jacobian(0, 0) + com_jac(0, 0) + force[0];
   }
-  EXPECT_EQ(allocation_count.load() - before, 0);
+  EXPECT_EQ(heap_calls.load() - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
   // The counter does see allocations (the check above cannot pass vacuously).
-  const long probe = allocation_count.load();
+  const long probe = heap_calls.load();
   Eigen::VectorXd fresh = nonlinear_forces(data);
-  EXPECT_GT(allocation_count.load(), probe);
+  EXPECT_GT(heap_calls.load(), probe);
   EXPECT_EQ(fresh.size(), model.nv());
 }
 
