@@ -34,14 +34,32 @@ struct Frame {
   std::string name;
 };
 
-// Robot description: which frames play which role, and which actuator drives which joint.
-// Loaded from a short YAML file (robot_description.hpp) or filled by defaults for iCub.
+// Robot description: which frames play which role, where the feet touch the floor, and which
+// actuator drives which joint. Loaded from a YAML file (robot_description.hpp); a bare model
+// file gets an empty description (roles then come from the scenario's own names).
 struct RobotDescription {
+  enum class Base { AsModel, Fixed, Floating };
+  enum class Collisions { AsModel, EnvironmentOnly };
+
+  std::string file;        // the YAML file it came from (absolute), empty for a bare model
   std::string model_file;  // MJCF or URDF, absolute after loading
   std::string root_frame;
   std::string left_hand_frame, right_hand_frame;
   std::string left_sole_frame, right_sole_frame;
-  std::string torso_frame;
+  std::string torso_frame, pelvis_frame;
+  // Each sole's contact polygon: points in its sole frame (m), >= 3, on the sole plane (z = 0).
+  // Empty: the controller's default four points (control/sole_contact.hpp).
+  std::vector<Eigen::Vector3d> left_sole_points, right_sole_points;
+  // URDF import (model/urdf_import.hpp): fixed root or a free joint added on the root; where the
+  // root stands; which geoms collide; motors generated from torque_limits (joint -> N m).
+  Base base = Base::AsModel;
+  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  // world position of the root (m)
+  double base_yaw = 0.0;                                     // rotation of the root about z (rad)
+  Collisions collisions = Collisions::AsModel;
+  std::vector<std::pair<std::string, double>> torque_limits;
+  // Initial state: a keyframe of the model, or joint -> position on top of qpos0.
+  std::string keyframe;
+  std::vector<std::pair<std::string, double>> initial_posture;
   // joint name -> actuator name; empty means "every actuator's own transmission".
   std::vector<std::pair<std::string, std::string>> joint_actuators;
   // joint name -> velocity limit (rad/s or m/s, > 0); MuJoCo models carry none.
