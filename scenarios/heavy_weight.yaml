@@ -19,10 +19,8 @@ name: heavy_weight
 description: Floating-base iCub carrying a 1 kg cube, which its controller takes for 0.5 kg, to a target above the table while balancing.
 
 robot:
-  model: ../models/icub_floating.xml
+  description: ../models/icub_floating.robot.yaml   # model, frames, sole polygons, keyframe stand
   scene: ../models/scene_heavy_weight.xml
-  keyframe: stand
-  contacts: soles
   friction: 1.0
 
 control:

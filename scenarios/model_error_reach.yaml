@@ -14,10 +14,8 @@ name: model_error_reach
 description: Floating-base iCub reaching above the table; its right forearm and hand are 50 % heavier than its controller thinks.
 
 robot:
-  model: ../models/icub_floating.xml
+  description: ../models/icub_floating.robot.yaml   # model, frames, sole polygons, keyframe stand
   scene: ../models/scene_reach.xml
-  keyframe: stand
-  contacts: soles
   friction: 1.0
 
 control:

@@ -6,9 +6,8 @@ name: obstacle_avoidance
 description: Right hand raised 25 cm past a plate that appears above it at t = 1.0 s (fixed base).
 
 robot:
-  model: ../models/icub_fixed.xml        # what the controller knows
+  description: ../models/icub_fixed.robot.yaml   # what the controller knows (model, frames, keyframe home)
   scene: ../models/scene_obstacle.xml    # what is simulated (robot + plate)
-  keyframe: home
 
 control:
   period: 0.01                           # 100 Hz, the paper's rate (physics at 1 ms)

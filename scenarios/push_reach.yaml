@@ -18,10 +18,8 @@ name: push_reach
 description: Floating-base iCub reaching above the table while someone presses down on its right forearm with 4 N.
 
 robot:
-  model: ../models/icub_floating.xml
+  description: ../models/icub_floating.robot.yaml   # model, frames, sole polygons, keyframe stand
   scene: ../models/scene_reach.xml
-  keyframe: stand
-  contacts: soles
   friction: 1.0
 
 control:

@@ -17,10 +17,8 @@ name: weak_arm_reach
 description: Floating-base iCub reaching above the table with a right arm whose motors deliver 80 % of the commanded torque.
 
 robot:
-  model: ../models/icub_floating.xml
+  description: ../models/icub_floating.robot.yaml   # model, frames, sole polygons, keyframe stand
   scene: ../models/scene_reach.xml
-  keyframe: stand
-  contacts: soles
   friction: 1.0
 
 control:

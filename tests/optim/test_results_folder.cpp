@@ -5,7 +5,7 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/evaluation/process_pool.hpp"
 #include "wbtune/optim/results_folder.hpp"
-#include "wbtune/scenario/checked_file.hpp"
+#include "wbtune/io/checked_file.hpp"
 
 #include <gmock/gmock.h>
 
@@ -28,7 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using scenario::CheckedFile;
+using io::CheckedFile;
 
 fs::path fresh(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("wbtune-results-folder-" + std::to_string(getpid())) / name;

@@ -1,3 +1,3 @@
 wbtune_add_module(model
   SOURCES name_suggestions.cpp robot_description.cpp robot_model.cpp kinematics.cpp dynamics.cpp
-  DEPS wbtune_common mujoco::mujoco Eigen3::Eigen yaml-cpp)
+  DEPS wbtune_common wbtune_io mujoco::mujoco Eigen3::Eigen)

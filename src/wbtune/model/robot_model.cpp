@@ -1,5 +1,6 @@
 #include "wbtune/model/robot_model.hpp"
 
+#include "wbtune/common/text.hpp"
 #include "wbtune/model/name_suggestions.hpp"
 #include "wbtune/model/robot_description.hpp"
 
@@ -59,6 +60,9 @@ mjModel* load_mujoco_model(const std::string& file) {
   return m;
 }
 
+// A described URDF: converted to MJCF first (motors, base, collisions from the description).
+mjModel* load_urdf(const RobotDescription& description) { return load_mujoco_model(description.model_file); }
+
 // Joint torque bounds of an actuator, in joint units (see robot_model.hpp).
 std::pair<double, double> torque_bounds(const mjModel* m, int actuator) {
   const double gear = m->actuator_gear[6 * actuator];
@@ -95,87 +99,116 @@ RobotModel RobotModel::load_description(const std::string& yaml_file) {
 
 RobotModel RobotModel::build(RobotDescription description, const std::string& source) {
   RobotModel robot;
-  const bool from_yaml = source.rfind("robot description", 0) == 0;
-  try {
-    robot.model_ = std::shared_ptr<mjModel>(load_mujoco_model(description.model_file), MjModelDeleter{});
-  } catch (const Error& e) {
-    if (!from_yaml) throw;
-    throw Error(source + ": model = '" + description.model_file + "': " + e.what());
-  }
-  mjModel* m = robot.model_.get();
-  // A robot-only copy used for dynamics: contacts are the simulation's business.
-  m->opt.disableflags |= mjDSBL_CONTACT;
+  robot.source_ = source;
   robot.description_ = std::move(description);
-  RobotDescription& desc = robot.description_;
-  const std::string model_file = desc.model_file;
+  robot.load_mujoco(source);
+  robot.check_base();
+  robot.check_frames();
+  robot.build_actuation();
+  robot.read_limits();
+  robot.check_initial_state();
+  return robot;
+}
 
-  if (m->nbody < 2) throw Error(source + ": model '" + model_file + "' has no body besides the world");
-  if (m->body_subtreemass[0] <= 0.0) throw Error(source + ": model '" + model_file + "' has zero total mass");
+// The mjModel, a robot-only copy for dynamics: contacts are the simulation's business.
+void RobotModel::load_mujoco(const std::string& source) {
+  const RobotDescription& desc = description_;
+  try {
+    model_ = std::shared_ptr<mjModel>(is_urdf(desc.model_file) && !desc.file.empty() ? load_urdf(desc)
+                                                                                    : load_mujoco_model(desc.model_file),
+                                      MjModelDeleter{});
+  } catch (const Error& e) {
+    if (desc.file.empty()) throw;
+    throw Error(source + ": model = '" + desc.model_file + "': " + e.what());
+  }
+  mjModel* m = model_.get();
+  m->opt.disableflags |= mjDSBL_CONTACT;
+  if (m->nbody < 2) throw Error(source + ": model '" + desc.model_file + "' has no body besides the world");
+  if (m->body_subtreemass[0] <= 0.0) throw Error(source + ": model '" + desc.model_file + "' has zero total mass");
+}
 
-  // Free joints: only the robot's root may have one, as the first joint (dofs 0-5).
+// Free joints: only the robot's root may have one, as the first joint (dofs 0-5); named or not.
+void RobotModel::check_base() {
+  const mjModel* m = model_.get();
+  const std::string& model_file = description_.model_file;
   for (int j = 0; j < m->njnt; ++j) {
     if (m->jnt_type[j] != mjJNT_FREE) continue;
     const int body = m->jnt_bodyid[j];
     if (m->body_parentid[body] != 0 || m->jnt_dofadr[j] != 0)
-      throw Error(source + ": free joint '" + joint_name(m, j) + "' on body '" + body_name(m, body) +
+      throw Error(source_ + ": free joint '" + joint_name(m, j) + "' on body '" + body_name(m, body) +
                   "' of model '" + model_file + "': only the robot's root body may be free, as the first joint");
-    robot.floating_base_ = true;
+    floating_base_ = true;
   }
+  using Base = RobotDescription::Base;
+  if (description_.base == Base::Floating && !floating_base_)
+    throw Error(source_ + ": base = floating, but model '" + model_file +
+                "' has no free joint on its root body; add <freejoint/> to the root body (an MJCF) or use base: fixed");
+  if (description_.base == Base::Fixed && floating_base_)
+    throw Error(source_ + ": base = fixed, but model '" + model_file +
+                "' has a free joint on its root body; remove it or use base: floating");
+}
 
-  // Frames: the root defaults to the first body; the others to iCub's names when present.
+// Every role the description names must be a body or site of the model.
+void RobotModel::check_frames() {
+  RobotDescription& desc = description_;
+  const std::vector<std::string> candidates = frame_names();
   auto check_frame = [&](const std::string& key, const std::string& name) {
-    if (name.empty()) return;
-    const std::vector<std::string> candidates = robot.frame_names();
-    if (std::find(candidates.begin(), candidates.end(), name) != candidates.end()) return;
+    if (name.empty() || std::find(candidates.begin(), candidates.end(), name) != candidates.end()) return;
     std::string hint;
-    if (is_urdf(model_file))
-      hint = " (a URDF's fixed-joint links are fused into their parent unless the URDF sets "
-             "<mujoco><compiler fusestatic=\"false\"/></mujoco>)";
-    throw Error(source + ": " + key + " = '" + name + "' is not a body or site of model '" + model_file +
+    if (is_urdf(desc.model_file))
+      hint = " (MuJoCo fuses a URDF's fixed-joint links into their parent unless the URDF sets "
+             "<mujoco><compiler fusestatic=\"false\"/></mujoco>, which a robot description's URDF import does)";
+    throw Error(source_ + ": " + key + " = '" + name + "' is not a body or site of model '" + desc.model_file +
                 "'; nearest names: " + format_nearest_names(name, candidates) + hint);
   };
-  if (desc.root_frame.empty()) desc.root_frame = body_name(m, 1);
+  if (desc.root_frame.empty()) desc.root_frame = body_name(model_.get(), 1);
   check_frame("root", desc.root_frame);
-  const std::vector<std::pair<std::string, std::string*>> frames{
-      {"frames.left_hand", &desc.left_hand_frame},   {"frames.right_hand", &desc.right_hand_frame},
-      {"frames.left_sole", &desc.left_sole_frame},   {"frames.right_sole", &desc.right_sole_frame},
-      {"frames.torso", &desc.torso_frame}};
-  const std::array<std::vector<std::string>, 5> icub_defaults{
-      {{"l_hand"}, {"r_hand"}, {"l_sole"}, {"r_sole"}, {"torso", "chest"}}};
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    std::string& name = *frames[k].second;
-    if (name.empty() && !from_yaml) {
-      const std::vector<std::string> candidates = robot.frame_names();
-      for (const std::string& fallback : icub_defaults[k])
-        if (name.empty() && std::find(candidates.begin(), candidates.end(), fallback) != candidates.end())
-          name = fallback;
-    }
-    check_frame(frames[k].first, name);
-  }
+  for (const auto& [key, name] : std::vector<std::pair<const char*, const std::string*>>{
+           {"frames.left_hand", &desc.left_hand_frame},   {"frames.right_hand", &desc.right_hand_frame},
+           {"frames.left_sole", &desc.left_sole_frame},   {"frames.right_sole", &desc.right_sole_frame},
+           {"frames.torso", &desc.torso_frame},           {"frames.pelvis", &desc.pelvis_frame}})
+    check_frame(key, *name);
+  for (const auto& [key, sole, points] :
+       std::vector<std::tuple<const char*, const std::string*, const std::vector<Eigen::Vector3d>*>>{
+           {"contacts.left_sole", &desc.left_sole_frame, &desc.left_sole_points},
+           {"contacts.right_sole", &desc.right_sole_frame, &desc.right_sole_points}})
+    if (!points->empty() && sole->empty())
+      throw Error(source_ + ": " + key + " gives a contact polygon but frames." + std::string(key).substr(9) +
+                  " names no sole frame to put it in");
+}
 
-  // Actuation: which actuator drives which hinge/slide dof.
+// Which actuator drives which hinge/slide dof: the selection matrix and the torque bounds.
+void RobotModel::build_actuation() {
+  const mjModel* m = model_.get();
+  const RobotDescription& desc = description_;
+  const std::string& model_file = desc.model_file;
   std::vector<std::pair<int, int>> joint_actuator;  // (joint id, actuator id)
+  if (m->nu == 0)
+    throw Error(source_ + ": model '" + model_file + "' has no actuators" +
+                (is_urdf(model_file) ? std::string(": a URDF carries none; name the model in a robot description, whose "
+                                                   "torque_limits (joint -> N m) generate one motor per joint")
+                                     : std::string(": add an <actuator> section with one <motor> per driven joint")));
   if (desc.joint_actuators.empty()) {
     for (int a = 0; a < m->nu; ++a) {
       if (m->actuator_trntype[a] != mjTRN_JOINT)
-        throw Error(source + ": actuator '" + actuator_name(m, a) + "' of model '" + model_file +
+        throw Error(source_ + ": actuator '" + actuator_name(m, a) + "' of model '" + model_file +
                     "' does not act on a joint (only joint transmissions are supported)");
       joint_actuator.emplace_back(m->actuator_trnid[2 * a], a);
     }
   } else {
-    const std::vector<std::string> joints = robot.joint_names();
+    const std::vector<std::string> joints = joint_names();
     const std::vector<std::string> actuators = names_of(m, mjOBJ_ACTUATOR, m->nu);
     for (const auto& [joint, actuator] : desc.joint_actuators) {
       const int j = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
       if (j < 0)
-        throw Error(source + ": joint_actuators: joint '" + joint + "' is not a joint of model '" + model_file +
+        throw Error(source_ + ": joint_actuators: joint '" + joint + "' is not a joint of model '" + model_file +
                     "'; nearest names: " + format_nearest_names(joint, joints));
       const int a = mj_name2id(m, mjOBJ_ACTUATOR, actuator.c_str());
       if (a < 0)
-        throw Error(source + ": joint_actuators." + joint + " = '" + actuator + "' is not an actuator of model '" +
+        throw Error(source_ + ": joint_actuators." + joint + " = '" + actuator + "' is not an actuator of model '" +
                     model_file + "'; nearest names: " + format_nearest_names(actuator, actuators));
       if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != j)
-        throw Error(source + ": joint_actuators." + joint + " = '" + actuator + "': that actuator of model '" +
+        throw Error(source_ + ": joint_actuators." + joint + " = '" + actuator + "': that actuator of model '" +
                     model_file + "' does not drive joint '" + joint + "'");
       joint_actuator.emplace_back(j, a);
     }
@@ -183,51 +216,84 @@ RobotModel RobotModel::build(RobotDescription description, const std::string& so
   std::map<int, int> driven;  // joint -> actuator, to reject two actuators on one joint
   for (const auto& [j, a] : joint_actuator) {
     if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
-      throw Error(source + ": actuator '" + actuator_name(m, a) + "' drives joint '" + joint_name(m, j) +
+      throw Error(source_ + ": actuator '" + actuator_name(m, a) + "' drives joint '" + joint_name(m, j) +
                   "' which is not a hinge or slide joint");
     if (auto [it, inserted] = driven.emplace(j, a); !inserted)
-      throw Error(source + ": joint '" + joint_name(m, j) + "' is driven by two actuators, '" +
+      throw Error(source_ + ": joint '" + joint_name(m, j) + "' is driven by two actuators, '" +
                   actuator_name(m, it->second) + "' and '" + actuator_name(m, a) + "'");
   }
-  const int nv = m->nv;
   const int nu = static_cast<int>(joint_actuator.size());
-  robot.selection_ = Eigen::MatrixXd::Zero(nv, nu);
-  robot.torque_lower_.resize(nu);
-  robot.torque_upper_.resize(nu);
+  selection_ = Eigen::MatrixXd::Zero(m->nv, nu);
+  torque_lower_.resize(nu);
+  torque_upper_.resize(nu);
   for (int c = 0; c < nu; ++c) {
     const auto [j, a] = joint_actuator[static_cast<std::size_t>(c)];
     const int dof = m->jnt_dofadr[j];
-    robot.selection_(dof, c) = 1.0;
-    robot.actuator_ids_.push_back(a);
-    robot.actuated_dofs_.push_back(dof);
-    robot.actuated_joint_names_.push_back(joint_name(m, j));
-    std::tie(robot.torque_lower_[c], robot.torque_upper_[c]) = torque_bounds(m, a);
+    selection_(dof, c) = 1.0;
+    actuator_ids_.push_back(a);
+    actuated_dofs_.push_back(dof);
+    actuated_joint_names_.push_back(joint_name(m, j));
+    std::tie(torque_lower_[c], torque_upper_[c]) = torque_bounds(m, a);
+    if (!(torque_upper_[c] > 0.0) || !(torque_lower_[c] < 0.0))
+      throw Error(source_ + ": actuator '" + actuator_name(m, a) + "' of joint '" + joint_name(m, j) +
+                  "' has torque limits [" + number_text(torque_lower_[c]) + ", " + number_text(torque_upper_[c]) +
+                  "] N m: a motor must be able to push both ways (check ctrlrange/forcerange)");
   }
+}
 
-  // Position limits of limited hinge/slide joints; velocity limits only from the description.
-  robot.position_lower_ = Eigen::VectorXd::Constant(nv, -kInf);
-  robot.position_upper_ = Eigen::VectorXd::Constant(nv, kInf);
-  robot.velocity_limit_ = Eigen::VectorXd::Constant(nv, kInf);
+// Position limits of limited hinge/slide joints; velocity limits only from the description.
+void RobotModel::read_limits() {
+  const mjModel* m = model_.get();
+  const int nv = m->nv;
+  position_lower_ = Eigen::VectorXd::Constant(nv, -kInf);
+  position_upper_ = Eigen::VectorXd::Constant(nv, kInf);
+  velocity_limit_ = Eigen::VectorXd::Constant(nv, kInf);
   for (int j = 0; j < m->njnt; ++j) {
     const bool scalar = m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE;
     if (scalar && m->jnt_limited[j]) {
-      robot.position_lower_[m->jnt_dofadr[j]] = m->jnt_range[2 * j];
-      robot.position_upper_[m->jnt_dofadr[j]] = m->jnt_range[2 * j + 1];
+      position_lower_[m->jnt_dofadr[j]] = m->jnt_range[2 * j];
+      position_upper_[m->jnt_dofadr[j]] = m->jnt_range[2 * j + 1];
     }
   }
-  for (const auto& [joint, limit] : desc.joint_velocity_limits) {
+  for (const auto& [joint, limit] : description_.joint_velocity_limits) {
     if (!(limit > 0.0) || !std::isfinite(limit))
-      throw Error(source + ": velocity_limits." + joint + " = " + std::to_string(limit) +
-                  ": expected a positive finite number");
+      throw Error(source_ + ": velocity_limits." + joint + " = " + number_text(limit) + ": expected a positive finite number");
     int dof = -1;
     try {
-      dof = robot.joint_dof(joint);
+      dof = joint_dof(joint);
     } catch (const Error& e) {
-      throw Error(source + ": velocity_limits." + joint + ": " + e.what());
+      throw Error(source_ + ": velocity_limits." + joint + ": " + e.what());
     }
-    robot.velocity_limit_[dof] = limit;
+    velocity_limit_[dof] = limit;
   }
-  return robot;
+}
+
+// The description's initial state must exist: its keyframe, or the joints of initial_posture.
+void RobotModel::check_initial_state() {
+  const RobotDescription& desc = description_;
+  try {
+    if (!desc.keyframe.empty()) keyframe_qpos(desc.keyframe);
+  } catch (const Error& e) {
+    throw Error(source_ + ": keyframe: " + e.what());
+  }
+  for (const auto& [joint, value] : desc.initial_posture) {
+    int dof = -1;
+    try {
+      dof = joint_dof(joint);
+    } catch (const Error& e) {
+      throw Error(source_ + ": initial_posture." + joint + ": " + e.what());
+    }
+    if (!std::isfinite(value) || value < position_lower_[dof] || value > position_upper_[dof])
+      throw Error(source_ + ": initial_posture." + joint + " = " + number_text(value) + " is outside the joint's range [" +
+                  number_text(position_lower_[dof]) + ", " + number_text(position_upper_[dof]) + "]");
+  }
+}
+
+Eigen::VectorXd RobotModel::initial_qpos() const {
+  if (!description_.keyframe.empty()) return keyframe_qpos(description_.keyframe);
+  Eigen::VectorXd q = keyframe_qpos();
+  for (const auto& [joint, value] : description_.initial_posture) q[joint_qpos(joint)] = value;
+  return q;
 }
 
 std::vector<std::string> RobotModel::frame_names() const {

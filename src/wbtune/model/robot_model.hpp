@@ -106,6 +106,8 @@ class RobotModel {
   const Eigen::VectorXd& velocity_limit() const { return velocity_limit_; }
   // Keyframe qpos by name (throws Error listing keyframes when unknown); qpos0 when name empty.
   Eigen::VectorXd keyframe_qpos(std::string_view name = {}) const;
+  // The description's initial state: its keyframe, else qpos0 with initial_posture applied.
+  Eigen::VectorXd initial_qpos() const;
 
  private:
   struct MjModelDeleter {
@@ -114,6 +116,14 @@ class RobotModel {
   // Loads description.model_file and checks every name in the description; `source` names
   // where the description came from (the YAML file or the model file) for error messages.
   static RobotModel build(RobotDescription description, const std::string& source);
+  // The steps of build, in order; each throws Error naming source_ and the offending key.
+  void load_mujoco(const std::string& source);
+  void check_base();
+  void check_frames();
+  void build_actuation();
+  void read_limits();
+  void check_initial_state();
+  std::string source_;  // "robot description 'FILE'" or "robot model 'FILE'", for messages
   std::vector<std::string> frame_names() const;
   std::vector<std::string> joint_names() const;
   std::shared_ptr<mjModel> model_;

@@ -9,8 +9,8 @@
 #include "wbtune/optim/results_folder.hpp"
 #include "wbtune/optim/trial_score.hpp"
 #include "wbtune/record/trial_record.hpp"
-#include "wbtune/scenario/checked_file.hpp"
-#include "wbtune/scenario/yaml_reader.hpp"
+#include "wbtune/io/checked_file.hpp"
+#include "wbtune/io/yaml_map.hpp"
 
 #include <unistd.h>
 
@@ -39,7 +39,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 std::vector<double> to_std(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
-using scenario::CheckedFile;
+using io::CheckedFile;
 
 std::string trial_stem(const std::string& dir, int index) {
   char name[32];
@@ -77,7 +77,7 @@ bool failed(const TrialRecord& t) { return t.failure.has_value(); }
 
 // A file of the run to be read back must be a regular file: a named pipe would block the read.
 void require_regular(const std::string& path) {
-  if (const std::string what = scenario::not_a_regular_file(path); !what.empty())
+  if (const std::string what = io::not_a_regular_file(path); !what.empty())
     throw Error(path + ": " + what + ", expected a file written by wbtune; it is not opened");
 }
 
@@ -246,9 +246,19 @@ std::string file_hash(const std::string& path) {
 
 // The files a run reads, by role, with their hashes: a resumed run must read the same bytes.
 nlohmann::json input_hashes(const scenario::Scenario& s) {
-  return {{"scenario", {{"file", s.file}, {"hash", file_hash(s.file)}}},
-          {"robot.model", {{"file", s.robot_model}, {"hash", file_hash(s.robot_model)}}},
-          {"robot.scene", {{"file", s.scene}, {"hash", file_hash(s.scene)}}}};
+  nlohmann::json hashes = {{"scenario", {{"file", s.file}, {"hash", file_hash(s.file)}}},
+                            {"robot.model", {{"file", s.robot_model}, {"hash", file_hash(s.robot_model)}}},
+                            {"robot.scene", {{"file", s.scene}, {"hash", file_hash(s.scene)}}}};
+  if (!s.robot_description.empty())
+    hashes["robot.description"] = {{"file", s.robot_description}, {"hash", file_hash(s.robot_description)}};
+  return hashes;
+}
+
+// The files a run reads: a results folder must not be placed where one of them lives.
+std::vector<std::string> input_files(const scenario::Scenario& s) {
+  std::vector<std::string> files{s.file, s.robot_model, s.scene};
+  if (!s.robot_description.empty()) files.push_back(s.robot_description);
+  return files;
 }
 
 // A resumed run must have been started with the same identity; the input files must not have
@@ -643,7 +653,7 @@ std::optional<nlohmann::json> start_or_resume(const scenario::TrialRunner& runne
 nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
   const auto wall_start = Clock::now();
   const scenario::Scenario& s = runner.scenario();
-  const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, {s.file, s.robot_model, s.scene}});
+  const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, input_files(s)});
   const OptimizerRequest request = optimizer_request(runner, options);
   const int max_trials = options.max_trials.value_or(s.optimisation.max_trials);
   if (max_trials < 1) throw Error("--max-trials must be >= 1, got " + std::to_string(max_trials));
@@ -683,7 +693,7 @@ nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::opti
                             const std::string& out_dir, std::ostream* progress, bool overwrite) {
   const auto wall_start = Clock::now();
   const scenario::Scenario& s = runner.scenario();
-  const ResultsFolder folder({out_dir, "--out", false, overwrite, {s.file, s.robot_model, s.scene}});
+  const ResultsFolder folder({out_dir, "--out", false, overwrite, input_files(s)});
   TrialLog log(out_dir);
   const std::vector<std::string> names = runner.variable_names();
   cost::CostNormaliser normaliser(runner.scenario().cost);

@@ -22,7 +22,7 @@ std::vector<std::string> disturbance_type_names() {
   return names;
 }
 
-std::unique_ptr<DisturbanceSpec> read_disturbance(const YamlMap& map, const Scenario& scenario) {
+std::unique_ptr<DisturbanceSpec> read_disturbance(const io::YamlMap& map, const Scenario& scenario) {
   const std::string type = map.choice("type", disturbance_type_names());
   std::unique_ptr<DisturbanceSpec> spec;
   for (const DisturbanceType& t : disturbance_types())

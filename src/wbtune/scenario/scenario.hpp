@@ -60,9 +60,10 @@ struct Scenario {
   std::string name;
   std::string file;           // absolute path of the YAML file
   std::string description;
-  std::string robot_model;    // controller's robot-only MJCF/URDF (absolute)
+  std::string robot_description;  // robot description YAML (absolute); empty for robot.model alone
+  std::string robot_model;    // controller's robot-only MJCF/URDF (absolute; the description's model)
   std::string scene;          // simulation scene MJCF (absolute)
-  std::string keyframe;       // scene keyframe every trial starts from
+  std::string keyframe;       // scene keyframe every trial starts from (default: the description's)
   double control_period = 0.01;
   bool contacts = false;      // both soles in contact (floating base)
   double friction = 1.0;

@@ -7,7 +7,8 @@
 #include "wbtune/scenario/scenario_limits.hpp"
 #include "wbtune/scenario/scenario_reading.hpp"
 #include "wbtune/scenario/task_registry.hpp"
-#include "wbtune/scenario/yaml_reader.hpp"
+#include "wbtune/io/yaml_map.hpp"
+#include "wbtune/model/robot_description.hpp"
 #include "wbtune/trajectory/waypoint_timing.hpp"
 
 #include <cmath>
@@ -21,13 +22,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string resolve_file(const YamlMap& map, const std::string& key, const fs::path& base) {
+std::string resolve_file(const io::YamlMap& map, const std::string& key, const fs::path& base) {
   const std::string value = map.text(key);
   fs::path path(value);
   if (path.is_relative()) path = base / path;
   path = path.lexically_normal();
   std::error_code ec;  // a name too long or a loop of links is "not found" too, never an exception
-  if (const std::string what = not_a_regular_file(path.string()); !what.empty())
+  if (const std::string what = io::not_a_regular_file(path.string()); !what.empty())
     map.fail(key, "'" + value + "' " + what + " (" + path.string() + "), expected a model file; it is not opened");
   if (!fs::is_regular_file(path, ec)) map.fail(key, "file '" + value + "' not found (looked for " + path.string() + ")");
   return path.string();
@@ -39,13 +40,13 @@ std::string resolve_file(const YamlMap& map, const std::string& key, const fs::p
 constexpr int kMaxBoNodes = 10000;
 constexpr int kMaxBoDepth = 16;
 
-nlohmann::json to_json(const YamlMap& map, const YAML::Node& node, int& budget, int depth = 0) {
+nlohmann::json to_json(const io::YamlMap& map, const YAML::Node& node, int& budget, int depth = 0) {
   if (--budget < 0) map.fail("bo", "is too large (more than " + std::to_string(kMaxBoNodes) + " entries; aliases repeat theirs)");
   if (depth > kMaxBoDepth)
     map.fail("bo", "is nested more than " + std::to_string(kMaxBoDepth) + " levels deep (an alias to an enclosing entry?)");
   if (node.IsMap()) {
     nlohmann::json out = nlohmann::json::object();
-    reject_duplicate_keys(node, map.file(), "optimisation.bo");
+    io::reject_duplicate_keys(node, map.file(), "optimisation.bo");
     for (const auto& item : node) out[map.key_text(item.first)] = to_json(map, item.second, budget, depth + 1);
     return out;
   }
@@ -73,7 +74,7 @@ nlohmann::json to_json(const YamlMap& map, const YAML::Node& node, int& budget, 
   return text;
 }
 
-OptimisationSpec read_optimisation(const YamlMap& map) {
+OptimisationSpec read_optimisation(const io::YamlMap& map) {
   OptimisationSpec spec;
   spec.task = map.text("task");
   if (map.has("insert_waypoints")) {
@@ -82,7 +83,7 @@ OptimisationSpec read_optimisation(const YamlMap& map) {
     spec.insert_times.assign(times.data(), times.data() + times.size());
   }
   map.limit_entries("variables", limits::kMaxVariables, "the search space grows exponentially with each variable");
-  for (const YamlMap& variable : map.maps("variables")) {
+  for (const io::YamlMap& variable : map.maps("variables")) {
     VariableSelection selection;
     selection.waypoint = variable.integer("waypoint");
     if (selection.waypoint < 0) variable.fail("waypoint", "must be >= 0");
@@ -95,7 +96,7 @@ OptimisationSpec read_optimisation(const YamlMap& map) {
     spec.variables.push_back(selection);
   }
   if (spec.variables.empty()) map.fail("variables", "must select at least one variable");
-  const YamlMap bounds = map.map("bounds");
+  const io::YamlMap bounds = map.map("bounds");
   const std::string rule = bounds.choice("rule", {"min_max", "box"});
   if (rule == "min_max") {
     spec.bounds = OptimisationSpec::Bounds::MinMax;
@@ -153,12 +154,12 @@ namespace {
 // The tasks, each checked, with unique names. The controller names its centre-of-mass task
 // "com" and its full posture task "posture", whatever the scenario calls them: there can be
 // one of each, and no other task of that name beside it.
-std::vector<TaskSpec> read_tasks(const YamlMap& root) {
+std::vector<TaskSpec> read_tasks(const io::YamlMap& root) {
   std::vector<TaskSpec> tasks;
   std::set<std::string> names;
   root.limit_entries("tasks", limits::kMaxTasks, "each task adds rows to every control step's QP");
   std::map<std::string, std::string> internal;  // controller name -> the task's own name
-  for (const YamlMap& task : root.maps("tasks")) {
+  for (const io::YamlMap& task : root.maps("tasks")) {
     TaskSpec spec = read_task(task);
     if (!names.insert(spec.name).second) task.fail("name", "task name '" + spec.name + "' is used twice");
     const std::string fixed = spec.definition->controller_name();
@@ -178,7 +179,7 @@ std::vector<TaskSpec> read_tasks(const YamlMap& root) {
 }
 
 // The termination section, after the control period it is checked against.
-void read_termination(const YamlMap& termination, Scenario& s) {
+void read_termination(const io::YamlMap& termination, Scenario& s) {
   s.termination.goal_tolerance = termination.positive_or("goal_tolerance", s.termination.goal_tolerance);
   s.termination.time_limit = termination.positive("time_limit");
   if (s.termination.time_limit > limits::kMaxSimulatedSeconds)
@@ -197,18 +198,42 @@ void read_termination(const YamlMap& termination, Scenario& s) {
   termination.reject_unknown_keys();
 }
 
-// The robot section: model and scene files, keyframe, contacts, friction, torque limit.
-void read_robot(const YamlMap& robot, const fs::path& base, Scenario& s) {
-  s.robot_model = resolve_file(robot, "model", base);
+// The robot: a robot description (model/robot_description.hpp), or `model` alone as a shorthand
+// for a description that names nothing but the model file.
+void read_robot_model(const io::YamlMap& robot, const fs::path& base, Scenario& s) {
+  if (robot.has("description") && robot.has("model"))
+    robot.fail("model", "give either robot.description or robot.model, not both (the description names its model)");
+  if (!robot.has("description")) {
+    s.robot_model = resolve_file(robot, "model", base);
+    return;
+  }
+  s.robot_description = resolve_file(robot, "description", base);
+  try {
+    s.robot_model = model::read_robot_description(s.robot_description).model_file;
+  } catch (const Error& e) {
+    robot.fail("description", e.what());
+  }
+}
+
+// The robot section: robot, scene file, keyframe, contacts, friction, torque limit.
+void read_robot(const io::YamlMap& robot, const fs::path& base, Scenario& s) {
+  read_robot_model(robot, base, s);
   s.scene = resolve_file(robot, "scene", base);
   s.keyframe = robot.text_or("keyframe", "");
-  s.contacts = robot.choice_or("contacts", {"none", "soles"}, "none") == "soles";
+  // A described floating robot with both soles stands on them unless told otherwise.
+  std::string default_contacts = "none";
+  if (!s.robot_description.empty()) {
+    const model::RobotDescription d = model::read_robot_description(s.robot_description);
+    if (d.base == model::RobotDescription::Base::Floating && !d.left_sole_frame.empty() && !d.right_sole_frame.empty())
+      default_contacts = "soles";
+  }
+  s.contacts = robot.choice_or("contacts", {"none", "soles"}, default_contacts) == "soles";
   s.friction = robot.positive_or("friction", s.friction);
   if (robot.has("torque_limit")) s.torque_limit = robot.positive("torque_limit");
   robot.reject_unknown_keys();
 }
 
-void read_cost(const YamlMap& cost, cost::CostOptions& options) {
+void read_cost(const io::YamlMap& cost, cost::CostOptions& options) {
   if (auto weights = cost.map_if("weights")) {
     const auto weight = [&](const char* key) {
       return weights->has(key) ? weights->bounded(key, 0.0, limits::kMaxCost, "a cost weight; the sum stays finite") : 1.0;
@@ -227,7 +252,7 @@ void read_cost(const YamlMap& cost, cost::CostOptions& options) {
   cost.reject_unknown_keys();
 }
 
-nlohmann::json read_camera(const YamlMap& camera) {
+nlohmann::json read_camera(const io::YamlMap& camera) {
   nlohmann::json out = nlohmann::json::object();
   if (camera.has("lookat")) {
     const Eigen::VectorXd lookat = camera.vector("lookat", 3);
@@ -241,7 +266,7 @@ nlohmann::json read_camera(const YamlMap& camera) {
 }
 
 // The report section, after the termination (snapshots must fall within the trial).
-void read_report(const YamlMap& report, Scenario& s) {
+void read_report(const io::YamlMap& report, Scenario& s) {
   if (report.has("snapshot_times")) {
     report.limit_entries("snapshot_times", limits::kMaxSnapshots, "each snapshot is a rendered image in the report");
     const Eigen::VectorXd t = report.vector("snapshot_times");
@@ -266,7 +291,7 @@ void read_report(const YamlMap& report, Scenario& s) {
 // Everything below the top-level mapping; `base` is where relative model paths start. Sections
 // are read in dependency order: tasks before what names them, the termination before the
 // disturbances and snapshots that are checked against the trial's length.
-Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::path& base) {
+Scenario read_scenario(const io::YamlMap& root, const std::string& file, const fs::path& base) {
   Scenario s;
   s.file = file;
   s.name = root.text("name");
@@ -280,18 +305,18 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
   }
   s.tasks = read_tasks(root);
 
-  const YamlMap optimisation = root.map("optimisation");
+  const io::YamlMap optimisation = root.map("optimisation");
   s.optimisation = read_optimisation(optimisation);
   require_trajectory_task(optimisation, "task", s.optimisation.task, s);
 
-  const YamlMap termination = root.map("termination");
+  const io::YamlMap termination = root.map("termination");
   s.termination.task = termination.text_or("task", s.optimisation.task);
   require_trajectory_task(termination, "task", s.termination.task, s);
   read_termination(termination, s);
 
   root.limit_entries("disturbances", limits::kMaxDisturbances, "each is applied at every control step");
   if (root.has("disturbances"))
-    for (const YamlMap& d : root.maps("disturbances")) s.disturbances.add(read_disturbance(d, s));
+    for (const io::YamlMap& d : root.maps("disturbances")) s.disturbances.add(read_disturbance(d, s));
 
   if (auto cost = root.map_if("cost")) read_cost(*cost, s.cost);
   if (auto report = root.map_if("report")) read_report(*report, s);
@@ -302,7 +327,7 @@ Scenario read_scenario(const YamlMap& root, const std::string& file, const fs::p
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
-  const YamlMap root = YamlMap::load_file(path);
+  const io::YamlMap root = io::YamlMap::load_file(path);
   std::error_code ec;
   const fs::path absolute = fs::absolute(fs::path(path), ec);
   if (ec) throw Error(path + ": cannot resolve the path (" + ec.message() + ")");
@@ -310,7 +335,7 @@ Scenario load_scenario(const std::string& path) {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& display_name, const std::string& base_dir) {
-  return read_scenario(YamlMap::parse(text, display_name), display_name, fs::path(base_dir));
+  return read_scenario(io::YamlMap::parse(text, display_name), display_name, fs::path(base_dir));
 }
 
 }  // namespace wbtune::scenario

@@ -8,20 +8,20 @@
 
 namespace wbtune::scenario {
 
-void check_lengths(const YamlMap& map, const std::string& key, const Eigen::MatrixXd& v) {
+void check_lengths(const io::YamlMap& map, const std::string& key, const Eigen::MatrixXd& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i)
     if (!(std::abs(v.data()[i]) <= limits::kMaxLength))
       map.fail(key, "value " + number_text(v.data()[i]) + " is beyond the limit of +-" + number_text(limits::kMaxLength) +
                         " m (far beyond any robot's reach)");
 }
 
-Eigen::Vector3d read_position(const YamlMap& map, const std::string& key) {
+Eigen::Vector3d read_position(const io::YamlMap& map, const std::string& key) {
   const Eigen::Vector3d v = map.vector(key, 3);
   check_lengths(map, key, v);
   return v;
 }
 
-Eigen::Vector3d read_bounded_vector3(const YamlMap& map, const std::string& key, double most, const std::string& unit,
+Eigen::Vector3d read_bounded_vector3(const io::YamlMap& map, const std::string& key, double most, const std::string& unit,
                                      const std::string& why) {
   const Eigen::Vector3d v = map.vector(key, 3);
   if (!(v.norm() <= most))
@@ -32,7 +32,7 @@ Eigen::Vector3d read_bounded_vector3(const YamlMap& map, const std::string& key,
 
 namespace {
 
-void read_waypoint_times(const YamlMap& map, TrajectorySpec& spec, const std::string& time_limit_why) {
+void read_waypoint_times(const io::YamlMap& map, TrajectorySpec& spec, const std::string& time_limit_why) {
   if (map.has("max_velocity"))
     map.fail("max_velocity", "contradicts 'times': give the waypoint times or a maximum velocity to derive them from, not both");
   spec.times = map.vector("times", static_cast<int>(spec.points.rows()));
@@ -48,7 +48,7 @@ void read_waypoint_times(const YamlMap& map, TrajectorySpec& spec, const std::st
 
 }  // namespace
 
-TrajectorySpec read_trajectory(const YamlMap& map) {
+TrajectorySpec read_trajectory(const io::YamlMap& map) {
   TrajectorySpec spec;
   map.limit_entries("waypoints", limits::kMaxWaypoints, "each waypoint is a segment of the reference");
   spec.points = map.matrix("waypoints", 3);
@@ -69,12 +69,12 @@ TrajectorySpec read_trajectory(const YamlMap& map) {
   return spec;
 }
 
-int axis_index(const YamlMap& map, const std::string& key) {
+int axis_index(const io::YamlMap& map, const std::string& key) {
   const std::string axis = map.choice(key, {"x", "y", "z"});
   return axis[0] - 'x';
 }
 
-void require_trajectory_task(const YamlMap& map, const std::string& key, const std::string& name, const Scenario& s) {
+void require_trajectory_task(const io::YamlMap& map, const std::string& key, const std::string& name, const Scenario& s) {
   for (const TaskSpec& t : s.tasks)
     if (t.name == name) {
       if (!t.trajectory) map.fail(key, "task '" + name + "' must be a position task with a trajectory");

@@ -23,7 +23,7 @@ std::vector<std::string> task_type_names() {
   return names;
 }
 
-TaskSpec read_task(const YamlMap& map) {
+TaskSpec read_task(const io::YamlMap& map) {
   TaskSpec task;
   task.name = map.text("name");
   task.type = map.choice("type", task_type_names());

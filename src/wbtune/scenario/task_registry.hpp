@@ -3,7 +3,7 @@
 // its own keys of a task's YAML block and returns the definition that adds the task to a
 // controller (task_spec.hpp). Adding a type: one file in tasks/ and one line in the list.
 #include "wbtune/scenario/task_spec.hpp"
-#include "wbtune/scenario/yaml_reader.hpp"
+#include "wbtune/io/yaml_map.hpp"
 
 #include <functional>
 #include <memory>
@@ -17,7 +17,7 @@ struct TaskType {
   std::string summary;  // one line for documentation and messages
   // Reads the type's keys of `map` (the common ones are read already) into `spec` (e.g. its
   // trajectory) and returns its definition. Throws Error via map.fail.
-  std::function<std::shared_ptr<const TaskDefinition>(const YamlMap& map, TaskSpec& spec)> read;
+  std::function<std::shared_ptr<const TaskDefinition>(const io::YamlMap& map, TaskSpec& spec)> read;
 };
 
 const std::vector<TaskType>& task_types();
@@ -25,7 +25,7 @@ std::vector<std::string> task_type_names();
 
 // One task block: the common keys (name, type, kp, kd, weight), then the type's own; rejects
 // keys nobody read.
-TaskSpec read_task(const YamlMap& map);
+TaskSpec read_task(const io::YamlMap& map);
 
 // Sets the spec's weight (one value, or one per task row) on a task just built; throws Error
 // for another count. Every definition calls it before any weight of its own (joint weights).

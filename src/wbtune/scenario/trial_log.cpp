@@ -27,7 +27,7 @@ TrialLog::TrialLog(const TrialLogFiles& files, const model::RobotModel& robot, c
                    const mjModel& scene, const std::vector<std::unique_ptr<ActiveDisturbance>>& disturbances)
     : scene_(scene), disturbances_(disturbances) {
   if (!files.series_csv.empty()) {
-    series_.emplace(files.series_csv, CheckedFile::Mode::Truncate);
+    series_.emplace(files.series_csv, io::CheckedFile::Mode::Truncate);
     std::ostream& out = series_->stream();
     out << trial_log::kTime;
     for (auto c : trial_log::kReference) out << "," << c;
@@ -38,7 +38,7 @@ TrialLog::TrialLog(const TrialLogFiles& files, const model::RobotModel& robot, c
     out << "\n";
   }
   if (!files.qpos_csv.empty()) {
-    qpos_.emplace(files.qpos_csv, CheckedFile::Mode::Truncate);
+    qpos_.emplace(files.qpos_csv, io::CheckedFile::Mode::Truncate);
     std::ostream& out = qpos_->stream();
     out << trial_log::kTime;
     for (const auto& name : qpos_names(&scene)) out << "," << name;

@@ -3,10 +3,10 @@
 // common/trial_log_columns.hpp): per control step the scored task's reference and actual point,
 // the goal error, every torque and every task's error norm; per control step the scene's qpos
 // with the active disturbances' own columns (obstacle positions) for replay and rendering.
-// Each file is checked as it is written (CheckedFile): a failed write ends the trial, and
+// Each file is checked as it is written (io::CheckedFile): a failed write ends the trial, and
 // close() throws an Error naming the file and the reason.
 #include "wbtune/control/whole_body_controller.hpp"
-#include "wbtune/scenario/checked_file.hpp"
+#include "wbtune/io/checked_file.hpp"
 #include "wbtune/scenario/disturbance.hpp"
 
 #include <mujoco/mujoco.h>
@@ -39,7 +39,7 @@ class TrialLog {
   void close();         // throws Error naming the file and the reason
 
  private:
-  std::optional<CheckedFile> series_, qpos_;
+  std::optional<io::CheckedFile> series_, qpos_;
   const mjModel& scene_;
   const std::vector<std::unique_ptr<ActiveDisturbance>>& disturbances_;
   std::vector<double> extra_;  // scratch for the disturbances' qpos columns

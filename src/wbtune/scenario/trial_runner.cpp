@@ -2,11 +2,13 @@
 
 #include "wbtune/bo/grid.hpp"
 #include "wbtune/common/stop_request.hpp"
+#include "wbtune/common/text.hpp"
 #include "wbtune/control/whole_body_controller.hpp"
 #include "wbtune/model/kinematics.hpp"
 #include "wbtune/scenario/trial_scoring.hpp"
 #include "wbtune/simulation/simulator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -49,7 +51,7 @@ class PreparedTrial {
     TrialPreparation preparation{robot, sim, controller};
     for (const auto& d : s.disturbances.all()) d->prepare(preparation);
     in_scenario(s, "robot.keyframe", [&] {
-      sim.reset(s.keyframe);
+      reset_to_initial_state(s, robot);
       return 0;
     });
     start_time = sim.time();
@@ -76,6 +78,21 @@ class PreparedTrial {
     return settings;
   }
 
+  // The scenario's keyframe, else the description's: its keyframe (which the scene must have
+  // too) or its initial posture on top of the scene's qpos0.
+  void reset_to_initial_state(const Scenario& s, const model::RobotModel& robot) {
+    const model::RobotDescription& d = robot.description();
+    if (!s.keyframe.empty() || !d.keyframe.empty()) {
+      sim.reset(s.keyframe.empty() ? d.keyframe : s.keyframe);
+      return;
+    }
+    sim.reset();
+    if (d.initial_posture.empty()) return;
+    control::RobotState state = sim.robot_state();
+    for (const auto& [joint, value] : d.initial_posture) state.qpos[robot.joint_qpos(joint)] = value;
+    sim.set_robot_state(state);
+  }
+
   // The scenario's symmetric torque limit, within the model's own.
   void limit_torques(const Scenario& s, const model::RobotModel& robot) {
     if (!s.torque_limit) return;
@@ -98,11 +115,30 @@ class PreparedTrial {
   }
 };
 
+model::RobotModel load_robot(const Scenario& s) {
+  if (s.robot_description.empty())
+    return in_scenario(s, "robot.model", [&] { return model::RobotModel::load(s.robot_model); });
+  return in_scenario(s, "robot.description", [&] { return model::RobotModel::load_description(s.robot_description); });
+}
+
+// Robot parts touching each other at the start are a model or posture error, never physics to
+// optimise around: the controller does not know about them.
+void reject_self_contacts(const Scenario& s, const simulation::Simulator& sim) {
+  const std::vector<std::string> pairs = sim.robot_self_contacts();
+  if (pairs.empty()) return;
+  throw Error(s.file + ": robot: " + std::to_string(pairs.size()) + " self-contact" + (pairs.size() == 1 ? "" : "s") +
+              " at the initial posture" + (s.keyframe.empty() ? "" : " (keyframe '" + s.keyframe + "')") + ": " +
+              joined(std::vector<std::string>(pairs.begin(), pairs.begin() + std::min<std::size_t>(pairs.size(), 8))) +
+              (pairs.size() > 8 ? ", ..." : "") +
+              "; move the posture apart, exclude the pairs in the model (<contact><exclude>), or give the robot "
+              "description `collisions: environment`");
+}
+
 }  // namespace
 
 TrialRunner::TrialRunner(Scenario scenario)
     : scenario_(std::move(scenario)),
-      robot_(in_scenario(scenario_, "robot.model", [&] { return model::RobotModel::load(scenario_.robot_model); })),
+      robot_(load_robot(scenario_)),
       scene_(in_scenario(scenario_, "robot.scene", [&] { return simulation::load_scene(scenario_.scene); })),
       default_trajectory_(make_optimisable(scenario_)) {
   if (scenario_.contacts && !robot_.floating_base())
@@ -110,6 +146,7 @@ TrialRunner::TrialRunner(Scenario scenario)
                 ", which has a fixed base (no free joint): a fixed robot stands on no soles; use contacts: none");
   // One trial prepared, not run: names the robot or scene lack are errors now, not at trial 1.
   PreparedTrial check(scenario_, robot_, scene_, default_trajectory_.trajectory());
+  reject_self_contacts(scenario_, check.sim);
   // The optimiser's grid, checked against its budget before anything is allocated.
   const Eigen::VectorXd extent = bounds().upper - bounds().lower;
   const std::string grid_problem = bo::grid_budget_problem(bo::grid_values(extent, grid_steps()), variable_names());

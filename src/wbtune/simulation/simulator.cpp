@@ -46,10 +46,8 @@ Simulator::Simulator(const Scene& scene, control::WholeBodyController& controlle
   const model::RobotModel& robot = controller.model();
   const mjModel* rm = robot.mj();
   for (int j = 0; j < rm->njnt; ++j) {
-    const char* name = mj_id2name(rm, mjOBJ_JOINT, j);
-    if (name == nullptr) throw Error("simulator: robot joint " + std::to_string(j) + " has no name");
-    const int sj = mj_name2id(model_.get(), mjOBJ_JOINT, name);
-    if (sj < 0) throw Error("scene '" + scene_file + "' has no joint '" + name + "' of the robot model");
+    const int sj = scene_joint(rm, j, scene_file);
+    const std::string name = joint_label(rm, j);
     if (model_->jnt_type[sj] != rm->jnt_type[j])
       throw Error("scene '" + scene_file + "': joint '" + name + "' has another type than in the robot model");
     qpos_map_.push_back({rm->jnt_qposadr[j], model_->jnt_qposadr[sj], joint_qpos_size(rm->jnt_type[j])});
@@ -57,6 +55,10 @@ Simulator::Simulator(const Scene& scene, control::WholeBodyController& controlle
     if (rm->jnt_type[j] == mjJNT_FREE) root_body_ = model_->jnt_bodyid[sj];
   }
   if (!robot.floating_base()) root_body_ = -1;
+  robot_body_.assign(static_cast<std::size_t>(model_->nbody), false);
+  for (int b = 1; b < rm->nbody; ++b)
+    if (const char* name = mj_id2name(rm, mjOBJ_BODY, b))
+      if (const int sb = mj_name2id(model_.get(), mjOBJ_BODY, name); sb > 0) robot_body_[static_cast<std::size_t>(sb)] = true;
 
   // Actuators: robot actuator column j drives robot dof d with gear S(d, j); the scene motor on
   // the same joint gets the ctrl that produces the same generalised force.
@@ -83,6 +85,50 @@ Simulator::Simulator(const Scene& scene, control::WholeBodyController& controlle
   state_.qpos = Eigen::VectorXd::Zero(robot.nq());
   state_.qvel = Eigen::VectorXd::Zero(robot.nv());
   reset();
+}
+
+// The scene's joint that is robot joint `j`: by name, or for an unnamed free joint (the norm in
+// published MJCF) the free joint of the scene body named like the robot's root body.
+int Simulator::scene_joint(const mjModel* robot, int j, const std::string& scene_file) const {
+  if (const char* name = mj_id2name(robot, mjOBJ_JOINT, j)) {
+    const int sj = mj_name2id(model_.get(), mjOBJ_JOINT, name);
+    if (sj < 0) throw Error("scene '" + scene_file + "' has no joint '" + name + "' of the robot model");
+    return sj;
+  }
+  const char* body = mj_id2name(robot, mjOBJ_BODY, robot->jnt_bodyid[j]);
+  if (robot->jnt_type[j] != mjJNT_FREE || body == nullptr)
+    throw Error("robot model: joint " + std::to_string(j) + " (on body " +
+                (body ? "'" + std::string(body) + "'" : "#" + std::to_string(robot->jnt_bodyid[j])) +
+                ") has no name: the simulation maps the robot into its scene by joint names; name it "
+                "(<joint name=\"...\">) — only the root's free joint may stay unnamed");
+  const int scene_body_id = mj_name2id(model_.get(), mjOBJ_BODY, body);
+  if (scene_body_id < 0) throw Error("scene '" + scene_file + "' has no body '" + body + "', the robot's root");
+  for (int sj = 0; sj < model_->njnt; ++sj)
+    if (model_->jnt_bodyid[sj] == scene_body_id && model_->jnt_type[sj] == mjJNT_FREE) return sj;
+  throw Error("scene '" + scene_file + "': body '" + body + "', the robot's root, has no free joint as in the robot model");
+}
+
+std::string Simulator::joint_label(const mjModel* robot, int j) {
+  if (const char* name = mj_id2name(robot, mjOBJ_JOINT, j)) return name;
+  const char* body = mj_id2name(robot, mjOBJ_BODY, robot->jnt_bodyid[j]);
+  return std::string("free joint of '") + (body ? body : "?") + "'";
+}
+
+std::vector<std::string> Simulator::robot_self_contacts() const {
+  const mjModel* m = model_.get();
+  auto label = [&](int geom) {
+    const char* g = mj_id2name(m, mjOBJ_GEOM, geom);
+    const char* b = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[geom]);
+    return (g ? std::string(g) : "geom #" + std::to_string(geom)) + " (" + (b ? b : "?") + ")";
+  };
+  std::vector<std::string> pairs;
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& contact = data_->contact[c];
+    const int b1 = m->geom_bodyid[contact.geom1], b2 = m->geom_bodyid[contact.geom2];
+    if (robot_body_[static_cast<std::size_t>(b1)] && robot_body_[static_cast<std::size_t>(b2)])
+      pairs.push_back(label(contact.geom1) + " / " + label(contact.geom2));
+  }
+  return pairs;
 }
 
 int Simulator::scene_body(const std::string& name) const {

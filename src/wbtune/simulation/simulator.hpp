@@ -108,9 +108,13 @@ class Simulator {
   mjModel* mutable_scene_model() { return model_.get(); }
   mjData* scene_data() { return data_.get(); }
   int scene_body(const std::string& name) const;  // throws Error for an unknown body
+  // Contacts between two bodies of the robot in the current state, as "geom (body) / geom (body)".
+  std::vector<std::string> robot_self_contacts() const;
   bool finished() const { return finished_; }
 
  private:
+  int scene_joint(const mjModel* robot, int joint, const std::string& scene_file) const;
+  static std::string joint_label(const mjModel* robot, int joint);
   struct Range {
     int robot, scene, size;
   };
@@ -142,6 +146,7 @@ class Simulator {
   std::vector<Range> qpos_map_, qvel_map_;
   std::vector<ActuatorMap> actuator_map_;
   int root_body_ = -1;  // scene body of the floating base, -1 for a fixed robot
+  std::vector<bool> robot_body_;  // per scene body: one of the robot model's bodies (by name)
   std::vector<Push> pushes_;
   std::vector<int> push_bodies_;
   // Past commands of delayed actuators, newest last (one entry per control period).

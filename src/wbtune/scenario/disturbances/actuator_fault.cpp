@@ -25,7 +25,7 @@ void ActuatorFaultSpec::prepare(TrialPreparation& trial) const {
 
 DisturbanceType actuator_disturbance_type() {
   return {"actuator", "named joints weaker (torque_limit, torque_scale) or slower (delay) than the controller assumes",
-          [](const YamlMap& d, const Scenario& s) -> std::unique_ptr<DisturbanceSpec> {
+          [](const io::YamlMap& d, const Scenario& s) -> std::unique_ptr<DisturbanceSpec> {
             auto a = std::make_unique<ActuatorFaultSpec>();
             d.limit_entries("joints", limits::kMaxNamedJoints, "a disturbance names each joint once");
             a->joints = d.texts("joints");

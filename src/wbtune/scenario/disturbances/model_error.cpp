@@ -34,7 +34,7 @@ void change_joint(mjModel& scene, const ModelErrorSpec& e, const std::string& na
   }
 }
 
-std::vector<std::string> read_names(const YamlMap& d, const std::string& key) {
+std::vector<std::string> read_names(const io::YamlMap& d, const std::string& key) {
   if (!d.has(key)) return {};
   d.limit_entries(key, limits::kMaxNamedJoints, "each name is one body or joint of the robot");
   std::vector<std::string> names = d.texts(key);
@@ -42,7 +42,7 @@ std::vector<std::string> read_names(const YamlMap& d, const std::string& key) {
   return names;
 }
 
-void read_body_errors(const YamlMap& d, ModelErrorSpec& e) {
+void read_body_errors(const io::YamlMap& d, ModelErrorSpec& e) {
   if (!d.has("bodies")) {
     for (const char* key : {"mass_scale", "mass_offset", "inertia_scale", "com_offset"})
       if (d.has(key)) d.fail(key, "applies to the bodies named in 'bodies', and there is none");
@@ -54,7 +54,7 @@ void read_body_errors(const YamlMap& d, ModelErrorSpec& e) {
   if (d.has("com_offset")) e.com_offset = read_position(d, "com_offset");
 }
 
-void read_joint_errors(const YamlMap& d, ModelErrorSpec& e) {
+void read_joint_errors(const io::YamlMap& d, ModelErrorSpec& e) {
   if (!d.has("joints")) {
     for (const char* key : {"friction", "damping"})
       if (d.has(key)) d.fail(key, "applies to the joints named in 'joints', and there is none");
@@ -77,7 +77,7 @@ void ModelErrorSpec::prepare(TrialPreparation& trial) const {
 
 DisturbanceType model_error_disturbance_type() {
   return {"model_error", "simulated bodies heavier/lighter, inertias, centres of mass, joint friction the controller does not know",
-          [](const YamlMap& d, const Scenario&) -> std::unique_ptr<DisturbanceSpec> {
+          [](const io::YamlMap& d, const Scenario&) -> std::unique_ptr<DisturbanceSpec> {
             auto e = std::make_unique<ModelErrorSpec>();
             e->bodies = read_names(d, "bodies");
             e->joints = read_names(d, "joints");

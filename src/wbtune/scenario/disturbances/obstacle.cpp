@@ -48,7 +48,7 @@ std::unique_ptr<ActiveDisturbance> ObstacleSpec::start(const TrialStart& trial) 
 
 DisturbanceType obstacle_disturbance_type() {
   return {"obstacle", "a mocap body teleported into place at a time, relative to a task's start point",
-          [](const YamlMap& d, const Scenario& s) -> std::unique_ptr<DisturbanceSpec> {
+          [](const io::YamlMap& d, const Scenario& s) -> std::unique_ptr<DisturbanceSpec> {
             auto o = std::make_unique<ObstacleSpec>();
             o->body = d.text("body");
             o->time = d.number("time");

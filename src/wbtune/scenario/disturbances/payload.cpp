@@ -26,7 +26,7 @@ void PayloadSpec::prepare(TrialPreparation& trial) const {
 
 DisturbanceType payload_disturbance_type() {
   return {"payload", "a scene body's mass set; the controller told of it or not",
-          [](const YamlMap& d, const Scenario&) -> std::unique_ptr<DisturbanceSpec> {
+          [](const io::YamlMap& d, const Scenario&) -> std::unique_ptr<DisturbanceSpec> {
             auto p = std::make_unique<PayloadSpec>();
             p->body = d.text("body");
             p->mass = d.positive("mass");

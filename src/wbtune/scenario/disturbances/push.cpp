@@ -26,7 +26,7 @@ std::unique_ptr<ActiveDisturbance> PushSpec::start(const TrialStart& trial) cons
 
 DisturbanceType push_disturbance_type() {
   return {"push", "a force/torque on a body from a time for a duration, world or body axes",
-          [](const YamlMap& d, const Scenario& s) -> std::unique_ptr<DisturbanceSpec> {
+          [](const io::YamlMap& d, const Scenario& s) -> std::unique_ptr<DisturbanceSpec> {
             auto p = std::make_unique<PushSpec>();
             p->body = d.text("body");
             if (!d.has("force") && !d.has("torque")) d.fail("", "pushes with nothing: give force (N) or torque (N m) or both");

@@ -26,7 +26,7 @@ class ComTaskDefinition final : public TaskDefinition {
 
 TaskType com_task_type() {
   return {"com", "the centre of mass on world axes (default xy), held at the initial one",
-          [](const YamlMap& map, TaskSpec&) -> std::shared_ptr<const TaskDefinition> {
+          [](const io::YamlMap& map, TaskSpec&) -> std::shared_ptr<const TaskDefinition> {
             return std::make_shared<ComTaskDefinition>(map.text_or("axes", "xy"));
           }};
 }

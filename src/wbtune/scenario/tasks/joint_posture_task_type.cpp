@@ -32,7 +32,7 @@ class JointPostureTaskDefinition final : public TaskDefinition {
 
 TaskType joint_posture_task_type() {
   return {"joint_posture", "named joints at a reference (default: the initial posture)",
-          [](const YamlMap& map, TaskSpec&) -> std::shared_ptr<const TaskDefinition> {
+          [](const io::YamlMap& map, TaskSpec&) -> std::shared_ptr<const TaskDefinition> {
             map.limit_entries("joints", limits::kMaxNamedJoints, "a task names each joint once");
             std::vector<std::string> joints = map.texts("joints");
             Eigen::VectorXd reference;

@@ -27,7 +27,7 @@ class OrientationTaskDefinition final : public TaskDefinition {
 
 TaskType orientation_task_type() {
   return {"orientation", "a frame's rotation about world axes, held at the initial one",
-          [](const YamlMap& map, TaskSpec&) -> std::shared_ptr<const TaskDefinition> {
+          [](const io::YamlMap& map, TaskSpec&) -> std::shared_ptr<const TaskDefinition> {
             return std::make_shared<OrientationTaskDefinition>(map.text("frame"), map.text_or("axes", "xyz"));
           }};
 }

@@ -27,7 +27,7 @@ class PositionTaskDefinition final : public TaskDefinition {
   std::string axes_;
 };
 
-std::optional<WeightModulation> read_modulation(const YamlMap& task, const std::string& axes) {
+std::optional<WeightModulation> read_modulation(const io::YamlMap& task, const std::string& axes) {
   auto modulation = task.map_if("weight_modulation");
   if (!modulation) return std::nullopt;
   WeightModulation m;
@@ -44,7 +44,7 @@ std::optional<WeightModulation> read_modulation(const YamlMap& task, const std::
 
 TaskType position_task_type() {
   return {"position", "a point of a frame on world axes, optionally along waypoints",
-          [](const YamlMap& map, TaskSpec& spec) -> std::shared_ptr<const TaskDefinition> {
+          [](const io::YamlMap& map, TaskSpec& spec) -> std::shared_ptr<const TaskDefinition> {
             const std::string frame = map.text("frame");
             const std::string axes = map.text_or("axes", "xyz");
             const Eigen::Vector3d offset = map.has("offset") ? read_position(map, "offset") : Eigen::Vector3d::Zero();

@@ -29,7 +29,7 @@ class PostureTaskDefinition final : public TaskDefinition {
 
 TaskType posture_task_type() {
   return {"posture", "all actuated joints at the initial posture (joint_weights: per joint)",
-          [](const YamlMap& map, TaskSpec&) -> std::shared_ptr<const TaskDefinition> {
+          [](const io::YamlMap& map, TaskSpec&) -> std::shared_ptr<const TaskDefinition> {
             std::vector<std::pair<std::string, double>> weights;
             if (map.has("joint_weights")) weights = map.named_numbers("joint_weights");
             return std::make_shared<PostureTaskDefinition>(std::move(weights));

@@ -1,4 +1,4 @@
-#include "wbtune/scenario/checked_file.hpp"
+#include "wbtune/io/checked_file.hpp"
 
 #include "wbtune/common/error.hpp"
 
@@ -11,7 +11,7 @@
 #include <streambuf>
 #include <vector>
 
-namespace wbtune::scenario {
+namespace wbtune::io {
 
 std::string file_kind(const std::string& path, LinkPolicy links) {
   struct stat st {};
@@ -146,4 +146,4 @@ void CheckedFile::close() {
 
 const std::string& CheckedFile::path() const { return state_->path; }
 
-}  // namespace wbtune::scenario
+}  // namespace wbtune::io

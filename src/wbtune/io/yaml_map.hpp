@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace wbtune::scenario {
+namespace wbtune::io {
 
 // Empty for a regular file (or a missing one); else what the path is ("is a directory", "is a
 // named pipe (FIFO)", "is a device"), found without opening it.
@@ -86,4 +86,4 @@ class YamlMap {
   std::shared_ptr<std::set<std::string>> used_;
 };
 
-}  // namespace wbtune::scenario
+}  // namespace wbtune::io

@@ -8,7 +8,7 @@
 #include <ostream>
 #include <string>
 
-namespace wbtune::scenario {
+namespace wbtune::io {
 
 // What stands at `path` when it is not a regular file, in words ("a directory", "a named pipe
 // (FIFO)", "a device", "a socket", or with Describe "a symbolic link"), found without opening
@@ -43,4 +43,4 @@ class CheckedFile {
   std::unique_ptr<State> state_;
 };
 
-}  // namespace wbtune::scenario
+}  // namespace wbtune::io

@@ -1,7 +1,7 @@
-#include "wbtune/scenario/yaml_reader.hpp"
+#include "wbtune/io/yaml_map.hpp"
 
 #include "wbtune/common/text.hpp"
-#include "wbtune/scenario/checked_file.hpp"
+#include "wbtune/io/checked_file.hpp"
 
 #include <sys/stat.h>
 
@@ -13,7 +13,7 @@
 #include <map>
 #include <sstream>
 
-namespace wbtune::scenario {
+namespace wbtune::io {
 
 namespace {
 
@@ -51,7 +51,7 @@ void reject_duplicate_keys(const YAML::Node& node, const std::string& file, cons
 YamlMap YamlMap::load_file(const std::string& path) {
   // A directory, a device or a named pipe is refused before it is opened (a pipe would block).
   if (const std::string what = not_a_regular_file(path); !what.empty())
-    throw Error(path + ": " + what + ", expected a scenario YAML file");
+    throw Error(path + ": " + what + ", expected a YAML file");
   errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the file" + (errno ? " (" + std::string(std::strerror(errno)) + ")" : std::string()));
@@ -296,4 +296,4 @@ void YamlMap::reject_unknown_keys() const {
   }
 }
 
-}  // namespace wbtune::scenario
+}  // namespace wbtune::io
