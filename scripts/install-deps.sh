@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev                       # linear algebra
   libnlopt-cxx-dev                    # continuous optimisation
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libtinyxml2-dev                     # URDF import: edits the MJCF that MuJoCo makes of a URDF
   libgtest-dev libgmock-dev libbenchmark-dev
   libalglib-dev                       # reference QP solver, linked into the tests only
   libosmesa6-dev libegl-dev libgl-dev libpng-dev   # headless off-screen rendering and PNG output
