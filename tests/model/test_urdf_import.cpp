@@ -318,6 +318,16 @@ TEST(UrdfImport, PackageMeshPathsAreFoundAndWrittenAbsolute) {
   EXPECT_EQ(colliding, 1);
   EXPECT_EQ(visual, 1);
 
+  // A relative name is looked up under the URDF's own <mujoco><compiler meshdir>, as MuJoCo would.
+  std::string relative = text;
+  const std::string robot = "<robot name=\"humanoid_ish\">";
+  relative.replace(relative.find(robot), robot.size(), robot + "<mujoco><compiler meshdir=\"../meshes\"/></mujoco>");
+  for (std::size_t at; (at = relative.find("package://pkg/meshes/simmechanics/")) != std::string::npos;)
+    relative.erase(at, std::strlen("package://pkg/meshes/simmechanics/"));
+  RobotDescription with_meshdir = d;
+  with_meshdir.model_file = write_file(dir / "pkg" / "urdf" / "meshdir.urdf", relative);
+  EXPECT_TRUE(load_xml(write_urdf_as_mjcf(with_meshdir, (dir / "out").string())));
+
   // The same URDF with the mesh gone names the file, the line and where it looked.
   std::filesystem::remove(dir / "pkg" / "meshes" / "tetra.stl");
   EXPECT_THAT(error_of(d), AllOf(HasSubstr("robot.urdf"), HasSubstr("mesh 'package://pkg/meshes/simmechanics/tetra.stl'"),
