@@ -70,7 +70,6 @@
         <joint name="waist_pitch" class="strider_trunk" axis="0 1 0" range="-0.35 0.9"/>
         <inertial pos="0 0 0.16" mass="9" diaginertia="0.1182 0.0867 0.0699"/>
         <geom name="upper_body_geom" type="box" size="0.08 0.12 0.14" pos="0 0 0.17"/>
-        <site name="upper_body_frame" class="strider_frame" pos="0 0 0.17"/>
         <!-- left arm: shoulder pitch, roll, yaw, elbow, wrist pitch -->
         <body name="left_shoulder" pos="0 0.16 0.27">
           <joint name="left_shoulder_pitch" class="strider_arm" axis="0 1 0" range="-3 1"/>

@@ -158,8 +158,7 @@ def body():
       <body name="upper_body">
         {joint_xml(None, TRUNK[1])}
         {inertial((0, 0, 0.16), M['upper_body'], box(M['upper_body'], 0.16, 0.26, 0.30))}
-        <geom name="upper_body_geom" type="box" size="0.08 0.12 0.14" pos="0 0 0.17"/>
-        <site name="upper_body_frame" class="strider_frame" pos="0 0 0.17"/>{arm('left', 1)}{arm('right', -1)}
+        <geom name="upper_body_geom" type="box" size="0.08 0.12 0.14" pos="0 0 0.17"/>{arm('left', 1)}{arm('right', -1)}
         <body name="head" pos="0 0 {f(NECK_Z)}">
           {joint_xml(None, TRUNK[2])}
           {inertial((0.01, 0, 0.08), M['head'], sphere(M['head'], 0.09))}
