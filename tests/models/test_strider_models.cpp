@@ -298,7 +298,8 @@ TEST(StriderModels, MassHeightAndInertiasArePlausible) {
   // the whole-body CoM at q = 0 is above the middle of the feet (the arms hang at the sides)
   const int pelvis = id_of(m, mjOBJ_BODY, "pelvis");
   EXPECT_NEAR(d->subtree_com[3 * pelvis + 1], 0.0, 1e-9);
-  EXPECT_NEAR(d->subtree_com[3 * pelvis], 0.0027, 1e-3);
+  EXPECT_NEAR(d->subtree_com[3 * pelvis], 0.0020, 2e-4);
+  EXPECT_NEAR(d->subtree_com[3 * pelvis + 2] - d->xpos[3 * pelvis + 2], -0.0072, 2e-4);
 }
 
 TEST(StriderModels, RobotGeomsCollideOnlyWithTheEnvironment) {
