@@ -325,7 +325,7 @@ TEST(StriderModels, RobotGeomsCollideOnlyWithTheEnvironment) {
 // The robot descriptions: the model they name loads, its base is what they say, every frame is
 // a body or a site, and each contact polygon lies on its foot box's bottom face, inside it.
 TEST(StriderModels, DescriptionsNameFramesAndContactPolygonsOnTheFootBoxes) {
-  for (const std::string yaml : {"strider_fixed.yaml", "strider_floating.yaml"}) {
+  for (const std::string yaml : {"strider_fixed.robot.yaml", "strider_floating.robot.yaml"}) {
     SCOPED_TRACE(yaml);
     const YAML::Node description = YAML::LoadFile(kModelDir + yaml);
     const std::string file = description["model"].as<std::string>();
@@ -440,7 +440,7 @@ TEST(StriderModels, StandKeyframeRestsOnBothFeetOnlyWithTheComOverTheMiddle) {
     DataPtr data = make_data(m);
     mjData* d = data.get();
     reset_to_key(m, d, "stand");
-    const YAML::Node description = YAML::LoadFile(kModelDir + "strider_floating.yaml");
+    const YAML::Node description = YAML::LoadFile(kModelDir + "strider_floating.robot.yaml");
     std::vector<Eigen::Vector2d> support;
     Eigen::Vector2d sole_middle = Eigen::Vector2d::Zero();
     for (const std::string side : {"left", "right"}) {

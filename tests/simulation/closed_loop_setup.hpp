@@ -1,7 +1,7 @@
 #pragma once
-// Controllers and references shared by the closed-loop tests and the control benchmark live
-// in wbtune/control/icub_setups.hpp; this file adds only the test-side helpers.
-#include "wbtune/control/icub_setups.hpp"
+// Controllers and references shared by the closed-loop tests live in icub_setups.hpp (test
+// code: it names iCub's frames); this file adds only the test-side helpers.
+#include "icub_setups.hpp"
 #include "wbtune/simulation/simulator.hpp"
 
 #include <gtest/gtest.h>

@@ -11,7 +11,7 @@ using testing::expect_torques_within_limits;
 using testing::model_path;
 
 TEST(ClosedLoop, FixedBaseHandRisesTwentyFiveCentimetres) {
-  const model::RobotModel robot = model::RobotModel::load(model_path("icub_fixed.xml"));
+  const model::RobotModel robot = model::RobotModel::load_description(model_path("icub_fixed.robot.yaml"));
   control::WholeBodyController controller(robot);
   const Eigen::VectorXd home = robot.keyframe_qpos("home");
   const control::FixedBaseReachingTasks tasks = control::add_fixed_base_reaching_tasks(robot, controller, home);
@@ -45,7 +45,7 @@ TEST(ClosedLoop, FixedBaseHandRisesTwentyFiveCentimetres) {
 }
 
 TEST(ClosedLoop, JointLimitBoundsStopAJointAtItsLimit) {
-  const model::RobotModel robot = model::RobotModel::load(model_path("icub_fixed.xml"));
+  const model::RobotModel robot = model::RobotModel::load_description(model_path("icub_fixed.robot.yaml"));
   control::WholeBodyController controller(robot);
   const Eigen::VectorXd home = robot.keyframe_qpos("home");
   control::add_fixed_base_reaching_tasks(robot, controller, home);
@@ -84,7 +84,7 @@ struct BalanceRun {
 // Standing on both feet for `duration`; optional hand reach (forward `reach` m over 2 s) and push.
 BalanceRun balance(double duration, const Eigen::Vector3d& reach, const Push* push,
                    const std::string& scene = "icub_floating.xml", bool compensate_payload = false) {
-  const model::RobotModel robot = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel robot = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   control::WholeBodyController controller(robot);
   const Eigen::VectorXd stand = robot.keyframe_qpos("stand");
   const bool with_hand = reach.norm() > 0.0;

@@ -60,7 +60,7 @@ TEST(Scene, LeavesOutVisualOnlyGeomsAndKeepsEverythingThatSimulates) {
 }
 
 TEST(Scene, EachSimulatorChangesOnlyItsOwnCopy) {
-  const model::RobotModel robot = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel robot = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   const Scene scene = load_scene(model_path("scene_heavy_weight.xml"));
   control::WholeBodyController controller(robot);
   Simulator first(scene, controller);

@@ -12,7 +12,7 @@ namespace {
 using testing::model_path;
 
 TEST(Simulator, MapsRobotCoordinatesIntoASceneWithExtraBodies) {
-  const model::RobotModel robot = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel robot = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   control::WholeBodyController controller(robot);
   Simulator sim(model_path("scene_heavy_weight.xml"), controller);
   sim.reset("stand");
@@ -34,7 +34,7 @@ TEST(Simulator, MapsRobotCoordinatesIntoASceneWithExtraBodies) {
 }
 
 TEST(Simulator, HoldsTorquesBetweenControlStepsAndAppliesPushesInTheirWindow) {
-  const model::RobotModel robot = model::RobotModel::load(model_path("icub_fixed.xml"));
+  const model::RobotModel robot = model::RobotModel::load_description(model_path("icub_fixed.robot.yaml"));
   control::WholeBodyController controller(robot);
   control::add_fixed_base_reaching_tasks(robot, controller, robot.keyframe_qpos("home"));
   SimulatorSettings settings;
@@ -72,7 +72,7 @@ TEST(Simulator, HoldsTorquesBetweenControlStepsAndAppliesPushesInTheirWindow) {
 }
 
 TEST(Simulator, WeakRobotFallsAndTheTrialEndsCleanly) {
-  const model::RobotModel robot = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel robot = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   control::WholeBodyController controller(robot);
   control::add_balancing_tasks(robot, controller, robot.keyframe_qpos("stand"), false);
   controller.set_torque_limits(Eigen::VectorXd::Constant(robot.nu(), -0.05), Eigen::VectorXd::Constant(robot.nu(), 0.05));
@@ -88,7 +88,7 @@ TEST(Simulator, WeakRobotFallsAndTheTrialEndsCleanly) {
 }
 
 TEST(Simulator, MujocoWarningEndsTheTrial) {
-  const model::RobotModel robot = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel robot = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   control::WholeBodyController controller(robot);
   control::add_balancing_tasks(robot, controller, robot.keyframe_qpos("stand"), false);
   Simulator sim(model_path("scene_heavy_weight.xml"), controller);
@@ -111,7 +111,7 @@ namespace {
 
 // A fixed iCub holding its posture in the obstacle scene, stepped at 10 ms.
 struct HoldingRobot {
-  model::RobotModel robot = model::RobotModel::load(testing::model_path("icub_fixed.xml"));
+  model::RobotModel robot = model::RobotModel::load_description(testing::model_path("icub_fixed.robot.yaml"));
   control::WholeBodyController controller{robot};
   std::unique_ptr<Simulator> sim;
   HoldingRobot() {

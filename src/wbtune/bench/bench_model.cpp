@@ -1,11 +1,14 @@
-// `wbtune bench model`: cost of one MuJoCo physics step on the iCub models (robot held by a PD
-// with gravity compensation, so the state is realistic; the floating robot stands on its floor
-// contacts) against the cost of the controller's model update plus the task quantities it reads
-// every control step (right hand, both soles, CoM).
+// `wbtune bench model`: cost of one MuJoCo physics step of scenarios' scenes (--scenario,
+// repeatable; default the paper's two; the robot held by a PD with gravity compensation at the
+// initial state, so the state is realistic and a floating robot stands on its floor contacts)
+// against the cost of the controller's model update plus the task quantities it reads every
+// control step (the description's hands and soles, the CoM).
 #include "wbtune/cli/bench_output.hpp"
 #include "wbtune/cli/command_registry.hpp"
 #include "wbtune/model/kinematics.hpp"
 #include "wbtune/model/robot_model.hpp"
+#include "wbtune/scenario/scenario_loader.hpp"
+#include "wbtune/scenario/trial_runner.hpp"
 
 #include <array>
 #include <chrono>
@@ -85,37 +88,63 @@ StepFigures time_steps(const std::string& file, const char* keyframe, int steps,
   return {wbtune::cli::quantile(samples, 0.5), contacts / steps, d->xpos[3 * root + 2]};
 }
 
-void run(int steps, const std::string& model_dir, bool json) {
-  if (steps < 1) throw wbtune::Error("bench model: --steps must be at least 1, got " + std::to_string(steps));
+// The robot's coordinates must be the scene's first ones, at the same addresses (the models'
+// convention, models/README.md), so a scene state is a controller state.
+void check_robot_first(const wbtune::model::RobotModel& robot, const mjModel* scene, const std::string& file) {
+  const mjModel* rm = robot.mj();
+  for (int j = 0; j < rm->njnt; ++j) {
+    const char* name = mj_id2name(rm, mjOBJ_JOINT, j);
+    const int sj = name ? mj_name2id(scene, mjOBJ_JOINT, name) : j;
+    if (sj < 0 || scene->jnt_qposadr[sj] != rm->jnt_qposadr[j])
+      throw wbtune::Error("bench model: scene '" + file + "' does not start with the robot's coordinates (joint '" +
+                          (name ? name : "#" + std::to_string(j)) + "'); the benchmark reads the robot state from them");
+  }
+}
+
+struct ScenarioFigures {
+  std::string name;
+  bool floating = false;
+  StepFigures physics;
+  double update_us = 0.0, update_only_us = 0.0, checksum = 0.0;
+};
+
+// Physics steps of the scenario's scene, held at its initial state, and the controller's model
+// update with the frames every control step reads (the description's hands and soles, the CoM).
+ScenarioFigures run_scenario(const std::string& file, int steps) {
   namespace wm = wbtune::model;
-  const std::string fixed_file = model_dir + "/icub_fixed.xml", floating_file = model_dir + "/icub_floating.xml";
-
-  const StepFigures fixed = time_steps(fixed_file, "home", steps, [](const mjModel*, mjData*) {});
-
-  // The controller's model of the floating robot, fed every simulated state.
-  const wm::RobotModel robot = wm::RobotModel::load(floating_file);
+  const wbtune::scenario::Scenario s = wbtune::scenario::load_scenario(file);
+  const wbtune::scenario::TrialRunner runner(s);
+  const wm::RobotModel& robot = runner.robot();
+  const wm::RobotDescription& d = robot.description();
+  std::vector<wm::Frame> frames;
+  for (const std::string* name : {&d.right_hand_frame, &d.left_hand_frame, &d.left_sole_frame, &d.right_sole_frame})
+    if (!name->empty()) frames.push_back(robot.frame(*name));
+  ScenarioFigures f;
+  f.name = s.name;
+  f.floating = robot.floating_base();
   wm::RobotData data(robot);
-  const std::array<wm::Frame, 3> frames{robot.frame("r_hand"), robot.frame("l_sole"), robot.frame("r_sole")};
-  const Eigen::Vector3d hand_offset(0.0, 0.0, 0.0);
   Eigen::VectorXd qpos(robot.nq()), qvel(robot.nv());
   wm::Matrix6X jacobian(6, robot.nv());
   wm::Matrix3X com_jacobian(3, robot.nv());
   std::vector<double> update_samples, update_only_samples;
   update_samples.reserve(static_cast<std::size_t>(steps));
   update_only_samples.reserve(static_cast<std::size_t>(steps));
-  double checksum = 0.0;  // keeps the optimiser from dropping the measured work
-  const StepFigures floating = time_steps(floating_file, "stand", steps, [&](const mjModel* m, mjData* d) {
-    qpos = Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq);
-    qvel = Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv);
+  bool checked = false;
+  const std::string keyframe = s.keyframe.empty() ? d.keyframe : s.keyframe;
+  f.physics = time_steps(s.scene, keyframe.c_str(), steps, [&](const mjModel* m, mjData* md) {
+    if (!checked) check_robot_first(robot, m, s.scene);
+    checked = true;
+    qpos = Eigen::Map<const Eigen::VectorXd>(md->qpos, robot.nq());
+    qvel = Eigen::Map<const Eigen::VectorXd>(md->qvel, robot.nv());
     const auto start = Clock::now();
     wm::set_state(robot, data, qpos, qvel);
     wm::update(robot, data);
     const auto updated = Clock::now();
     for (const wm::Frame& frame : frames) {
       const wm::Pose pose = wm::frame_pose(robot, data, frame);
-      wm::frame_jacobian(robot, data, frame, hand_offset, jacobian);
+      wm::frame_jacobian(robot, data, frame, Eigen::Vector3d::Zero(), jacobian);
       const wm::Vector6 drift = wm::frame_drift(robot, data, frame);
-      checksum += pose.position.sum() + jacobian(0, 0) + drift[0];
+      f.checksum += pose.position.sum() + jacobian(0, 0) + drift[0];
     }
     const Eigen::Vector3d com = wm::com_position(robot, data);
     wm::com_jacobian(robot, data, com_jacobian);
@@ -123,37 +152,55 @@ void run(int steps, const std::string& model_dir, bool json) {
     const auto end = Clock::now();
     update_samples.push_back(microseconds(end - start));
     update_only_samples.push_back(microseconds(updated - start));
-    checksum += com.sum() + com_jacobian(0, 0) + com_drift.sum();
+    f.checksum += com.sum() + com_jacobian(0, 0) + com_drift.sum();
   });
-  const double update_us = wbtune::cli::quantile(update_samples, 0.5);
+  f.update_us = wbtune::cli::quantile(update_samples, 0.5);
+  f.update_only_us = wbtune::cli::quantile(update_only_samples, 0.5);
+  return f;
+}
 
-  if (!json) {
-    std::cout << "bench model: " << steps << " steps each, timestep " << robot.mj()->opt.timestep
-              << " s; floating robot: mean contacts " << floating.mean_contacts << ", root height at the end "
-              << floating.final_root_height << " m (checksum " << checksum << ")\n";
+void run(int steps, const std::vector<std::string>& files, bool json) {
+  if (steps < 1) throw wbtune::Error("bench model: --steps must be at least 1, got " + std::to_string(steps));
+  std::vector<ScenarioFigures> runs;
+  std::vector<std::string> names;
+  std::vector<bool> floating;
+  for (const std::string& file : files) {
+    runs.push_back(run_scenario(file, steps));
+    names.push_back(runs.back().name);
+    floating.push_back(runs.back().floating);
   }
-  const nlohmann::json figures{{"mj_step_us_fixed", fixed.median_us},
-                               {"mj_step_us_floating", floating.median_us},
-                               {"model_update_us_floating", update_us},
-                               {"ratio_update_to_step_floating", update_us / floating.median_us},
-                               {"update_call_only_us_floating", wbtune::cli::quantile(update_only_samples, 0.5)},
-                               {"mean_contacts_floating", floating.mean_contacts},
-                               {"final_root_height_floating", floating.final_root_height},
-                               {"steps", steps}};
+  const std::vector<std::string> suffixes = wbtune::cli::bench_suffixes(names, floating);
+  nlohmann::json figures = nlohmann::json::object();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const ScenarioFigures& f = runs[i];
+    const std::string& k = suffixes[i];
+    if (!json)
+      std::cout << "bench model: " << f.name << ": " << steps << " steps, mean contacts " << f.physics.mean_contacts
+                << ", root height at the end " << f.physics.final_root_height << " m (checksum " << f.checksum << ")\n";
+    figures["mj_step_us_" + k] = f.physics.median_us;
+    figures["model_update_us_" + k] = f.update_us;
+    figures["ratio_update_to_step_" + k] = f.update_us / f.physics.median_us;
+    figures["update_call_only_us_" + k] = f.update_only_us;
+    figures["mean_contacts_" + k] = f.physics.mean_contacts;
+    figures["final_root_height_" + k] = f.physics.final_root_height;
+    figures["scenario_" + k] = f.name;
+  }
+  figures["steps"] = steps;
   wbtune::cli::print_bench_result(figures, json);
 }
 
 const wbtune::cli::RegisterCommand registration{
     {"bench", "model",
-     "median time of a MuJoCo step on iCub (fixed, floating with floor contacts) vs the controller's model update",
+     "median time of a MuJoCo step of scenarios' scenes (held at their initial state) vs the controller's model update",
      [](CLI::App& app) {
        static bool json = false;
        static int steps = 2000;
-       static std::string model_dir = std::string(WBTUNE_SOURCE_DIR) + "/models";
+       static std::vector<std::string> scenarios;
        app.add_flag("--json", json, "print the figures as one JSON object on the last line");
-       app.add_option("--steps", steps, "physics steps per model (default 2000)");
-       app.add_option("--models", model_dir, "directory holding icub_fixed.xml and icub_floating.xml");
-       app.callback([] { run(steps, model_dir, json); });
+       app.add_option("--steps", steps, "physics steps per scenario (default 2000)");
+       app.add_option("--scenario", scenarios,
+                      "scenario file to run (repeatable; default: scenarios/obstacle_avoidance.yaml and heavy_weight.yaml)");
+       app.callback([] { run(steps, scenarios.empty() ? wbtune::cli::shipped_bench_scenarios() : scenarios, json); });
      }}};
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace wbtune::cli {
@@ -26,6 +27,26 @@ inline double quantile(std::vector<double> samples, double q) {
   const auto k = static_cast<std::size_t>(q * static_cast<double>(samples.size() - 1) + 0.5);
   std::nth_element(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(k), samples.end());
   return samples[k];
+}
+
+// The scenarios the model and control benchmarks run when given no --scenario: the paper's
+// two, a fixed-base and a floating-base robot.
+inline std::vector<std::string> shipped_bench_scenarios() {
+  const std::string dir = std::string(WBTUNE_SOURCE_DIR) + "/scenarios/";
+  return {dir + "obstacle_avoidance.yaml", dir + "heavy_weight.yaml"};
+}
+
+// The key suffix of a benchmarked scenario: its name, or "fixed"/"floating" for the first
+// scenario of each base kind (the figures' names before --scenario existed; scripts use them).
+inline std::vector<std::string> bench_suffixes(const std::vector<std::string>& names, const std::vector<bool>& floating) {
+  std::vector<std::string> out;
+  bool seen_fixed = false, seen_floating = false;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    bool& seen = floating[i] ? seen_floating : seen_fixed;
+    out.push_back(seen ? names[i] : (floating[i] ? "floating" : "fixed"));
+    seen = true;
+  }
+  return out;
 }
 
 }  // namespace wbtune::cli

@@ -3,9 +3,13 @@
 #include "wbtune/common/text.hpp"
 #include "wbtune/model/name_suggestions.hpp"
 #include "wbtune/model/robot_description.hpp"
+#include "wbtune/model/urdf_import.hpp"
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -61,7 +65,22 @@ mjModel* load_mujoco_model(const std::string& file) {
 }
 
 // A described URDF: converted to MJCF first (motors, base, collisions from the description).
-mjModel* load_urdf(const RobotDescription& description) { return load_mujoco_model(description.model_file); }
+// The MJCF goes through a private temporary folder (MuJoCo 2.2.2 loads models from files), removed
+// at once; its mesh paths are absolute, so nothing else is needed there.
+mjModel* load_urdf(const RobotDescription& description) {
+  namespace fs = std::filesystem;
+  static std::atomic<unsigned> counter{0};
+  const fs::path folder = fs::temp_directory_path() /
+                          ("wbtune-urdf-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  struct RemoveFolder {
+    fs::path path;
+    ~RemoveFolder() {
+      std::error_code ignored;
+      fs::remove_all(path, ignored);
+    }
+  } cleanup{folder};
+  return load_mujoco_model(write_urdf_as_mjcf(description, folder.string()));
+}
 
 // Joint torque bounds of an actuator, in joint units (see robot_model.hpp).
 std::pair<double, double> torque_bounds(const mjModel* m, int actuator) {

@@ -175,7 +175,8 @@ std::vector<std::string> TrialRunner::variable_units() const {
   return units;
 }
 
-TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles& logs, const FaultInjection& fault) const {
+TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles& logs, const FaultInjection& fault,
+                              const StepObserver& observe) const {
   const auto wall_start = std::chrono::steady_clock::now();
   TrialOutcome outcome;
   outcome.omega = omega;
@@ -203,6 +204,7 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
     // A step that failed before its physics (non-finite state, controller exception) sent no
     // new command: its `control` is still the previous step's, already scored.
     if (!report.control || (report.status != simulation::StepStatus::Ok && report.physics_steps == 0)) return false;
+    if (observe) observe(report);
     const control::ControlOutput& c = *report.control;
     const double t = c.time - trial.start_time;
     scoring.add_step(t, c);

@@ -14,10 +14,12 @@
 #include "wbtune/scenario/trial_outcome.hpp"
 #include "wbtune/scenario/trial_tasks.hpp"
 #include "wbtune/simulation/scene.hpp"
+#include "wbtune/simulation/simulator.hpp"
 #include "wbtune/trajectory/optimisable_trajectory.hpp"
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,7 +41,10 @@ class TrialRunner {
 
   // Throws Error for an omega of the wrong size, outside the bounds or with unordered times;
   // a failing simulation is an outcome, not an exception. `fault` is the tests' seam.
-  TrialOutcome run(const Eigen::VectorXd& omega, const TrialLogFiles& logs = {}, const FaultInjection& fault = {}) const;
+  // `observe` sees every control step's report (benchmarks time the controller with it).
+  using StepObserver = std::function<void(const simulation::StepReport&)>;
+  TrialOutcome run(const Eigen::VectorXd& omega, const TrialLogFiles& logs = {}, const FaultInjection& fault = {},
+                   const StepObserver& observe = {}) const;
 
  private:
   Scenario scenario_;

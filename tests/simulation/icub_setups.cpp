@@ -1,4 +1,4 @@
-#include "wbtune/control/icub_setups.hpp"
+#include "icub_setups.hpp"
 
 #include <algorithm>
 #include <memory>

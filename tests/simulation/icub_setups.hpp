@@ -1,7 +1,7 @@
 #pragma once
 // The two task sets of the paper's experiments (reference implementation's gain table), on
-// the iCub models: used by the closed-loop tests, bench_control and as a starting point for
-// the scenarios. Gains are the reference values unless noted in the .cpp (MuJoCo tuning).
+// the iCub models (loaded from their robot descriptions, models/icub_*.robot.yaml): used by the
+// closed-loop tests; the library itself names no robot's frames. Gains are the reference values unless noted in the .cpp (MuJoCo tuning).
 #include "wbtune/control/com_task.hpp"
 #include "wbtune/control/orientation_task.hpp"
 #include "wbtune/control/position_task.hpp"
