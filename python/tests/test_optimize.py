@@ -50,9 +50,22 @@ def test_optimize_runs_the_same_trials_as_the_command_line(python_run, cli_run):
     out, summary, _ = python_run
     assert [without_timings(r) for r in trial_records(out)] == [without_timings(r) for r in trial_records(cli_run)]
     cli_summary = json.loads((cli_run / "summary.json").read_text())
-    for key in ("optimizer", "seed", "nominal", "optimized", "trials", "stop_reason", "omega_names", "bounds"):
+    for key in ("optimizer", "seed", "nominal", "optimized", "recommended", "trials", "stop_reason", "omega_names", "bounds"):
         assert summary[key] == cli_summary[key], key
     assert summary == json.loads((out / "summary.json").read_text())
+
+
+def test_the_result_is_the_best_observed_trial_beside_the_recommendation(python_run):
+    # Issue 13 item 6b: "optimized" is the best trial (a success first, then the lowest cost, then
+    # the earlier), whatever the run ended on; "recommended" is the optimiser's own choice.
+    out, summary, _ = python_run
+    records = trial_records(out)
+    best = min(records, key=lambda r: (not r["success"], r["cost"]["objective"], r["trial"]))
+    assert summary["optimized"]["trial"] == best["trial"]
+    assert summary["optimized"]["success"] == best["success"]
+    recommended = summary["recommended"]
+    assert recommended is not None
+    assert recommended["cost"] == records[recommended["trial"]]["cost"]["objective"]
 
 
 def test_on_trial_sees_every_trial_record_in_order(python_run):

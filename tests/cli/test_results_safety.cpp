@@ -160,9 +160,23 @@ TEST_F(FinishedRun, TheResultIsTheBestTrialObservedBesideTheRecommendation) {
   ASSERT_TRUE(any_success);
   EXPECT_TRUE(summary["optimized"]["success"].get<bool>());
   EXPECT_EQ(summary["optimized"]["cost"].get<double>(), best_cost);
+  // The case of the issue: the run's last trial is worse than an earlier success, so "the last
+  // trial" and "the best observed" are different answers.
+  const nlohmann::json last = nlohmann::json::parse(lines_of(dir_ / "run" / "trials.jsonl").back());
+  ASSERT_TRUE(!last["success"].get<bool>() || last["cost"]["objective"].get<double>() > best_cost)
+      << "the scenario no longer ends on a worse trial; pick another --max-trials";
+  EXPECT_LT(summary["optimized"]["trial"].get<int>(), last["trial"].get<int>());
+  // The optimiser's own recommendation is kept beside the result, as the trial it is.
   ASSERT_TRUE(summary.contains("recommended"));
-  EXPECT_TRUE(summary["recommended"].is_object());
+  ASSERT_TRUE(summary["recommended"].is_object());
+  const int recommended = summary["recommended"]["trial"].get<int>();
+  const nlohmann::json record = nlohmann::json::parse(lines_of(dir_ / "run" / "trials.jsonl").at(static_cast<std::size_t>(recommended)));
+  EXPECT_EQ(summary["recommended"]["success"], record["success"]);
+  EXPECT_EQ(summary["recommended"]["cost"], record["cost"]["objective"]);
   EXPECT_THAT(stdout_, HasSubstr("best observed succeeded"));
+  if (recommended != summary["optimized"]["trial"].get<int>()) {
+    EXPECT_THAT(stdout_, HasSubstr("optimiser's recommendation"));
+  }
 }
 
 // Issue 18 item 10: resuming a finished run says so and keeps its summary (and wall_s) as they were.
@@ -248,6 +262,34 @@ TEST_F(FinishedRun, ResumeRewritesMissingAndShortCsvLogs) {
   EXPECT_THAT(again.out, HasSubstr("CSV logs of trial 1 were missing or short"));
   EXPECT_EQ(read_file(out / "trial_0001.csv"), series);
   EXPECT_EQ(read_file(out / "trial_0002_qpos.csv"), qpos);
+}
+
+// Issue 13 item 6a: a scenario without report.camera gets the view that frames the robot; the
+// report (optimize's and `wbtune report`'s) is written with its snapshots, not refused for a
+// missing camera.lookat. What the default view shows is tested in tests/report/snapshot_test.cpp.
+TEST(DefaultCamera, AScenarioWithoutACameraGetsAReportWithItsSnapshots) {
+  const fs::path dir = fresh_dir("safety_no_camera"), out = dir / "out";
+  const std::string scenario = scenario_copy(dir, "obstacle_avoidance.yaml",
+                                             "  camera: {lookat: [0.15, -0.1, 0.62], distance: 1.6, azimuth: 215, elevation: -12}\n", "");
+  ASSERT_EQ(read_file(scenario).find("camera"), std::string::npos) << "test bug: the copy still has a camera";
+  const Finished run = run_wbtune({"optimize", scenario, "--out", out.string(), "--max-trials", "1", "--no-movie"}, dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.err, ::testing::Not(HasSubstr("report could not be written")));
+  EXPECT_EQ(json_of(out / "summary.json")["camera"], nlohmann::json::object());
+  const auto check_snapshots = [&](const std::string& when) {
+    EXPECT_TRUE(fs::exists(out / "report.html")) << when;
+    for (const char* file : {"snapshots_nominal.png", "snapshots_optimized.png"}) {
+      const std::string png = fs::exists(out / file) ? read_file(out / file) : "";
+      EXPECT_EQ(png.substr(0, 4), "\x89PNG") << when << ": " << file;
+      EXPECT_GT(png.size(), 20000u) << when << ": " << file << " (four rendered 3-D views are not a few kB)";
+    }
+  };
+  check_snapshots("optimize");
+  fs::remove(out / "snapshots_nominal.png");
+  fs::remove(out / "snapshots_optimized.png");
+  const Finished report = run_wbtune({"report", out.string()}, dir);
+  EXPECT_EQ(report.exit_code, 0) << report.err;
+  check_snapshots("wbtune report");
 }
 
 // Issue 18 item 14: SIGTERM and SIGHUP stop the run like SIGINT: the trial under way (or the

@@ -146,6 +146,41 @@ TEST(ResultsReader, SummaryErrorsNameTheFileAndField) {
   EXPECT_THAT(error_of([&] { read_summary(dir); }), AllOf(HasSubstr("no summary.json"), HasSubstr(dir.string())));
 }
 
+// Issue 13 item 6b: the summary's result is the best trial observed and the optimiser's
+// recommendation is a separate field; the report shows both, and a summary written before the
+// recommendation was recorded (no "recommended") or an interrupted run's (null) still reads.
+TEST(ResultsReader, RecommendationIsReadBesideTheBestObservedAndShownAsSuch) {
+  const fs::path dir = testing::make_results_dir("recommended", {.surrogate = false, .qpos = false, .trial_csv = false});
+  const fs::path file = dir / "summary.json";
+  const nlohmann::json summary = read_json_file(file);
+  nlohmann::json with = summary;
+  with["recommended"] = {{"trial", 8}, {"success", false}, {"goal_error_m", 0.162}, {"omega", {0.25, 0.5}}};
+  std::ofstream(file) << with.dump();
+  const Summary read = read_summary(dir);
+  ASSERT_TRUE(read.recommended.has_value());
+  EXPECT_EQ(read.recommended->trial, 8);
+  EXPECT_FALSE(read.recommended->success);
+  EXPECT_DOUBLE_EQ(read.recommended->goal_error_m, 0.162);
+  EXPECT_EQ(read.optimized.trial, 7);
+  const std::string html = render_html(read, TrialLog{}, {}, {});
+  EXPECT_THAT(html, HasSubstr("<tr><th>optimised (best observed)</th><td class=num>7</td><td><span class=ok>yes"));
+  EXPECT_THAT(html, HasSubstr("<tr><th>optimiser&#39;s recommendation</th><td class=num>8</td><td><span class=bad>no</span></td>"
+                              "<td class=num>162.0 mm"));
+
+  for (const bool null : {true, false}) {
+    nlohmann::json older = summary;
+    if (null) older["recommended"] = nullptr;
+    std::ofstream(file) << older.dump();
+    const Summary s = read_summary(dir);
+    EXPECT_FALSE(s.recommended.has_value()) << (null ? "null" : "absent");
+    EXPECT_THAT(render_html(s, TrialLog{}, {}, {}), ::testing::Not(HasSubstr("recommendation"))) << (null ? "null" : "absent");
+  }
+
+  with["recommended"]["omega"] = {0.25};
+  std::ofstream(file) << with.dump();
+  EXPECT_THAT(error_of([&] { read_summary(dir); }), AllOf(HasSubstr("'recommended.omega'"), HasSubstr("1 entries, expected 2")));
+}
+
 TEST(ResultsReader, SurrogateShapeMismatchIsReported) {
   const fs::path dir = testing::make_results_dir("surrogate_shape", {.qpos = false, .trial_csv = false});
   ASSERT_TRUE(read_surrogate(dir).has_value());

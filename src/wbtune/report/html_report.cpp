@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <numeric>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace wbtune::report {
 
@@ -148,8 +150,13 @@ std::string render_html(const Summary& s, const TrialLog& log, const std::vector
   for (const std::string& w : warnings) h << "<p class=warning>" << html_escape(w) << "</p>\n";
 
   h << "<h2>Outcome</h2>\n<table>\n<tr><th></th><th>trial</th><th>success</th><th>goal error</th><th>omega</th></tr>\n";
-  for (const auto& [label, o] : {std::pair{"nominal", &s.nominal}, std::pair{"optimised", &s.optimized}})
-    h << "<tr><th>" << label << "</th><td class=num>" << o->trial << "</td><td>" << yes_no(o->success)
+  // The result is the best trial observed; the optimiser's recommendation (the paper's result)
+  // is its own row, since a run ended at max_trials may recommend a worse trial.
+  std::vector<std::pair<const char*, const TrialOutcome*>> rows{{"nominal", &s.nominal},
+                                                                 {"optimised (best observed)", &s.optimized}};
+  if (s.recommended) rows.emplace_back("optimiser's recommendation", &*s.recommended);
+  for (const auto& [label, o] : rows)
+    h << "<tr><th>" << html_escape(label) << "</th><td class=num>" << o->trial << "</td><td>" << yes_no(o->success)
       << "</td><td class=num>" << fixed(o->goal_error_m * 1000.0, 1) << " mm</td><td>" << omega_text(o->omega, s)
       << "</td></tr>\n";
   h << "</table>\n<dl>\n";

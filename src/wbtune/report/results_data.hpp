@@ -48,7 +48,11 @@ struct Summary {
   std::vector<std::string> omega_units;  // same length as omega_names ("" when absent)
   std::vector<double> lower, upper;      // empty when absent
   TrialOutcome nominal;
-  TrialOutcome optimized;
+  TrialOutcome optimized;  // the best trial observed (a success first, then the lowest cost)
+  // The optimiser's own recommendation (the paper's result, Algorithm 1 line 13), which may be
+  // another trial than the best observed; none when the run was interrupted or the nominal
+  // trial succeeded, and in summaries written before it was recorded (they are still read).
+  std::optional<TrialOutcome> recommended;
   std::optional<int> trials;
   std::optional<int> trials_to_success;
   std::optional<bool> converged;

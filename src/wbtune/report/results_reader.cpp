@@ -81,6 +81,10 @@ Summary read_summary(const fs::path& dir) {
   s.optimized = read_outcome(optimized);
   require_size(nominal, "omega", s.nominal.omega.size(), n);
   require_size(optimized, "omega", s.optimized.omega.size(), n);
+  if (const auto recommended = f.optional_object("recommended")) {  // null or absent: none
+    s.recommended = read_outcome(*recommended);
+    require_size(*recommended, "omega", s.recommended->omega.size(), n);
+  }
   s.trials = f.optional_integer("trials");
   s.trials_to_success = f.optional_integer("trials_to_success");
   s.converged = f.optional_boolean("converged");
