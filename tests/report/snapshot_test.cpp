@@ -11,7 +11,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <memory>
+#include <vector>
 
 namespace wbtune::report {
 namespace {
@@ -90,6 +93,72 @@ TEST(OffscreenRenderer, TheRobotCoversTheMiddleOfTheFrameAndDiffersFromTheBackgr
     centre_changed += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 40;
   }
   EXPECT_GT(centre_changed, with_robot.height / 4);
+}
+
+using Vec3 = std::array<double, 3>;
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Vec3 scaled(const Vec3& a, double s) { return {s * a[0], s * a[1], s * a[2]}; }
+Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 normalized(const Vec3& a) { return scaled(a, 1.0 / std::sqrt(dot(a, a))); }
+
+// Issue 13 item 6a: the view a scenario without report.camera gets, on every shipped scene at
+// its first keyframe, checked with MuJoCo's free-camera geometry (forward = (cos e cos a,
+// cos e sin a, sin e), eye = lookat - distance * forward): it looks at a point inside the
+// robot's extent (the box of its body origins, 5 cm margin), every body origin is in front of
+// the eye and inside the vertical and horizontal field of view of a 240 x 320 frame, and the
+// robot is not a speck (its body origins span at least a third of the frame's height).
+TEST(DefaultCamera, LooksAtTheRobotAndFitsEveryBodyInTheFrame) {
+  std::vector<fs::path> scenes;
+  for (const auto& entry : fs::directory_iterator(fs::path(WBTUNE_SOURCE_DIR) / "models"))
+    if (entry.path().filename().string().starts_with("scene_") && entry.path().extension() == ".xml")
+      scenes.push_back(entry.path());
+  ASSERT_GE(scenes.size(), 2u) << "the shipped scenes were not found";
+  for (const fs::path& file : scenes) {
+    char error[1000] = "";
+    std::unique_ptr<mjModel, void (*)(mjModel*)> model(mj_loadXML(file.c_str(), nullptr, error, sizeof error), mj_deleteModel);
+    ASSERT_TRUE(model) << file << ": " << error;
+    std::unique_ptr<mjData, void (*)(mjData*)> data(mj_makeData(model.get()), mj_deleteData);
+    if (model->nkey > 0) mj_resetDataKeyframe(model.get(), data.get(), 0);
+    mj_forward(model.get(), data.get());
+    const CameraView view = default_camera(*model, *data);
+
+    const double deg = M_PI / 180.0, az = view.azimuth * deg, el = view.elevation * deg;
+    const Vec3 forward{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+    const Vec3 right = normalized(cross(forward, {0.0, 0.0, 1.0})), up = cross(right, forward);
+    const Vec3& lookat = view.lookat;
+    const Vec3 eye = minus(lookat, scaled(forward, view.distance));
+    const double tan_half_v = std::tan(0.5 * model->vis.global.fovy * deg), tan_half_h = tan_half_v * 240.0 / 320.0;
+    Vec3 low{1e9, 1e9, 1e9}, high{-1e9, -1e9, -1e9};
+    double lowest = 1e9, highest = -1e9;
+    int bodies = 0;
+    for (int b = 1; b < model->nbody; ++b) {
+      if (model->body_mocapid[b] >= 0) continue;  // the plate, the goal marker: not the robot
+      const Vec3 p{data->xpos[3 * b], data->xpos[3 * b + 1], data->xpos[3 * b + 2]};
+      for (int k = 0; k < 3; ++k) {
+        low[k] = std::min(low[k], p[k]);
+        high[k] = std::max(high[k], p[k]);
+      }
+      const Vec3 v = minus(p, eye);
+      const double depth = dot(v, forward);
+      const char* name = mj_id2name(model.get(), mjOBJ_BODY, b);
+      ASSERT_GT(depth, 0.1) << file << ": body " << (name ? name : "?") << " is behind the camera";
+      const double vertical = dot(v, up) / depth, horizontal = dot(v, right) / depth;
+      EXPECT_LT(std::abs(vertical), tan_half_v) << file << ": body " << (name ? name : "?");
+      EXPECT_LT(std::abs(horizontal), tan_half_h) << file << ": body " << (name ? name : "?");
+      lowest = std::min(lowest, vertical);
+      highest = std::max(highest, vertical);
+      ++bodies;
+    }
+    ASSERT_GT(bodies, 10) << file;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_GE(lookat[k], low[k] - 0.05) << file << ": lookat axis " << k;
+      EXPECT_LE(lookat[k], high[k] + 0.05) << file << ": lookat axis " << k;
+    }
+    EXPECT_GT(highest - lowest, 2.0 * tan_half_v / 3.0) << file << ": the robot fills too little of the frame";
+  }
 }
 
 TEST(OffscreenRenderer, ThePlateAppearsOnceTheQposFileMovesItInFront) {
