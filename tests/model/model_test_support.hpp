@@ -53,11 +53,12 @@ inline int declared_free_joints(const std::string& model_file) {
 
 // The shipped robot models: every complete MJCF under models/ with at most one free joint (the
 // robot's own base; scenes with free objects are robot + environment, tested by loading them),
-// then every shipped robot description.
+// every URDF, then every shipped robot description.
 inline std::vector<std::string> shipped_robot_models() {
   std::vector<std::string> robots;
   for (const std::string& file : wbtune::test::shipped_mjcf_models())
     if (declared_free_joints(file) <= 1) robots.push_back(file);
+  for (const std::string& file : wbtune::test::shipped_urdf_models()) robots.push_back(file);
   for (const std::string& file : wbtune::test::shipped_descriptions()) robots.push_back(file);
   return robots;
 }

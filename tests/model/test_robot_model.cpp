@@ -135,9 +135,18 @@ TEST(ShippedModels, AreListedLoadAndCoverEveryFileTheScenariosName) {
   }
   EXPECT_GE(fixed, 1);
   EXPECT_GE(floating, 1);
+  // The iCub models the scenarios are built on are among those the parameterised model tests run on.
+  for (const char* name : {"icub_fixed.xml", "icub_floating.xml"})
+    EXPECT_NE(std::find(robots.begin(), robots.end(), repo_model(name)), robots.end())
+        << name << " is not in the discovered robot models under " << wbtune::test::shipped_model_dir();
+  // No model file falls outside the discovery rules (tests/common/shipped_models.hpp): a new one
+  // must be a complete model, an included fragment or a *.robot.yaml to be tested at all.
+  for (const std::string& file : wbtune::test::unclassified_model_files())
+    ADD_FAILURE() << file << ": neither a complete model (<mujoco model=\"...\">), nor included by a model under "
+                  << wbtune::test::shipped_model_dir() << ", nor a robot description (*.robot.yaml)";
 
   std::set<std::filesystem::path> shipped;
-  for (const auto& list : {complete, wbtune::test::shipped_descriptions()})
+  for (const auto& list : {complete, wbtune::test::shipped_urdf_models(), wbtune::test::shipped_descriptions()})
     for (const std::string& file : list) shipped.insert(std::filesystem::weakly_canonical(file));
   int named = 0;
   const std::filesystem::path scenario_dir = std::filesystem::path(WBTUNE_SOURCE_DIR) / "scenarios";
@@ -153,6 +162,26 @@ TEST(ShippedModels, AreListedLoadAndCoverEveryFileTheScenariosName) {
     }
   }
   EXPECT_GE(named, 2) << "the shipped scenarios name no robot file";
+}
+
+// The discovery rules on a folder made for them: a complete MJCF (named), its include fragment
+// (also in a subfolder), a URDF and a description are listed; an .xml nobody includes that names
+// no model and a .yaml that is not a *.robot.yaml are reported, not silently dropped.
+TEST(ShippedModels, DiscoveryListsModelsAndReportsFilesItWouldMiss) {
+  const auto dir = scratch_dir();
+  std::filesystem::create_directories(dir / "parts");
+  write_file(dir / "robot.xml", "<mujoco model=\"robot\">\n  <include file=\"parts/body.xml\"/>\n</mujoco>\n");
+  write_file(dir / "parts" / "body.xml", "<mujoco>\n  <include file=\"../actuators.xml\"/>\n</mujoco>\n");
+  write_file(dir / "actuators.xml", "<mujoco>\n</mujoco>\n");
+  write_file(dir / "orphan.xml", "<mujoco>\n  <worldbody/>\n</mujoco>\n");
+  write_file(dir / "arm.urdf", "<robot name=\"arm\"/>\n");
+  write_file(dir / "arm.robot.yaml", "model: arm.urdf\nroot: base\n");
+  write_file(dir / "arm.yaml", "model: arm.urdf\nroot: base\n");
+  const auto in = [&](const char* name) { return (dir / name).string(); };
+  EXPECT_EQ(wbtune::test::shipped_mjcf_models(dir), std::vector<std::string>{in("robot.xml")});
+  EXPECT_EQ(wbtune::test::shipped_urdf_models(dir), std::vector<std::string>{in("arm.urdf")});
+  EXPECT_EQ(wbtune::test::shipped_descriptions(dir), std::vector<std::string>{in("arm.robot.yaml")});
+  EXPECT_EQ(wbtune::test::unclassified_model_files(dir), (std::vector<std::string>{in("arm.yaml"), in("orphan.xml")}));
 }
 
 TEST(RobotModel, ProjectIcubModels) {
