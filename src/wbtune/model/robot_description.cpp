@@ -3,6 +3,9 @@
 #include "wbtune/common/text.hpp"
 #include "wbtune/io/yaml_map.hpp"
 
+#include <algorithm>
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -61,13 +64,13 @@ std::vector<Eigen::Vector3d> read_polygon(const YamlMap& contacts, const std::st
                               number_text(p.z()) + ") is not on the sole plane: z must be 0 in the sole frame");
     points.push_back(p);
   }
-  double area2 = 0.0;  // twice the signed area (shoelace), in the sole plane
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3d& a = points[i];
-    const Eigen::Vector3d& b = points[(i + 1) % points.size()];
-    area2 += a.x() * b.y() - b.x() * a.y();
-  }
-  if (std::abs(area2) < 1e-8)
+  // Contact points are a set (the controller uses their convex hull), so any order is fine;
+  // they must not all lie on one line.
+  double spread = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i)
+    for (std::size_t j = i + 1; j < points.size(); ++j)
+      spread = std::max(spread, std::abs((points[i] - points[0]).cross(points[j] - points[0]).z()));
+  if (spread < 1e-8)
     contacts.fail(sole, "the points enclose no area (all on one line): a foot cannot balance on them");
   return points;
 }
