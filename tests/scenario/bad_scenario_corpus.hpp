@@ -54,7 +54,9 @@ inline const std::vector<BadCase>& bad_scenario_corpus() {
       BadCase{"kp_negative", "    kp: 20\n", "    kp: -20\n", {"tasks[0].kp", "> 0"}},
       BadCase{"missing_time_limit", "  time_limit: 10.0\n", "\n", {"termination", "time_limit"}},
       BadCase{"unknown_task_type", "    type: posture\n", "    type: gesture\n", {"tasks[1].type", "gesture", "joint_posture"}},
-      BadCase{"missing_model_file", "icub_fixed.xml", "icub_missing.xml", {"robot.model", "icub_missing.xml", "not found"}},
+      BadCase{"missing_description_file", "icub_fixed.robot.yaml", "icub_missing.robot.yaml", {"robot.description", "icub_missing.robot.yaml", "not found"}},
+      BadCase{"model_and_description", "  description: ", "  model: icub_fixed.xml\n  description: ", {"robot.model", "either robot.description or robot.model"}},
+      BadCase{"description_is_a_model", "icub_fixed.robot.yaml", "icub_fixed.xml", {"robot.description", "icub_fixed.xml", "mapping"}},
       BadCase{"non_increasing_times", "times: [0.0, 2.5]", "times: [2.5, 2.5]", {"times", "increase"}},
       BadCase{"wrong_times_count", "times: [0.0, 2.5]", "times: [0.0, 1.0, 2.5]", {"times", "expected 2"}},
       BadCase{"waypoint_row_size", "[0, 0, 0.25]]", "[0, 0.25]]", {"waypoints", "row 1"}},
@@ -90,7 +92,7 @@ inline const std::vector<BadCase>& bad_scenario_corpus() {
       BadCase{"bo_integer_with_fraction", "data_driven: {factor: 4}", "likelihood: {starts: 4.5}", {"likelihood.starts", "whole number", "4.5"}},
       BadCase{"top_level_key_is_a_list", "name: obstacle_avoidance", "name: obstacle_avoidance\n[colour]: blue", {"a key must be a name", "a list"}},
       BadCase{"joint_weight_key_is_a_map", "    weight: 1.0e-4\n", "    weight: 1.0e-4\n    joint_weights: {{a: 1}: 2}\n", {"tasks[1]", "a key must be a name", "a mapping"}},
-      BadCase{"model_name_too_long", "icub_fixed.xml", "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa.xml", {"robot.model", "not found"}},
+      BadCase{"model_name_too_long", "icub_fixed.robot.yaml", "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa.xml", {"robot.description", "not found"}},
       BadCase{"surrogate_dims_not_whole", "surrogate_dims: [1, 0]", "surrogate_dims: [1e300, 0]", {"report.surrogate_dims", "whole numbers", "1e+300"}},
       BadCase{"unknown_goal_error", "termination:\n", "cost: {goal_error: nearest}\ntermination:\n", {"cost.goal_error", "nearest", "closest_so_far"}},
       BadCase{"surrogate_dims_beyond_omega", "surrogate_dims: [1, 0]", "surrogate_dims: [5, 0]", {"report.surrogate_dims", "5", "2 variables"}},
@@ -108,14 +110,14 @@ inline const std::vector<BadCase>& bad_scenario_corpus() {
       BadCase{"duplicate_bo_key", "data_driven: {factor: 4}", "data_driven: {factor: 4, factor: 8}", {"optimisation.bo", "duplicate key 'factor'"}},
       // Issue 18 item 15: contradictory keys.
       BadCase{"times_and_max_velocity", "      times: [0.0, 2.5]\n", "      times: [0.0, 2.5]\n      max_velocity: 0.2\n", {"max_velocity", "contradicts 'times'"}},
-      BadCase{"contacts_on_fixed_base", "  keyframe: home\n", "  keyframe: home\n  contacts: soles\n", {"robot.contacts", "fixed base"}},
+      BadCase{"contacts_on_fixed_base", "  description: ", "  contacts: soles\n  description: ", {"robot.contacts", "fixed base"}},
       // Issue 18 item 18: values the user wrote, within limits, printed as written.
       BadCase{"waypoint_1e308", "[0, 0, 0.25]]", "[0, 0, 1.0e308]]", {"trajectory.waypoints", "1e+308", "1000 m"}},
       BadCase{"half_widths_1e308", "    rule: min_max\n", "    rule: box\n    half_widths: [1.0e308, 1]\n", {"bounds.half_widths", "1e+308", "1000 m"}},
       // Issue 18 item 19: the controller has one com task and one posture task.
       BadCase{"second_com_task", "tasks:\n", "tasks:\n  - {name: balance_a, type: com, kp: 1}\n  - {name: balance_b, type: com, kp: 1}\n", {"tasks[1].type", "a second com task", "balance_a"}},
       // Issue 18 item 20: what the model path is, without opening it.
-      BadCase{"model_is_a_directory", "models/icub_fixed.xml", "models", {"robot.model", "is a directory"}},
+      BadCase{"model_is_a_directory", "models/icub_fixed.robot.yaml", "models", {"robot.description", "is a directory"}},
       BadCase{"model_is_a_device", "  model: ", "  model: /dev/null #", {"robot.model", "/dev/null", "is a device"}},
       // New bad inputs of kinds the issue did not list (issue 18, "try at least 30").
       BadCase{"control_period_tiny", "  period: 0.01", "  period: 1.0e-9", {"control.period", "1.0e-9", "[0.0001, 1]"}},

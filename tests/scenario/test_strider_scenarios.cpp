@@ -1,0 +1,74 @@
+// Strider, a humanoid that is not iCub (other names, 5-joint legs, hexagonal soles), driven by
+// scenario files and robot descriptions alone, against the physical outcome: the fixed-base
+// reach and the floating-base balance-and-reach reach their goals, the floating robot standing
+// on the description's contact polygons; the obstacle scenario fails nominally under the plate
+// and Bayesian optimisation gets past it.
+#include "scenario_test_support.hpp"
+#include "wbtune/control/whole_body_controller.hpp"
+#include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/scenario/scenario_loader.hpp"
+#include "wbtune/scenario/trial_runner.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace wbtune::scenario {
+namespace {
+
+using namespace wbtune::scenario::testing;
+
+std::string shipped(const std::string& name) { return std::string(WBTUNE_SOURCE_DIR) + "/scenarios/" + name; }
+
+TEST(StriderScenarios, TheDescriptionGivesTheRobotItsRolesAndItsHexagonalSoles) {
+  const TrialRunner runner(load_scenario(shipped("strider_balance_reach.yaml")));
+  const model::RobotDescription& d = runner.robot().description();
+  EXPECT_TRUE(runner.robot().floating_base());
+  EXPECT_EQ(d.right_hand_frame, "right_palm");
+  EXPECT_EQ(d.left_sole_frame, "left_foot_sole");
+  EXPECT_EQ(d.left_sole_points.size(), 6u);
+  EXPECT_EQ(d.right_sole_points.size(), 6u);
+  EXPECT_TRUE(runner.scenario().contacts);  // the default for a described floating robot with soles
+  for (const char* joint : {"left_hip_roll", "left_hip_pitch", "left_knee", "left_ankle_pitch", "left_ankle_roll"})
+    EXPECT_NO_THROW(runner.robot().joint_dof(joint)) << joint;
+  EXPECT_THROW(runner.robot().joint_dof("r_elbow"), Error);  // nothing of iCub
+}
+
+TEST(StriderScenarios, FixedBaseReachGetsThePalmToTheGoal) {
+  const TrialRunner runner(load_scenario(shipped("strider_reach.yaml")));
+  const TrialOutcome nominal = runner.run(runner.default_omega());
+  EXPECT_TRUE(nominal.success) << nominal.failure << ", goal error " << nominal.goal_error;
+  EXPECT_LE(nominal.goal_error, 0.03);
+  EXPECT_EQ(nominal.degraded_steps, 0);
+}
+
+TEST(StriderScenarios, FloatingBaseBalanceAndReachGetsThereStanding) {
+  const TrialRunner runner(load_scenario(shipped("strider_balance_reach.yaml")));
+  const TrialOutcome nominal = runner.run(runner.default_omega());
+  EXPECT_TRUE(nominal.success) << nominal.failure << ", goal error " << nominal.goal_error;
+  EXPECT_FALSE(nominal.fell);
+  EXPECT_LE(nominal.goal_error, 0.03);
+  EXPECT_EQ(nominal.degraded_steps, 0);
+  EXPECT_GT(nominal.sim_time, 2.0);  // a real reach, not a goal at the start
+}
+
+TEST(StriderScenarios, ObstacleFailsNominallyAndBayesianOptimisationGetsPast) {
+  const TrialRunner runner(load_scenario(shipped("strider_obstacle.yaml")));
+  const TrialOutcome nominal = runner.run(runner.default_omega());
+  EXPECT_FALSE(nominal.success);
+  EXPECT_GT(nominal.goal_error, 0.08);
+  // Without the plate the same nominal trial succeeds: the plate, nothing else, makes it fail.
+  const std::string yaml = edited(shipped_yaml("strider_obstacle.yaml"), "    time: 1.2\n", "    time: 100.0\n");
+  const TrialRunner unobstructed(load_scenario(write_temp("strider_no_plate.yaml", yaml)));
+  EXPECT_TRUE(unobstructed.run(unobstructed.default_omega()).success);
+
+  optim::TaskOptimizationOptions options;
+  options.out_dir = temp_dir("strider_obstacle");
+  options.max_trials = 12;
+  const nlohmann::json summary = optim::optimize_task(runner, options);
+  EXPECT_FALSE(summary["nominal"]["success"].get<bool>());
+  EXPECT_TRUE(summary["optimized"]["success"].get<bool>()) << summary.dump(2);
+  ASSERT_TRUE(summary["trials_to_success"].is_number());
+  EXPECT_LE(summary["trials_to_success"].get<int>(), 8);
+}
+
+}  // namespace
+}  // namespace wbtune::scenario
