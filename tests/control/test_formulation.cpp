@@ -8,22 +8,30 @@
 #include "wbtune/control/posture_task.hpp"
 #include "wbtune/control/whole_body_controller.hpp"
 
+#include "qp_test_support.hpp"
+#include "wbtune/qp/active_set_solver.hpp"
+
+#include <Eigen/LU>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace wbtune::control {
 namespace {
 
+using testing::data_path;
 using testing::displaced;
 using testing::model_path;
 using testing::random_vector;
 
-void add_standard_tasks(const model::RobotModel& model, WholeBodyController& controller, const Eigen::VectorXd& key) {
+void add_standard_tasks(const model::RobotModel& model, WholeBodyController& controller, const Eigen::VectorXd& key,
+                        double hand_weight = 0.05) {
   auto& posture = controller.add_task(make_full_posture_task(model, 5.0));
   posture.set_weight(1e-4);
   posture.set_reference_from_qpos(key);
   auto& hand = controller.add_task(
       std::make_unique<PositionTask>(model, "hand", "r_hand", Eigen::Vector3d(0.05, 0, 0), "xyz", 70.0));
-  hand.set_weight(0.05);
+  hand.set_weight(hand_weight);
   model::RobotData data(model);
   model::set_state(model, data, key, Eigen::VectorXd::Zero(model.nv()));
   model::update(model, data);
@@ -110,10 +118,9 @@ TEST(Formulation, ReducedAndExplicitQpsHaveTheSameOptimum) {
     const ControlOutput& b = full.compute(state, 0.0);
     ASSERT_EQ(a.mode, ControlMode::Optimal);
     ASSERT_EQ(b.mode, ControlMode::Optimal);
-    // Same strictly convex problem in other coordinates: same optimum, up to the conditioning
-    // of the tiny force regularisation.
-    EXPECT_LT((a.qdd - b.qdd).cwiseAbs().maxCoeff(), 1e-5 * (1.0 + b.qdd.cwiseAbs().maxCoeff()));
-    EXPECT_LT((a.tau - b.tau).cwiseAbs().maxCoeff(), 1e-5 * (1.0 + b.tau.cwiseAbs().maxCoeff()));
+    // Same strictly convex problem in other coordinates: same optimum.
+    EXPECT_LT((a.qdd - b.qdd).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + b.qdd.cwiseAbs().maxCoeff()));
+    EXPECT_LT((a.tau - b.tau).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + b.tau.cwiseAbs().maxCoeff()));
   }
 }
 
@@ -226,6 +233,145 @@ TEST(Formulation, ContactsCanBeSwitchedOff) {
   controller.set_contact_active("left_sole", true);
   EXPECT_EQ(controller.compute(state, 0.01).contact_forces.size(), 24);
   EXPECT_THROW(controller.set_contact_active("nose", true), Error);
+}
+
+// Dynamics of all nv rows, sole accelerations and friction cones of a controller's output,
+// checked with the model layer alone (not the formulation).
+void expect_physical(const model::RobotModel& model, WholeBodyController& controller, const RobotState& state,
+                     const ControlOutput& out) {
+  model::RobotData data(model);
+  model::set_state(model, data, state.qpos, state.qvel);
+  model::update(model, data);
+  Eigen::VectorXd residual =
+      data.mass_matrix * out.qdd + data.bias_forces - data.passive_forces - model.actuation_selection() * out.tau;
+  int point = 0;
+  model::Matrix6X J(6, model.nv());
+  for (const auto& contact : controller.contacts()) {
+    if (!contact->active()) continue;
+    model::frame_jacobian(model, data, contact->frame(), Eigen::Vector3d::Zero(), J);
+    EXPECT_LT((J * out.qdd + model::frame_drift(model, data, contact->frame())).norm(), 1e-8) << contact->name();
+    const Eigen::Vector3d normal = model::frame_pose(model, data, contact->frame()).rotation.col(2);
+    for (const Eigen::Vector3d& offset : contact->points()) {
+      model::frame_jacobian(model, data, contact->frame(), offset, J);
+      const Eigen::Vector3d f = out.contact_forces.segment<3>(3 * point++);
+      residual -= J.topRows(3).transpose() * f;
+      EXPECT_GE(f.dot(normal), -1e-8);
+      EXPECT_LE((f - f.dot(normal) * normal).norm(), f.dot(normal) + 1e-8);
+    }
+  }
+  EXPECT_EQ(out.contact_forces.size(), 3 * point);
+  EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-8) << residual.transpose();
+}
+
+// The last QP solved again by a cold solver: KKT conditions from the data alone, and the same
+// point as ALGLIB's interior-point method.
+void expect_kkt_and_reference(const qp::QpProblem& problem) {
+  qp::ActiveSetSolver solver;
+  const qp::QpResult result = solver.solve(problem);
+  ASSERT_EQ(result.status, qp::QpStatus::Optimal) << result.message;
+  EXPECT_LT(qp::test::kkt_residuals(problem, result).worst(), 1e-8);
+  const std::optional<Eigen::VectorXd> reference = qp::test::alglib_solution(problem);
+  ASSERT_TRUE(reference.has_value());
+  EXPECT_LT(qp::test::relative_difference(result.x, *reference), 1e-5);
+}
+
+// legs_5_7.xml: the left leg has 5 joints (its sole rows stay equalities), the right one 7
+// (6 of them are eliminated, the best conditioned block). The reduced QP must be the explicit
+// QP in other coordinates: same accelerations and torques.
+TEST(Formulation, LegsOfFiveAndSevenJointsGiveTheExplicitOptimum) {
+  const model::RobotModel model = model::RobotModel::load(data_path("legs_5_7.xml"));
+  ASSERT_EQ(model.nv(), 22);
+  const Eigen::VectorXd key = model.keyframe_qpos("stand");
+  ControllerSettings explicit_settings;
+  explicit_settings.reduce_contact_chains = false;
+  WholeBodyController reduced(model), full(model, explicit_settings);
+  for (WholeBodyController* c : {&reduced, &full}) {
+    add_standard_tasks(model, *c, key, 1.0);
+    c->add_sole_contacts();
+  }
+  const std::vector<ContactChain> chains = reduced.contact_chains();
+  ASSERT_EQ(chains.size(), 2u);
+  EXPECT_FALSE(chains[0].eliminated);
+  EXPECT_NE(chains[0].reason.find("5 actuated joints"), std::string::npos) << chains[0].reason;
+  EXPECT_TRUE(chains[1].eliminated);
+  EXPECT_EQ(chains[1].chain.size(), 7u);
+  EXPECT_TRUE(chains[1].eliminated_joints.empty());  // chosen at the first step's state
+  std::mt19937 rng(17);
+  double largest_difference = 0.0;
+  for (int trial = 0; trial < 4; ++trial) {
+    SCOPED_TRACE(trial);
+    RobotState state{displaced(model, key, random_vector(rng, model.nv(), 0.05)), random_vector(rng, model.nv(), 0.3)};
+    const ControlOutput& a = reduced.compute(state, 0.0);
+    ASSERT_EQ(a.mode, ControlMode::Optimal) << a.message;
+    ASSERT_EQ(a.formulation, Variant::Reduced);
+    // base rows + the left sole's rows; the right leg's 6 accelerations are substituted.
+    EXPECT_EQ(reduced.last_problem().A_eq.rows(), 6 + 6);
+    EXPECT_EQ(reduced.last_problem().variables(), model.nv() - 6 + 3 * 8);
+    expect_physical(model, reduced, state, a);
+    expect_kkt_and_reference(reduced.last_problem());
+    const Eigen::VectorXd qdd = a.qdd, tau = a.tau;
+    const ControlOutput& b = full.compute(state, 0.0);
+    ASSERT_EQ(b.mode, ControlMode::Optimal) << b.message;
+    EXPECT_EQ(full.last_problem().A_eq.rows(), 6 + 12);
+    expect_physical(model, full, state, b);
+    expect_kkt_and_reference(full.last_problem());
+    largest_difference = std::max({largest_difference, qp::test::relative_difference(qdd, b.qdd),
+                                   qp::test::relative_difference(tau, b.tau)});
+  }
+  EXPECT_LT(largest_difference, 1e-9);
+  const std::string summary = reduced.formulation_summary();
+  EXPECT_NE(summary.find("left_sole: general path"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("right_sole: eliminated, 6 of its 7 chain joints"), std::string::npos) << summary;
+}
+
+// Of the 7 right-leg joints, the 6 whose block of the sole Jacobian is best conditioned at
+// the state are the eliminated ones (checked against all 7 subsets).
+TEST(Formulation, SevenJointLegEliminatesItsBestConditionedBlock) {
+  const model::RobotModel model = model::RobotModel::load(data_path("legs_5_7.xml"));
+  const Eigen::VectorXd key = model.keyframe_qpos("stand");
+  WholeBodyController controller(model);
+  add_standard_tasks(model, controller, key, 1.0);
+  controller.add_sole_contacts();
+  std::mt19937 rng(3);
+  const RobotState state{displaced(model, key, random_vector(rng, model.nv(), 0.1)), Eigen::VectorXd::Zero(model.nv())};
+  ASSERT_EQ(controller.compute(state, 0.0).mode, ControlMode::Optimal);
+  const ContactChain right = controller.contact_chains()[1];
+  ASSERT_EQ(right.eliminated_joints.size(), 6u);
+  const model::Matrix6X& J = controller.contacts()[1]->frame_jacobian();
+  const auto rcond = [&](const std::vector<std::string>& joints) {
+    Eigen::Matrix<double, 6, 6> block;
+    for (int k = 0; k < 6; ++k) block.col(k) = J.col(model.joint_dof(joints[static_cast<std::size_t>(k)]));
+    return Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>>(block).rcond();
+  };
+  double best = 0.0;
+  for (std::size_t left_out = 0; left_out < right.chain.size(); ++left_out) {
+    std::vector<std::string> joints = right.chain;
+    joints.erase(joints.begin() + static_cast<std::ptrdiff_t>(left_out));
+    best = std::max(best, rcond(joints));
+  }
+  EXPECT_GT(best, 1e-6);
+  EXPECT_DOUBLE_EQ(rcond(right.eliminated_joints), best);
+}
+
+// Sole polygons of any count and shape: a triangle and a hexagon carry the robot.
+TEST(Formulation, ContactPolygonsOfThreeAndSixPoints) {
+  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const Eigen::VectorXd key = model.keyframe_qpos("stand");
+  WholeBodyController controller(model);
+  add_standard_tasks(model, controller, key);
+  controller.add_contact("left_sole", model.description().left_sole_frame,
+                         {{-0.02, 0.02, 0.0}, {-0.02, -0.02, 0.0}, {0.06, 0.0, 0.0}});
+  std::vector<Eigen::Vector3d> hexagon;
+  for (int k = 0; k < 6; ++k)
+    hexagon.emplace_back(0.02 + 0.04 * std::cos(k * M_PI / 3.0), 0.02 * std::sin(k * M_PI / 3.0), 0.0);
+  controller.add_contact("right_sole", model.description().right_sole_frame, hexagon);
+  std::mt19937 rng(4);
+  const RobotState state{displaced(model, key, random_vector(rng, model.nv(), 0.02)), random_vector(rng, model.nv(), 0.1)};
+  const ControlOutput& out = controller.compute(state, 0.0);
+  ASSERT_EQ(out.mode, ControlMode::Optimal) << out.message;
+  EXPECT_EQ(out.contact_forces.size(), 3 * (3 + 6));
+  expect_physical(model, controller, state, out);
+  expect_kkt_and_reference(controller.last_problem());
 }
 
 }  // namespace

@@ -13,6 +13,10 @@
 namespace wbtune::control::testing {
 
 inline std::string model_path(const std::string& file) { return std::string(WBTUNE_SOURCE_DIR) + "/models/" + file; }
+// Test-only models in tests/control/data.
+inline std::string data_path(const std::string& file) {
+  return std::string(WBTUNE_SOURCE_DIR) + "/tests/control/data/" + file;
+}
 
 // qpos displaced from `qpos0` by `velocity_step` (nv) through MuJoCo's integrator, so that free
 // joints stay on the unit-quaternion manifold.

@@ -4,6 +4,7 @@
 #include "wbtune/common/text.hpp"
 #include "wbtune/control/friction_cone.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wbtune::control {
@@ -13,6 +14,12 @@ std::vector<Eigen::Vector3d> default_sole_points() {
 }
 
 namespace {
+std::string point_text(const std::vector<Eigen::Vector3d>& points, std::size_t i) {
+  const Eigen::Vector3d& p = points[i];
+  return "point " + std::to_string(i) + " (" + number_text(p.x()) + ", " + number_text(p.y()) + ", " +
+         number_text(p.z()) + ")";
+}
+
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d s;
   s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
@@ -20,12 +27,41 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 }
 }  // namespace
 
+void validate_sole_points(const std::string& contact, const std::string& frame,
+                          const std::vector<Eigen::Vector3d>& points) {
+  const std::string where = "contact '" + contact + "' (frame '" + frame + "'): ";
+  if (points.size() < 3)
+    throw Error(where + std::to_string(points.size()) +
+                " contact points given; a sole polygon needs at least 3, not all on one line");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) throw Error(where + point_text(points, i) + " is not finite");
+    if (std::abs(points[i].z()) > kSolePlaneTolerance)
+      throw Error(where + point_text(points, i) + " is off the sole plane: z = " + number_text(points[i].z()) +
+                  " m, expected |z| <= " + number_text(kSolePlaneTolerance) + " m in the sole frame");
+  }
+  // Collinear (or coincident) points carry no moment about their line: the sole would tip.
+  // Width of the set = largest distance of a point from the line through point 0 and the
+  // point farthest from it.
+  std::size_t far = 0;
+  for (std::size_t i = 1; i < points.size(); ++i)
+    if ((points[i] - points[0]).norm() > (points[far] - points[0]).norm()) far = i;
+  const Eigen::Vector2d axis = (points[far] - points[0]).head<2>();
+  double width = 0.0;
+  if (axis.norm() > kSolePlaneTolerance)
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector2d r = (p - points[0]).head<2>();
+      width = std::max(width, std::abs(axis.x() * r.y() - axis.y() * r.x()) / axis.norm());
+    }
+  if (width <= kSolePlaneTolerance)
+    throw Error(where + "the " + std::to_string(points.size()) + " contact points span no area: all lie within " +
+                number_text(kSolePlaneTolerance) + " m of the line through " + point_text(points, 0) + " and " +
+                point_text(points, far));
+}
+
 SoleContact::SoleContact(const model::RobotModel& model, std::string name, const std::string& frame,
                          std::vector<Eigen::Vector3d> points, ContactParameters parameters)
     : name_(std::move(name)), frame_(model.frame(frame)), points_(std::move(points)), parameters_(parameters) {
-  if (points_.empty()) throw Error("contact '" + name_ + "': no contact points given");
-  for (const Eigen::Vector3d& p : points_)
-    if (!p.allFinite()) throw Error("contact '" + name_ + "': contact point is not finite");
+  validate_sole_points(name_, frame, points_);
   if (!std::isfinite(parameters_.min_normal_force) || parameters_.min_normal_force < 0.0)
     throw Error("contact '" + name_ + "': min_normal_force " + number_text(parameters_.min_normal_force) +
                 " must be finite and >= 0");

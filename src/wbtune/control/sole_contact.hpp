@@ -1,5 +1,6 @@
 #pragma once
-// A flat foot in rigid contact: a few points on the sole carry 3-D forces inside linearised
+// A flat foot in rigid contact: the points of a polygon on the sole (>= 3, any shape spanning
+// an area; from the robot description or the defaults) carry 3-D forces inside linearised
 // friction cones, and the sole frame does not accelerate. The 6-D frame acceleration is used
 // instead of 3 rows per point because the point rows of one rigid foot are linearly dependent
 // (rank 6 for 4 points), which a dual active-set solver cannot accept as equalities; for a
@@ -22,6 +23,15 @@ struct ContactParameters {
 
 // The reference implementation's 4 points per sole, in the sole frame (m).
 std::vector<Eigen::Vector3d> default_sole_points();
+
+// Points farther than this from the sole plane (|z| in the sole frame, m) are rejected; the
+// same distance is the smallest width a polygon must have to count as spanning an area.
+inline constexpr double kSolePlaneTolerance = 1e-6;
+// Throws Error naming `contact`, the offending point index and its value unless the polygon
+// has >= 3 finite points, all on the sole plane (z = 0), not all on one line. Any number and
+// shape of points is allowed beyond that (the cone rows are per point).
+void validate_sole_points(const std::string& contact, const std::string& frame,
+                          const std::vector<Eigen::Vector3d>& points);
 
 class SoleContact {
  public:

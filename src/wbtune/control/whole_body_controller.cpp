@@ -86,8 +86,10 @@ void WholeBodyController::add_sole_contacts(ContactParameters parameters) {
   const model::RobotDescription& description = model_.description();
   if (description.left_sole_frame.empty() || description.right_sole_frame.empty())
     throw Error("whole-body controller: the robot description names no sole frames");
-  add_contact("left_sole", description.left_sole_frame, default_sole_points(), parameters);
-  add_contact("right_sole", description.right_sole_frame, default_sole_points(), parameters);
+  // The description's polygons when it has them (validated by SoleContact), else the defaults.
+  auto polygon = [](const std::vector<Eigen::Vector3d>& points) { return points.empty() ? default_sole_points() : points; };
+  add_contact("left_sole", description.left_sole_frame, polygon(description.left_sole_points), parameters);
+  add_contact("right_sole", description.right_sole_frame, polygon(description.right_sole_points), parameters);
 }
 
 void WholeBodyController::set_contact_active(const std::string& name, bool active) {
@@ -144,6 +146,31 @@ void WholeBodyController::refresh_contact_set() {
   for (const SoleContact* c : active_contacts_) points += c->point_count();
   output_.contact_forces = Eigen::VectorXd::Zero(3 * points);
   contact_set_dirty_ = false;
+}
+
+std::vector<ContactChain> WholeBodyController::contact_chains() {
+  if (contact_set_dirty_) refresh_contact_set();
+  return (settings_.reduce_contact_chains ? reduced_ : explicit_).formulation.contact_chains();
+}
+
+std::string WholeBodyController::formulation_summary() {
+  const std::vector<ContactChain> chains = contact_chains();
+  std::string text = settings_.reduce_contact_chains
+                         ? "reduced QP (contact chains eliminated where possible)"
+                         : "explicit QP (settings.reduce_contact_chains is off: every sole row is an equality)";
+  if (chains.empty()) text += "; no active contacts";
+  for (const ContactChain& c : chains) {
+    text += "\n  " + c.contact + ": ";
+    if (!c.eliminated) {
+      text += "general path: " + c.reason;
+      continue;
+    }
+    text += "eliminated, 6 of its " + std::to_string(c.chain.size()) + " chain joints substituted (";
+    text += c.eliminated_joints.empty() ? std::string("chosen at the first control step")
+                                        : joined(c.eliminated_joints);
+    text += ")";
+  }
+  return text;
 }
 
 bool WholeBodyController::solution_usable(const qp::QpResult& result, const qp::QpProblem& problem) {
@@ -214,6 +241,10 @@ void WholeBodyController::solve_with_fallbacks(const RobotState& state, std::chr
     stage = &explicit_;
     build_stage(*stage);
   }
+  if (stage->layout != stage->formulation.layout_generation()) {  // other joints eliminated
+    stage->solver.clear_warm_start();
+    stage->layout = stage->formulation.layout_generation();
+  }
   last_problem_ = &stage->problem;
   const auto t2 = Clock::now();
   qp::QpResult result = stage->solver.solve(stage->problem);
@@ -224,7 +255,8 @@ void WholeBodyController::solve_with_fallbacks(const RobotState& state, std::chr
   output_.message.clear();
   output_.mode = ControlMode::Optimal;
   if (!solution_usable(result, stage->problem)) {
-    output_.message = "QP " + qp::to_string(result.status) + (result.message.empty() ? "" : " (" + result.message + ")");
+    output_.message = "QP " + qp::to_string(result.status) +
+                      (result.message.empty() ? "" : " (" + stage->formulation.explain(result.message) + ")");
     const auto s0 = Clock::now();
     stage = &softened_;
     build_stage(*stage);
@@ -237,7 +269,9 @@ void WholeBodyController::solve_with_fallbacks(const RobotState& state, std::chr
       output_.mode = ControlMode::Softened;
       output_.message += "; softened QP solved";
     } else {
-      output_.message += "; softened QP " + qp::to_string(result.status) + "; safe fallback torque";
+      output_.message += "; softened QP " + qp::to_string(result.status) +
+                         (result.message.empty() ? "" : " (" + stage->formulation.explain(result.message) + ")") +
+                         "; safe fallback torque";
     }
   }
   if (solution_usable(result, stage->problem)) {

@@ -8,7 +8,8 @@
 //     is solved again with contact accelerations as stiff penalties and no joint-limit bounds
 //     (always feasible: f = 0 and the forward dynamics of any admissible torque satisfy it).
 //  2. That fails too: gravity compensation minus joint damping, clamped to the limits.
-// The mode and the first QP's status are reported in ControlOutput.
+// The mode and the first QP's status are reported in ControlOutput; its message names the
+// joints, actuators, contacts and constraint rows the solver's message refers to by index.
 #include "wbtune/control/controller_settings.hpp"
 #include "wbtune/control/sole_contact.hpp"
 #include "wbtune/control/task.hpp"
@@ -79,7 +80,8 @@ class WholeBodyController {
 
   SoleContact& add_contact(std::string name, const std::string& frame,
                            std::vector<Eigen::Vector3d> points = default_sole_points(), ContactParameters parameters = {});
-  // Both soles of the robot description, named "left_sole" and "right_sole".
+  // Both soles of the robot description, named "left_sole" and "right_sole", with the
+  // description's contact polygons (default_sole_points() for a sole that has none).
   void add_sole_contacts(ContactParameters parameters = {});
   void set_contact_active(const std::string& name, bool active);
   const std::vector<std::unique_ptr<SoleContact>>& contacts() const { return contacts_; }
@@ -100,6 +102,14 @@ class WholeBodyController {
 
   // One control step. Throws Error for a state of the wrong size or with NaN/inf.
   const ControlOutput& compute(const RobotState& state, double time);
+
+  // How the QP treats each active contact's chain: eliminated (the reduced formulation
+  // substitutes 6 of its joint accelerations) or the general path (its sole rows stay
+  // equalities), and why. Refreshes the layout if the contact set changed; the eliminated
+  // joints of a chain longer than 6 are those chosen at the last compute().
+  std::vector<ContactChain> contact_chains();
+  // The same in one line per contact, for the command line and the benchmarks.
+  std::string formulation_summary();
 
   const model::RobotModel& model() const { return model_; }
   // The first QP of the last compute() (e.g. to record it as test data).
@@ -139,6 +149,7 @@ class WholeBodyController {
     WholeBodyFormulation formulation;
     qp::QpProblem problem;
     qp::ActiveSetSolver solver;
+    unsigned layout = 0;  // formulation.layout_generation() the solver's warm start belongs to
   };
   Stage reduced_, explicit_, softened_;
   const qp::QpProblem* last_problem_ = nullptr;

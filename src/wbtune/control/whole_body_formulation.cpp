@@ -4,8 +4,10 @@
 #include "wbtune/control/zero_skipping_products.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 namespace wbtune::control {
 
@@ -13,6 +15,28 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Below this reciprocal condition number a leg block is treated as singular (straight knee).
 constexpr double kMinLegConditioning = 1e-6;
+// A chain's chosen block is chosen again once its conditioning fell below this fraction.
+constexpr double kReselectFraction = 0.1;
+// Chains with more 6-subsets than this are chosen greedily (C(12, 6) = 924 are tried).
+constexpr long kMaxExhaustiveSubsets = 1000;
+
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+Matrix6 block_of(const model::Matrix6X& J, const std::array<int, 6>& dofs) {
+  Matrix6 block;
+  for (int k = 0; k < 6; ++k) block.col(k) = J.col(dofs[static_cast<std::size_t>(k)]);
+  return block;
+}
+
+// n choose 6, saturated above kMaxExhaustiveSubsets.
+long subset_count(int n) {
+  long count = 1;
+  for (int k = 0; k < 6; ++k) {
+    count = count * (n - k) / (k + 1);
+    if (count > kMaxExhaustiveSubsets) return kMaxExhaustiveSubsets + 1;
+  }
+  return count;
+}
 
 int cone_row_count(const std::vector<const SoleContact*>& contacts) {
   int rows = 0;
@@ -53,6 +77,26 @@ WholeBodyFormulation::WholeBodyFormulation(const model::RobotModel& model, Varia
     if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE)
       dof_qpos_[static_cast<std::size_t>(m->jnt_dofadr[j])] = m->jnt_qposadr[j];
   dof_body_.assign(m->dof_bodyid, m->dof_bodyid + nv_);
+  dof_names_.assign(static_cast<std::size_t>(nv_), std::string());
+  for (int j = 0; j < m->njnt; ++j) {
+    const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+    const std::string joint = name ? name : "joint " + std::to_string(j);
+    const int adr = m->jnt_dofadr[j];
+    if (m->jnt_type[j] == mjJNT_FREE) {
+      static const char* axes[] = {"x", "y", "z", "rx", "ry", "rz"};
+      for (int k = 0; k < 6; ++k) dof_names_[static_cast<std::size_t>(adr + k)] = "floating base " + std::string(axes[k]);
+    } else if (m->jnt_type[j] == mjJNT_BALL) {
+      for (int k = 0; k < 3; ++k) dof_names_[static_cast<std::size_t>(adr + k)] = joint + " r" + std::string(1, "xyz"[k]);
+    } else {
+      dof_names_[static_cast<std::size_t>(adr)] = joint;
+    }
+  }
+  for (int j = 0; j < nu_; ++j) {
+    const int id = model.actuator_ids()[static_cast<std::size_t>(j)];
+    const char* name = mj_id2name(m, mjOBJ_ACTUATOR, id);
+    const std::string& joint = dof_names_[static_cast<std::size_t>(actuated_dofs_[static_cast<std::size_t>(j)])];
+    actuator_names_.push_back(!name || joint == name ? joint : joint + " (actuator " + name + ")");
+  }
   position_lower_ = model.position_lower();
   position_upper_ = model.position_upper();
   velocity_limit_ = model.velocity_limit();
@@ -69,42 +113,90 @@ void WholeBodyFormulation::resize(const model::RobotModel& model, const std::vec
 void WholeBodyFormulation::choose_eliminated_chains(const model::RobotModel& model,
                                                     const std::vector<const SoleContact*>& active_contacts) {
   const mjModel* m = model.mj();
-  // Which contacts fix a 6-joint chain (Reduced), which stay equality rows.
+  contacts_.clear();
+  for (const SoleContact* c : active_contacts) {
+    ContactLayout layout{c->name(), c->point_count(), c->parameters().faces, {}, {}};
+    for (int body = c->frame().body_id; body > 0; body = m->body_parentid[body])
+      for (int k = m->body_dofnum[body] - 1; k >= 0; --k) {
+        const int dof = m->body_dofadr[body] + k;
+        if (std::find(unactuated_dofs_.begin(), unactuated_dofs_.end(), dof) == unactuated_dofs_.end())
+          layout.chain.push_back(dof);
+      }
+    contacts_.push_back(std::move(layout));
+  }
   eliminations_.clear();
   equality_contacts_.clear();
-  std::vector<bool> is_eliminated(static_cast<std::size_t>(nv_), false);
+  std::size_t longest = 0;
   for (int ci = 0; ci < static_cast<int>(active_contacts.size()); ++ci) {
-    if (variant_ == Variant::Softened) continue;
-    bool eliminate = false;
-    std::vector<int> chain;
-    if (variant_ == Variant::Reduced) {
-      for (int body = active_contacts[static_cast<std::size_t>(ci)]->frame().body_id; body > 0; body = m->body_parentid[body])
-        for (int k = 0; k < m->body_dofnum[body]; ++k) {
-          const int dof = m->body_dofadr[body] + k;
-          if (std::find(unactuated_dofs_.begin(), unactuated_dofs_.end(), dof) == unactuated_dofs_.end())
-            chain.push_back(dof);
-        }
-      eliminate = chain.size() == 6 && std::none_of(chain.begin(), chain.end(), [&](int d) { return is_eliminated[static_cast<std::size_t>(d)]; });
-    }
-    if (eliminate) {
-      std::sort(chain.begin(), chain.end());
-      Elimination e;
-      e.contact = ci;
-      e.dofs = chain;
-      for (int d : chain) is_eliminated[static_cast<std::size_t>(d)] = true;
-      eliminations_.push_back(std::move(e));
-    } else {
+    if (variant_ == Variant::Softened) continue;  // sole rows are penalties there
+    std::vector<int> own;
+    std::string& reason = contacts_[static_cast<std::size_t>(ci)].reason;
+    reason = elimination_obstacle(ci, own);
+    if (!reason.empty()) {
       equality_contacts_.push_back(ci);
+      continue;
     }
+    Elimination e;
+    e.contact = ci;
+    e.candidates = std::move(own);
+    std::copy_n(e.candidates.begin(), 6, e.dofs.begin());
+    e.chosen = e.candidates.size() == 6;
+    longest = std::max(longest, e.candidates.size());
+    eliminations_.push_back(std::move(e));
   }
-  kept_.clear();
+  selection_scratch_.setZero(6, static_cast<Eigen::Index>(longest));
+  is_eliminated_.assign(static_cast<std::size_t>(nv_), 0);
+  kept_.reserve(static_cast<std::size_t>(nv_));
+  eliminated_.reserve(static_cast<std::size_t>(nv_));
+  rebuild_layout();
+  ++layout_generation_;
+}
+
+std::string WholeBodyFormulation::elimination_obstacle(int ci, std::vector<int>& own) const {
+  if (variant_ == Variant::Explicit) return "explicit variant: no chain is eliminated";
+  const ContactLayout& contact = contacts_[static_cast<std::size_t>(ci)];
+  const auto names = [&](const std::vector<int>& dofs) {
+    std::string text;
+    for (int d : dofs) text += (text.empty() ? "" : ", ") + dof_names_[static_cast<std::size_t>(d)];
+    return text;
+  };
+  if (contact.chain.size() < 6)
+    return "its chain has " + std::to_string(contact.chain.size()) + " actuated joints (" + names(contact.chain) +
+           "), fewer than its 6 sole-acceleration rows: they stay equality rows";
+  // Eliminated dofs must not appear in another contact's rows: each block is solved alone.
+  std::string shared_with;
+  for (int d : contact.chain) {
+    bool shared = false;
+    for (std::size_t other = 0; other < contacts_.size(); ++other) {
+      const std::vector<int>& chain = contacts_[other].chain;
+      if (static_cast<int>(other) == ci || std::find(chain.begin(), chain.end(), d) == chain.end()) continue;
+      shared = true;
+      if (shared_with.find("'" + contacts_[other].name + "'") == std::string::npos)
+        shared_with += (shared_with.empty() ? "'" : ", '") + contacts_[other].name + "'";
+    }
+    if (!shared) own.push_back(d);
+  }
+  std::sort(own.begin(), own.end());
+  if (own.size() < 6)
+    return "only " + std::to_string(own.size()) + " of its " + std::to_string(contact.chain.size()) +
+           " chain joints are its own (the others are shared with contact " + shared_with +
+           "), fewer than its 6 sole-acceleration rows: they stay equality rows";
+  return {};
+}
+
+void WholeBodyFormulation::rebuild_layout() {
+  std::fill(is_eliminated_.begin(), is_eliminated_.end(), 0);
   eliminated_.clear();
   for (Elimination& e : eliminations_) {
     e.first_row = static_cast<int>(eliminated_.size());
-    eliminated_.insert(eliminated_.end(), e.dofs.begin(), e.dofs.end());
+    for (int d : e.dofs) {
+      eliminated_.push_back(d);
+      is_eliminated_[static_cast<std::size_t>(d)] = 1;
+    }
   }
+  kept_.clear();
   for (int d = 0; d < nv_; ++d)
-    if (!is_eliminated[static_cast<std::size_t>(d)]) kept_.push_back(d);
+    if (!is_eliminated_[static_cast<std::size_t>(d)]) kept_.push_back(d);
 }
 
 void WholeBodyFormulation::size_problem_and_scratch(const std::vector<const SoleContact*>& active_contacts,
@@ -113,6 +205,7 @@ void WholeBodyFormulation::size_problem_and_scratch(const std::vector<const Sole
   const int n = nk + forces_;
   const int equalities = static_cast<int>(unactuated_dofs_.size()) + 6 * static_cast<int>(equality_contacts_.size());
   limit_rows_ = settings.joint_limits && variant_ != Variant::Softened ? nd : 0;
+  torque_rows_ = settings.torque_limits;
   const int rows = (settings.torque_limits ? nu_ : 0) + cone_row_count(active_contacts) + limit_rows_;
   problem.H.setZero(n, n);
   problem.g.setZero(n);
@@ -174,12 +267,14 @@ void WholeBodyFormulation::check_resized_for(const std::vector<const SoleContact
 // leg block is near singular.
 bool WholeBodyFormulation::solve_eliminated_accelerations(const std::vector<const SoleContact*>& active_contacts,
                                                           const ControllerSettings& settings) {
+  if (choose_best_conditioned_blocks(active_contacts)) {
+    rebuild_layout();
+    ++layout_generation_;
+  }
   const int nk = static_cast<int>(kept_.size());
   for (const Elimination& e : eliminations_) {
     const SoleContact& c = *active_contacts[static_cast<std::size_t>(e.contact)];
-    Eigen::Matrix<double, 6, 6> leg;
-    for (int k = 0; k < 6; ++k) leg.col(k) = c.frame_jacobian().col(e.dofs[static_cast<std::size_t>(k)]);
-    const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(leg);
+    const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(block_of(c.frame_jacobian(), e.dofs));
     if (!(lu.rcond() > kMinLegConditioning)) return false;
     for (int k = 0; k < nk; ++k) block6_.col(k) = c.frame_jacobian().col(kept_[static_cast<std::size_t>(k)]);
     // In-place LU solve, so the hot path does not allocate.
@@ -191,6 +286,61 @@ bool WholeBodyFormulation::solve_eliminated_accelerations(const std::vector<cons
     d0_.segment<6>(e.first_row) = lu.solve(target);
   }
   return true;
+}
+
+bool WholeBodyFormulation::choose_best_conditioned_blocks(const std::vector<const SoleContact*>& active_contacts) {
+  bool changed = false;
+  for (Elimination& e : eliminations_) {
+    if (e.candidates.size() == 6) continue;
+    const model::Matrix6X& J = active_contacts[static_cast<std::size_t>(e.contact)]->frame_jacobian();
+    // Hysteresis: a choice is kept until its block has lost 90 % of its conditioning, so the
+    // layout (and the solver's warm start) does not flip between near-equal blocks.
+    if (e.chosen && Eigen::PartialPivLU<Matrix6>(block_of(J, e.dofs)).rcond() >= kReselectFraction * e.chosen_rcond)
+      continue;
+    const std::array<int, 6> before = e.dofs;
+    e.chosen_rcond = select_best_block(e, J);
+    e.chosen = true;
+    changed = changed || e.dofs != before;
+  }
+  return changed;
+}
+
+double WholeBodyFormulation::select_best_block(Elimination& e, const model::Matrix6X& J) {
+  const int n = static_cast<int>(e.candidates.size());
+  const auto candidate = [&](int i) { return e.candidates[static_cast<std::size_t>(i)]; };
+  if (subset_count(n) <= kMaxExhaustiveSubsets) {
+    std::array<int, 6> pick{0, 1, 2, 3, 4, 5}, dofs{};
+    double best = -1.0;
+    for (;;) {  // all 6-subsets in lexicographic order
+      for (int k = 0; k < 6; ++k) dofs[static_cast<std::size_t>(k)] = candidate(pick[static_cast<std::size_t>(k)]);
+      const double rcond = Eigen::PartialPivLU<Matrix6>(block_of(J, dofs)).rcond();
+      if (rcond > best) {
+        best = rcond;
+        e.dofs = dofs;
+      }
+      int k = 5;
+      while (k >= 0 && pick[static_cast<std::size_t>(k)] == n - 6 + k) --k;
+      if (k < 0) return best;
+      ++pick[static_cast<std::size_t>(k)];
+      for (int j = k + 1; j < 6; ++j) pick[static_cast<std::size_t>(j)] = pick[static_cast<std::size_t>(j - 1)] + 1;
+    }
+  }
+  // Greedy: repeatedly take the column with the largest part outside the span of those taken
+  // (QR with column pivoting), a standard well-conditioned subset.
+  auto& A = selection_scratch_;
+  for (int i = 0; i < n; ++i) A.col(i) = J.col(candidate(i));
+  for (int k = 0; k < 6; ++k) {
+    int best = -1;
+    for (int i = 0; i < n; ++i) {
+      const bool taken = std::find(e.dofs.begin(), e.dofs.begin() + k, candidate(i)) != e.dofs.begin() + k;
+      if (!taken && (best < 0 || A.col(i).squaredNorm() > A.col(best).squaredNorm())) best = i;
+    }
+    e.dofs[static_cast<std::size_t>(k)] = candidate(best);
+    const Eigen::Vector<double, 6> q = A.col(best).normalized();
+    for (int i = 0; i < n; ++i) A.col(i) -= q * q.dot(A.col(i));
+  }
+  std::sort(e.dofs.begin(), e.dofs.end());
+  return Eigen::PartialPivLU<Matrix6>(block_of(J, e.dofs)).rcond();
 }
 
 template <class FullRow, class ReducedRow>
@@ -426,6 +576,121 @@ void WholeBodyFormulation::unpack(const Eigen::VectorXd& x, Eigen::VectorXd& qdd
   forces = x.tail(forces_);
   tau.noalias() = torque_map_ * x;
   tau += torque_offset_;
+}
+
+// ----- reports: which chains are eliminated, and words for variables and rows -----
+
+std::vector<ContactChain> WholeBodyFormulation::contact_chains() const {
+  std::vector<ContactChain> chains;
+  for (std::size_t ci = 0; ci < contacts_.size(); ++ci) {
+    ContactChain chain;
+    chain.contact = contacts_[ci].name;
+    for (int d : contacts_[ci].chain) chain.chain.push_back(dof_names_[static_cast<std::size_t>(d)]);
+    chain.reason = variant_ == Variant::Softened ? "softened variant: sole rows are penalties" : contacts_[ci].reason;
+    for (const Elimination& e : eliminations_) {
+      if (e.contact != static_cast<int>(ci)) continue;
+      chain.eliminated = true;
+      if (e.chosen)
+        for (int d : e.dofs) chain.eliminated_joints.push_back(dof_names_[static_cast<std::size_t>(d)]);
+    }
+    chains.push_back(std::move(chain));
+  }
+  return chains;
+}
+
+std::string WholeBodyFormulation::describe_variable(int index) const {
+  const int nk = static_cast<int>(kept_.size());
+  if (index < 0 || index >= nk + forces_) return "variable " + std::to_string(index) + " (out of range)";
+  if (index < nk) {
+    const int dof = kept_[static_cast<std::size_t>(index)];
+    const std::string& name = dof_names_[static_cast<std::size_t>(dof)];
+    return "the acceleration of " + (name.rfind("floating base", 0) == 0 ? name : "joint " + name);
+  }
+  int force = index - nk;
+  for (const ContactLayout& c : contacts_) {
+    if (force < 3 * c.points)
+      return "the contact force (world " + std::string(1, "xyz"[force % 3]) + ") of point " +
+             std::to_string(force / 3) + " of contact " + c.name;
+    force -= 3 * c.points;
+  }
+  return "variable " + std::to_string(index);
+}
+
+std::string WholeBodyFormulation::describe_equality_row(int row) const {
+  const int base_rows = static_cast<int>(unactuated_dofs_.size());
+  if (row >= 0 && row < base_rows)
+    return "the dynamics row of unactuated dof " + dof_names_[static_cast<std::size_t>(unactuated_dofs_[static_cast<std::size_t>(row)])];
+  const int k = (row - base_rows) / 6;
+  if (row < 0 || k >= static_cast<int>(equality_contacts_.size())) return "equality row " + std::to_string(row);
+  static const char* axes[] = {"x", "y", "z", "rx", "ry", "rz"};
+  return "the acceleration row '" + std::string(axes[(row - base_rows) % 6]) + "' of contact " +
+         contacts_[static_cast<std::size_t>(equality_contacts_[static_cast<std::size_t>(k)])].name;
+}
+
+std::string WholeBodyFormulation::describe_inequality_row(int row) const {
+  int r = row;
+  if (torque_rows_) {
+    if (r >= 0 && r < nu_) return "the torque limit of " + actuator_names_[static_cast<std::size_t>(r)];
+    r -= nu_;
+  }
+  for (const ContactLayout& c : contacts_) {
+    const int per_point = c.faces + 1;
+    if (r >= 0 && r < c.points * per_point) {
+      const int point = r / per_point, face = r % per_point;
+      if (face == c.faces) return "the minimum normal force of contact " + c.name + " point " + std::to_string(point);
+      return "friction cone face " + std::to_string(face) + " of contact " + c.name + " point " + std::to_string(point);
+    }
+    r -= c.points * per_point;
+  }
+  if (r >= 0 && r < limit_rows_) {
+    const std::string& joint = dof_names_[static_cast<std::size_t>(eliminated_[static_cast<std::size_t>(r)])];
+    for (const Elimination& e : eliminations_)
+      if (r >= e.first_row && r < e.first_row + 6)
+        return "the joint limit of " + joint + " (its acceleration is eliminated through contact " +
+               contacts_[static_cast<std::size_t>(e.contact)].name + ")";
+  }
+  return "inequality row " + std::to_string(row);
+}
+
+// Each "<before>N<after>" in the message gets the words for N appended (or, for x[N], put
+// in its place: "x[18]" means nothing to a reader of a trial log).
+std::string WholeBodyFormulation::explain(const std::string& message) const {
+  struct Pattern {
+    std::string_view before, after;
+    int kind;  // 0 variable, 1 equality row, 2 inequality row, 3 variable bound (joint limit)
+    bool replace;
+  };
+  static constexpr Pattern patterns[] = {
+      {"row ", " of A_eq", 1, false}, {"row ", " of C", 2, false},    {"bound of x[", "]", 3, true},
+      {"x[", "]", 0, true},
+      {"(column ", ")", 0, false},    {"pivot ", " ", 0, false},      {"x_lower[", "]", 0, false},
+      {"x_upper[", "]", 0, false},    {"c_lower[", "]", 2, false},    {"c_upper[", "]", 2, false},
+      {"b_eq[", "]", 1, false}};
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < message.size()) {
+    bool matched = false;
+    for (const Pattern& p : patterns) {
+      if (message.compare(pos, p.before.size(), p.before) != 0) continue;
+      if (pos > 0 && (std::isalnum(static_cast<unsigned char>(message[pos - 1])) || message[pos - 1] == '_')) continue;
+      std::size_t end = pos + p.before.size();
+      while (end < message.size() && std::isdigit(static_cast<unsigned char>(message[end]))) ++end;
+      const std::size_t digits = end - pos - p.before.size();
+      if (digits == 0 || digits > 9 || message.compare(end, p.after.size(), p.after) != 0) continue;
+      const int index = std::stoi(message.substr(pos + p.before.size(), digits));
+      const std::string words = p.kind == 1   ? describe_equality_row(index)
+                                : p.kind == 2 ? describe_inequality_row(index)
+                                : p.kind == 3 ? "joint-limit bound on " + describe_variable(index)
+                                              : describe_variable(index);
+      const std::string original = message.substr(pos, end + p.after.size() - pos);
+      out += p.replace ? words + " (variable " + std::to_string(index) + ")" : original + " [" + words + "]";
+      pos = end + p.after.size();
+      matched = true;
+      break;
+    }
+    if (!matched) out += message[pos++];
+  }
+  return out;
 }
 
 }  // namespace wbtune::control

@@ -15,11 +15,17 @@
 // Three variants of the same problem (Variant):
 //  * Explicit: x = [qdd (nv); f (3 per contact point, world axes)], sole accelerations as
 //    equalities (62 variables, 18 equalities for the standing iCub).
-//  * Reduced (default): a sole whose chain from the floating base has exactly 6 joints (an
-//    iCub leg) fixes those 6 accelerations given the others: qdd_leg = -J_leg^-1 (J_rest
-//    qdd_rest + drift). Substituting this removes 12 variables and 12 equalities (50 / 6 for
-//    the standing iCub), which is what makes the solve fast; the optimum is the same. When a
-//    leg is near singular (straight knee) build() reports it and the controller uses Explicit.
+//  * Reduced (default): the 6 sole-acceleration rows of a contact fix 6 accelerations of its
+//    chain (the actuated dofs from the sole to the root) given the others: qdd_6 = -J_6^-1
+//    (J_rest qdd_rest + drift). Substituting this removes 6 variables and 6 equalities per
+//    sole (50 / 6 for the standing iCub), which is what makes the solve fast; the optimum is
+//    the same. A chain of exactly 6 joints (an iCub leg) is eliminated whole; of a longer
+//    chain the 6 joints whose 6 x 6 Jacobian block is best conditioned are eliminated and the
+//    others stay variables (chosen at the first build after resize() and again when that
+//    block's conditioning falls to a tenth of what it was when chosen). A chain of fewer than
+//    6 joints, or one sharing joints with another active contact so that fewer than 6 are its
+//    own, keeps its sole rows as equalities (contact_chains() says which and why). When a
+//    block is near singular (straight knee) build() reports it and the controller uses Explicit.
 //  * Softened (fallback): sole accelerations become stiff penalties and joint-limit bounds
 //    are dropped, so the problem is always feasible.
 #include "wbtune/control/controller_settings.hpp"
@@ -29,12 +35,23 @@
 
 #include <Eigen/LU>
 
+#include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace wbtune::control {
 
 enum class Variant { Explicit, Reduced, Softened };
+
+// How a formulation treats one active contact's chain, for reports (controller summary).
+struct ContactChain {
+  std::string contact;
+  std::vector<std::string> chain;              // its actuated joints, from the contact to the root
+  bool eliminated = false;                     // Reduced: 6 of its accelerations are substituted
+  std::vector<std::string> eliminated_joints;  // those 6 (empty until the first build chose them)
+  std::string reason;                          // why not eliminated (empty when eliminated)
+};
 
 class WholeBodyFormulation {
  public:
@@ -58,6 +75,21 @@ class WholeBodyFormulation {
   // Accelerations (nv), contact forces and actuator torques of a solution x of the last built problem.
   void unpack(const Eigen::VectorXd& x, Eigen::VectorXd& qdd, Eigen::VectorXd& forces, Eigen::VectorXd& tau) const;
 
+  // One entry per active contact of the last resize(), in contact order.
+  std::vector<ContactChain> contact_chains() const;
+  // Changes whenever the meaning of the variables changes (resize(), or build() choosing other
+  // joints to eliminate), so that a caller can drop a solver's warm start.
+  unsigned layout_generation() const { return layout_generation_; }
+
+  // Words for the entities of the last built problem: "the acceleration of joint r_elbow",
+  // "the torque limit of r_elbow", "the acceleration row 'z' of contact left_sole", ...
+  std::string describe_variable(int index) const;
+  std::string describe_equality_row(int row) const;
+  std::string describe_inequality_row(int row) const;
+  // A solver message with its indices (x[i], row i of C / A_eq, column i, pivot i, c_lower[i],
+  // ...) followed by what they are in this problem.
+  std::string explain(const std::string& solver_message) const;
+
   Variant variant() const { return variant_; }
   const std::vector<int>& actuated_dofs() const { return actuated_dofs_; }
   const Eigen::VectorXd& actuator_gears() const { return gears_; }
@@ -65,13 +97,31 @@ class WholeBodyFormulation {
  private:
   struct Elimination {
     int contact = -1;             // index in active_contacts
-    std::vector<int> dofs;        // the 6 chain dofs, eliminated
+    std::vector<int> candidates;  // the chain dofs it may eliminate (>= 6, ascending)
+    std::array<int, 6> dofs{};    // the 6 eliminated, ascending
+    bool chosen = false;          // dofs chosen at a state (always true for 6 candidates)
+    double chosen_rcond = 0.0;    // conditioning of their block when chosen
     int first_row = 0;            // their position in eliminated_
+  };
+  struct ContactLayout {  // what resize() saw of each active contact, for describe_*()
+    std::string name;
+    int points = 0, faces = 0;
+    std::vector<int> chain;  // actuated dofs from the contact body to the root
+    std::string reason;      // why its rows stay equalities (empty when eliminated)
   };
 
   // resize(), in two parts: which sole contacts eliminate a leg (Reduced) and the resulting
   // variable layout; then the problem and scratch sizes.
   void choose_eliminated_chains(const model::RobotModel& model, const std::vector<const SoleContact*>& active_contacts);
+  // Why contact `ci` cannot eliminate its chain (empty if it can), and its own dofs.
+  std::string elimination_obstacle(int ci, std::vector<int>& own) const;
+  // kept_ / eliminated_ / first_row from eliminations_ (no allocation after resize()).
+  void rebuild_layout();
+  // Re-chooses the eliminated joints of chains longer than 6 where due; true if any changed.
+  bool choose_best_conditioned_blocks(const std::vector<const SoleContact*>& active_contacts);
+  // The 6 of e.candidates with the best conditioned block of J (exhaustive for short chains,
+  // greedy column pivoting beyond); returns that block's reciprocal condition number.
+  double select_best_block(Elimination& e, const model::Matrix6X& J);
   void size_problem_and_scratch(const std::vector<const SoleContact*>& active_contacts,
                                 const ControllerSettings& settings, qp::QpProblem& problem);
 
@@ -111,6 +161,7 @@ class WholeBodyFormulation {
   Eigen::VectorXd gears_;
   std::vector<int> dof_qpos_;  // qpos address of each hinge/slide dof, -1 for others
   std::vector<int> dof_body_;  // body of each dof
+  std::vector<std::string> dof_names_, actuator_names_;  // for describe_*()
   Eigen::VectorXd position_lower_, position_upper_, velocity_limit_;
 
   // Layout for the current contact set (resize()).
@@ -119,6 +170,11 @@ class WholeBodyFormulation {
   std::vector<Elimination> eliminations_;
   std::vector<int> equality_contacts_;  // active contacts written as equality rows
   int limit_rows_ = 0;                  // joint-limit rows for eliminated dofs
+  bool torque_rows_ = false;            // the inequalities start with nu torque-limit rows
+  std::vector<ContactLayout> contacts_;
+  std::vector<char> is_eliminated_;     // per dof, scratch of rebuild_layout()
+  unsigned layout_generation_ = 0;
+  Eigen::MatrixXd selection_scratch_;   // 6 x longest candidate list, greedy selection
 
   // Scratch, sized in resize().
   Eigen::MatrixXd contact_jacobian_;  // (3 P) x nv
