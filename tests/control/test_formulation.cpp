@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 
 namespace wbtune::control {
 namespace {
@@ -351,6 +352,47 @@ TEST(Formulation, SevenJointLegEliminatesItsBestConditionedBlock) {
   }
   EXPECT_GT(best, 1e-6);
   EXPECT_DOUBLE_EQ(rcond(right.eliminated_joints), best);
+}
+
+// With the hip rolled by 90 degrees the hip pitch axis lines up with the hip yaw axis: the
+// block chosen at the stand pose (which has both) is near singular there, and the controller
+// chooses another one without both (dropping its warm start); back at the stand pose that one
+// has lost its conditioning in turn and the stand pose's best block is chosen again. Every
+// step is the explicit optimum.
+TEST(Formulation, SevenJointLegChoosesAgainWhenItsBlockDegrades) {
+  const model::RobotModel model = model::RobotModel::load(data_path("legs_5_7.xml"));
+  const Eigen::VectorXd key = model.keyframe_qpos("stand");
+  ControllerSettings explicit_settings;
+  explicit_settings.reduce_contact_chains = false;
+  WholeBodyController reduced(model), full(model, explicit_settings);
+  for (WholeBodyController* c : {&reduced, &full}) {
+    add_standard_tasks(model, *c, key, 1.0);
+    c->add_sole_contacts();
+  }
+  Eigen::VectorXd rolled = key;
+  rolled[model.joint_qpos("r_hip_roll")] = 1.56;
+  std::vector<std::vector<std::string>> chosen;
+  const std::array<const Eigen::VectorXd*, 3> poses{&key, &rolled, &key};
+  for (const Eigen::VectorXd* qpos : poses) {
+    SCOPED_TRACE(chosen.size());
+    const RobotState state{*qpos, Eigen::VectorXd::Zero(model.nv())};
+    const ControlOutput& a = reduced.compute(state, 0.0);
+    ASSERT_EQ(a.mode, ControlMode::Optimal) << a.message;
+    ASSERT_EQ(a.formulation, Variant::Reduced);
+    const Eigen::VectorXd tau = a.tau, qdd = a.qdd;
+    chosen.push_back(reduced.contact_chains()[1].eliminated_joints);
+    const ControlOutput& b = full.compute(state, 0.0);
+    ASSERT_EQ(b.mode, ControlMode::Optimal) << b.message;
+    EXPECT_LT(qp::test::relative_difference(tau, b.tau), 1e-9);
+    EXPECT_LT(qp::test::relative_difference(qdd, b.qdd), 1e-9);
+    expect_kkt_and_reference(reduced.last_problem());
+  }
+  const auto has = [](const std::vector<std::string>& joints, const char* joint) {
+    return std::find(joints.begin(), joints.end(), joint) != joints.end();
+  };
+  EXPECT_TRUE(has(chosen[0], "r_hip_yaw") && has(chosen[0], "r_hip_pitch"));
+  EXPECT_FALSE(has(chosen[1], "r_hip_yaw") && has(chosen[1], "r_hip_pitch"));
+  EXPECT_EQ(chosen[2], chosen[0]);
 }
 
 // Sole polygons of any count and shape: a triangle and a hexagon carry the robot.

@@ -59,7 +59,7 @@ struct ControlOutput {
   Variant formulation = Variant::Reduced;           // variant of the QP that produced tau
   int qp_iterations = 0;                            // of the solve that produced tau
   bool qp_direct_warm_start = false;                // that solve reused the previous active set directly
-  std::string message;  // why a fallback was used
+  std::string message;  // why a fallback was used, naming the joints, contacts and rows at fault
   ControlTimings timings;
 };
 
