@@ -16,6 +16,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <numbers>
 
 namespace wbtune::control {
 namespace {
@@ -405,7 +407,7 @@ TEST(Formulation, ContactPolygonsOfThreeAndSixPoints) {
                          {{-0.02, 0.02, 0.0}, {-0.02, -0.02, 0.0}, {0.06, 0.0, 0.0}});
   std::vector<Eigen::Vector3d> hexagon;
   for (int k = 0; k < 6; ++k)
-    hexagon.emplace_back(0.02 + 0.04 * std::cos(k * M_PI / 3.0), 0.02 * std::sin(k * M_PI / 3.0), 0.0);
+    hexagon.emplace_back(0.02 + 0.04 * std::cos(k * std::numbers::pi / 3.0), 0.02 * std::sin(k * std::numbers::pi / 3.0), 0.0);
   controller.add_contact("right_sole", model.description().right_sole_frame, hexagon);
   std::mt19937 rng(4);
   const RobotState state{displaced(model, key, random_vector(rng, model.nv(), 0.02)), random_vector(rng, model.nv(), 0.1)};
