@@ -9,10 +9,12 @@ frames:                     # bodies or sites of the model
   right_sole: right_foot_sole
   torso: upper_body
   pelvis: pelvis
-# Each sole's contact polygon in its sole frame (m, z = 0): a hexagon inside the 0.20 x 0.10 m
-# foot box's bottom face (5 mm in from the heel and the sides), the toe chamfered.
+# Each sole's contact polygon in its sole frame (m, z = 0): a hexagon with a chamfered toe,
+# 0.12 x 0.06 m inside the 0.20 x 0.10 m foot box's bottom face (a margin as the reference
+# implementation's iCub points keep; with points within 3 cm of the toe, the balance-and-reach
+# scenario topples at 0.85 s, see models/README.md).
 contacts:
-  left_sole: [[-0.095, -0.045, 0], [0.060, -0.045, 0], [0.095, -0.015, 0], [0.095, 0.015, 0], [0.060, 0.045, 0], [-0.095, 0.045, 0]]
-  right_sole: [[-0.095, -0.045, 0], [0.060, -0.045, 0], [0.095, -0.015, 0], [0.095, 0.015, 0], [0.060, 0.045, 0], [-0.095, 0.045, 0]]
+  left_sole: [[-0.06, -0.03, 0], [0.04, -0.03, 0], [0.06, -0.01, 0], [0.06, 0.01, 0], [0.04, 0.03, 0], [-0.06, 0.03, 0]]
+  right_sole: [[-0.06, -0.03, 0], [0.04, -0.03, 0], [0.06, -0.01, 0], [0.06, 0.01, 0], [0.04, 0.03, 0], [-0.06, 0.03, 0]]
 keyframe: home
 collisions: as_model        # robot geoms collide only with the environment (strider_defaults.xml)

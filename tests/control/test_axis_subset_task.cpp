@@ -35,7 +35,7 @@ void expect_mentions(const std::string& message, const std::vector<std::string>&
 
 class AxisSubset : public ::testing::Test {
  protected:
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
 };
 
 TEST_F(AxisSubset, BadAxesNameTheTaskTheValueAndTheChoices) {
@@ -97,7 +97,7 @@ TEST_F(AxisSubset, RejectedReferenceKeepsThePreviousOne) {
 class AxisSubsetJacobian : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(AxisSubsetJacobian, XzPositionRowsMatchFiniteDifferences) {
-  const model::RobotModel model = model::RobotModel::load(model_path(GetParam()));
+  const model::RobotModel model = testing::load_robot(GetParam());
   model::RobotData data(model);
   const Eigen::Vector3d offset(0.05, 0.0, 0.0);
   PositionTask task(model, "hand", "r_hand", offset, "xz", 0.0, 0.0);
@@ -128,7 +128,7 @@ TEST_P(AxisSubsetJacobian, XzPositionRowsMatchFiniteDifferences) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Icub, AxisSubsetJacobian, ::testing::Values("icub_fixed.xml", "icub_floating.xml"));
+INSTANTIATE_TEST_SUITE_P(Icub, AxisSubsetJacobian, ::testing::Values("icub_fixed.robot.yaml", "icub_floating.robot.yaml"));
 
 }  // namespace
 }  // namespace wbtune::control

@@ -24,7 +24,7 @@ using testing::random_vector;
 
 TEST(BuildAllocations, TaskUpdatesAndBuildOfEveryVariantDoNotAllocate) {
   if (!WBTUNE_COUNT_MALLOC) GTEST_SKIP() << "malloc belongs to the sanitizer in this build";
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   model::RobotData data(model);
   const Eigen::VectorXd key = model.keyframe_qpos("stand");
   std::mt19937 rng(8);

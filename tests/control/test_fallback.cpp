@@ -39,7 +39,7 @@ void expect_admissible(const WholeBodyController& controller, const ControlOutpu
 }
 
 TEST(Fallback, InfeasibleQpIsSolvedSoftened) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_fixed.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_fixed.robot.yaml"));
   WholeBodyController controller(model);
   controller.add_task(make_full_posture_task(model, 5.0)).set_weight(1e-4);
   limit_torques(model, controller, 0.2);
@@ -56,7 +56,7 @@ TEST(Fallback, InfeasibleQpIsSolvedSoftened) {
 // The solver speaks of x[i] and rows of C; the controller's message must say which joint,
 // actuator, contact or constraint that is.
 TEST(Fallback, InfeasibleQpMessageNamesTheJointAndConstraint) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_fixed.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_fixed.robot.yaml"));
   WholeBodyController controller(model);
   controller.add_task(make_full_posture_task(model, 5.0)).set_weight(1e-4);
   limit_torques(model, controller, 0.2);
@@ -74,7 +74,7 @@ TEST(Fallback, InfeasibleQpMessageNamesTheJointAndConstraint) {
 
 // On both feet, a minimum normal force of 2 kN per point cannot be pushed with 1 N m leg motors.
 TEST(Fallback, InfeasibleContactQpMessageNamesTheContactOrTorqueRow) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   WholeBodyController controller(model);
   controller.add_task(make_full_posture_task(model, 5.0)).set_weight(1e-4);
   ContactParameters pushing;
@@ -94,7 +94,7 @@ TEST(Fallback, InfeasibleContactQpMessageNamesTheContactOrTorqueRow) {
 
 // Every index the formulation can be asked about has words (no "row 12" left alone).
 TEST(Fallback, EveryRowAndVariableHasWords) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   for (const Variant variant : {Variant::Reduced, Variant::Explicit}) {
     WholeBodyFormulation formulation(model, variant);
     SoleContact left(model, "left_sole", "l_sole"), right(model, "right_sole", "r_sole");
@@ -120,7 +120,7 @@ TEST(Fallback, EveryRowAndVariableHasWords) {
 }
 
 TEST(Fallback, SolverFailureGivesClampedGravityCompensation) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_fixed.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_fixed.robot.yaml"));
   ControllerSettings settings;
   settings.qp.max_iterations = 1;  // the solver cannot finish either problem
   WholeBodyController controller(model, settings);
@@ -141,7 +141,7 @@ TEST(Fallback, SolverFailureGivesClampedGravityCompensation) {
 }
 
 TEST(Fallback, BadInputsAreErrors) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_fixed.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_fixed.robot.yaml"));
   WholeBodyController controller(model);
   controller.add_task(make_full_posture_task(model, 5.0));
   EXPECT_THROW(controller.add_task(make_full_posture_task(model, 5.0)), Error);  // duplicate name

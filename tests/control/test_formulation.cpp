@@ -48,7 +48,7 @@ void add_standard_tasks(const model::RobotModel& model, WholeBodyController& con
 class FloatingFormulation : public ::testing::TestWithParam<bool> {};
 
 TEST_P(FloatingFormulation, SolutionSatisfiesDynamicsAndContacts) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   ControllerSettings settings;
   settings.reduce_contact_chains = GetParam();
   WholeBodyController controller(model, settings);
@@ -105,7 +105,7 @@ TEST_P(FloatingFormulation, SolutionSatisfiesDynamicsAndContacts) {
 INSTANTIATE_TEST_SUITE_P(ReducedAndExplicit, FloatingFormulation, ::testing::Bool());
 
 TEST(Formulation, ReducedAndExplicitQpsHaveTheSameOptimum) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   const Eigen::VectorXd key = model.keyframe_qpos("stand");
   ControllerSettings explicit_settings;
   explicit_settings.reduce_contact_chains = false;
@@ -131,9 +131,9 @@ TEST(Formulation, ReducedAndExplicitQpsHaveTheSameOptimum) {
 // previous active set directly, falls back to the dual method when the set changes, and the
 // commands equal those of a controller whose solver always starts cold.
 TEST(Formulation, DirectWarmStartGivesTheColdSolversCommands) {
-  for (const char* file : {"icub_floating.xml", "icub_fixed.xml"}) {
+  for (const char* file : {"icub_floating.robot.yaml", "icub_fixed.robot.yaml"}) {
     SCOPED_TRACE(file);
-    const model::RobotModel model = model::RobotModel::load(model_path(file));
+    const model::RobotModel model = testing::load_robot(file);
     const Eigen::VectorXd key = model.keyframe_qpos(model.floating_base() ? "stand" : "home");
     ControllerSettings cold_settings;
     cold_settings.qp.warm_start = false;
@@ -165,7 +165,7 @@ TEST(Formulation, DirectWarmStartGivesTheColdSolversCommands) {
 }
 
 TEST(Formulation, FixedBaseTorqueIsInverseDynamics) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_fixed.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_fixed.robot.yaml"));
   ASSERT_FALSE(model.floating_base());
   WholeBodyController controller(model);
   const Eigen::VectorXd key = model.keyframe_qpos("home");
@@ -190,7 +190,7 @@ TEST(Formulation, FixedBaseTorqueIsInverseDynamics) {
 }
 
 TEST(Formulation, KnownForceEntersTheDynamics) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   WholeBodyController controller(model);
   const Eigen::VectorXd key = model.keyframe_qpos("stand");
   add_standard_tasks(model, controller, key);
@@ -222,7 +222,7 @@ TEST(Formulation, KnownForceEntersTheDynamics) {
 }
 
 TEST(Formulation, ContactsCanBeSwitchedOff) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   WholeBodyController controller(model);
   const Eigen::VectorXd key = model.keyframe_qpos("stand");
   add_standard_tasks(model, controller, key);
@@ -282,7 +282,7 @@ void expect_kkt_and_reference(const qp::QpProblem& problem) {
 // (6 of them are eliminated, the best conditioned block). The reduced QP must be the explicit
 // QP in other coordinates: same accelerations and torques.
 TEST(Formulation, LegsOfFiveAndSevenJointsGiveTheExplicitOptimum) {
-  const model::RobotModel model = model::RobotModel::load(data_path("legs_5_7.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(data_path("legs_5_7.robot.yaml"));
   ASSERT_EQ(model.nv(), 22);
   const Eigen::VectorXd key = model.keyframe_qpos("stand");
   ControllerSettings explicit_settings;
@@ -330,7 +330,7 @@ TEST(Formulation, LegsOfFiveAndSevenJointsGiveTheExplicitOptimum) {
 // Of the 7 right-leg joints, the 6 whose block of the sole Jacobian is best conditioned at
 // the state are the eliminated ones (checked against all 7 subsets).
 TEST(Formulation, SevenJointLegEliminatesItsBestConditionedBlock) {
-  const model::RobotModel model = model::RobotModel::load(data_path("legs_5_7.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(data_path("legs_5_7.robot.yaml"));
   const Eigen::VectorXd key = model.keyframe_qpos("stand");
   WholeBodyController controller(model);
   add_standard_tasks(model, controller, key, 1.0);
@@ -362,7 +362,7 @@ TEST(Formulation, SevenJointLegEliminatesItsBestConditionedBlock) {
 // has lost its conditioning in turn and the stand pose's best block is chosen again. Every
 // step is the explicit optimum.
 TEST(Formulation, SevenJointLegChoosesAgainWhenItsBlockDegrades) {
-  const model::RobotModel model = model::RobotModel::load(data_path("legs_5_7.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(data_path("legs_5_7.robot.yaml"));
   const Eigen::VectorXd key = model.keyframe_qpos("stand");
   ControllerSettings explicit_settings;
   explicit_settings.reduce_contact_chains = false;
@@ -399,7 +399,7 @@ TEST(Formulation, SevenJointLegChoosesAgainWhenItsBlockDegrades) {
 
 // Sole polygons of any count and shape: a triangle and a hexagon carry the robot.
 TEST(Formulation, ContactPolygonsOfThreeAndSixPoints) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   const Eigen::VectorXd key = model.keyframe_qpos("stand");
   WholeBodyController controller(model);
   add_standard_tasks(model, controller, key);

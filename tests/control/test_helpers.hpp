@@ -13,6 +13,11 @@
 namespace wbtune::control::testing {
 
 inline std::string model_path(const std::string& file) { return std::string(WBTUNE_SOURCE_DIR) + "/models/" + file; }
+// A shipped robot by its description (models/NAME.robot.yaml): frame roles and sole polygons
+// come from there, as in a scenario.
+inline model::RobotModel load_robot(const std::string& description) {
+  return model::RobotModel::load_description(model_path(description));
+}
 // Test-only models in tests/control/data.
 inline std::string data_path(const std::string& file) {
   return std::string(WBTUNE_SOURCE_DIR) + "/tests/control/data/" + file;

@@ -13,10 +13,11 @@
 namespace wbtune::control {
 namespace {
 
+using testing::data_path;
 using testing::model_path;
 
 TEST(SoleContact, RejectsPolygonsThatAreNotAFlatArea) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   const auto construct = [&](std::vector<Eigen::Vector3d> points) {
     return [&model, points] { SoleContact contact(model, "left_sole", "l_sole", points); };
   };
@@ -34,8 +35,19 @@ TEST(SoleContact, RejectsPolygonsThatAreNotAFlatArea) {
   EXPECT_EQ(pentagon.point_count(), 5);
 }
 
+TEST(SoleContact, SoleContactsTakeTheDescriptionsPolygons) {
+  const model::RobotModel model = model::RobotModel::load_description(model_path("strider_floating.robot.yaml"));
+  ASSERT_EQ(model.description().left_sole_points.size(), 6u);  // a hexagon
+  WholeBodyController controller(model);
+  controller.add_sole_contacts();
+  ASSERT_EQ(controller.contacts().size(), 2u);
+  EXPECT_EQ(controller.contacts()[0]->points(), model.description().left_sole_points);
+  EXPECT_EQ(controller.contacts()[1]->points(), model.description().right_sole_points);
+  EXPECT_EQ(controller.contacts()[0]->frame().name, "left_foot_sole");
+}
+
 TEST(SoleContact, SoleContactsTakeTheDefaultPolygonWhenTheDescriptionHasNone) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(data_path("legs_5_7.robot.yaml"));
   ASSERT_TRUE(model.description().left_sole_points.empty());
   WholeBodyController controller(model);
   controller.add_sole_contacts();

@@ -42,7 +42,7 @@ void set_at(const model::RobotModel& model, model::RobotData& data, const Path& 
 class TaskDerivatives : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(TaskDerivatives, PositionTaskMatchesSecondDifference) {
-  const model::RobotModel model = model::RobotModel::load(model_path(GetParam()));
+  const model::RobotModel model = testing::load_robot(GetParam());
   model::RobotData data(model);
   PositionTask task(model, "hand", "r_hand", Eigen::Vector3d(0.05, 0.0, 0.0), "xyz", 0.0, 0.0);
   for (unsigned seed = 1; seed <= 3; ++seed) {
@@ -70,7 +70,7 @@ TEST_P(TaskDerivatives, PositionTaskMatchesSecondDifference) {
 }
 
 TEST_P(TaskDerivatives, OrientationTaskMatchesSecondDifference) {
-  const model::RobotModel model = model::RobotModel::load(model_path(GetParam()));
+  const model::RobotModel model = testing::load_robot(GetParam());
   model::RobotData data(model);
   OrientationTask task(model, "hand_orientation", "r_hand", "xyz", 0.0, 0.0);
   for (unsigned seed = 4; seed <= 6; ++seed) {
@@ -97,7 +97,7 @@ TEST_P(TaskDerivatives, OrientationTaskMatchesSecondDifference) {
 }
 
 TEST_P(TaskDerivatives, ComTaskMatchesSecondDifference) {
-  const model::RobotModel model = model::RobotModel::load(model_path(GetParam()));
+  const model::RobotModel model = testing::load_robot(GetParam());
   model::RobotData data(model);
   ComTask task(model, "xyz", 0.0, 0.0);
   for (unsigned seed = 7; seed <= 9; ++seed) {
@@ -119,10 +119,10 @@ TEST_P(TaskDerivatives, ComTaskMatchesSecondDifference) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Icub, TaskDerivatives, ::testing::Values("icub_fixed.xml", "icub_floating.xml"));
+INSTANTIATE_TEST_SUITE_P(Icub, TaskDerivatives, ::testing::Values("icub_fixed.robot.yaml", "icub_floating.robot.yaml"));
 
 TEST(Tasks, ControlLawCombinesReferenceGainsAndDrift) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   model::RobotData data(model);
   const Path p = random_path(model, 11);
   set_at(model, data, p, 0.0);
@@ -155,9 +155,9 @@ TEST(Tasks, ControlLawCombinesReferenceGainsAndDrift) {
 // The generic accumulate() (rank-1 updates over the rows, skipping zero Jacobian columns)
 // adds A' W A to the lower triangle only and leaves the strictly upper part as it was.
 TEST(Tasks, AccumulateAddsTheWeightedGramMatrixToTheLowerTriangle) {
-  for (const char* file : {"icub_fixed.xml", "icub_floating.xml"}) {
+  for (const char* file : {"icub_fixed.robot.yaml", "icub_floating.robot.yaml"}) {
     SCOPED_TRACE(file);
-    const model::RobotModel model = model::RobotModel::load(model_path(file));
+    const model::RobotModel model = testing::load_robot(file);
     model::RobotData data(model);
     set_at(model, data, random_path(model, 21), 0.0);
     PositionTask hand(model, "hand", "r_hand", Eigen::Vector3d(0.05, 0.0, 0.0), "xyz", 10.0);
@@ -188,7 +188,7 @@ TEST(Tasks, AccumulateAddsTheWeightedGramMatrixToTheLowerTriangle) {
 }
 
 TEST(Tasks, PostureTaskSelectsJointsAndExcludesTheBase) {
-  const model::RobotModel model = model::RobotModel::load(model_path("icub_floating.xml"));
+  const model::RobotModel model = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   model::RobotData data(model);
   const auto posture = make_full_posture_task(model, 5.0);
   EXPECT_EQ(posture->dimension(), model.nv() - 6);

@@ -9,17 +9,17 @@
 
 namespace wbtune::model::test {
 
-struct BadDescription {
+struct DescriptionEdit {
   const char* name;
   const char* from;
   const char* to;
   std::vector<std::string> expected;
 };
 
-inline void PrintTo(const BadDescription& c, std::ostream* out) { *out << c.name; }
+inline void PrintTo(const DescriptionEdit& c, std::ostream* out) { *out << c.name; }
 
-inline const std::vector<BadDescription>& bad_description_corpus() {
-  static const std::vector<BadDescription> corpus{
+inline const std::vector<DescriptionEdit>& bad_description_corpus() {
+  static const std::vector<DescriptionEdit> corpus{
       {"unknown_key", "root: pelvis\n", "root: pelvis\nroots: hip\n", {"roots", "unknown key"}},
       {"missing_model", "model: ", "modell: ", {"model"}},
       {"model_not_found", "strider_floating.xml", "strider_missing.xml", {"strider_missing.xml", "does not exist"}},
@@ -28,13 +28,13 @@ inline const std::vector<BadDescription>& bad_description_corpus() {
       {"unknown_role", "  pelvis: pelvis\n", "  pelvis: pelvis\n  tail: pelvis\n", {"frames", "tail", "unknown key"}},
       {"frame_not_in_model", "left_sole: left_foot_sole", "left_sole: left_foot_sol", {"frames.left_sole", "left_foot_sol", "nearest names", "'left_foot_sole'"}},
       {"root_not_in_model", "root: pelvis", "root: hips", {"root", "'hips'", "nearest names"}},
-      {"polygon_two_points", "left_sole: [[-0.095, -0.045, 0], [0.060, -0.045, 0], [0.095, -0.015, 0], [0.095, 0.015, 0], [0.060, 0.045, 0], [-0.095, 0.045, 0]]",
+      {"polygon_two_points", "left_sole: [[-0.06, -0.03, 0], [0.04, -0.03, 0], [0.06, -0.01, 0], [0.06, 0.01, 0], [0.04, 0.03, 0], [-0.06, 0.03, 0]]",
        "left_sole: [[-0.095, -0.045, 0], [0.060, -0.045, 0]]", {"contacts.left_sole", "at least 3 points", "got 2"}},
-      {"polygon_off_the_sole", "right_sole: [[-0.095, -0.045, 0]", "right_sole: [[-0.095, -0.045, 0.02]", {"contacts.right_sole", "point 0", "not on the sole plane"}},
-      {"polygon_collinear", "left_sole: [[-0.095, -0.045, 0], [0.060, -0.045, 0], [0.095, -0.015, 0], [0.095, 0.015, 0], [0.060, 0.045, 0], [-0.095, 0.045, 0]]",
+      {"polygon_off_the_sole", "right_sole: [[-0.06, -0.03, 0]", "right_sole: [[-0.06, -0.03, 0.02]", {"contacts.right_sole", "point 0", "not on the sole plane"}},
+      {"polygon_collinear", "left_sole: [[-0.06, -0.03, 0], [0.04, -0.03, 0], [0.06, -0.01, 0], [0.06, 0.01, 0], [0.04, 0.03, 0], [-0.06, 0.03, 0]]",
        "left_sole: [[0, 0, 0], [0.05, 0, 0], [0.1, 0, 0]]", {"contacts.left_sole", "no area", "one line"}},
-      {"polygon_not_numbers", "right_sole: [[-0.095, -0.045, 0]", "right_sole: [[heel, -0.045, 0]", {"contacts.right_sole", "heel"}},
-      {"polygon_row_size", "right_sole: [[-0.095, -0.045, 0]", "right_sole: [[-0.095, -0.045]", {"contacts.right_sole"}},
+      {"polygon_not_numbers", "right_sole: [[-0.06, -0.03, 0]", "right_sole: [[heel, -0.03, 0]", {"contacts.right_sole", "heel"}},
+      {"polygon_row_size", "right_sole: [[-0.06, -0.03, 0]", "right_sole: [[-0.06, -0.03]", {"contacts.right_sole"}},
       {"polygon_without_sole_frame", "  right_sole: right_foot_sole\n", "", {"contacts.right_sole", "frames.right_sole", "no sole frame"}},
       {"unknown_contact", "contacts:\n", "contacts:\n  left_hand: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n", {"contacts", "left_hand", "unknown key"}},
       {"torque_limit_zero", "keyframe: stand", "keyframe: stand\ntorque_limits: {left_knee: 0}", {"torque_limits.left_knee", "positive", "0"}},

@@ -24,15 +24,15 @@ std::string strider_description() {
   return yaml;
 }
 
-class BadDescriptions : public ::testing::TestWithParam<BadDescription> {};
+class BadDescriptionCorpus : public ::testing::TestWithParam<DescriptionEdit> {};
 
-TEST(BadDescriptionsBase, TheUneditedDescriptionLoads) {
+TEST(BadDescriptionCorpusBase, TheUneditedDescriptionLoads) {
   const std::string file = write_file(scratch_dir() / "good.robot.yaml", strider_description());
   EXPECT_NO_THROW((void)RobotModel::load_description(file));
 }
 
-TEST_P(BadDescriptions, AreRefusedNamingFileKeyAndValue) {
-  const BadDescription& c = GetParam();
+TEST_P(BadDescriptionCorpus, IsRefusedNamingFileKeyAndValue) {
+  const DescriptionEdit& c = GetParam();
   std::string yaml = strider_description();
   const std::size_t at = yaml.find(c.from);
   ASSERT_NE(at, std::string::npos) << "test bug: '" << c.from << "' not in the description";
@@ -48,7 +48,7 @@ TEST_P(BadDescriptions, AreRefusedNamingFileKeyAndValue) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, BadDescriptions, ::testing::ValuesIn(bad_description_corpus()),
+INSTANTIATE_TEST_SUITE_P(Strider, BadDescriptionCorpus, ::testing::ValuesIn(bad_description_corpus()),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

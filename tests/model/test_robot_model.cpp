@@ -79,11 +79,12 @@ TEST(RobotModel, FloatingChainStructure) {
   EXPECT_EQ(model.nv(), 18);
   EXPECT_EQ(model.nu(), 8);
   EXPECT_EQ(model.description().root_frame, "pelvis");
-  // iCub default names are picked up when the model has them.
-  EXPECT_EQ(model.description().right_hand_frame, "r_hand");
-  EXPECT_EQ(model.description().left_sole_frame, "l_sole");
-  EXPECT_EQ(model.description().torso_frame, "torso");
-  EXPECT_EQ(model.description().left_hand_frame, "");  // no l_hand in this model
+  // A bare model gets no frame roles, whatever its frames are called (this one has r_hand,
+  // l_sole and torso): roles come from a robot description only.
+  EXPECT_EQ(model.description().right_hand_frame, "");
+  EXPECT_EQ(model.description().left_sole_frame, "");
+  EXPECT_EQ(model.description().torso_frame, "");
+  EXPECT_TRUE(model.description().file.empty());
   // free (6) + ball (3) come first: r_shoulder is dof 9 and qpos 11 (7 + 4).
   EXPECT_EQ(model.joint_dof("r_shoulder"), 9);
   EXPECT_EQ(model.joint_qpos("r_shoulder"), 11);
@@ -185,7 +186,7 @@ TEST(ShippedModels, DiscoveryListsModelsAndReportsFilesItWouldMiss) {
 }
 
 TEST(RobotModel, ProjectIcubModels) {
-  const RobotModel fixed = RobotModel::load(repo_model("icub_fixed.xml"));
+  const RobotModel fixed = RobotModel::load_description(repo_model("icub_fixed.robot.yaml"));
   EXPECT_FALSE(fixed.floating_base());
   EXPECT_EQ(fixed.nv(), 32);
   EXPECT_EQ(fixed.nu(), 32);
@@ -327,13 +328,13 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, BadDescriptions,
     ::testing::Values(
         BadDescription{"unknown_key", "model: @ARM@\nroot: base\nrobot_name: arm\n", {"'robot_name'", ":3"}},
-        BadDescription{"unknown_frame_key", "model: @ARM@\nroot: base\nframes:\n  head: link7\n", {"'frames.head'"}},
+        BadDescription{"unknown_frame_key", "model: @ARM@\nroot: base\nframes:\n  head: link7\n", {"frames.head", "unknown key 'head'", "pelvis"}},
         BadDescription{"missing_model", "root: base\n", {"'model'", "missing"}},
-        BadDescription{"missing_root", "model: @ARM@\n", {"'root'", "missing"}},
-        BadDescription{"frames_not_a_map", "model: @ARM@\nroot: base\nframes: [a, b]\n", {"'frames'", "a list"}},
-        BadDescription{"name_not_a_scalar", "model: @ARM@\nroot: {a: 1}\n", {"'root'", "a map"}},
-        BadDescription{"not_yaml", "model: [unclosed\n", {"not valid YAML"}},
-        BadDescription{"not_a_map", "- model\n- root\n", {"must be a map"}},
+        BadDescription{"model_not_text", "model: [a, b]\nroot: base\n", {"model", "a list"}},
+        BadDescription{"frames_not_a_map", "model: @ARM@\nroot: base\nframes: [a, b]\n", {"frames", "expected a mapping", "a list"}},
+        BadDescription{"name_not_a_scalar", "model: @ARM@\nroot: {a: 1}\n", {"root", "a mapping"}},
+        BadDescription{"not_yaml", "model: [unclosed\n", {"malformed YAML"}},
+        BadDescription{"not_a_map", "- model\n- root\n", {"expected a mapping", "a list"}},
         BadDescription{"model_file_missing", "model: nowhere/arm.xml\nroot: base\n", {"nowhere/arm.xml", "does not exist"}},
         BadDescription{"absent_frame", "model: @ARM@\nroot: base\nframes:\n  right_hand: tool_tp\n",
                        {"frames.right_hand", "'tool_tp'", "'tool_tip'"}},
@@ -345,7 +346,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadDescription{"actuator_on_other_joint", "model: @ARM@\nroot: base\njoint_actuators:\n  j1: m2\n",
                        {"joint_actuators.j1", "'m2'", "does not drive"}},
         BadDescription{"negative_velocity_limit", "model: @ARM@\nroot: base\nvelocity_limits:\n  j1: -2\n",
-                       {"velocity_limits.j1", "'-2'", "positive"}},
+                       {"velocity_limits.j1", "-2", "positive"}},
         BadDescription{"text_velocity_limit", "model: @ARM@\nroot: base\nvelocity_limits:\n  j1: fast\n",
                        {"velocity_limits.j1", "'fast'"}},
         BadDescription{"velocity_limit_unknown_joint", "model: @ARM@\nroot: base\nvelocity_limits:\n  jj1: 2\n",
@@ -354,7 +355,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(RobotDescription, MissingYamlFile) {
   EXPECT_THAT(error_of([] { (void)RobotModel::load_description(data_file("nothing.robot.yaml")); }),
-              AllOf(HasSubstr("nothing.robot.yaml"), HasSubstr("does not exist")));
+              AllOf(HasSubstr("nothing.robot.yaml"), HasSubstr("No such file")));
 }
 
 TEST(NameSuggestions, EditDistanceAndRanking) {

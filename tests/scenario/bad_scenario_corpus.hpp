@@ -56,7 +56,7 @@ inline const std::vector<BadCase>& bad_scenario_corpus() {
       BadCase{"unknown_task_type", "    type: posture\n", "    type: gesture\n", {"tasks[1].type", "gesture", "joint_posture"}},
       BadCase{"missing_description_file", "icub_fixed.robot.yaml", "icub_missing.robot.yaml", {"robot.description", "icub_missing.robot.yaml", "not found"}},
       BadCase{"model_and_description", "  description: ", "  model: icub_fixed.xml\n  description: ", {"robot.model", "either robot.description or robot.model"}},
-      BadCase{"description_is_a_model", "icub_fixed.robot.yaml", "icub_fixed.xml", {"robot.description", "icub_fixed.xml", "mapping"}},
+      BadCase{"description_is_a_model", "icub_fixed.robot.yaml", "icub_fixed.xml", {"robot.description", "icub_fixed.xml", "malformed YAML"}},
       BadCase{"non_increasing_times", "times: [0.0, 2.5]", "times: [2.5, 2.5]", {"times", "increase"}},
       BadCase{"wrong_times_count", "times: [0.0, 2.5]", "times: [0.0, 1.0, 2.5]", {"times", "expected 2"}},
       BadCase{"waypoint_row_size", "[0, 0, 0.25]]", "[0, 0.25]]", {"waypoints", "row 1"}},
@@ -118,7 +118,7 @@ inline const std::vector<BadCase>& bad_scenario_corpus() {
       BadCase{"second_com_task", "tasks:\n", "tasks:\n  - {name: balance_a, type: com, kp: 1}\n  - {name: balance_b, type: com, kp: 1}\n", {"tasks[1].type", "a second com task", "balance_a"}},
       // Issue 18 item 20: what the model path is, without opening it.
       BadCase{"model_is_a_directory", "models/icub_fixed.robot.yaml", "models", {"robot.description", "is a directory"}},
-      BadCase{"model_is_a_device", "  model: ", "  model: /dev/null #", {"robot.model", "/dev/null", "is a device"}},
+      BadCase{"model_is_a_device", "  description: ", "  description: /dev/null #", {"robot.description", "/dev/null", "is a device"}},
       // New bad inputs of kinds the issue did not list (issue 18, "try at least 30").
       BadCase{"control_period_tiny", "  period: 0.01", "  period: 1.0e-9", {"control.period", "1.0e-9", "[0.0001, 1]"}},
       BadCase{"control_period_huge", "  period: 0.01", "  period: 100", {"control.period", "'100'", "[0.0001, 1]"}},

@@ -18,7 +18,7 @@ namespace {
 using namespace wbtune;
 
 struct RunFigures {
-  std::string name, formulation;
+  std::string name, formulation;  // formulation: the controller's treatment of each sole contact
   bool floating = false;
   std::vector<double> control_us, cpu_us, model_us, build_us, qp_us, iterations, physics_us;
   int direct_warm_starts = 0;  // steps whose QP reused the previous active set directly
@@ -47,6 +47,7 @@ RunFigures run_scenario(const std::string& file, double period) {
   RunFigures f;
   f.name = s.name;
   f.floating = runner.robot().floating_base();
+  f.formulation = runner.formulation_summary();
   const std::string& task = s.optimisation.task;
   double squared = 0.0;
   const scenario::TrialOutcome outcome =
@@ -83,6 +84,7 @@ void add_figures(nlohmann::json& figures, const RunFigures& f, const std::string
   figures["fallback_steps_" + k] = f.fallbacks;
   figures["status_" + k] = f.status;
   figures["scenario_" + k] = f.name;
+  if (!f.formulation.empty()) figures["formulation_" + k] = f.formulation;
 }
 
 void run(const std::vector<std::string>& files, double period, bool json) {

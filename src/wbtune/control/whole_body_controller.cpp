@@ -31,8 +31,21 @@ std::string to_string(ControlMode mode) {
   return "unknown";
 }
 
+namespace {
+// A torque controller needs motors; say where they come from for the kind of model at hand.
+const model::RobotModel& with_actuators(const model::RobotModel& model) {
+  if (model.nu() > 0) return model;
+  const std::string& file = model.description().model_file;
+  const bool urdf = file.size() > 5 && (file.ends_with(".urdf") || file.ends_with(".URDF"));
+  throw Error("whole-body controller: robot model '" + file + "' has no actuators" +
+              (urdf ? std::string(": a URDF carries none; name it in a robot description, whose torque_limits "
+                                  "(joint -> N m) or the URDF's own efforts generate one motor per joint")
+                    : std::string(": add an <actuator> section with one <motor> per driven joint")));
+}
+}  // namespace
+
 WholeBodyController::WholeBodyController(const model::RobotModel& model, ControllerSettings settings)
-    : model_(model),
+    : model_(with_actuators(model)),
       data_(model),
       settings_(settings),
       torque_lower_(model.torque_lower()),
@@ -85,7 +98,12 @@ SoleContact& WholeBodyController::add_contact(std::string name, const std::strin
 void WholeBodyController::add_sole_contacts(ContactParameters parameters) {
   const model::RobotDescription& description = model_.description();
   if (description.left_sole_frame.empty() || description.right_sole_frame.empty())
-    throw Error("whole-body controller: the robot description names no sole frames");
+    throw Error("whole-body controller: contacts on both soles need the robot description to name them "
+                "(frames.left_sole and frames.right_sole" +
+                (description.file.empty() ? std::string("; the robot was loaded from its model file alone, '") +
+                                                description.model_file + "': name a robot description instead"
+                                          : std::string(" in '") + description.file + "'") +
+                ")");
   // The description's polygons when it has them (validated by SoleContact), else the defaults.
   auto polygon = [](const std::vector<Eigen::Vector3d>& points) { return points.empty() ? default_sole_points() : points; };
   add_contact("left_sole", description.left_sole_frame, polygon(description.left_sole_points), parameters);

@@ -202,11 +202,6 @@ void RobotModel::build_actuation() {
   const RobotDescription& desc = description_;
   const std::string& model_file = desc.model_file;
   std::vector<std::pair<int, int>> joint_actuator;  // (joint id, actuator id)
-  if (m->nu == 0)
-    throw Error(source_ + ": model '" + model_file + "' has no actuators" +
-                (is_urdf(model_file) ? std::string(": a URDF carries none; name the model in a robot description, whose "
-                                                   "torque_limits (joint -> N m) generate one motor per joint")
-                                     : std::string(": add an <actuator> section with one <motor> per driven joint")));
   if (desc.joint_actuators.empty()) {
     for (int a = 0; a < m->nu; ++a) {
       if (m->actuator_trntype[a] != mjTRN_JOINT)

@@ -27,7 +27,7 @@ CameraView default_camera(const mjModel& model, const mjData& data) {
   const double size = std::max({high[0] - low[0], high[1] - low[1], high[2] - low[2]});
   const double half_fovy = 0.5 * model.vis.global.fovy * M_PI / 180.0;
   // 10 % margin; the frame's caption band takes some of the height too.
-  view.distance = 0.4 * std::max(0.5, 0.5 * size / std::tan(half_fovy) * 1.1);
+  view.distance = std::max(0.5, 0.5 * size / std::tan(half_fovy) * 1.1);
   return view;
 }
 

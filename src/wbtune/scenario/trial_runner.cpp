@@ -147,6 +147,7 @@ TrialRunner::TrialRunner(Scenario scenario)
   // One trial prepared, not run: names the robot or scene lack are errors now, not at trial 1.
   PreparedTrial check(scenario_, robot_, scene_, default_trajectory_.trajectory());
   reject_self_contacts(scenario_, check.sim);
+  formulation_summary_ = check.controller.formulation_summary();
   // The optimiser's grid, checked against its budget before anything is allocated.
   const Eigen::VectorXd extent = bounds().upper - bounds().lower;
   const std::string grid_problem = bo::grid_budget_problem(bo::grid_values(extent, grid_steps()), variable_names());

@@ -38,6 +38,9 @@ class TrialRunner {
   Eigen::VectorXd grid_steps() const;
   std::vector<std::string> variable_names() const;
   std::vector<std::string> variable_units() const;
+  // How the controller treats each sole contact at the initial state (eliminated or the general
+  // path, and why), one line per contact; empty without contacts.
+  const std::string& formulation_summary() const { return formulation_summary_; }
 
   // Throws Error for an omega of the wrong size, outside the bounds or with unordered times;
   // a failing simulation is an outcome, not an exception. `fault` is the tests' seam.
@@ -51,6 +54,7 @@ class TrialRunner {
   model::RobotModel robot_;
   simulation::Scene scene_;  // compiled once; each trial simulates a copy
   trajectory::OptimisableTrajectory default_trajectory_;
+  std::string formulation_summary_;
 };
 
 }  // namespace wbtune::scenario
