@@ -382,7 +382,7 @@ TEST(StriderModels, DescriptionsNameFramesAndContactPolygonsOnTheFootBoxes) {
         const Eigen::Vector2d a = xy[i], b = xy[(i + 1) % xy.size()], c = xy[(i + 2) % xy.size()];
         EXPECT_GT((b - a).x() * (c - b).y() - (b - a).y() * (c - b).x(), 1e-6) << "vertex " << i + 1;
       }
-      EXPECT_GT(depth_in_convex_hull(xy, Eigen::Vector2d::Zero()), 0.025);  // the sole centre well inside (2 cm side margin of the 0.06 m half-width)
+      EXPECT_GT(depth_in_convex_hull(xy, Eigen::Vector2d::Zero()), 0.025);  // the sole centre 3 cm from the nearest edge (half-width 0.03 m)
     }
   }
 }
