@@ -72,3 +72,40 @@ TEST(StriderScenarios, ObstacleFailsNominallyAndBayesianOptimisationGetsPast) {
 
 }  // namespace
 }  // namespace wbtune::scenario
+
+namespace wbtune::scenario {
+namespace {
+
+using namespace wbtune::scenario::testing;
+
+// iCub at its zero pose (a description with an initial posture instead of the home keyframe):
+// the hanging hands overlap the hip geoms, which the trial start refuses, naming the pairs.
+TEST(RobotDescriptionInScenario, SelfContactsAtTheInitialPostureAreRefusedByName) {
+  const std::string models = std::string(WBTUNE_SOURCE_DIR) + "/models/";
+  const std::string description = write_temp("icub_zero.robot.yaml", "model: " + models + "icub_fixed.xml\nbase: fixed\n"
+                                                                      "frames: {right_hand: r_hand, torso: torso}\n"
+                                                                      "initial_posture: {torso_pitch: 0.0}\n");
+  const std::string yaml = edited(obstacle_yaml(), models + "icub_fixed.robot.yaml", description);
+  try {
+    const TrialRunner runner(load_scenario(write_temp("icub_zero.yaml", yaml)));
+    FAIL() << "a robot touching itself at the start was accepted";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("self-contact"), std::string::npos) << message;
+    EXPECT_NE(message.find("initial posture"), std::string::npos) << message;
+    EXPECT_NE(message.find(" / "), std::string::npos) << message;  // a named pair
+    EXPECT_NE(message.find("collisions: environment"), std::string::npos) << message;
+  }
+  // The same zero posture with `collisions: environment`: the robot's parts no longer touch.
+  const std::string apart = write_temp("icub_zero_env.robot.yaml", "model: " + models + "icub_fixed.xml\nbase: fixed\n"
+                                                                   "frames: {right_hand: r_hand, torso: torso}\n"
+                                                                   "initial_posture: {torso_pitch: 0.0}\ncollisions: environment\n");
+  EXPECT_NO_THROW(TrialRunner(load_scenario(write_temp("icub_zero_env.yaml", edited(obstacle_yaml(), models + "icub_fixed.robot.yaml", apart)))));
+  // The same description at the home posture starts cleanly.
+  const std::string home = write_temp("icub_home.robot.yaml", "model: " + models + "icub_fixed.xml\nbase: fixed\n"
+                                                              "frames: {right_hand: r_hand, torso: torso}\nkeyframe: home\n");
+  EXPECT_NO_THROW(TrialRunner(load_scenario(write_temp("icub_home.yaml", edited(obstacle_yaml(), models + "icub_fixed.robot.yaml", home)))));
+}
+
+}  // namespace
+}  // namespace wbtune::scenario

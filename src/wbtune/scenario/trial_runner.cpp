@@ -50,6 +50,8 @@ class PreparedTrial {
     limit_torques(s, robot);
     TrialPreparation preparation{robot, sim, controller};
     for (const auto& d : s.disturbances.all()) d->prepare(preparation);
+    if (robot.description().collisions == model::RobotDescription::Collisions::EnvironmentOnly)
+      sim.restrict_robot_collisions_to_environment();
     in_scenario(s, "robot.keyframe", [&] {
       reset_to_initial_state(s, robot);
       return 0;

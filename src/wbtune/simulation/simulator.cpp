@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
 
 namespace wbtune::simulation {
 
@@ -122,13 +123,27 @@ std::vector<std::string> Simulator::robot_self_contacts() const {
     return (g ? std::string(g) : "geom #" + std::to_string(geom)) + " (" + (b ? b : "?") + ")";
   };
   std::vector<std::string> pairs;
+  std::set<std::pair<int, int>> seen;  // MuJoCo reports up to 4 contacts per geom pair
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& contact = data_->contact[c];
     const int b1 = m->geom_bodyid[contact.geom1], b2 = m->geom_bodyid[contact.geom2];
-    if (robot_body_[static_cast<std::size_t>(b1)] && robot_body_[static_cast<std::size_t>(b2)])
+    if (!robot_body_[static_cast<std::size_t>(b1)] || !robot_body_[static_cast<std::size_t>(b2)]) continue;
+    if (seen.emplace(std::min(contact.geom1, contact.geom2), std::max(contact.geom1, contact.geom2)).second)
       pairs.push_back(label(contact.geom1) + " / " + label(contact.geom2));
   }
   return pairs;
+}
+
+void Simulator::restrict_robot_collisions_to_environment() {
+  mjModel* m = model_.get();
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!robot_body_[static_cast<std::size_t>(m->geom_bodyid[g])]) continue;
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;  // never collides anyway
+    // (2 & 1) || (2 & 1) = 0 between two robot geoms; (2 & a) || (t & 1) with an environment
+    // geom of MuJoCo's default t = a = 1 is 1.
+    m->geom_contype[g] = 2;
+    m->geom_conaffinity[g] = 1;
+  }
 }
 
 int Simulator::scene_body(const std::string& name) const {

@@ -108,8 +108,12 @@ class Simulator {
   mjModel* mutable_scene_model() { return model_.get(); }
   mjData* scene_data() { return data_.get(); }
   int scene_body(const std::string& name) const;  // throws Error for an unknown body
-  // Contacts between two bodies of the robot in the current state, as "geom (body) / geom (body)".
+  // Pairs of robot geoms in contact in the current state, as "geom (body) / geom (body)".
   std::vector<std::string> robot_self_contacts() const;
+  // The robot description's `collisions: environment` on this trial's scene: every colliding
+  // robot geom gets contype 2 / conaffinity 1, so robot parts never touch each other and still
+  // touch environment geoms whose contype has bit 1 (MuJoCo's default). Call before reset().
+  void restrict_robot_collisions_to_environment();
   bool finished() const { return finished_; }
 
  private:
