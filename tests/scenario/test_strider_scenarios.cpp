@@ -68,6 +68,9 @@ TEST(StriderScenarios, ObstacleFailsNominallyAndBayesianOptimisationGetsPast) {
   EXPECT_TRUE(summary["optimized"]["success"].get<bool>()) << summary.dump(2);
   ASSERT_TRUE(summary["trials_to_success"].is_number());
   EXPECT_LE(summary["trials_to_success"].get<int>(), 8);
+  // The run says which robot the controller knew, for the report and the user's own tools.
+  EXPECT_TRUE(summary["robot_description"].get<std::string>().ends_with("models/strider_fixed.robot.yaml"));
+  EXPECT_TRUE(summary["robot_model"].get<std::string>().ends_with("models/strider_fixed.xml"));
 }
 
 }  // namespace

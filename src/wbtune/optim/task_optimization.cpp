@@ -218,6 +218,8 @@ nlohmann::json base_summary(const scenario::TrialRunner& runner) {
   j["scenario"] = s.name;
   j["scenario_file"] = s.file;
   j["scene_model"] = s.scene;
+  j["robot_model"] = s.robot_model;
+  if (!s.robot_description.empty()) j["robot_description"] = s.robot_description;
   j["omega_names"] = runner.variable_names();
   j["omega_units"] = runner.variable_units();
   j["bounds"] = {{"lower", to_std(runner.bounds().lower)}, {"upper", to_std(runner.bounds().upper)}};

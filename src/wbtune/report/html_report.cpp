@@ -135,6 +135,9 @@ std::string render_html(const Summary& s, const TrialLog& log, const std::vector
   h << "<h1>wbtune report: " << html_escape(s.scenario) << "</h1>\n<dl>\n"
     << "<dt>scenario</dt><dd>" << html_escape(s.scenario) << "</dd>\n";
   if (!s.scenario_file.empty()) h << "<dt>scenario file</dt><dd><code>" << html_escape(s.scenario_file) << "</code></dd>\n";
+  if (!s.robot_description.empty())
+    h << "<dt>robot description</dt><dd><code>" << html_escape(s.robot_description) << "</code></dd>\n";
+  if (!s.robot_model.empty()) h << "<dt>robot model</dt><dd><code>" << html_escape(s.robot_model) << "</code></dd>\n";
   if (!s.scene_model.empty()) h << "<dt>scene model</dt><dd><code>" << html_escape(s.scene_model) << "</code></dd>\n";
   h << "<dt>preset</dt><dd>" << html_escape(s.preset.empty() ? "-" : s.preset) << "</dd>\n"
     << "<dt>optimizer</dt><dd>" << html_escape(s.optimizer.empty() ? "-" : s.optimizer) << "</dd>\n";

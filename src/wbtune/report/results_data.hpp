@@ -41,6 +41,7 @@ struct Summary {
   std::string scenario;
   std::string scenario_file;
   std::string scene_model;  // absolute, or relative to the results directory
+  std::string robot_model, robot_description;  // what the controller knew (empty in older summaries)
   std::string preset;
   std::string optimizer;
   std::optional<int> seed;

@@ -62,6 +62,8 @@ Summary read_summary(const fs::path& dir) {
   s.scenario = f.string("scenario");
   s.scenario_file = f.optional_string("scenario_file").value_or("");
   s.scene_model = f.optional_string("scene_model").value_or("");
+  s.robot_model = f.optional_string("robot_model").value_or("");
+  s.robot_description = f.optional_string("robot_description").value_or("");
   s.preset = f.optional_string("preset").value_or("");
   s.optimizer = f.optional_string("optimizer").value_or("");
   s.seed = f.optional_integer("seed");

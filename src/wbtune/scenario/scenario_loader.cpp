@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace wbtune::scenario {
@@ -199,17 +200,19 @@ void read_termination(const io::YamlMap& termination, Scenario& s) {
 }
 
 // The robot: a robot description (model/robot_description.hpp), or `model` alone as a shorthand
-// for a description that names nothing but the model file.
-void read_robot_model(const io::YamlMap& robot, const fs::path& base, Scenario& s) {
+// for a description that names nothing but the model file (then no description is returned).
+std::optional<model::RobotDescription> read_robot_model(const io::YamlMap& robot, const fs::path& base, Scenario& s) {
   if (robot.has("description") && robot.has("model"))
     robot.fail("model", "give either robot.description or robot.model, not both (the description names its model)");
   if (!robot.has("description")) {
     s.robot_model = resolve_file(robot, "model", base);
-    return;
+    return std::nullopt;
   }
   s.robot_description = resolve_file(robot, "description", base);
   try {
-    s.robot_model = model::read_robot_description(s.robot_description).model_file;
+    model::RobotDescription d = model::read_robot_description(s.robot_description);
+    s.robot_model = d.model_file;
+    return d;
   } catch (const Error& e) {
     robot.fail("description", e.what());
   }
@@ -217,17 +220,13 @@ void read_robot_model(const io::YamlMap& robot, const fs::path& base, Scenario& 
 
 // The robot section: robot, scene file, keyframe, contacts, friction, torque limit.
 void read_robot(const io::YamlMap& robot, const fs::path& base, Scenario& s) {
-  read_robot_model(robot, base, s);
+  const std::optional<model::RobotDescription> d = read_robot_model(robot, base, s);
   s.scene = resolve_file(robot, "scene", base);
   s.keyframe = robot.text_or("keyframe", "");
-  // A described floating robot with both soles stands on them unless told otherwise.
-  std::string default_contacts = "none";
-  if (!s.robot_description.empty()) {
-    const model::RobotDescription d = model::read_robot_description(s.robot_description);
-    if (d.base == model::RobotDescription::Base::Floating && !d.left_sole_frame.empty() && !d.right_sole_frame.empty())
-      default_contacts = "soles";
-  }
-  s.contacts = robot.choice_or("contacts", {"none", "soles"}, default_contacts) == "soles";
+  // A robot described as floating, with both soles, stands on them unless told otherwise.
+  const bool stands = d && d->base == model::RobotDescription::Base::Floating && !d->left_sole_frame.empty() &&
+                      !d->right_sole_frame.empty();
+  s.contacts = robot.choice_or("contacts", {"none", "soles"}, stands ? "soles" : "none") == "soles";
   s.friction = robot.positive_or("friction", s.friction);
   if (robot.has("torque_limit")) s.torque_limit = robot.positive("torque_limit");
   robot.reject_unknown_keys();
