@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 #include <gmock/gmock.h>
+#include "../common/mujoco_handles.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -20,6 +22,9 @@
 
 namespace wbtune::model::test {
 namespace {
+
+using wbtune::test::DataPtr;
+using wbtune::test::ModelPtr;
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
@@ -41,14 +46,6 @@ RobotDescription description(Base base, const std::string& urdf = kUrdf) {
   return d;
 }
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 ModelPtr load_xml(const std::string& file) {
   std::array<char, 1024> message{};

@@ -4,6 +4,8 @@
 // models must be right independently of wbtune's own model layer.
 #include "../common/shipped_models.hpp"
 
+#include "model_file_checks.hpp"
+
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -21,7 +23,7 @@
 
 namespace {
 
-const std::string kModelDir = std::string(WBTUNE_SOURCE_DIR) + "/models/";
+using namespace wbtune::test;
 // Every complete model under models/ (listed, not named here), as paths below kModelDir.
 std::vector<std::string> all_model_files() {
   std::vector<std::string> files;
@@ -30,14 +32,6 @@ std::vector<std::string> all_model_files() {
   return files;
 }
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 // MuJoCo reports runtime warnings through this hook as well as through mjData.warning.
 int g_warning_messages = 0;
@@ -49,46 +43,14 @@ void count_warning(const char* message) {
 
 ModelPtr load(const std::string& file) {
   mju_user_warning = count_warning;
-  char error[1000] = "";
-  ModelPtr model(mj_loadXML((kModelDir + file).c_str(), nullptr, error, sizeof error));
-  EXPECT_TRUE(model) << file << ": " << error;
-  // The loader also writes compiler warnings into the buffer.
-  EXPECT_STREQ(error, "") << file;
-  return model;
+  return load_model_file(file);
 }
 
-DataPtr make_data(const mjModel* model) { return DataPtr(mj_makeData(model)); }
 
-int warning_count(const mjData* data) {
-  int total = 0;
-  for (int i = 0; i < mjNWARNING; ++i) total += data->warning[i].number;
-  return total;
-}
 
-void reset_to_key(const mjModel* model, mjData* data, const char* key) {
-  const int id = mj_name2id(model, mjOBJ_KEY, key);
-  ASSERT_GE(id, 0) << "keyframe " << key;
-  mj_resetDataKeyframe(model, data, id);
-  mj_forward(model, data);
-}
 
-int id_of(const mjModel* model, mjtObj type, const std::string& name) {
-  const int id = mj_name2id(model, type, name.c_str());
-  EXPECT_GE(id, 0) << name;
-  return id;
-}
 
-std::string name_of(const mjModel* model, mjtObj type, int id) {
-  const char* n = mj_id2name(model, type, id);
-  return n ? n : "";
-}
 
-Eigen::Vector3d vec3(const mjtNum* p) { return {p[0], p[1], p[2]}; }
-Eigen::Matrix3d mat3(const mjtNum* m) {  // MuJoCo matrices are row-major
-  Eigen::Matrix3d r;
-  r << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8];
-  return r;
-}
 Eigen::Matrix3d quat_to_matrix(double w, double x, double y, double z) {
   return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
 }
@@ -163,9 +125,6 @@ void apply_joint_pd(const mjModel* model, mjData* data, const std::vector<double
   }
 }
 
-std::vector<double> current_qpos(const mjModel* model, const mjData* data) {
-  return std::vector<double>(data->qpos, data->qpos + model->nq);
-}
 
 // World corners of a box geom's bottom face (-z side in the geom frame).
 std::vector<Eigen::Vector3d> box_bottom_corners(const mjModel* model, const mjData* data, int geom) {
@@ -178,30 +137,6 @@ std::vector<Eigen::Vector3d> box_bottom_corners(const mjModel* model, const mjDa
   return out;
 }
 
-// Signed distance of p inside the convex hull of pts (2-D, positive inside).
-double depth_in_convex_hull(std::vector<Eigen::Vector2d> pts, const Eigen::Vector2d& p) {
-  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  std::vector<Eigen::Vector2d> hull(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {  // Andrew's monotone chain, counter-clockwise
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  hull.resize(k - 1);
-  double depth = INFINITY;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Eigen::Vector2d a = hull[i], b = hull[(i + 1) % hull.size()];
-    depth = std::min(depth, cross(a, b, p) / (b - a).norm());
-  }
-  return depth;
-}
 
 // Least-squares point closest to several lines (anchor, direction); also the largest distance.
 Eigen::Vector3d nearest_point_to_lines(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& lines,

@@ -2,6 +2,8 @@
 // unlike iCub's, five joints per leg, masses and height, motors, the robot descriptions' frames and
 // contact polygons, contact-free keyframes, standing under a stiff joint PD, the scenes. Raw MuJoCo
 // C API and yaml-cpp on purpose: the models must be right independently of wbtune's model layer.
+#include "model_file_checks.hpp"
+
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 #include <yaml-cpp/yaml.h>
@@ -19,57 +21,15 @@
 
 namespace {
 
-const std::string kModelDir = std::string(WBTUNE_SOURCE_DIR) + "/models/";
+using namespace wbtune::test;
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
-ModelPtr load(const std::string& file) {
-  char error[1000] = "";
-  ModelPtr model(mj_loadXML((kModelDir + file).c_str(), nullptr, error, sizeof error));
-  EXPECT_TRUE(model) << file << ": " << error;
-  EXPECT_STREQ(error, "") << file;
-  return model;
-}
 
-DataPtr make_data(const mjModel* model) { return DataPtr(mj_makeData(model)); }
 
-int warning_count(const mjData* data) {
-  int total = 0;
-  for (int i = 0; i < mjNWARNING; ++i) total += data->warning[i].number;
-  return total;
-}
 
-int id_of(const mjModel* model, mjtObj type, const std::string& name) {
-  const int id = mj_name2id(model, type, name.c_str());
-  EXPECT_GE(id, 0) << name;
-  return id;
-}
 
-std::string name_of(const mjModel* model, mjtObj type, int id) {
-  const char* n = mj_id2name(model, type, id);
-  return n ? n : "";
-}
 
-void reset_to_key(const mjModel* model, mjData* data, const char* key) {
-  const int id = mj_name2id(model, mjOBJ_KEY, key);
-  ASSERT_GE(id, 0) << "keyframe " << key;
-  mj_resetDataKeyframe(model, data, id);
-  mj_forward(model, data);
-}
 
-Eigen::Vector3d vec3(const mjtNum* p) { return {p[0], p[1], p[2]}; }
-Eigen::Matrix3d mat3(const mjtNum* m) {  // MuJoCo matrices are row-major
-  Eigen::Matrix3d r;
-  r << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8];
-  return r;
-}
 
 double joint_qpos(const mjModel* model, const mjData* data, const std::string& joint) {
   return data->qpos[model->jnt_qposadr[id_of(model, mjOBJ_JOINT, joint)]];
@@ -128,36 +88,9 @@ void apply_joint_pd(const mjModel* model, mjData* data, const std::vector<double
   }
 }
 
-std::vector<double> current_qpos(const mjModel* model, const mjData* data) {
-  return std::vector<double>(data->qpos, data->qpos + model->nq);
-}
 
 double tilt_deg(const mjData* data, int body) { return std::acos(std::min(1.0, data->xmat[9 * body + 8])) * 180 / M_PI; }
 
-// Signed distance of p inside the convex hull of pts (2-D, positive inside).
-double depth_in_convex_hull(std::vector<Eigen::Vector2d> pts, const Eigen::Vector2d& p) {
-  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  std::vector<Eigen::Vector2d> hull(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {  // Andrew's monotone chain, counter-clockwise
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  hull.resize(k - 1);
-  double depth = INFINITY;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Eigen::Vector2d a = hull[i], b = hull[(i + 1) % hull.size()];
-    depth = std::min(depth, cross(a, b, p) / (b - a).norm());
-  }
-  return depth;
-}
 
 // A sole's contact polygon as the robot description lists it (points in the sole frame).
 std::vector<Eigen::Vector3d> contact_polygon(const YAML::Node& description, const std::string& sole) {
@@ -182,7 +115,7 @@ std::vector<std::pair<std::string, std::string>> contact_geoms(const mjModel* m,
 TEST(StriderModels, JointsAreFivePerLegWithTheirRangesAndNoIcubNames) {
   for (const std::string file : {"strider_fixed.xml", "strider_floating.xml"}) {
     SCOPED_TRACE(file);
-    ModelPtr model = load(file);
+    ModelPtr model = load_model_file(file);
     ASSERT_TRUE(model);
     const mjModel* m = model.get();
     const bool floating = file == "strider_floating.xml";
@@ -233,7 +166,7 @@ TEST(StriderModels, JointsAreFivePerLegWithTheirRangesAndNoIcubNames) {
 TEST(StriderModels, EveryJointHasARealisticTorqueMotorDampingAndArmature) {
   for (const std::string file : {"strider_fixed.xml", "strider_floating.xml"}) {
     SCOPED_TRACE(file);
-    ModelPtr model = load(file);
+    ModelPtr model = load_model_file(file);
     ASSERT_TRUE(model);
     const mjModel* m = model.get();
     EXPECT_EQ(m->nu, 23);
@@ -264,7 +197,7 @@ TEST(StriderModels, EveryJointHasARealisticTorqueMotorDampingAndArmature) {
 }
 
 TEST(StriderModels, MassHeightAndInertiasArePlausible) {
-  ModelPtr model = load("strider_fixed.xml");
+  ModelPtr model = load_model_file("strider_fixed.xml");
   ASSERT_TRUE(model);
   const mjModel* m = model.get();
   EXPECT_NEAR(m->body_subtreemass[id_of(m, mjOBJ_BODY, "pelvis")], kTotalMass, 1e-6);
@@ -303,7 +236,7 @@ TEST(StriderModels, MassHeightAndInertiasArePlausible) {
 }
 
 TEST(StriderModels, RobotGeomsCollideOnlyWithTheEnvironment) {
-  ModelPtr model = load("scene_strider_obstacle.xml");
+  ModelPtr model = load_model_file("scene_strider_obstacle.xml");
   ASSERT_TRUE(model);
   const mjModel* m = model.get();
   auto can_collide = [m](int g1, int g2) {
@@ -331,7 +264,7 @@ TEST(StriderModels, DescriptionsNameFramesAndContactPolygonsOnTheFootBoxes) {
     const std::string file = description["model"].as<std::string>();
     const bool floating = description["base"].as<std::string>() == "floating";
     EXPECT_EQ(file, floating ? "strider_floating.xml" : "strider_fixed.xml");
-    ModelPtr model = load(file);
+    ModelPtr model = load_model_file(file);
     ASSERT_TRUE(model);
     const mjModel* m = model.get();
     EXPECT_EQ(m->njnt > 0 && m->jnt_type[0] == mjJNT_FREE, floating);
@@ -390,7 +323,7 @@ TEST(StriderModels, DescriptionsNameFramesAndContactPolygonsOnTheFootBoxes) {
 TEST(StriderModels, FixedHomeHasTheHandsInFrontAndNoContacts) {
   for (const std::string file : {"strider_fixed.xml", "scene_strider_reach.xml", "scene_strider_obstacle.xml"}) {
     SCOPED_TRACE(file);
-    ModelPtr model = load(file);
+    ModelPtr model = load_model_file(file);
     ASSERT_TRUE(model);
     const mjModel* m = model.get();
     DataPtr data = make_data(m);
@@ -420,7 +353,7 @@ TEST(StriderModels, FixedHomeHasTheHandsInFrontAndNoContacts) {
     EXPECT_LT((vec3(d->site_xpos + 3 * id_of(m, mjOBJ_SITE, "right_palm")) - right).norm(), 0.01);
   }
   // the reach table is in front of and below the home palms
-  ModelPtr model = load("scene_strider_reach.xml");
+  ModelPtr model = load_model_file("scene_strider_reach.xml");
   ASSERT_TRUE(model);
   DataPtr data = make_data(model.get());
   reset_to_key(model.get(), data.get(), "home");
@@ -434,7 +367,7 @@ TEST(StriderModels, FixedHomeHasTheHandsInFrontAndNoContacts) {
 TEST(StriderModels, StandKeyframeRestsOnBothFeetOnlyWithTheComOverTheMiddle) {
   for (const std::string file : {"strider_floating.xml", "scene_strider_balance.xml"}) {
     SCOPED_TRACE(file);
-    ModelPtr model = load(file);
+    ModelPtr model = load_model_file(file);
     ASSERT_TRUE(model);
     const mjModel* m = model.get();
     DataPtr data = make_data(m);
@@ -479,7 +412,7 @@ TEST(StriderModels, StandKeyframeRestsOnBothFeetOnlyWithTheComOverTheMiddle) {
 }
 
 TEST(StriderModels, StiffJointPdKeepsTheFloatingRobotStanding) {
-  ModelPtr model = load("strider_floating.xml");
+  ModelPtr model = load_model_file("strider_floating.xml");
   ASSERT_TRUE(model);
   const mjModel* m = model.get();
   DataPtr data = make_data(m);
@@ -511,8 +444,8 @@ TEST(StriderModels, StiffJointPdKeepsTheFloatingRobotStanding) {
 }
 
 TEST(StriderModels, BalanceSceneKeepsTheRobotCoordinatesFirst) {
-  ModelPtr scene = load("scene_strider_balance.xml");
-  ModelPtr robot = load("strider_floating.xml");
+  ModelPtr scene = load_model_file("scene_strider_balance.xml");
+  ModelPtr robot = load_model_file("strider_floating.xml");
   ASSERT_TRUE(scene && robot);
   EXPECT_EQ(scene->nq, robot->nq);
   EXPECT_EQ(scene->nv, robot->nv);
@@ -530,7 +463,7 @@ TEST(StriderModels, BalanceSceneKeepsTheRobotCoordinatesFirst) {
 }
 
 TEST(StriderModels, ObstaclePlateIsParkedAwayAndBlocksTheRisingHand) {
-  ModelPtr model = load("scene_strider_obstacle.xml");
+  ModelPtr model = load_model_file("scene_strider_obstacle.xml");
   ASSERT_TRUE(model);
   const mjModel* m = model.get();
   DataPtr data = make_data(m);
