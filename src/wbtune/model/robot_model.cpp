@@ -116,6 +116,11 @@ RobotModel RobotModel::load_description(const std::string& yaml_file) {
   return build(read_robot_description(yaml_file), "robot description '" + yaml_file + "'");
 }
 
+RobotModel RobotModel::load_description(RobotDescription description) {
+  const std::string source = "robot description '" + description.file + "'";
+  return build(std::move(description), source);
+}
+
 RobotModel RobotModel::build(RobotDescription description, const std::string& source) {
   RobotModel robot;
   robot.source_ = source;

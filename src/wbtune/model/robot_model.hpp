@@ -72,6 +72,8 @@ class RobotModel {
   static RobotModel load(const std::string& model_file);
   // Loads the YAML robot description, then its model file (path relative to the YAML file).
   static RobotModel load_description(const std::string& yaml_file);
+  // The same from a description already read (read_robot_description), e.g. by a scenario.
+  static RobotModel load_description(RobotDescription description);
 
   const mjModel* mj() const { return model_.get(); }
   const RobotDescription& description() const { return description_; }

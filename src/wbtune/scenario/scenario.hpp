@@ -5,6 +5,7 @@
 // trial ends, how it is scored and which optimiser tunes it. Paths are absolute once loaded
 // (relative to the YAML file).
 #include "wbtune/cost/cost_normaliser.hpp"
+#include "wbtune/model/robot_model.hpp"
 #include "wbtune/scenario/disturbance.hpp"
 #include "wbtune/scenario/task_spec.hpp"
 #include "wbtune/trajectory/optimisable_trajectory.hpp"
@@ -61,6 +62,7 @@ struct Scenario {
   std::string file;           // absolute path of the YAML file
   std::string description;
   std::string robot_description;  // robot description YAML (absolute); empty for robot.model alone
+  std::optional<model::RobotDescription> described_robot;  // its contents, read once at load
   std::string robot_model;    // controller's robot-only MJCF/URDF (absolute; the description's model)
   std::string scene;          // simulation scene MJCF (absolute)
   std::string keyframe;       // scene keyframe every trial starts from (default: the description's)

@@ -220,7 +220,8 @@ std::optional<model::RobotDescription> read_robot_model(const io::YamlMap& robot
 
 // The robot section: robot, scene file, keyframe, contacts, friction, torque limit.
 void read_robot(const io::YamlMap& robot, const fs::path& base, Scenario& s) {
-  const std::optional<model::RobotDescription> d = read_robot_model(robot, base, s);
+  s.described_robot = read_robot_model(robot, base, s);
+  const std::optional<model::RobotDescription>& d = s.described_robot;
   s.scene = resolve_file(robot, "scene", base);
   s.keyframe = robot.text_or("keyframe", "");
   // A robot described as floating, with both soles, stands on them unless told otherwise.

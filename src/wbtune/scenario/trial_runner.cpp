@@ -120,7 +120,10 @@ class PreparedTrial {
 model::RobotModel load_robot(const Scenario& s) {
   if (s.robot_description.empty())
     return in_scenario(s, "robot.model", [&] { return model::RobotModel::load(s.robot_model); });
-  return in_scenario(s, "robot.description", [&] { return model::RobotModel::load_description(s.robot_description); });
+  return in_scenario(s, "robot.description", [&] {
+    return s.described_robot ? model::RobotModel::load_description(*s.described_robot)
+                             : model::RobotModel::load_description(s.robot_description);
+  });
 }
 
 // Robot parts touching each other at the start are a model or posture error, never physics to
