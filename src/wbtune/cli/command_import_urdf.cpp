@@ -9,15 +9,13 @@
 #include "wbtune/model/robot_model.hpp"
 #include "wbtune/model/urdf_import.hpp"
 
-#include <filesystem>
 #include <iostream>
 
 namespace {
 
 void import_urdf(const std::string& description_file, const std::string& out) {
   const wbtune::model::RobotDescription description = wbtune::model::read_robot_description(description_file);
-  const std::string extension = std::filesystem::path(description.model_file).extension().string();
-  if (extension != ".urdf" && extension != ".URDF")
+  if (!wbtune::model::is_urdf_file(description.model_file))
     throw wbtune::Error(description_file + ": model = '" + description.model_file +
                         "' is not a URDF (.urdf); an MJCF model needs no import, a scene can include it as it is");
   // The whole description is checked (frames, actuators, initial state) before anything is written.

@@ -36,7 +36,7 @@ namespace {
 const model::RobotModel& with_actuators(const model::RobotModel& model) {
   if (model.nu() > 0) return model;
   const std::string& file = model.description().model_file;
-  const bool urdf = file.size() > 5 && (file.ends_with(".urdf") || file.ends_with(".URDF"));
+  const bool urdf = model::is_urdf_file(file);
   throw Error("whole-body controller: robot model '" + file + "' has no actuators" +
               (urdf ? std::string(": a URDF carries none; name it in a robot description, whose torque_limits "
                                   "(joint -> N m) or the URDF's own efforts generate one motor per joint")

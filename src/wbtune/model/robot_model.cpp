@@ -49,12 +49,6 @@ std::string body_name(const mjModel* m, int body) {
   return name_or_id(mj_id2name(m, mjOBJ_BODY, body), body);
 }
 
-bool is_urdf(const std::string& file) {
-  std::string ext = std::filesystem::path(file).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".urdf";
-}
-
 mjModel* load_mujoco_model(const std::string& file) {
   if (!std::filesystem::is_regular_file(file))
     throw Error("robot model file '" + file + "' does not exist or is not a file");
@@ -102,6 +96,12 @@ std::pair<double, double> torque_bounds(const mjModel* m, int actuator) {
 
 }  // namespace
 
+bool is_urdf_file(const std::string& file) {
+  std::string ext = std::filesystem::path(file).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".urdf";
+}
+
 int RobotModel::nq() const { return model_->nq; }
 int RobotModel::nv() const { return model_->nv; }
 int RobotModel::nu() const { return static_cast<int>(actuator_ids_.size()); }
@@ -138,7 +138,7 @@ RobotModel RobotModel::build(RobotDescription description, const std::string& so
 void RobotModel::load_mujoco(const std::string& source) {
   const RobotDescription& desc = description_;
   try {
-    model_ = std::shared_ptr<mjModel>(is_urdf(desc.model_file) && !desc.file.empty() ? load_urdf(desc)
+    model_ = std::shared_ptr<mjModel>(is_urdf_file(desc.model_file) && !desc.file.empty() ? load_urdf(desc)
                                                                                     : load_mujoco_model(desc.model_file),
                                       MjModelDeleter{});
   } catch (const Error& e) {
@@ -179,7 +179,7 @@ void RobotModel::check_frames() {
   auto check_frame = [&](const std::string& key, const std::string& name) {
     if (name.empty() || std::find(candidates.begin(), candidates.end(), name) != candidates.end()) return;
     std::string hint;
-    if (is_urdf(desc.model_file))
+    if (is_urdf_file(desc.model_file))
       hint = " (MuJoCo fuses a URDF's fixed-joint links into their parent unless the URDF sets "
              "<mujoco><compiler fusestatic=\"false\"/></mujoco>, which a robot description's URDF import does)";
     throw Error(source_ + ": " + key + " = '" + name + "' is not a body or site of model '" + desc.model_file +

@@ -66,6 +66,9 @@ struct RobotDescription {
   std::vector<std::pair<std::string, double>> joint_velocity_limits;
 };
 
+// True for a file named *.urdf (any case): such a model is imported (model/urdf_import.hpp).
+bool is_urdf_file(const std::string& file);
+
 class RobotModel {
  public:
   // Loads an MJCF or URDF robot file; throws Error naming the file and MuJoCo's message.
