@@ -45,13 +45,15 @@ long long checked_int(const py::object& value, const std::string& name, long lon
 }
 
 optim::TaskOptimizationOptions options_from(const py::object& optimizer, const py::object& preset, const py::object& max_trials,
-                                            const py::object& seed, const std::string& out, bool resume) {
+                                            const py::object& seed, const py::object& parallel, const std::string& out,
+                                            bool resume) {
   optim::TaskOptimizationOptions options;
   options.out_dir = out;
   if (!optimizer.is_none()) options.optimizer = checked_choice(optimizer, "optimizer", optimizer_kinds());
   if (!preset.is_none()) options.preset = checked_choice(preset, "preset", {"paper", "default"});
   if (!max_trials.is_none()) options.max_trials = static_cast<int>(checked_int(max_trials, "max_trials", 1));
   if (!seed.is_none()) options.seed = static_cast<std::uint64_t>(checked_int(seed, "seed", 0));
+  options.parallel = static_cast<int>(checked_int(parallel, "parallel", 1));
   options.resume = resume;
   return options;
 }
@@ -77,12 +79,12 @@ std::vector<std::string> write_movie_and_report(const std::string& out, bool mov
 }
 
 py::object optimize(const PyScenario& scenario, const py::object& out_value, const py::object& optimizer, const py::object& preset,
-                    const py::object& max_trials, const py::object& seed, const py::object& on_trial, bool report, bool movie,
-                    bool progress, bool resume) {
+                    const py::object& max_trials, const py::object& seed, const py::object& parallel, const py::object& on_trial,
+                    bool report, bool movie, bool progress, bool resume) {
   const std::string out = to_path(out_value, "out");
   if (!on_trial.is_none() && !PyCallable_Check(on_trial.ptr()))
     throw py::type_error("on_trial: expected a callable taking one dict, got " + std::string(py::str(on_trial.get_type().attr("__name__"))));
-  optim::TaskOptimizationOptions options = options_from(optimizer, preset, max_trials, seed, out, resume);
+  optim::TaskOptimizationOptions options = options_from(optimizer, preset, max_trials, seed, parallel, out, resume);
   if (progress) options.progress = &std::cout;
   std::exception_ptr raised;
   options.on_trial = [&](const nlohmann::json& trial) {
@@ -143,11 +145,12 @@ py::object movie(const py::object& dir_value, const py::object& out_value, const
 void bind_optimize(py::module_& m) {
   m.def("optimize", &optimize, py::arg("scenario"), py::kw_only(), py::arg("out"), py::arg("optimizer") = py::none(),
         py::arg("preset") = py::none(), py::arg("max_trials") = py::none(), py::arg("seed") = py::none(),
-        py::arg("on_trial") = py::none(), py::arg("report") = true, py::arg("movie") = true, py::arg("progress") = false,
+        py::arg("parallel") = 1, py::arg("on_trial") = py::none(), py::arg("report") = true, py::arg("movie") = true, py::arg("progress") = false,
         py::arg("resume") = false,
         "Optimises the scenario's waypoints (paper Algorithm 1) like `wbtune optimize`, writing the same files into\n"
         "`out` (trials.jsonl, trial_NNNN*.csv, run.json, summary.json, surrogate.json, nominal_vs_optimised.mp4 unless\n"
-        "movie=False, report.html unless report=False). optimizer, preset, max_trials, seed override the scenario's.\n"
+        "movie=False, report.html unless report=False). optimizer, preset, max_trials, seed override the scenario's;\n"
+        "parallel=N runs N trials at a time in worker processes (the optimiser proposes batches, as --parallel N).\n"
         "on_trial(record) is called after each trial with its trials.jsonl record (a dict); an exception it raises\n"
         "stops the run and propagates. Returns summary.json as a dict. A movie or report that cannot be made is a\n"
         "RuntimeWarning, as on the command line.");

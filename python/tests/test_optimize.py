@@ -107,3 +107,21 @@ def test_without_movie_and_report_only_the_run_files_are_written(obstacle, tmp_p
     names = set(listing(tmp_path))
     assert "nominal_vs_optimised.mp4" not in names and "report.html" not in names
     assert {"trials.jsonl", "summary.json", "run.json", "trial_0000.csv", "trial_0000_qpos.csv"} <= names
+
+
+def test_parallel_runs_trials_in_workers_and_matches_the_command_line(obstacle, tmp_path):
+    # Random search proposes the same points in batches as one at a time: the same trials, with
+    # their batch; the command line's --parallel 2 gives the same log.
+    out = tmp_path / "python"
+    summary = wbtune.optimize(obstacle, out=out, optimizer="random", max_trials=3, seed=2, parallel=2, movie=False,
+                              report=False)
+    assert summary["parallel"]["width"] == 2 and summary["parallel"]["workers"] == "processes"
+    records = trial_records(out)
+    assert [r["batch"] for r in records] == [0, 0, 1, 1]
+    cli = tmp_path / "cli"
+    code, _, stderr = run_cli("optimize", OBSTACLE, "--out", cli, "--optimizer", "random", "--max-trials", 3, "--seed", 2,
+                              "--parallel", 2, "--no-report", "--no-movie")
+    assert code == 0, stderr
+    assert [without_timings(r) for r in records] == [without_timings(r) for r in trial_records(cli)]
+    with pytest.raises(wbtune.Error, match="parallel: expected a whole number >= 1, got 0"):
+        wbtune.optimize(obstacle, out=tmp_path / "bad", parallel=0)

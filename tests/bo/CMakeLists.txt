@@ -13,5 +13,6 @@ wbtune_add_test(test_bo
     test_output_transform.cpp
     test_failure_imputation.cpp
     test_no_collapse.cpp
+    test_batch_proposal.cpp
   DEPS wbtune_bo
   TIMEOUT 120)

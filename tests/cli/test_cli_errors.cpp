@@ -194,6 +194,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadCommand{"max_trials_zero",
                    [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.out(), "--max-trials", "0"}; },
                    [](const Places&) { return Args{"--max-trials", "'0'"}; }},
+        BadCommand{"parallel_zero",
+                   [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.out(), "--parallel", "0"}; },
+                   [](const Places&) { return Args{"--parallel", "'0'", "whole number"}; }},
+        BadCommand{"parallel_negative",
+                   [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.out(), "--parallel", "-2"}; },
+                   [](const Places&) { return Args{"--parallel", "'-2'"}; }},
+        BadCommand{"parallel_beyond_budget",
+                   [](const Places& p) {
+                     return Args{"optimize", kObstacle, "--out", p.out(), "--parallel", "5", "--max-trials", "3"};
+                   },
+                   [](const Places&) { return Args{"--parallel 5", "larger than the budget of 3 trials"}; }},
         BadCommand{"max_trials_word",
                    [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.out(), "--max-trials", "abc"}; },
                    [](const Places&) { return Args{"--max-trials", "'abc'", "whole number"}; }},

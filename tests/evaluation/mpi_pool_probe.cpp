@@ -1,7 +1,7 @@
 // A small MPI program for test_mpi: `mpirun -np K mpi_pool_probe N CRASH` spreads items
 // 0..N-1 over the ranks with MpiWorld; item CRASH kills its own process (SIGKILL, as a crashing
 // simulation would). Rank 0 prints one JSON line per result, in the order on_done gets them.
-#include "wbtune/evaluation/mpi_pool.hpp"
+#include "wbtune/parallel/mpi_pool.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -20,9 +20,9 @@ int main(int argc, char** argv) {
   const int count = std::atoi(argv[1]);
   const int crash = std::atoi(argv[2]);
   try {
-    wbtune::evaluation::MpiWorld world;
+    wbtune::parallel::MpiWorld world;
     const int rank = world.rank();
-    const wbtune::evaluation::ItemJob job = [rank, crash](const nlohmann::json& item) {
+    const wbtune::parallel::ItemJob job = [rank, crash](const nlohmann::json& item) {
       const int n = item.at("n").get<int>();
       if (n == crash) kill(getpid(), SIGKILL);
       const timespec delay{0, 100'000'000L * (3 - n % 3)};

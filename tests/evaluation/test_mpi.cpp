@@ -4,8 +4,8 @@
 // and a small sample-efficiency sweep under `mpirun -np 2` compared field by field with the
 // same sweep on the process pool (--jobs 2): the same instances.jsonl, runs.jsonl and
 // summary.json apart from wall-clock fields.
-#include "wbtune/evaluation/mpi_pool.hpp"
-#include "wbtune/evaluation/process_pool.hpp"
+#include "wbtune/parallel/mpi_pool.hpp"
+#include "wbtune/parallel/process_pool.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace wbtune::evaluation {
+namespace wbtune::parallel {
 namespace {
 
 namespace fs = std::filesystem;
@@ -181,7 +181,66 @@ TEST(MpiSweep, OneRankRunsOnTheProcessPool) {
       << read_text(dir / "stdout.txt");
   EXPECT_TRUE(fs::exists(dir / "out" / "summary.json"));
 }
+// optimize --parallel 2 under mpirun -np 2: the batches run on the ranks (rank 1 sends its
+// trials' CSV logs back; rank 0 alone writes files), and the run is the one local worker
+// processes give: the same trials.jsonl apart from wall-clock fields, the same CSV logs.
+const std::string kOptimize = " optimize '" WBTUNE_SOURCE_DIR "/scenarios/obstacle_avoidance.yaml' --parallel 2 "
+                              "--max-trials 5 --no-report --no-movie --out ";
+
+std::vector<nlohmann::json> trials_without_clock(const fs::path& file) {
+  std::vector<nlohmann::json> lines = read_lines(file);
+  for (nlohmann::json& line : lines) {
+    line.erase("rollout_wall_s");
+    line.erase("bo_update_s");
+  }
+  return lines;
+}
+
+TEST(MpiOptimize, BatchesOnRanksGiveTheRunOfLocalWorkers) {
+  const fs::path local = temp_dir("optimize-local");
+  const fs::path mpi = temp_dir("optimize-mpi");
+  ASSERT_EQ(run_shell(std::string("'") + WBTUNE_BINARY + "'" + kOptimize + "'" + (local / "out").string() + "'", local), 0)
+      << read_text(local / "stderr.txt");
+  ASSERT_EQ(run_shell(mpirun(2) + "'" + WBTUNE_BINARY + "'" + kOptimize + "'" + (mpi / "out").string() + "'", mpi), 0)
+      << read_text(mpi / "stderr.txt");
+  const std::vector<nlohmann::json> a = trials_without_clock(local / "out" / "trials.jsonl");
+  const std::vector<nlohmann::json> b = trials_without_clock(mpi / "out" / "trials.jsonl");
+  ASSERT_GE(a.size(), 5u);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i], b[i]) << "trial " << i;
+    char csv[48];
+    std::snprintf(csv, sizeof csv, "trial_%04zu_qpos.csv", i);
+    EXPECT_EQ(read_text(local / "out" / csv), read_text(mpi / "out" / csv)) << csv;
+  }
+  const nlohmann::json summary = nlohmann::json::parse(read_text(mpi / "out" / "summary.json"));
+  EXPECT_EQ(summary["parallel"]["workers"], "mpi_ranks");
+  EXPECT_GT(summary["parallel"]["trials_in_workers"].get<int>(), 0);
+  const nlohmann::json expected = nlohmann::json::parse(read_text(local / "out" / "summary.json"));
+  for (const char* key : {"nominal", "optimized", "trials", "trials_to_success", "stop_reason"})
+    EXPECT_EQ(summary[key], expected[key]) << key;
+}
+
+TEST(MpiOptimize, RanksWithoutABatchToShareAreRefused) {
+  const fs::path dir = temp_dir("optimize-mpi-serial");
+  const std::string command = std::string(" optimize '") + WBTUNE_SOURCE_DIR +
+                              "/scenarios/obstacle_avoidance.yaml' --max-trials 2 --no-report --no-movie --out '" +
+                              (dir / "out").string() + "'";
+  EXPECT_NE(run_shell(mpirun(2) + "'" + WBTUNE_BINARY + "'" + command, dir), 0);
+  EXPECT_NE(read_text(dir / "stderr.txt").find("--parallel is 1"), std::string::npos) << read_text(dir / "stderr.txt");
+  EXPECT_FALSE(fs::exists(dir / "out" / "trials.jsonl"));
+}
 #else
+TEST(MpiOptimize, UnderALauncherWithoutMpiBuiltInIsAClearError) {
+  const fs::path dir = temp_dir("optimize-no-mpi");
+  const std::string command = std::string("OMPI_COMM_WORLD_SIZE=2 '") + WBTUNE_BINARY + "' optimize '" + WBTUNE_SOURCE_DIR +
+                              "/scenarios/obstacle_avoidance.yaml' --parallel 2 --max-trials 2 --no-report --out '" +
+                              (dir / "out").string() + "'";
+  EXPECT_NE(run_shell(command, dir), 0);
+  EXPECT_NE(read_text(dir / "stderr.txt").find("built without MPI"), std::string::npos) << read_text(dir / "stderr.txt");
+  EXPECT_FALSE(fs::exists(dir / "out" / "trials.jsonl"));
+}
+
 TEST(MpiSweep, UnderALauncherWithoutMpiBuiltInIsAClearError) {
   const fs::path dir = temp_dir("no-mpi");
   const std::string sweep = std::string("OMPI_COMM_WORLD_SIZE=2 '") + WBTUNE_BINARY +
@@ -194,4 +253,4 @@ TEST(MpiSweep, UnderALauncherWithoutMpiBuiltInIsAClearError) {
 #endif
 
 }  // namespace
-}  // namespace wbtune::evaluation
+}  // namespace wbtune::parallel

@@ -153,6 +153,37 @@ TEST(Cmaes, SameSeedSameRunOtherSeedOtherRun) {
   EXPECT_NE(trace(5), trace(6));
 }
 
+// Batches (optimize --parallel): candidates of one generation, never past its end, observed in
+// order; the run is the one suggest() gives point by point.
+TEST(Cmaes, BatchesAreTheGenerationsCandidatesInOrder) {
+  const auto run = [](int width) {
+    CmaEs es(Eigen::VectorXd::Constant(3, -1.0), Eigen::VectorXd::Constant(3, 1.0), std::nullopt, 5);
+    std::vector<Eigen::VectorXd> xs;
+    std::vector<int> sizes;
+    while (xs.size() < 40) {
+      const int generation = es.generation();
+      const std::vector<Suggestion> batch = es.suggest_batch(width);
+      sizes.push_back(static_cast<int>(batch.size()));
+      for (const Suggestion& s : batch) {
+        EXPECT_EQ(es.generation(), generation) << "a batch stays within one generation";
+        xs.push_back(s.omega);
+        es.observe(s.omega, sphere(s.omega));
+      }
+    }
+    return std::pair(xs, sizes);
+  };
+  const auto [one, ones] = run(1);
+  const auto [four, fours] = run(4);
+  EXPECT_EQ(std::vector<Eigen::VectorXd>(one.begin(), one.begin() + 40), std::vector<Eigen::VectorXd>(four.begin(), four.begin() + 40));
+  // lambda = 4 + floor(3 ln 3) = 7: batches of 4 and 3, then again.
+  ASSERT_GE(fours.size(), 4u);
+  EXPECT_EQ(std::vector<int>(fours.begin(), fours.begin() + 4), (std::vector<int>{4, 3, 4, 3}));
+  CmaEs es(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), std::nullopt, 1);
+  const std::vector<Suggestion> batch = es.suggest_batch(2);
+  expect_error_mentioning([&] { es.observe(batch[1].omega, 1.0); }, {"other than the one suggested"});
+  expect_error_mentioning([&] { es.suggest_batch(0); }, {"at least 1"});
+}
+
 TEST(Cmaes, RejectsBadInput) {
   expect_error_mentioning([] { CmaEs(Eigen::Vector2d(0, 1), Eigen::Vector2d(1, 1), std::nullopt, 1); },
                           {"variable 1", "[1, 1]"});

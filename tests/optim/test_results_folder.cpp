@@ -3,7 +3,7 @@
 // overwritten, a second run on a locked folder refused naming the first one's process, result
 // files never written through a link, and a full disk reported with the file and the reason.
 #include "wbtune/common/error.hpp"
-#include "wbtune/evaluation/process_pool.hpp"
+#include "wbtune/parallel/process_pool.hpp"
 #include "wbtune/optim/results_folder.hpp"
 #include "wbtune/io/checked_file.hpp"
 
@@ -170,13 +170,13 @@ TEST(ProcessPool, JobsAreCappedAtTheCoreCountUnlessAskedAndTheCapIsSaid) {
   const long cores = sysconf(_SC_NPROCESSORS_ONLN);
   std::ostringstream note;
   unsetenv("WBTUNE_JOBS_OVERSUBSCRIBE");
-  EXPECT_EQ(evaluation::worker_count(10000, &note), cores);
+  EXPECT_EQ(parallel::worker_count(10000, &note), cores);
   EXPECT_THAT(note.str(), HasSubstr("--jobs 10000: capped at " + std::to_string(cores)));
   std::ostringstream quiet;
-  EXPECT_EQ(evaluation::worker_count(1, &quiet), 1);
+  EXPECT_EQ(parallel::worker_count(1, &quiet), 1);
   EXPECT_EQ(quiet.str(), "");
   setenv("WBTUNE_JOBS_OVERSUBSCRIBE", "1", 1);
-  EXPECT_EQ(evaluation::worker_count(10000, &quiet), 10000);
+  EXPECT_EQ(parallel::worker_count(10000, &quiet), 10000);
   unsetenv("WBTUNE_JOBS_OVERSUBSCRIBE");
 }
 

@@ -131,6 +131,22 @@ TEST(TrialRecord, AnOlderLogWithoutTheFieldsLoggedLaterReadsWithTheirFallbacks) 
   EXPECT_DOUBLE_EQ(log.records[0].goal_error_m.value(), 0.1);
 }
 
+// A trial of a --parallel run names its batch; one run alone has no such field.
+TEST(TrialRecord, TheBatchIsWrittenOnlyForParallelRunsAndReadBack) {
+  EXPECT_FALSE(nlohmann::json::parse(kLine).contains("batch"));
+  EXPECT_FALSE(from_json(nlohmann::json::parse(kLine), "line").batch.has_value());
+  TrialRecord r = sample();
+  r.batch = 2;
+  const nlohmann::json j = to_json(r);
+  EXPECT_EQ(j.at("batch"), 2);
+  EXPECT_EQ(from_json(j, "line").batch, 2);
+  nlohmann::json bad = j;
+  bad["batch"] = -1;
+  EXPECT_THAT(error_of(write_log("batch", {bad.dump()})), AllOf(HasSubstr("trials.jsonl:1"), HasSubstr("'batch'")));
+  bad["batch"] = "first";
+  EXPECT_THAT(error_of(write_log("batch_type", {bad.dump()})), HasSubstr("'batch'"));
+}
+
 TEST(TrialRecord, AHalfWrittenLastLineIsDroppedAnyOtherBadLineIsAnError) {
   const std::string half = kLine.substr(0, kLine.size() / 2);
   const TrialLogFile log = read_trial_log(write_log("half", {kLine, half}));

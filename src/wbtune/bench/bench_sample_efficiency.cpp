@@ -25,6 +25,7 @@ struct Args {
   long long seed = 1;
   std::string out;
   bool full_budget = false;
+  int batch = 1;
   int check_levels = 0;
   bool held_out = false;
   double failure_cost = 0.0;  // 0: the scenario's
@@ -50,6 +51,7 @@ void run(const Args& args) {
   options.seed = static_cast<std::uint64_t>(args.seed);
   options.out_dir = args.out;
   options.full_budget = args.full_budget;
+  options.batch = args.batch;
   options.check_levels = args.check_levels;
   options.held_out = args.held_out;
   if (args.failure_cost > 0.0) options.failure_cost = args.failure_cost;
@@ -114,6 +116,9 @@ const wbtune::cli::RegisterCommand reg{
        app.add_flag("--held-out", args.held_out,
                     "Draw the instances from the held-out range (seed + 2^63), kept apart from the tuning range");
        app.add_flag("--full-budget", args.full_budget, "Keep running after the first success (for the best-cost curves)");
+       app.add_option("--batch", args.batch,
+                      "Points each optimiser proposes at a time, as optimize --parallel N would (trials still count one by one)")
+           ->check(wbtune::cli::whole_number(1, 100000));
        app.add_flag("--json", args.json, "print the summary as one JSON object on the last line");
        app.callback([] { run(args); });
      }}};

@@ -25,4 +25,5 @@ wbtune_add_module(bo
     stopping_criteria.cpp
     settings.cpp
     bayesian_optimizer.cpp
+    batch_proposal.cpp
   DEPS wbtune_common Eigen3::Eigen ${WBTUNE_BO_NLOPT} nlohmann_json::nlohmann_json)

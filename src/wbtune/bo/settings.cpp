@@ -162,6 +162,17 @@ const EnumNames<RecommendationType>& recommendation_type_names() {
 std::string to_string(RecommendationType value) { return recommendation_type_names().name(value); }
 
 namespace {
+const EnumNames<BatchLie>& batch_lie_names() {
+  static const EnumNames<BatchLie> names{{BatchLie::kriging_believer, "kriging_believer"},
+                                         {BatchLie::constant_liar_min, "constant_liar_min"},
+                                         {BatchLie::constant_liar_max, "constant_liar_max"}};
+  return names;
+}
+}  // namespace
+
+std::string to_string(BatchLie value) { return batch_lie_names().name(value); }
+
+namespace {
 
 MeanType mean_type_from_string(const std::string& name) { return mean_type_names().parse(name, "bo settings: mean"); }
 
@@ -172,6 +183,8 @@ AcquisitionSearch search_from_string(const std::string& name) {
 RecommendationType recommendation_from_string(const std::string& name) {
   return recommendation_type_names().parse(name, "bo settings: recommendation");
 }
+
+BatchLie batch_lie_from_string(const std::string& name) { return batch_lie_names().parse(name, "bo settings: batch_lie"); }
 
 // Reads the keys of one JSON object, rejecting keys nobody asked for.
 class Reader {
@@ -292,6 +305,7 @@ nlohmann::json settings_to_json(const Settings& s) {
                    {"max_iterations", s.stopping.max_iterations},
                    {"no_improvement_iterations", s.stopping.no_improvement_iterations}};
   j["recommendation"] = to_string(s.recommendation);
+  j["batch_lie"] = to_string(s.batch_lie);
   j["seed"] = s.seed;
   return j;
 }
@@ -369,6 +383,7 @@ Settings settings_from_json(const nlohmann::json& j, const Settings& base) {
     rs.read("no_improvement_iterations", s.stopping.no_improvement_iterations);
   }
   r.read_enum("recommendation", s.recommendation, recommendation_from_string);
+  r.read_enum("batch_lie", s.batch_lie, batch_lie_from_string);
   r.read("seed", s.seed);
   return s;
 }

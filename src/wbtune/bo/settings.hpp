@@ -45,6 +45,15 @@ enum class RecommendationType {
   acquisition_argmin,         // the last BO suggestion (the paper's result)
 };
 
+// What a batch proposal (batch_proposal.hpp) pretends the costs of its points still running
+// are, so that the next point of the batch goes elsewhere (Ginsbourger, Le Riche & Carraro,
+// "Kriging is well-suited to parallelize optimization", 2010).
+enum class BatchLie {
+  kriging_believer,   // the posterior mean at the point
+  constant_liar_min,  // the lowest cost observed so far (optimistic: the batch spreads less)
+  constant_liar_max,  // the highest cost observed so far (pessimistic: the batch spreads more)
+};
+
 struct Settings {
   std::string preset = "default";  // informative only: which preset these started from
 
@@ -92,6 +101,7 @@ struct Settings {
 
   StoppingSettings stopping;
   RecommendationType recommendation = RecommendationType::posterior_mean_at_samples;
+  BatchLie batch_lie = BatchLie::kriging_believer;
   std::uint64_t seed = 0;
 };
 
@@ -106,6 +116,7 @@ void check_settings(const Settings& settings, int dimension);
 std::string to_string(MeanType type);
 std::string to_string(AcquisitionSearch search);
 std::string to_string(RecommendationType type);
+std::string to_string(BatchLie lie);
 
 nlohmann::json settings_to_json(const Settings& settings);
 // Fields not present keep the value from `j["preset"]` if given, else from `base`.

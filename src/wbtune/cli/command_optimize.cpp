@@ -4,6 +4,8 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/optim/optimizer_registry.hpp"
 #include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/optim/trial_batch.hpp"
+#include "wbtune/parallel/mpi_pool.hpp"
 #include "wbtune/report/movie.hpp"
 #include "wbtune/report/write_report.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
@@ -21,6 +23,7 @@ namespace {
 struct OptimizeArgs {
   std::string scenario, out, preset, optimizer;
   int max_trials = 0;
+  int parallel = 1;
   long long seed = -1;
   bool no_report = false;
   bool no_movie = false;
@@ -63,6 +66,10 @@ const wbtune::cli::RegisterCommand optimize_command{{
           ->check(CLI::IsMember(wbtune::optim::optimizer_kind_names()));
       app.add_option("--max-trials", args.max_trials, "Maximum optimisation trials after the nominal one")
           ->check(wbtune::cli::whole_number(1, 100000));
+      app.add_option("--parallel", args.parallel,
+                     "Trials at a time, each in its own worker process (under mpirun: on the MPI ranks); the optimiser "
+                     "proposes batches of up to N points (BO: Kriging believer; CMA-ES: its population; NLopt: one at a time)")
+          ->check(wbtune::cli::whole_number(1, 100000));
       app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")
           ->check(wbtune::cli::whole_number(0, std::numeric_limits<long long>::max()));
       app.add_flag("--no-report", args.no_report, "Do not write the figures and report.html");
@@ -74,7 +81,20 @@ const wbtune::cli::RegisterCommand optimize_command{{
           ->excludes("--resume");
       app.callback([] {
         const wbtune::scenario::TrialRunner runner(wbtune::scenario::load_scenario(args.scenario));
+        // Under mpirun every rank runs this command: rank 0 optimises, the others run its trials.
+        const std::unique_ptr<wbtune::parallel::MpiWorld> world = wbtune::parallel::join_mpi_job(
+            "the whole optimisation", "local worker processes (--parallel " + std::to_string(args.parallel) + ")", &std::cout);
+        if (world && args.parallel < 2)
+          throw wbtune::Error("optimize: mpirun started " + std::to_string(world->size()) +
+                              " ranks, but --parallel is 1, so all but one would idle: give --parallel " +
+                              std::to_string(world->size()) + " (trials per batch), or run without mpirun");
+        if (world && world->rank() != 0) {
+          world->serve([&runner](const nlohmann::json& item) { return wbtune::optim::run_trial_item(runner, item); });
+          return;
+        }
         wbtune::optim::TaskOptimizationOptions options;
+        options.parallel = args.parallel;
+        options.mpi = world.get();
         options.out_dir = args.out;
         if (!args.preset.empty()) options.preset = args.preset;
         if (!args.optimizer.empty()) options.optimizer = args.optimizer;

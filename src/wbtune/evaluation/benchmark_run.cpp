@@ -20,6 +20,10 @@ using Clock = std::chrono::steady_clock;
 
 // The benchmark keeps a trial as its trials.jsonl record, without the per-trial log fields
 // (omega_names: the instance's scenario names them).
+Eigen::Map<const Eigen::VectorXd> as_vector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
 record::TrialRecord scored(int index, scenario::TrialOutcome& outcome, cost::CostNormaliser& normaliser, double failure_cost) {
   const optim::TrialScore score = optim::score_trial(outcome, normaliser, failure_cost);
   return optim::make_trial_record(index, outcome, score, {});
@@ -40,9 +44,11 @@ void check_benchmark_optimizer(const std::string& name) {
 }
 
 BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& optimizer, int budget, std::uint64_t seed,
-                           bool full_budget) {
+                           bool full_budget, int batch) {
   check_benchmark_optimizer(optimizer);
   if (budget < 1) throw Error("--budget must be >= 1, got " + std::to_string(budget));
+  if (batch < 1 || batch > budget)
+    throw Error("--batch must be in [1, --budget " + std::to_string(budget) + "], got " + std::to_string(batch));
   const auto start = Clock::now();
   const scenario::TrialRunner runner(instance.scenario);
   const scenario::Scenario& s = runner.scenario();
@@ -66,33 +72,40 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
   run.budget = budget;
   cost::CostNormaliser normaliser(s.cost);
   const double failure_cost = s.termination.failure_cost;
-  scenario::TrialOutcome nominal = runner.run(runner.default_omega());
-  run.rollout_wall_s += nominal.wall_time;
-  run.trials.push_back(scored(0, nominal, normaliser, failure_cost));
-  if (nominal.success) {
-    run.trials_to_success = 0;
+  // Trial `index` at omega, kept; true when it was the run's first success.
+  const auto run_trial = [&](int index, const Eigen::VectorXd& omega) {
+    scenario::TrialOutcome outcome = runner.run(omega);
+    run.rollout_wall_s += outcome.wall_time;
+    run.trials.push_back(scored(index, outcome, normaliser, failure_cost));
+    if (!outcome.success || run.trials_to_success) return false;
+    run.trials_to_success = index;
+    return true;
+  };
+  const auto observe = [&](const record::TrialRecord& t) { opt->observe_trial(as_vector(t.omega), t.cost.objective, t.failure.has_value()); };
+  // Batch 0: the nominal trial, with what the optimiser proposes beside it (as optimize --parallel).
+  std::vector<optim::Suggestion> beside = batch > 1 ? opt->suggest_alongside(runner.default_omega(), std::min(batch - 1, budget))
+                                                    : std::vector<optim::Suggestion>{};
+  run_trial(0, runner.default_omega());
+  for (const optim::Suggestion& p : beside) run_trial(static_cast<int>(run.trials.size()), p.omega);
+  if (run.trials.front().success) {
     run.end_reason = "the nominal trial succeeded";
   } else {
-    opt->observe_trial(nominal.omega, run.trials.back().cost.objective, !nominal.failure.empty());
-    for (int i = 1; i <= budget; ++i) {
-      const Eigen::VectorXd omega = opt->suggest();
-      scenario::TrialOutcome outcome = runner.run(omega);
-      run.rollout_wall_s += outcome.wall_time;
-      run.trials.push_back(scored(i, outcome, normaliser, failure_cost));
-      opt->observe_trial(omega, run.trials.back().cost.objective, !outcome.failure.empty());
-      if (outcome.success && !run.trials_to_success) {
-        run.trials_to_success = i;
-        if (!full_budget) {
-          run.end_reason = "first success";
-          break;
-        }
-      }
-      if (const std::string reason = opt->stop_reason(); !reason.empty()) {
+    for (const record::TrialRecord& t : run.trials) observe(t);
+    bool stop_now = run.trials_to_success && !full_budget;
+    while (!stop_now && static_cast<int>(run.trials.size()) <= budget) {
+      const int next = static_cast<int>(run.trials.size());
+      const std::vector<optim::Suggestion> proposed = batch > 1 ? opt->suggest_batch(std::min(batch, budget - next + 1))
+                                                                : std::vector<optim::Suggestion>{{opt->suggest(), std::nullopt}};
+      for (const optim::Suggestion& p : proposed) run_trial(static_cast<int>(run.trials.size()), p.omega);
+      for (std::size_t k = static_cast<std::size_t>(next); k < run.trials.size(); ++k) observe(run.trials[k]);
+      stop_now = run.trials_to_success && !full_budget;
+      if (const std::string reason = opt->stop_reason(); !stop_now && !reason.empty()) {
         run.end_reason = "the optimiser stopped: " + reason;
         break;
       }
     }
-    if (run.end_reason.empty()) run.end_reason = "budget of " + std::to_string(budget) + " trials spent";
+    if (run.end_reason.empty())
+      run.end_reason = stop_now ? "first success" : "budget of " + std::to_string(budget) + " trials spent";
   }
   run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return run;

@@ -39,9 +39,13 @@ struct BenchmarkRun {
   std::string error;  // set when the run could not be carried out (then the rest is partial)
 };
 
-// Runs the simulations; throws wbtune::Error for a bad optimiser name or budget.
+// Runs the simulations; throws wbtune::Error for a bad optimiser name, budget or batch.
+// batch > 1: the optimiser proposes its trials as `optimize --parallel batch` would (the
+// nominal trial with Optimizer::suggest_alongside, then suggest_batch), each batch observed
+// once all of it ran; the trials run one after the other here (the sweep runs runs in
+// parallel), and a run that succeeds finishes its batch, as a parallel run would.
 BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& optimizer, int budget, std::uint64_t seed,
-                           bool full_budget = false);
+                           bool full_budget = false, int batch = 1);
 
 // One runs.jsonl line; each trial in the form of a trials.jsonl record (record/trial_record.hpp),
 // read back strictly (an Error names the run, the trial and the field).

@@ -5,8 +5,8 @@
 #include "wbtune/common/text.hpp"
 #include "wbtune/evaluation/benchmark_run.hpp"
 #include "wbtune/evaluation/instance_check.hpp"
-#include "wbtune/evaluation/mpi_pool.hpp"
-#include "wbtune/evaluation/process_pool.hpp"
+#include "wbtune/parallel/mpi_pool.hpp"
+#include "wbtune/parallel/process_pool.hpp"
 #include "wbtune/evaluation/run_statistics.hpp"
 #include "wbtune/evaluation/summary_files.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
@@ -27,6 +27,12 @@
 #include <sstream>
 
 namespace wbtune::evaluation {
+
+// The worker processes and MPI ranks a sweep is spread over (parallel/).
+using parallel::in_item_order;
+using parallel::JobDone;
+using parallel::MpiWorld;
+using parallel::run_in_processes;
 
 namespace fs = std::filesystem;
 
@@ -52,6 +58,8 @@ class JsonLines {
 void check_options(const SampleEfficiencyOptions& o) {
   if (o.instances < 1) throw Error("--instances must be >= 1, got " + std::to_string(o.instances));
   if (o.budget < 1) throw Error("--budget must be >= 1, got " + std::to_string(o.budget));
+  if (o.batch < 1 || o.batch > o.budget)
+    throw Error("--batch must be in [1, --budget " + std::to_string(o.budget) + "], got " + std::to_string(o.batch));
   if (o.jobs < 1) throw Error("--jobs must be >= 1, got " + std::to_string(o.jobs));
   if (o.optimizers.empty()) throw Error("--optimizers: no optimiser given");
   std::set<std::string> seen;
@@ -189,7 +197,7 @@ nlohmann::json compute_item(const Sweep& sweep, const SampleEfficiencyOptions& o
   if (kind == "check") return to_json(check_instance(instance, sweep.levels));
   if (kind == "run")
     return to_json(run_benchmark(instance, item.at("optimizer").get<std::string>(), options.budget,
-                                 item.at("seed").get<std::uint64_t>(), options.full_budget));
+                                 item.at("seed").get<std::uint64_t>(), options.full_budget, options.batch));
   throw Error("unknown work item kind '" + kind + "'");
 }
 
@@ -285,6 +293,13 @@ nlohmann::json summary_rules(const SampleEfficiencyOptions& options, int levels)
        std::string(options.full_budget ? "a run uses its whole budget" : "a run ends at its first success") +
            "; BO's confidence and iteration stops are disabled; CMA-ES or NLopt end a run early only when they cannot "
            "propose another point"},
+      {"batch",
+       options.batch > 1
+           ? "the optimisers propose " + std::to_string(options.batch) +
+                 " points at a time, as optimize --parallel " + std::to_string(options.batch) +
+                 " would (the nominal trial with what is proposed beside it, then batches; CMA-ES within a generation, "
+                 "NLopt one at a time), each batch observed once all of it ran; a success ends the run at the end of its batch"
+           : std::string("one point at a time")},
       {"check", "an instance is kept if its nominal trial fails and a point of a " + std::to_string(levels) +
                     "-level grid over the bounds succeeds"},
       {"seeds", "every optimiser runs with seed + instance index on an instance"},
@@ -321,6 +336,7 @@ nlohmann::json write_summaries(const Sweep& sweep, const SampleEfficiencyOptions
   summary["instance_range"] = options.held_out ? "held_out" : "tuning";
   summary["budget"] = options.budget;
   summary["full_budget"] = options.full_budget;
+  summary["batch"] = options.batch;
   summary["jobs"] = options.jobs;
   summary["check_levels"] = sweep.levels;
   summary["failure_cost"] = sweep.base.termination.failure_cost;
@@ -341,24 +357,8 @@ nlohmann::json write_summaries(const Sweep& sweep, const SampleEfficiencyOptions
 // MPI when an MPI launcher started more than one rank (or WBTUNE_MPI=1); nullptr: this process
 // alone, with the process pool.
 std::unique_ptr<MpiWorld> start_mpi(const SampleEfficiencyOptions& options) {
-  const int launched = mpi_launcher_size();
-  if (!mpi_requested() && launched <= 1) {
-    if (launched == 1 && options.progress)
-      *options.progress << "MPI: started with 1 rank; running on this machine's process pool (--jobs " << options.jobs << ")"
-                        << std::endl;
-    return nullptr;
-  }
-  if (!mpi_built_in())
-    throw Error((launched > 1 ? "an MPI launcher started " + std::to_string(launched) + " ranks of wbtune"
-                              : std::string("WBTUNE_MPI=1 asks for MPI")) +
-                ", but this wbtune was built without MPI, so every rank would run the whole sweep and write the same files; "
-                "install libopenmpi-dev (scripts/install-deps.sh) and rebuild with -DWBTUNE_MPI=ON, or run without mpirun "
-                "(--jobs N on one machine)");
-  auto world = std::make_unique<MpiWorld>();
-  if (world->size() > 1) return world;
-  if (options.progress)
-    *options.progress << "MPI: 1 rank; running on this machine's process pool (--jobs " << options.jobs << ")" << std::endl;
-  return nullptr;  // MPI_Finalize; the sweep runs as without MPI
+  return parallel::join_mpi_job("the whole sweep",
+                                "this machine's process pool (--jobs " + std::to_string(options.jobs) + ")", options.progress);
 }
 
 // Ranks > 0: compute what rank 0 sends, then end this process (rank 0 alone reports).

@@ -46,6 +46,7 @@ struct SampleEfficiencyOptions {
   std::uint64_t seed = 1;
   std::string out_dir;
   bool full_budget = false;              // keep running after the first success
+  int batch = 1;                         // points proposed at a time (as optimize --parallel N), 1..budget
   int check_levels = 0;                  // grid levels of the instance check; 0: check_levels(family)
   bool held_out = false;                 // instances from the held-out range (see above)
   nlohmann::json bo_overrides;           // merged into the scenario's bo block (every BO run); null: none

@@ -105,21 +105,31 @@ void CmaEs::sample_generation() {
     steps_[k] = y;
   }
   observed_ = 0;
-  handed_out_ = false;
+  handed_out_ = 0;
 }
 
 Eigen::VectorXd CmaEs::suggest() {
   if (!stop_reason_.empty()) throw Error("cmaes: suggest() after the run stopped (" + stop_reason_ + ")");
   if (candidates_.empty()) sample_generation();
-  handed_out_ = true;
+  handed_out_ = std::max<std::size_t>(handed_out_, 1);
   return to_real(candidates_[observed_]);
+}
+
+std::vector<Suggestion> CmaEs::suggest_batch(int n) {
+  if (n < 1) throw Error("cmaes: a batch needs at least 1 point, got " + std::to_string(n));
+  suggest();
+  // The rest of this generation at most: the next one is sampled from these candidates' costs.
+  handed_out_ = std::max(handed_out_, std::min(static_cast<std::size_t>(n), candidates_.size() - observed_));
+  std::vector<Suggestion> batch;
+  for (std::size_t k = 0; k < handed_out_; ++k) batch.push_back({to_real(candidates_[observed_ + k]), std::nullopt});
+  return batch;
 }
 
 void CmaEs::observe(const Eigen::VectorXd& omega, double cost) {
   if (omega.size() != mean_.size())
     throw Error("cmaes: observed point has " + std::to_string(omega.size()) + " values, expected " + std::to_string(mean_.size()));
   if (!std::isfinite(cost)) throw Error("cmaes: observed cost is not finite");
-  if (handed_out_) {
+  if (handed_out_ > 0) {
     const Eigen::VectorXd expected = to_real(candidates_[observed_]);
     if ((omega - expected).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + expected.cwiseAbs().maxCoeff()))
       throw Error("cmaes: observed a point other than the one suggested");
@@ -128,10 +138,10 @@ void CmaEs::observe(const Eigen::VectorXd& omega, double cost) {
     best_cost_ = cost;
     best_ = omega;
   }
-  if (!handed_out_) return;  // not one of ours (e.g. the nominal trial): it only counts for the best
+  if (handed_out_ == 0) return;  // not one of ours (e.g. the nominal trial): it only counts for the best
   costs_[observed_] = cost;
   ++observed_;
-  handed_out_ = false;
+  --handed_out_;
   if (observed_ == candidates_.size()) {
     update_distribution();
     candidates_.clear();

@@ -7,7 +7,8 @@
 //
 // Ask-tell: a generation of lambda candidates is sampled at once and handed out one at a time
 // by suggest() (idempotent until observe()); the distribution is updated when the lambda-th
-// candidate is observed. observe() of a point that was not suggested (e.g. the caller's
+// candidate is observed; suggest_batch() hands out several of one generation at once (never
+// more than the generation has left). observe() of a point that was not suggested (e.g. the caller's
 // nominal trial before the first suggest()) only counts for the best point.
 //
 // Bounds: a candidate outside the unit cube is redrawn from the same distribution (rejection
@@ -45,6 +46,8 @@ class CmaEs final : public Optimizer {
 
   std::string name() const override { return "cmaes"; }
   Eigen::VectorXd suggest() override;
+  // The next min(n, candidates left) candidates of this generation, to be observed in order.
+  std::vector<Suggestion> suggest_batch(int n) override;
   void observe(const Eigen::VectorXd& omega, double cost) override;
   std::string stop_reason() const override { return stop_reason_; }
   // The best observed point (the nominal one included).
@@ -92,7 +95,7 @@ class CmaEs final : public Optimizer {
   std::vector<Eigen::VectorXd> steps_;       // y_k = (x_k - m) / sigma
   std::vector<double> costs_;
   std::size_t observed_ = 0;  // candidates of this generation observed so far
-  bool handed_out_ = false;   // candidates_[observed_] was returned by suggest()
+  std::size_t handed_out_ = 0;  // candidates_[observed_ ...] returned by suggest() or suggest_batch(), not yet observed
   int projected_ = 0;
 
   Eigen::VectorXd best_;

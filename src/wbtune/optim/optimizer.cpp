@@ -1,5 +1,6 @@
 #include "wbtune/optim/optimizer.hpp"
 
+#include "wbtune/bo/batch_proposal.hpp"
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
@@ -8,7 +9,9 @@
 #include "wbtune/optim/builtin_optimizers.hpp"
 #include "wbtune/optim/optimizer_registry.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 
 namespace wbtune::optim {
@@ -22,6 +25,16 @@ class BoOptimizer final : public Optimizer {
       : bo_(bo::SearchSpace(r.lower, r.upper), std::move(settings), r.default_point) {}
   std::string name() const override { return "bo-" + bo_.settings().preset; }
   Eigen::VectorXd suggest() override { return bo_.suggest(); }
+  std::vector<Suggestion> suggest_batch(int n) override {
+    std::vector<Suggestion> batch;
+    for (const bo::BatchPoint& p : bo::propose_batch(bo_, n)) batch.push_back({p.x, p.confidence});
+    return batch;
+  }
+  std::vector<Suggestion> suggest_alongside(const Eigen::VectorXd& running, int n) override {
+    std::vector<Suggestion> batch;
+    for (const bo::BatchPoint& p : bo::propose_alongside(bo_, running, n)) batch.push_back({p.x, p.confidence});
+    return batch;
+  }
   void observe(const Eigen::VectorXd& omega, double cost) override { bo_.observe(omega, cost); }
   void observe_failed(const Eigen::VectorXd& omega, double cost) override { bo_.observe(omega, cost, true); }
   std::string stop_reason() const override { return bo_.stop_reason(); }
@@ -44,16 +57,31 @@ class RandomSearch final : public Optimizer {
  public:
   explicit RandomSearch(const OptimizerRequest& r) : lower_(r.lower), upper_(r.upper), random_(r.seed) {}
   std::string name() const override { return "random"; }
-  Eigen::VectorXd suggest() override {
-    if (!pending_) {
+  Eigen::VectorXd suggest() override { return suggest_batch(1).front().omega; }
+  // The same points, in the same order, whatever the batch size.
+  std::vector<Suggestion> suggest_batch(int n) override {
+    while (static_cast<int>(pending_.size()) < std::max(n, 1)) {
       Eigen::VectorXd x(lower_.size());
       for (Eigen::Index i = 0; i < x.size(); ++i) x(i) = random_.uniform(lower_(i), upper_(i));
-      pending_ = x;
+      pending_.push_back(x);
     }
-    return *pending_;
+    std::vector<Suggestion> batch;
+    for (int k = 0; k < std::max(n, 1); ++k) batch.push_back({pending_[static_cast<std::size_t>(k)], std::nullopt});
+    return batch;
+  }
+  // Independent draws: running beside anything.
+  std::vector<Suggestion> suggest_alongside(const Eigen::VectorXd& /*running*/, int n) override {
+    if (n < 1) return {};
+    alongside_ = true;
+    return suggest_batch(n);
   }
   void observe(const Eigen::VectorXd& omega, double cost) override {
-    pending_.reset();
+    // The oldest point handed out is the one observed, except for the caller's nominal trial:
+    // it comes first, before anything was handed out or beside the draws of suggest_alongside.
+    if (alongside_)
+      alongside_ = false;
+    else if (!pending_.empty())
+      pending_.pop_front();
     if (cost < best_cost_) {
       best_cost_ = cost;
       best_ = omega;
@@ -67,7 +95,8 @@ class RandomSearch final : public Optimizer {
  private:
   Eigen::VectorXd lower_, upper_;
   bo::Random random_;
-  std::optional<Eigen::VectorXd> pending_;
+  std::deque<Eigen::VectorXd> pending_;  // drawn, not yet observed
+  bool alongside_ = false;               // drawn beside a point that is observed first
   Eigen::VectorXd best_;
   double best_cost_ = std::numeric_limits<double>::infinity();
 };

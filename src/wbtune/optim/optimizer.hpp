@@ -13,12 +13,30 @@
 
 namespace wbtune::optim {
 
+// One point an optimiser proposes.
+struct Suggestion {
+  Eigen::VectorXd omega;             // real units, inside the bounds
+  std::optional<double> confidence;  // BO's in this point (percent), none for other optimisers
+};
+
 class Optimizer {
  public:
   virtual ~Optimizer() = default;
   virtual std::string name() const = 0;
   // Next omega to try (real units, inside the bounds).
   virtual Eigen::VectorXd suggest() = 0;
+  // Points to run at the same time (`optimize --parallel N`), before any of their costs is
+  // known; the caller observes each of them, in this order, before it asks again. At least one
+  // and at most n: fewer where the method cannot propose more without results. BO proposes n
+  // (bo/batch_proposal.hpp), random search n, CMA-ES the rest of its generation; the NLopt
+  // methods, which ask for one point after the other, and any optimiser that does not say
+  // otherwise propose one.
+  virtual std::vector<Suggestion> suggest_batch(int /*n*/) { return {{suggest(), confidence()}}; }
+  // Up to n points to run beside `running`, a point not yet observed whose cost will be
+  // observed first, before these (the caller's nominal trial, so that it does not run alone).
+  // Empty (the default) when the method needs that cost first. BO proposes them as if the cost
+  // were known (bo/batch_proposal.hpp), random search draws them.
+  virtual std::vector<Suggestion> suggest_alongside(const Eigen::VectorXd& /*running*/, int /*n*/) { return {}; }
   virtual void observe(const Eigen::VectorXd& omega, double cost) = 0;
   // A trial that ended abnormally (fall, instability, QP failure): `cost` is the scenario's
   // penalty. BO's default preset models such trials itself (bo/failure_imputation.hpp); the

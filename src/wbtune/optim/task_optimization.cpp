@@ -7,6 +7,7 @@
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/optim/optimizer.hpp"
 #include "wbtune/optim/results_folder.hpp"
+#include "wbtune/optim/trial_batch.hpp"
 #include "wbtune/optim/trial_score.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/io/checked_file.hpp"
@@ -40,12 +41,6 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 std::vector<double> to_std(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
 using io::CheckedFile;
-
-std::string trial_stem(const std::string& dir, int index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "trial_%04d", index);
-  return (fs::path(dir) / name).string();
-}
 
 // Appends one line per trial and flushes it, so a killed run loses at most the trial under way.
 // Opened for a resumed run, it first rewrites the lines that were read back intact.
@@ -96,18 +91,24 @@ record::TrialLogFile read_finished_trials(const std::string& dir, std::ostream* 
 }
 
 // What a run was started with; a resumed run must match it.
-nlohmann::json run_identity(const scenario::TrialRunner& runner, const OptimizerRequest& request) {
-  return {{"scenario_file", runner.scenario().file},
-          {"optimizer", request.kind},
-          {"preset", request.preset},
-          {"seed", request.seed},
-          {"omega_names", runner.variable_names()}};
+// A run with --parallel N > 1 proposes other points than a sequential one, so N is part of it
+// (absent for N = 1, as in runs made before --parallel).
+nlohmann::json run_identity(const scenario::TrialRunner& runner, const OptimizerRequest& request, int parallel) {
+  nlohmann::json identity = {{"scenario_file", runner.scenario().file},
+                             {"optimizer", request.kind},
+                             {"preset", request.preset},
+                             {"seed", request.seed},
+                             {"omega_names", runner.variable_names()}};
+  if (parallel > 1) identity["parallel"] = parallel;
+  return identity;
 }
 
 void print_progress(std::ostream* out, const TrialRecord& t, const std::vector<std::string>& names) {
   if (!out) return;
   std::ostringstream line;
-  line << std::fixed << std::setprecision(4) << "trial " << std::setw(2) << t.trial << (t.replay ? " (replay)" : "") << "  omega [";
+  line << std::fixed << std::setprecision(4) << "trial " << std::setw(2) << t.trial << (t.replay ? " (replay)" : "");
+  if (t.batch) line << "  batch " << *t.batch;
+  line << "  omega [";
   for (std::size_t i = 0; i < t.omega.size(); ++i) line << (i ? ", " : "") << names[i] << "=" << t.omega[i];
   line << "]  cost " << t.cost.objective << "  success " << (t.success ? "yes" : "no ") << "  goal error "
        << std::setprecision(3) << t.goal_error_m.value_or(std::numeric_limits<double>::quiet_NaN()) << " m";
@@ -380,22 +381,13 @@ const TrialRecord& best_observed(const std::vector<TrialRecord>& trials) {
   return *best;
 }
 
-// Runs trial `index` at omega with its CSV logs in dir and scores it.
+// Runs trial `index` at omega with its CSV logs in dir and scores it (with the fault the
+// test seam forces into it, if any).
 TrialRecord run_logged(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index, const std::string& dir,
                        cost::CostNormaliser& normaliser, const TaskOptimizationOptions* options = nullptr) {
-  const std::string stem = trial_stem(dir, index);
   const scenario::FaultInjection fault =
       options && options->inject_fault ? options->inject_fault(index) : scenario::FaultInjection{};
-  scenario::TrialOutcome outcome = runner.run(omega, {stem + ".csv", stem + "_qpos.csv"}, fault);
-  if (outcome.interrupted) {  // no result: nothing of it stays in the folder, --resume runs it again
-    std::error_code ignored;
-    fs::remove(stem + ".csv", ignored);
-    fs::remove(stem + "_qpos.csv", ignored);
-    throw Interrupted("interrupted during trial " + std::to_string(index) + " at t = " + number_text(outcome.sim_time) +
-                      " s (continue with --resume)");
-  }
-  const TrialScore score = score_trial(outcome, normaliser, runner.scenario().termination.failure_cost);
-  return make_trial_record(index, outcome, score, runner.variable_names());
+  return run_trial(runner, omega, index, dir, normaliser, fault);
 }
 
 // The run in the results folder, for --resume: run.json must match this command and its
@@ -467,13 +459,34 @@ class TrialLoop {
       : runner_(runner), options_(options), optimizer_(optimizer), finished_(finished), log_(options.out_dir, finished.lines),
         normaliser_(runner.scenario().cost), names_(runner.variable_names()) {}
 
-  // Algorithm 1, lines 1-3: the nominal trial.
-  void nominal() {
-    if (std::optional<TrialRecord> logged = read_back(runner_.default_omega(), 0)) {
+  // Algorithm 1, lines 1-3: the nominal trial. With --parallel N > 1 the optimiser may propose
+  // up to N - 1 points to run beside it (Optimizer::suggest_alongside), batch 0; they are
+  // logged even when the nominal trial succeeds (they ran).
+  void nominal(int max_trials) {
+    const Eigen::VectorXd omega = runner_.default_omega();
+    std::vector<Suggestion> batch{{omega, std::nullopt}};
+    double update_s = 0.0;
+    if (options_.parallel > 1) {
+      const auto update_start = Clock::now();
+      for (Suggestion& s : optimizer_.suggest_alongside(omega, std::min(options_.parallel - 1, max_trials)))
+        batch.push_back(std::move(s));
+      update_s = seconds_since(update_start);
+    }
+    if (batch.size() > 1) {
+      try {
+        run_together(0, batch, 0, update_s);
+      } catch (const Interrupted& e) {
+        if (trials_.empty()) throw;  // the nominal trial did not finish: nothing did
+        interrupted_ = true;
+        stop_reason_ = e.what();
+      }
+    } else if (std::optional<TrialRecord> logged = read_back(omega, 0)) {
       restore_scalings(*logged);
       keep(std::move(*logged));
     } else {
-      log_and_keep(run_logged(runner_, runner_.default_omega(), 0, options_.out_dir, normaliser_, &options_));
+      TrialRecord t = run_logged(runner_, omega, 0, options_.out_dir, normaliser_, &options_);
+      if (options_.parallel > 1) t.batch = 0;
+      log_and_keep(std::move(t));
     }
     if (trials_.front().success) {
       trials_to_success_ = 0;
@@ -484,11 +497,19 @@ class TrialLoop {
   // Lines 6-12: update the optimiser, ask for omega*, execute it, score it; until it stops,
   // max_trials are spent or a stop is requested.
   void optimise(int max_trials) {
-    const TrialRecord& first = trials_.front();
-    optimizer_.observe_trial(as_vector(first.omega), first.cost.objective, failed(first));
-    for (int i = 1; i <= max_trials; ++i) try {
+    observe_new_trials();
+    for (int i = static_cast<int>(trials_.size()); i <= max_trials;) try {
       if (stop_requested()) throw Interrupted("interrupted after trial " + std::to_string(i - 1) + " (continue with --resume)");
-      step(i);
+      if (options_.parallel > 1) {
+        const auto update_start = Clock::now();
+        const std::vector<Suggestion> batch = optimizer_.suggest_batch(std::min(options_.parallel, max_trials - i + 1));
+        run_together(i, batch, ++batches_, seconds_since(update_start));
+        i += static_cast<int>(batch.size());
+        observe_new_trials();
+      } else {
+        step(i);
+        ++i;
+      }
       stop_reason_ = optimizer_.stop_reason();
       if (!stop_reason_.empty()) break;
     } catch (const Interrupted& e) {  // in the trial under way or in the optimiser's step
@@ -516,6 +537,7 @@ class TrialLoop {
       } else {
         TrialRecord replay = run_logged(runner_, best, index, options_.out_dir, normaliser_, &options_);
         replay.replay = true;
+        if (options_.parallel > 1) replay.batch = batches_ + 1;
         log_and_keep(std::move(replay));
       }
       recommended_ = trials_.size() - 1;
@@ -542,17 +564,61 @@ class TrialLoop {
     const std::optional<double> confidence = optimizer_.confidence();
     if (std::optional<TrialRecord> logged = read_back(omega, i)) {
       restore_scalings(*logged);
-      optimizer_.observe_trial(as_vector(logged->omega), logged->cost.objective, failed(*logged));
-      if (logged->success && !trials_to_success_) trials_to_success_ = i;
       keep(std::move(*logged));
+    } else {
+      TrialRecord t = run_logged(runner_, omega, i, options_.out_dir, normaliser_, &options_);
+      t.bo_update_s = update_s;
+      t.confidence = confidence;
+      log_and_keep(std::move(t));
+    }
+    observe_new_trials();
+  }
+
+  // Trials i, i + 1, ... of batch `number` (--parallel N > 1), proposed together: those already
+  // in the log read back, the rest run at the same time (trial_batch.hpp) and scored here in
+  // trial order, each logged as soon as the trials before it are. Throws Interrupted when the
+  // batch ended early (a stop request, a worker that died twice): its finished prefix is logged.
+  void run_together(int i, const std::vector<Suggestion>& batch, int number, double update_s) {
+    const int size = static_cast<int>(batch.size());
+    int k = 0;
+    for (; k < size; ++k) {
+      std::optional<TrialRecord> logged = read_back(batch[static_cast<std::size_t>(k)].omega, i + k);
+      if (!logged) break;
+      if (i + k == 0) restore_scalings(*logged);
+      keep(std::move(*logged));
+    }
+    const auto log_trial = [&](int b, TrialRecord t) {
+      t.bo_update_s = b == 0 ? update_s : 0.0;  // the batch's proposal, once
+      t.confidence = batch[static_cast<std::size_t>(b)].confidence;
+      t.batch = number;
+      log_and_keep(std::move(t));
+    };
+    if (k == size) return;
+    if (k + 1 == size && !options_.mpi) {
+      // One trial left (the end of a CMA-ES generation, an NLopt method, a resumed batch): run
+      // here, as without --parallel; no process to start (and none forked from NLopt's thread).
+      log_trial(k, run_logged(runner_, batch.back().omega, i + k, options_.out_dir, normaliser_, &options_));
       return;
     }
-    TrialRecord t = run_logged(runner_, omega, i, options_.out_dir, normaliser_, &options_);
-    t.bo_update_s = update_s;
-    t.confidence = confidence;
-    optimizer_.observe_trial(omega, t.cost.objective, failed(t));
-    if (t.success && !trials_to_success_) trials_to_success_ = i;
-    log_and_keep(std::move(t));
+    std::vector<Eigen::VectorXd> to_run;
+    for (int b = k; b < size; ++b) to_run.push_back(batch[static_cast<std::size_t>(b)].omega);
+    const BatchSetup setup{&runner_, options_.out_dir, options_.inject_fault, options_.mpi};
+    const BatchOutcome outcome = run_batch(setup, i + k, to_run, [&](int r, scenario::TrialOutcome& trial) {
+      worker_rollout_s_ += trial.wall_time;
+      log_trial(k + r, score_into_record(runner_, i + k + r, trial, normaliser_));
+    });
+    worker_overhead_s_ += outcome.overhead_s;
+    parallel_trials_ += outcome.finished;
+    if (!outcome.stopped.empty()) throw Interrupted(outcome.stopped);
+  }
+
+  // The optimiser observes, in order, the trials it has not seen yet (a batch's, once all ran).
+  void observe_new_trials() {
+    for (; observed_ < trials_.size(); ++observed_) {
+      const TrialRecord& t = trials_[observed_];
+      optimizer_.observe_trial(as_vector(t.omega), t.cost.objective, failed(t));
+      if (t.success && !trials_to_success_) trials_to_success_ = t.trial;
+    }
   }
 
   void keep(TrialRecord t) {
@@ -609,6 +675,11 @@ class TrialLoop {
   std::string stop_reason_;
   bool interrupted_ = false;
   std::optional<std::size_t> recommended_;
+  std::size_t observed_ = 0;         // trials_ the optimiser has observed
+  int batches_ = 0;                  // batches proposed after the nominal trial's (--parallel)
+  int parallel_trials_ = 0;          // trials run in worker processes or on ranks
+  double worker_rollout_s_ = 0.0;    // their rollouts' wall time
+  double worker_overhead_s_ = 0.0;   // their time beyond the rollouts (trial_batch.hpp)
 };
 
 nlohmann::json TrialLoop::outcome_summary() const {
@@ -628,6 +699,14 @@ nlohmann::json TrialLoop::outcome_summary() const {
   summary["stop_reason"] = stop_reason_;
   summary["interrupted"] = interrupted_;
   summary["resumed_trials"] = static_cast<int>(finished_.records.size());
+  if (options_.parallel > 1) {
+    summary["parallel"] = {{"width", options_.parallel},
+                           {"workers", options_.mpi ? "mpi_ranks" : "processes"},
+                           {"batches", batches_},
+                           {"trials_in_workers", parallel_trials_},
+                           {"worker_overhead_s", worker_overhead_s_},
+                           {"worker_overhead_fraction", worker_rollout_s_ > 0 ? worker_overhead_s_ / worker_rollout_s_ : 0.0}};
+  }
   summary["sim_s"] = sim_seconds_;
   summary["rollout_wall_s"] = rollout_seconds_;
   summary["rollout_realtime_factor"] = rollout_seconds_ > 0 ? sim_seconds_ / rollout_seconds_ : 0.0;
@@ -643,7 +722,7 @@ nlohmann::json TrialLoop::outcome_summary() const {
 std::optional<nlohmann::json> start_or_resume(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options,
                                               const OptimizerRequest& request, int max_trials,
                                               record::TrialLogFile& finished) {
-  nlohmann::json identity = run_identity(runner, request);
+  nlohmann::json identity = run_identity(runner, request, options.parallel);
   identity["inputs"] = input_hashes(runner.scenario());
   if (options.resume) return read_run_to_resume(options, runner.scenario(), identity, max_trials, finished);
   write_json((fs::path(options.out_dir) / "run.json").string(), identity);
@@ -655,18 +734,22 @@ std::optional<nlohmann::json> start_or_resume(const scenario::TrialRunner& runne
 nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
   const auto wall_start = Clock::now();
   const scenario::Scenario& s = runner.scenario();
-  const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, input_files(s)});
-  const OptimizerRequest request = optimizer_request(runner, options);
   const int max_trials = options.max_trials.value_or(s.optimisation.max_trials);
   if (max_trials < 1) throw Error("--max-trials must be >= 1, got " + std::to_string(max_trials));
+  if (options.parallel < 1) throw Error("--parallel must be >= 1, got " + std::to_string(options.parallel));
+  if (options.parallel > max_trials)
+    throw Error("--parallel " + std::to_string(options.parallel) + " is larger than the budget of " +
+                std::to_string(max_trials) + " trials (--max-trials): no batch could be that wide");
+  const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, input_files(s)});
+  const OptimizerRequest request = optimizer_request(runner, options);
   std::unique_ptr<Optimizer> optimizer = make_optimizer(request);
 
   // A resumed run replays its finished trials instead of running them again.
   record::TrialLogFile finished;
   if (std::optional<nlohmann::json> done = start_or_resume(runner, options, request, max_trials, finished)) return *done;
   TrialLoop loop(runner, options, *optimizer, finished);
-  loop.nominal();
-  if (!loop.nominal_succeeded()) {
+  loop.nominal(max_trials);
+  if (!loop.nominal_succeeded() && !loop.interrupted()) {
     loop.optimise(max_trials);
     if (!loop.interrupted()) loop.settle();
   }

@@ -25,6 +25,10 @@
 #include <optional>
 #include <string>
 
+namespace wbtune::parallel {
+class MpiWorld;
+}
+
 namespace wbtune::optim {
 
 struct TaskOptimizationOptions {
@@ -40,7 +44,14 @@ struct TaskOptimizationOptions {
   bool resume = false;
   // Clear a previous run's results folder first (otherwise a non-empty folder is refused).
   bool overwrite = false;
+  // Trials at a time (--parallel): with N > 1 the optimiser proposes batches of up to N points
+  // (Optimizer::suggest_batch), run at the same time in worker processes, or on the ranks of
+  // `mpi` when it is set (trial_batch.hpp); each trial's record names its batch. The nominal
+  // trial runs alone first. Throws Error for N < 1 or N > the budget (max_trials).
+  int parallel = 1;
+  parallel::MpiWorld* mpi = nullptr;
   // Test seam (scenario/fault_injection.hpp): the fault forced into trial i, none when unset.
+  // With parallel > 1 it is called in the worker process of trial i.
   std::function<scenario::FaultInjection(int trial)> inject_fault;
   // Called with the trials.jsonl record of each trial run (not of those --resume reads back),
   // once it is logged; an exception it throws ends the run and propagates (the Python module).

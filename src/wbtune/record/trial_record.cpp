@@ -81,6 +81,7 @@ nlohmann::json to_json(const TrialRecord& r) {
   j["bo_update_s"] = r.bo_update_s;
   j["confidence"] = nullable(r.confidence);
   j["replay"] = r.replay;
+  if (r.batch) j["batch"] = *r.batch;
   j["cost_scalings"] = {{"first_trial_max_energy", nullable(r.cost_scalings.first_trial_max_energy)},
                         {"first_trial_total", nullable(r.cost_scalings.first_trial_total)}};
   return j;
@@ -108,6 +109,9 @@ TrialRecord from_json(const nlohmann::json& j, const std::string& where) {
   r.bo_update_s = f.number("bo_update_s");
   r.confidence = f.nullable_number("confidence");
   r.replay = f.boolean("replay");
+  // Only trials of a run with --parallel N > 1 have it.
+  r.batch = f.optional_integer("batch");
+  if (r.batch && *r.batch < 0) throw Error(where + ": field 'batch' is " + std::to_string(*r.batch) + ", expected a whole number >= 0");
   const JsonFields scalings = f.object("cost_scalings");
   r.cost_scalings.first_trial_max_energy = scalings.nullable_number("first_trial_max_energy");
   r.cost_scalings.first_trial_total = scalings.nullable_number("first_trial_total");

@@ -56,7 +56,7 @@ h1 { font-size: 1.6em; } h2 { border-bottom: 1px solid #ccc; padding-bottom: 0.2
 table { border-collapse: collapse; margin: 0.5em 0; font-size: 0.92em; }
 th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: left; vertical-align: top; }
 th { background: #f0f0f0; } td.num { text-align: right; font-variant-numeric: tabular-nums; }
-tr.success td { background: #eef8ee; } tr.optimized td { font-weight: bold; }
+tr.odd-batch td { background: #f2f4f8; } tr.success td { background: #eef8ee; } tr.optimized td { font-weight: bold; }
 .ok { color: #1a7f37; font-weight: bold; } .bad { color: #c62828; font-weight: bold; }
 figure { margin: 1em 0 2em 0; } figure img, figure video { max-width: 100%; border: 1px solid #ddd; }
 figcaption { color: #444; font-size: 0.92em; margin-top: 0.3em; max-width: 1100px; }
@@ -76,13 +76,18 @@ void trials_table(std::ostream& h, const Summary& s, const TrialLog& log) {
   if (log.trials.empty()) {
     h << "<p>No trials recorded.</p>\n";
   } else {
-    h << "<table>\n<tr><th>trial</th><th>omega</th><th>j_T (normalised)</th><th>j_T</th><th>tracking</th>"
+    // A --parallel run: which trials ran together (the rows of one batch share a shade).
+    const bool batched = std::any_of(log.trials.begin(), log.trials.end(), [](const TrialRecord& r) { return r.batch.has_value(); });
+    h << "<table>\n<tr><th>trial</th>" << (batched ? "<th>batch</th>" : "") << "<th>omega</th><th>j_T (normalised)</th><th>j_T</th><th>tracking</th>"
          "<th>goal</th><th>energy</th><th>success</th><th>goal error</th><th>closest approach</th><th>fell</th><th>failure</th>"
          "<th>sim time</th><th>rollout wall</th><th>BO update</th><th>confidence</th></tr>\n";
     for (const TrialRecord& r : log.trials) {
       const bool optimized = r.trial == s.optimized.trial;
-      h << "<tr class=\"" << (r.success ? "success" : "") << (optimized ? " optimized" : "") << "\" id=\"trial-"
-        << r.trial << "\"><td class=num>" << r.trial << "</td><td>" << omega_text(r.omega, s) << "</td><td class=num>"
+      h << "<tr class=\"" << (r.success ? "success" : "") << (optimized ? " optimized" : "")
+        << (r.batch && *r.batch % 2 == 1 ? " odd-batch" : "") << "\" id=\"trial-" << r.trial << "\"><td class=num>"
+        << r.trial << "</td>";
+      if (batched) h << "<td class=num>" << (r.batch ? std::to_string(*r.batch) : "&ndash;") << "</td>";
+      h << "<td>" << omega_text(r.omega, s) << "</td><td class=num>"
         << optional_number(r.cost.j_T_normalised) << "</td><td class=num>" << optional_number(r.cost.j_T)
         << "</td><td class=num>" << optional_number(r.cost.tracking) << "</td><td class=num>"
         << optional_number(r.cost.goal) << "</td><td class=num>" << optional_number(r.cost.energy) << "</td><td>"
@@ -103,6 +108,11 @@ void trials_table(std::ostream& h, const Summary& s, const TrialLog& log) {
 void timings_list(std::ostream& h, const Summary& s, const TrialLog& log) {
   h << "<h2>Timings</h2>\n<dl>\n";
   if (s.wall_s) h << "<dt>wall time</dt><dd>" << fixed(*s.wall_s, 1) << " s</dd>\n";
+  if (s.parallel)
+    h << "<dt>trials at a time</dt><dd>" << s.parallel->width << " ("
+      << (s.parallel->workers == "mpi_ranks" ? "on MPI ranks" : "in worker processes") << "), " << s.parallel->batches
+      << " batches after the nominal one's; the workers' overhead (process start, transfer) "
+      << fixed(100.0 * s.parallel->overhead_fraction, 1) << " % of their rollout time</dd>\n";
   if (s.rollout_realtime_factor)
     h << "<dt>rollout realtime factor</dt><dd>" << general(*s.rollout_realtime_factor)
       << " (simulated seconds per wall-clock second)</dd>\n";

@@ -37,6 +37,14 @@ struct CameraSettings {
   bool complete() const { return lookat && distance && azimuth && elevation; }
 };
 
+// How a run with --parallel N > 1 ran its trials (summary.json's "parallel").
+struct ParallelRun {
+  int width = 1;          // trials at a time
+  std::string workers;    // "processes" or "mpi_ranks"
+  int batches = 0;        // after the nominal trial's
+  double overhead_fraction = 0.0;  // the workers' time beyond the rollouts, per rollout second
+};
+
 struct Summary {
   std::string scenario;
   std::string scenario_file;
@@ -58,6 +66,7 @@ struct Summary {
   std::optional<int> trials_to_success;
   std::optional<bool> converged;
   std::optional<double> confidence;
+  std::optional<ParallelRun> parallel;  // none for a run of one trial at a time
   std::optional<double> wall_s;
   std::optional<double> rollout_realtime_factor;
   std::vector<double> snapshot_times;

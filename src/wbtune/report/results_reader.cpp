@@ -91,6 +91,10 @@ Summary read_summary(const fs::path& dir) {
   s.trials_to_success = f.optional_integer("trials_to_success");
   s.converged = f.optional_boolean("converged");
   s.confidence = f.optional_number("confidence");
+  if (const auto parallel = f.optional_object("parallel")) {
+    s.parallel = ParallelRun{parallel->integer("width"), parallel->string("workers"), parallel->integer("batches"),
+                             parallel->number("worker_overhead_fraction")};
+  }
   s.wall_s = f.optional_number("wall_s");
   s.rollout_realtime_factor = f.optional_number("rollout_realtime_factor");
   if (f.has("snapshot_times")) s.snapshot_times = f.numbers("snapshot_times");

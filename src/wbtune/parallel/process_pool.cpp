@@ -1,8 +1,9 @@
-#include "wbtune/evaluation/process_pool.hpp"
+#include "wbtune/parallel/process_pool.hpp"
 
 #include "wbtune/common/error.hpp"
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,7 +16,7 @@
 #include <iostream>
 #include <map>
 
-namespace wbtune::evaluation {
+namespace wbtune::parallel {
 
 namespace fs = std::filesystem;
 
@@ -79,9 +80,16 @@ ChildJob start_child(const Job& job, int index, const fs::path& scratch_dir, con
   std::cout.flush();  // a child must not inherit (and later repeat) buffered output
   std::cerr.flush();
   std::fflush(nullptr);
+  const pid_t parent = getpid();
   child.pid = fork();
-  if (child.pid < 0) throw Error(std::string("fork() failed for a benchmark worker: ") + std::strerror(errno));
-  if (child.pid == 0) run_child(job, index, child.file);
+  if (child.pid < 0) throw Error(std::string("fork() failed for a worker process: ") + std::strerror(errno));
+  if (child.pid == 0) {
+    // A worker dies with its parent (even by kill -9): an orphan would go on writing the
+    // files of a trial that the next --resume runs again.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(5);
+    run_child(job, index, child.file);
+  }
   return child;
 }
 
@@ -211,4 +219,4 @@ void run_in_processes(int count, int workers, const fs::path& scratch_dir, const
   }
 }
 
-}  // namespace wbtune::evaluation
+}  // namespace wbtune::parallel

@@ -4,7 +4,7 @@
 //   rank 0 -> rank r   kStop    empty: no more items, finalise and leave
 // Waiting is a probe-and-sleep loop, not a blocking call: Open MPI's blocking receive spins on
 // a core, which would take it from the child computing an item on the same machine.
-#include "wbtune/evaluation/mpi_pool.hpp"
+#include "wbtune/parallel/mpi_pool.hpp"
 
 #include "wbtune/common/error.hpp"
 
@@ -16,7 +16,7 @@
 #include <optional>
 #include <utility>
 
-namespace wbtune::evaluation {
+namespace wbtune::parallel {
 
 namespace fs = std::filesystem;
 
@@ -213,4 +213,4 @@ void MpiWorld::serve(const ItemJob& job) {
   }
 }
 
-}  // namespace wbtune::evaluation
+}  // namespace wbtune::parallel

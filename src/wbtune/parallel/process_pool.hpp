@@ -20,7 +20,7 @@
 #include <optional>
 #include <string>
 
-namespace wbtune::evaluation {
+namespace wbtune::parallel {
 
 using Job = std::function<nlohmann::json(int index)>;
 // result is the job's value, or {"error": "..."} when it threw, crashed or was killed.
@@ -60,4 +60,4 @@ void stop_child(const ChildJob& child);
 // are then the same whatever the order of completion.
 JobDone in_item_order(JobDone on_done);
 
-}  // namespace wbtune::evaluation
+}  // namespace wbtune::parallel

@@ -1,8 +1,8 @@
 // MpiWorld in a build without MPI (WBTUNE_MPI=OFF): it cannot be started.
 #include "wbtune/common/error.hpp"
-#include "wbtune/evaluation/mpi_pool.hpp"
+#include "wbtune/parallel/mpi_pool.hpp"
 
-namespace wbtune::evaluation {
+namespace wbtune::parallel {
 
 MpiWorld::MpiWorld() {
   throw Error(
@@ -18,4 +18,4 @@ void MpiWorld::serve(const ItemJob&) {}
 
 void MpiWorld::stop_workers() noexcept {}
 
-}  // namespace wbtune::evaluation
+}  // namespace wbtune::parallel

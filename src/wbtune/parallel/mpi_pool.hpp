@@ -12,16 +12,18 @@
 // by rank 0 stay).
 // Built without MPI (WBTUNE_MPI=OFF) MpiWorld's constructor throws wbtune::Error; the launcher
 // detection still works, so a caller can refuse to run a whole sweep on every rank.
-#include "wbtune/evaluation/process_pool.hpp"
+#include "wbtune/parallel/process_pool.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <functional>
+#include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
-namespace wbtune::evaluation {
+namespace wbtune::parallel {
 
 // Whether this build has MPI (the WBTUNE_MPI CMake option).
 bool mpi_built_in();
@@ -33,6 +35,15 @@ int mpi_launcher_size();
 
 // Whether the environment asks for MPI explicitly (WBTUNE_MPI=1).
 bool mpi_requested();
+
+class MpiWorld;
+
+// The MPI job this process belongs to, when an MPI launcher started more than one rank (or
+// WBTUNE_MPI=1 asks for MPI); nullptr otherwise: the caller runs alone, on `alone` (e.g.
+// "this machine's process pool (--jobs 2)"), which `note` is told when one rank was started.
+// Throws wbtune::Error when ranks were started but MPI is not built in: each rank would do
+// `work` (e.g. "the whole sweep") and write the same files.
+std::unique_ptr<MpiWorld> join_mpi_job(const std::string& work, const std::string& alone, std::ostream* note);
 
 // Computes the result of one item from its description; runs in a forked child.
 using ItemJob = std::function<nlohmann::json(const nlohmann::json& item)>;
@@ -67,4 +78,4 @@ class MpiWorld {
   bool stopped_ = false;
 };
 
-}  // namespace wbtune::evaluation
+}  // namespace wbtune::parallel

@@ -1,7 +1,7 @@
 // Worker processes: every job runs in its own child, results come back to the parent as they
 // finish, and a job that throws or crashes yields an error record instead of stopping the rest.
 #include "../common/expect_error.hpp"
-#include "wbtune/evaluation/process_pool.hpp"
+#include "wbtune/parallel/process_pool.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -12,7 +12,7 @@
 #include <set>
 #include <stdexcept>
 
-namespace wbtune::evaluation {
+namespace wbtune::parallel {
 namespace {
 
 std::filesystem::path scratch() {
@@ -59,4 +59,4 @@ TEST(ProcessPool, RejectsNoWorkers) {
 }
 
 }  // namespace
-}  // namespace wbtune::evaluation
+}  // namespace wbtune::parallel
