@@ -28,8 +28,9 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 # MPI (Open MPI from Debian: libopenmpi-dev, openmpi-bin) spreads `wbtune bench
-# sample-efficiency` over the ranks of `mpirun -np K` (evaluation/mpi_pool.hpp); without it
-# everything builds and runs as before, on one machine's process pool.
+# sample-efficiency` and the batches of `optimize --parallel N` over the ranks of
+# `mpirun -np K` (parallel/mpi_pool.hpp); without it everything builds and runs as before, on
+# one machine's worker processes.
 # FindMPI's C component needs the C language; the library is C++ and calls MPI's C API.
 include(CheckLanguage)
 check_language(C)
@@ -37,11 +38,11 @@ if(CMAKE_C_COMPILER)
   enable_language(C)
   find_package(MPI COMPONENTS C QUIET)
 endif()
-option(WBTUNE_MPI "Spread benchmark sweeps over MPI ranks (ON by default when MPI is found)" ${MPI_C_FOUND})
+option(WBTUNE_MPI "Spread benchmark sweeps and optimize batches over MPI ranks (ON by default when MPI is found)" ${MPI_C_FOUND})
 if(WBTUNE_MPI AND NOT MPI_C_FOUND)
   message(FATAL_ERROR "WBTUNE_MPI=ON but no MPI for C was found: install libopenmpi-dev (scripts/install-deps.sh) or pass -DWBTUNE_MPI=OFF")
 endif()
-message(STATUS "wbtune: MPI sweeps (WBTUNE_MPI) ${WBTUNE_MPI}")
+message(STATUS "wbtune: MPI ranks for sweeps and batches (WBTUNE_MPI) ${WBTUNE_MPI}")
 
 include(cmake/wbtune.cmake)
 if(WBTUNE_BUILD_TESTS)

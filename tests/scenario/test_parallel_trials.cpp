@@ -132,13 +132,13 @@ TEST_F(ParallelTrials, ATrialWhoseWorkersDieTwiceStopsTheRunAndResumeCompletesIt
   optim::optimize_task(runner(), options(clean, "random", 2));
   optim::TaskOptimizationOptions o = options(crashed, "random", 2);
   o.inject_fault = [](int trial) {
-    if (trial == 3) raise(SIGSEGV);
+    if (trial == 3) raise(SIGKILL);  // not SIGSEGV: a sanitizer build turns that into an exit status
     return FaultInjection{};
   };
   const nlohmann::json stopped = optim::optimize_task(runner(), o);
   EXPECT_TRUE(stopped["interrupted"].get<bool>());
   EXPECT_THAT(stopped["stop_reason"].get<std::string>(), HasSubstr("trial 3 could not be run"));
-  EXPECT_THAT(stopped["stop_reason"].get<std::string>(), HasSubstr("signal"));
+  EXPECT_THAT(stopped["stop_reason"].get<std::string>(), HasSubstr("killed by signal 9"));
   EXPECT_THAT(stopped["stop_reason"].get<std::string>(), HasSubstr("--resume"));
   EXPECT_EQ(log_records(crashed).size(), 3u);
   EXPECT_FALSE(fs::exists(crashed + "/trial_0003.csv"));

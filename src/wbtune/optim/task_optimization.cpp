@@ -502,7 +502,11 @@ class TrialLoop {
       if (stop_requested()) throw Interrupted("interrupted after trial " + std::to_string(i - 1) + " (continue with --resume)");
       if (options_.parallel > 1) {
         const auto update_start = Clock::now();
-        const std::vector<Suggestion> batch = optimizer_.suggest_batch(std::min(options_.parallel, max_trials - i + 1));
+        const int wanted = std::min(options_.parallel, max_trials - i + 1);
+        const std::vector<Suggestion> batch = optimizer_.suggest_batch(wanted);
+        if (batches_ == 0 && wanted > 1 && batch.size() == 1 && options_.progress)
+          *options_.progress << "optimize: " << optimizer_.name() << " proposes one point at a time (each of its steps "
+                             << "needs the cost of the previous one): its trials run one after the other" << std::endl;
         run_together(i, batch, ++batches_, seconds_since(update_start));
         i += static_cast<int>(batch.size());
         observe_new_trials();

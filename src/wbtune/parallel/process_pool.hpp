@@ -7,7 +7,9 @@
 // down one job, not the benchmark. The calling process should hold no threads of its own
 // while the pool runs (fork copies only the calling thread).
 // One job in one child process (start_child / poll_child / wait_child / stop_child) is the
-// same step the pool takes, for callers that wait for other things too (mpi_pool.hpp).
+// same step the pool takes, for callers that wait for other things too (mpi_pool.hpp, the
+// batches of optimize --parallel: optim/trial_batch.hpp). A child dies with its parent, even
+// when the parent is killed with SIGKILL (PR_SET_PDEATHSIG), so no orphan goes on writing.
 // in_item_order turns a completion-order JobDone into one called in job order 0, 1, 2, ...
 #include <nlohmann/json.hpp>
 
