@@ -61,6 +61,8 @@ TEST(BatchProposal, LaterPointsAreTheBelieversSuggestions) {
 
 TEST(BatchProposal, LiesAreThePosteriorMeanOrTheExtremesOfTheObservedCosts) {
   Settings settings = default_settings();
+  EXPECT_EQ(settings.batch_lie, BatchLie::constant_liar_min) << "the default, measured best (README)";
+  settings.batch_lie = BatchLie::kriging_believer;
   BayesianOptimizer bo = observed_branin(settings, 8);
   double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
   for (const Observation& o : bo.observations()) {

@@ -44,8 +44,8 @@ Args resume_args(const fs::path& out) {
 
 nlohmann::json summary_of(const fs::path& out) { return nlohmann::json::parse(read_file(out / "summary.json")); }
 
-// The uninterrupted run (paper preset, seed 1). Batch 0 is the nominal trial and trial 1
-// (10 s simulated, the longer), batch 2 trials 4 (the longer) and 5.
+// The uninterrupted run (paper preset, seed 1). Batch 0 is the nominal trial and trial 1 (both
+// 10 s simulated), batch 2 trials 4 (10 s) and 5 (0.6 s).
 fs::path uninterrupted(const std::string& name) {
   const fs::path dir = fresh_dir(name);
   const Finished run = run_wbtune(optimize_args(dir / "out"), dir);
@@ -53,13 +53,13 @@ fs::path uninterrupted(const std::string& name) {
   return dir / "out";
 }
 
-// Waits until `logged` trials are in the log and trial `trial`'s CSV log is growing.
+// Waits until at most `logged` trials are in the log and trial `trial`'s CSV log is growing.
 void wait_inside_trial(const WbtuneProcess& process, const fs::path& out, std::size_t logged, int trial) {
   char csv[32];
   std::snprintf(csv, sizeof csv, "trial_%04d.csv", trial);
   const auto give_up = Clock::now() + std::chrono::minutes(2);
   while (Clock::now() < give_up && process.running()) {
-    if (complete_lines(out / "trials.jsonl").size() == logged && size_of(out / csv) > 20000) return;
+    if (complete_lines(out / "trials.jsonl").size() <= logged && size_of(out / csv) > 20000) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   FAIL() << "never caught trial " << trial << " under way with " << logged << " trials logged";
@@ -94,17 +94,23 @@ TEST(ParallelCli, SigkillInTheMiddleOfTwoBatchesThenResumeGivesTheSameRun) {
   ASSERT_EQ(first["batch"], 0) << "trial 1 runs beside the nominal trial";
   const fs::path dir = fresh_dir("parallel_sigkill"), out = dir / "out";
   {
+    // Inside batch 0: trial 1 under way beside the nominal trial, which may have finished (the
+    // two are about as long; on a loaded machine either may end first).
     WbtuneProcess run(optimize_args(out), dir);
-    wait_inside_trial(run, out, 1, 1);  // the nominal trial logged, trial 1 (its batch partner) running
+    wait_inside_trial(run, out, 1, 1);
     run.send(SIGKILL);
     EXPECT_EQ(run.wait().signal, SIGKILL);
   }
   expect_workers_gone(out / "trial_0001.csv");
-  EXPECT_EQ(complete_lines(out / "trials.jsonl").size(), 1u);
+  const std::vector<std::string> logged = complete_lines(out / "trials.jsonl");
+  ASSERT_LE(logged.size(), 1u) << "trial 1 is never logged before the nominal trial";
+  if (!logged.empty()) {
+    EXPECT_EQ(without_clock(logged[0])["trial"], 0);
+  }
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   {
     WbtuneProcess run(resume_args(out), dir);
-    wait_inside_trial(run, out, 4, 4);  // batch 2: trial 5 may have finished, trial 4 has not
+    wait_inside_trial(run, out, 4, 4);  // batch 2: trial 5 (short) may have finished, trial 4 has not
     run.send(SIGKILL);
     EXPECT_EQ(run.wait().signal, SIGKILL);
   }
@@ -116,21 +122,23 @@ TEST(ParallelCli, SigkillInTheMiddleOfTwoBatchesThenResumeGivesTheSameRun) {
   EXPECT_EQ(summary_of(out)["resumed_trials"].get<int>(), 4);
 }
 
+// SIGINT inside batch 2, trial 4 under way and trial 5 (much shorter) perhaps finished: trials 4
+// and 5 are both dropped (5 is never logged before 4), with their CSV logs.
 TEST(ParallelCli, SigintMidBatchKeepsTheFinishedTrialsThenResumeGivesTheSameRun) {
   const fs::path full = uninterrupted("parallel_sigint_uninterrupted");
   const fs::path dir = fresh_dir("parallel_sigint"), out = dir / "out";
   WbtuneProcess run(optimize_args(out), dir);
-  wait_inside_trial(run, out, 1, 1);
+  wait_inside_trial(run, out, 4, 4);
   run.send(SIGINT);
   const Finished stopped = run.wait();
   ASSERT_TRUE(stopped.exited) << "signal " << stopped.signal;
   EXPECT_EQ(stopped.exit_code, 130) << stopped.err;
-  EXPECT_EQ(complete_lines(out / "trials.jsonl").size(), 1u);
-  EXPECT_FALSE(fs::exists(out / "trial_0001.csv"));
-  EXPECT_FALSE(fs::exists(out / "trial_0001_qpos.csv"));
+  EXPECT_EQ(complete_lines(out / "trials.jsonl").size(), 4u);
+  for (const char* file : {"trial_0004.csv", "trial_0004_qpos.csv", "trial_0005.csv", "trial_0005_qpos.csv"})
+    EXPECT_FALSE(fs::exists(out / file)) << file;
   const nlohmann::json summary = summary_of(out);
   EXPECT_TRUE(summary["interrupted"].get<bool>());
-  EXPECT_THAT(summary["stop_reason"].get<std::string>(), ::testing::HasSubstr("during trial 1"));
+  EXPECT_THAT(summary["stop_reason"].get<std::string>(), ::testing::HasSubstr("during trial 4"));
   const Finished resumed = run_wbtune(resume_args(out), dir);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   expect_same_run(out, full);

@@ -84,7 +84,7 @@ TEST_F(ParallelTrials, RandomSearchAndCmaesGiveTheSequentialTrials) {
   }
 }
 
-// BO proposes its batches by Kriging believer: the same seed and width give the same trials,
+// BO proposes its batches with lies (bo/batch_proposal.hpp): the same seed and width give the same trials,
 // no batch holds the same point twice, and the optimisation still reaches the goal.
 TEST_F(ParallelTrials, BatchBoIsDeterministicAndReachesTheGoal) {
   const std::string a = temp_dir("parallel_bo_a"), b = temp_dir("parallel_bo_b");

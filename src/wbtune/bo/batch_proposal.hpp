@@ -2,8 +2,8 @@
 // A batch of points to evaluate at the same time (`optimize --parallel N`), before any of
 // their costs is known: the first is the optimiser's own suggestion; each further one is what
 // a copy of the optimiser suggests once the points before it are observed at a made-up cost,
-// the "lie" of settings.batch_lie (Kriging believer or constant liar, Ginsbourger, Le Riche &
-// Carraro 2010). The lie is observed on the copy only: the optimiser itself is left as it was,
+// the "lie" of settings.batch_lie (constant liar, the default, or Kriging believer;
+// Ginsbourger, Le Riche & Carraro 2010). The lie is observed on the copy only: the optimiser itself is left as it was,
 // and its caller observes the real costs, in the batch's order, when they come in.
 // Deterministic: the same optimiser state gives the same batch. During the initial design the
 // points are the design's next ones, whatever the lies.

@@ -101,7 +101,7 @@ struct Settings {
 
   StoppingSettings stopping;
   RecommendationType recommendation = RecommendationType::posterior_mean_at_samples;
-  BatchLie batch_lie = BatchLie::kriging_believer;
+  BatchLie batch_lie = BatchLie::constant_liar_min;  // measured best on the weight family (README)
   std::uint64_t seed = 0;
 };
 

@@ -68,7 +68,7 @@ const wbtune::cli::RegisterCommand optimize_command{{
           ->check(wbtune::cli::whole_number(1, 100000));
       app.add_option("--parallel", args.parallel,
                      "Trials at a time, each in its own worker process (under mpirun: on the MPI ranks); the optimiser "
-                     "proposes batches of up to N points (BO: Kriging believer; CMA-ES: its population; NLopt: one at a time)")
+                     "proposes batches of up to N points (BO: constant liar; CMA-ES: its generation; NLopt: one at a time)")
           ->check(wbtune::cli::whole_number(1, 100000));
       app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")
           ->check(wbtune::cli::whole_number(0, std::numeric_limits<long long>::max()));

@@ -7,5 +7,6 @@ else()
   set(WBTUNE_OPTIM_NLOPT NLopt::nlopt)
 endif()
 wbtune_add_module(optim
-  SOURCES optimizer.cpp optimizer_registry.cpp cmaes.cpp nlopt_optimizer.cpp trial_score.cpp results_folder.cpp trial_batch.cpp task_optimization.cpp
+  SOURCES optimizer.cpp optimizer_registry.cpp cmaes.cpp nlopt_optimizer.cpp trial_score.cpp results_folder.cpp trial_batch.cpp
+          run_resume.cpp task_optimization.cpp
   DEPS wbtune_record wbtune_parallel wbtune_scenario wbtune_bo wbtune_cost ${WBTUNE_OPTIM_NLOPT} Threads::Threads nlohmann_json::nlohmann_json)

@@ -2,16 +2,15 @@
 
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
-#include "wbtune/common/trial_log_columns.hpp"
 #include "wbtune/common/stop_request.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/optim/optimizer.hpp"
 #include "wbtune/optim/results_folder.hpp"
+#include "wbtune/optim/run_resume.hpp"
 #include "wbtune/optim/trial_batch.hpp"
 #include "wbtune/optim/trial_score.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/io/checked_file.hpp"
-#include "wbtune/io/yaml_map.hpp"
 
 #include <unistd.h>
 
@@ -26,7 +25,6 @@
 #include <limits>
 #include <ostream>
 #include <sstream>
-#include <string_view>
 
 namespace wbtune::optim {
 
@@ -70,27 +68,6 @@ Eigen::Map<const Eigen::VectorXd> as_vector(const std::vector<double>& v) {
 
 bool failed(const TrialRecord& t) { return t.failure.has_value(); }
 
-// A file of the run to be read back must be a regular file: a named pipe would block the read.
-void require_regular(const std::string& path) {
-  if (const std::string what = io::not_a_regular_file(path); !what.empty())
-    throw Error(path + ": " + what + ", expected a file written by wbtune; it is not opened");
-}
-
-// Reads back trials.jsonl (record::read_trial_log: a half-written last line is dropped, any
-// other bad line is an Error naming it); the trials must be numbered 0, 1, 2, ... in order.
-record::TrialLogFile read_finished_trials(const std::string& dir, std::ostream* progress) {
-  const std::string path = (fs::path(dir) / "trials.jsonl").string();
-  require_regular(path);
-  record::TrialLogFile done = record::read_trial_log(path);
-  for (std::size_t i = 0; i < done.records.size(); ++i)
-    if (done.records[i].trial != static_cast<int>(i))
-      throw Error(path + ":" + std::to_string(done.line_numbers[i]) + ": trial " + std::to_string(done.records[i].trial) +
-                  " where trial " + std::to_string(i) + " was expected");
-  if (done.dropped && progress) *progress << "resume: " << *done.dropped << std::endl;
-  return done;
-}
-
-// What a run was started with; a resumed run must match it.
 // A run with --parallel N > 1 proposes other points than a sequential one, so N is part of it
 // (absent for N = 1, as in runs made before --parallel).
 nlohmann::json run_identity(const scenario::TrialRunner& runner, const OptimizerRequest& request, int parallel) {
@@ -229,147 +206,11 @@ nlohmann::json base_summary(const scenario::TrialRunner& runner) {
   return j;
 }
 
-// FNV-1a (64 bits) of a file's bytes, as 16 hex digits; "unreadable" when it cannot be read.
-std::string file_hash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "unreadable";
-  std::uint64_t h = 1469598103934665603ull;
-  char buffer[1 << 14];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      h ^= static_cast<unsigned char>(buffer[i]);
-      h *= 1099511628211ull;
-    }
-    if (!in) break;
-  }
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
-  return text;
-}
-
-// The files a run reads, by role, with their hashes: a resumed run must read the same bytes.
-nlohmann::json input_hashes(const scenario::Scenario& s) {
-  nlohmann::json hashes = {{"scenario", {{"file", s.file}, {"hash", file_hash(s.file)}}},
-                            {"robot.model", {{"file", s.robot_model}, {"hash", file_hash(s.robot_model)}}},
-                            {"robot.scene", {{"file", s.scene}, {"hash", file_hash(s.scene)}}}};
-  if (!s.robot_description.empty())
-    hashes["robot.description"] = {{"file", s.robot_description}, {"hash", file_hash(s.robot_description)}};
-  return hashes;
-}
-
 // The files a run reads: a results folder must not be placed where one of them lives.
 std::vector<std::string> input_files(const scenario::Scenario& s) {
   std::vector<std::string> files{s.file, s.robot_model, s.scene};
   if (!s.robot_description.empty()) files.push_back(s.robot_description);
   return files;
-}
-
-// A resumed run must have been started with the same identity; the input files must not have
-// changed since (run.json of runs made before the hashes were recorded has none to compare).
-void check_same_run(const std::string& run_file, const nlohmann::json& started, const nlohmann::json& identity) {
-  for (const auto& [key, value] : identity.items()) {
-    if (key == "inputs") continue;
-    if (started.value(key, nlohmann::json()) != value)
-      throw Error(run_file + ": the run was started with " + key + " = " + started.value(key, nlohmann::json()).dump() +
-                  ", this command gives " + value.dump());
-  }
-  // Without the hashes nothing tells an edited scenario from the one the run was made with
-  // (removing the field must not switch the check off): such a run cannot be continued.
-  if (!started.contains("inputs"))
-    throw Error(run_file + ": no field 'inputs' (the hashes of the scenario, model and scene files the run was started "
-                "with; runs from before they were recorded lack them), so resuming could mix trials of two scenarios: "
-                "start a new run (or --overwrite this one)");
-  if (!started.at("inputs").is_object())
-    throw Error(run_file + ": field 'inputs' is " + started.at("inputs").dump() + ", expected an object of file hashes");
-  for (const auto& [role, now] : identity.at("inputs").items()) {
-    const nlohmann::json before = started.at("inputs").value(role, nlohmann::json());
-    const bool known = before.is_object() && before.contains("hash") && before.at("hash").is_string();
-    if (!known || before.at("hash") != now.at("hash"))
-      throw Error(run_file + ": " + role + " file " + now.at("file").get<std::string>() +
-                  " has changed since the run started (hash " + (known ? before.at("hash").get<std::string>() : "none") +
-                  ", now " + now.at("hash").get<std::string>() +
-                  "); resuming would mix trials of two scenarios: start a new run (or --overwrite this one)");
-  }
-}
-
-// A replayed record must be one this program could have written: finite, non-negative
-// costs, a success consistent with the goal error, the tolerance and the failure.
-void check_replayed_record(const TrialRecord& t, const scenario::Scenario& s, const std::string& where) {
-  const auto bad = [&](const std::string& what) {
-    throw Error(where + ": trial " + std::to_string(t.trial) + ": " + what +
-                "; the record was edited or corrupted (start a new run, or --overwrite this one)");
-  };
-  const double objective = t.cost.objective;
-  const double normalised = t.cost.j_T_normalised.value_or(std::numeric_limits<double>::quiet_NaN());
-  const double goal_error = t.goal_error_m.value_or(std::numeric_limits<double>::quiet_NaN());
-  const std::string failure = t.failure.value_or("");
-  if (!std::isfinite(objective) || objective < 0.0) bad("objective " + number_text(objective) + " is not a finite number >= 0");
-  const bool failed = t.failure.has_value();
-  if (failed && objective < s.termination.failure_cost)
-    bad("failed (" + failure + ") but its objective " + number_text(objective) + " is below the failure cost " +
-        number_text(s.termination.failure_cost));
-  if (!failed && !(std::abs(objective - normalised) <= 1e-9 * (1.0 + std::abs(normalised))))
-    bad("objective " + number_text(objective) + " differs from its normalised cost " + number_text(normalised));
-  if (t.success && (failed || t.fell || !(goal_error <= s.termination.goal_tolerance)))
-    bad("says success with goal error " + number_text(goal_error) + " m (tolerance " +
-        number_text(s.termination.goal_tolerance) + " m)" + (failed ? " and failure '" + failure + "'" : ""));
-  if (t.fell && !failed) bad("says it fell but names no failure");
-  if (!(t.sim_s >= 0.0) || t.sim_s > s.termination.time_limit + s.control_period)
-    bad("simulated " + number_text(t.sim_s) + " s, outside [0, time_limit " +
-        number_text(s.termination.time_limit) + " s]");
-}
-
-// The index of column `name` in a CSV header line, or nullopt.
-std::optional<std::size_t> csv_column(const std::string& header, std::string_view name) {
-  std::size_t index = 0;
-  for (std::size_t start = 0;; ++index) {
-    const std::size_t end = header.find(',', start);
-    if (std::string_view(header).substr(start, end == std::string::npos ? std::string::npos : end - start) == name) return index;
-    if (end == std::string::npos) return std::nullopt;
-    start = end + 1;
-  }
-}
-
-// The time (column trial_log::kTime, found by name in the header) of the last complete line of
-// a CSV log; nullopt when the file is missing, has no time column, holds the header only or
-// does not end in a newline (a trial cut short).
-std::optional<double> last_logged_time(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string header;
-  if (!in || !std::getline(in, header)) return std::nullopt;
-  const std::optional<std::size_t> column = csv_column(header, trial_log::kTime);
-  if (!column) return std::nullopt;
-  in.clear();
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  const std::streamoff start = std::max<std::streamoff>(0, size - 65536);
-  in.seekg(start);
-  std::string tail(static_cast<std::size_t>(size - start), '\0');
-  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
-  if (tail.empty() || tail.back() != '\n') return std::nullopt;
-  tail.pop_back();
-  const std::size_t line_start = tail.rfind('\n') == std::string::npos ? 0 : tail.rfind('\n') + 1;
-  if (start + static_cast<std::streamoff>(line_start) == 0) return std::nullopt;  // the header: no step logged
-  std::string_view field = std::string_view(tail).substr(line_start);
-  for (std::size_t k = 0; k < *column; ++k) {
-    const std::size_t comma = field.find(',');
-    if (comma == std::string_view::npos) return std::nullopt;
-    field.remove_prefix(comma + 1);
-  }
-  const std::string text(field.substr(0, field.find(',')));
-  char* end = nullptr;
-  const double t = std::strtod(text.c_str(), &end);
-  if (end == text.c_str()) return std::nullopt;
-  return t;
-}
-
-// A replayed trial's CSV logs are whole when both end at the trial's last control step.
-bool logs_complete(const std::string& stem, const TrialRecord& t, double control_period) {
-  const std::optional<double> series = last_logged_time(stem + ".csv");
-  const std::optional<double> qpos = last_logged_time(stem + "_qpos.csv");
-  if (t.sim_s == 0.0) return fs::exists(stem + ".csv") && fs::exists(stem + "_qpos.csv");
-  const double tol = 1e-6 + 1e-9 * t.sim_s;
-  return series && qpos && std::abs(*series - t.sim_s) <= tol && *qpos >= t.sim_s - control_period - tol;
 }
 
 // The best trial observed: a success before a failure, then the lower objective, then the earlier.
@@ -388,51 +229,6 @@ TrialRecord run_logged(const scenario::TrialRunner& runner, const Eigen::VectorX
   const scenario::FaultInjection fault =
       options && options->inject_fault ? options->inject_fault(index) : scenario::FaultInjection{};
   return run_trial(runner, omega, index, dir, normaliser, fault);
-}
-
-// The run in the results folder, for --resume: run.json must match this command and its
-// input files' hashes, every logged record must be consistent. Fills `finished`; returns the
-// summary of a run that had finished (nothing to resume), else nullopt.
-std::optional<nlohmann::json> read_run_to_resume(const TaskOptimizationOptions& options, const scenario::Scenario& s,
-                                                 const nlohmann::json& identity, int max_trials,
-                                                 record::TrialLogFile& finished) {
-  const std::string run_file = (fs::path(options.out_dir) / "run.json").string();
-  const std::string summary_file = (fs::path(options.out_dir) / "summary.json").string();
-  require_regular(run_file);
-  require_regular(summary_file);
-  std::ifstream in(run_file);
-  if (!in) throw Error(run_file + ": not found: " + options.out_dir + " holds no run to resume");
-  nlohmann::json started;
-  try {
-    started = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(run_file + ": unreadable (" + e.what() + ")");
-  }
-  if (!started.is_object()) throw Error(run_file + ": unreadable (expected a JSON object)");
-  check_same_run(run_file, started, identity);
-  finished = read_finished_trials(options.out_dir, options.progress);
-  if (static_cast<int>(finished.records.size()) > max_trials + 2)
-    throw Error(options.out_dir + ": the log holds " + std::to_string(finished.records.size()) +
-                " trials, more than --max-trials " + std::to_string(max_trials) + " allows");
-  for (const TrialRecord& t : finished.records) check_replayed_record(t, s, (fs::path(options.out_dir) / "trials.jsonl").string());
-  // A run that finished keeps its summary and its figures: there is nothing to resume.
-  if (std::ifstream previous{summary_file}) {
-    try {
-      nlohmann::json done = nlohmann::json::parse(previous);
-      if (done.is_object() && done.value("interrupted", true) == false && done.value("trials", -1) >= 1 &&
-          static_cast<std::size_t>(done.value("trials", 0)) <= finished.records.size()) {
-        if (options.progress)
-          *options.progress << "resume: the run in " << options.out_dir << " finished already ("
-                            << done.value("stop_reason", std::string("?")) << "); its results are kept as they are"
-                            << std::endl;
-        done["already_finished"] = true;
-        return done;
-      }
-    } catch (const nlohmann::json::exception&) {
-      // An unreadable summary is rewritten by the resumed run.
-    }
-  }
-  return std::nullopt;
 }
 
 // What the optimiser is asked for, from the scenario and the command's overrides.
@@ -728,7 +524,8 @@ std::optional<nlohmann::json> start_or_resume(const scenario::TrialRunner& runne
                                               record::TrialLogFile& finished) {
   nlohmann::json identity = run_identity(runner, request, options.parallel);
   identity["inputs"] = input_hashes(runner.scenario());
-  if (options.resume) return read_run_to_resume(options, runner.scenario(), identity, max_trials, finished);
+  if (options.resume)
+    return read_run_to_resume({options.out_dir, options.progress}, runner.scenario(), identity, max_trials, finished);
   write_json((fs::path(options.out_dir) / "run.json").string(), identity);
   return std::nullopt;
 }

@@ -218,9 +218,10 @@ class LocalBatch {
     hand_on();
   }
 
-  // Every held record whose predecessors are all handed on.
+  // Every held outcome whose predecessors are all handed on, until a stop is requested (then
+  // the rest are dropped, as the trials still running are).
   void hand_on() {
-    for (auto it = held_.find(outcome_.finished); it != held_.end(); it = held_.find(outcome_.finished)) {
+    for (auto it = held_.find(outcome_.finished); it != held_.end() && !stop_requested(); it = held_.find(outcome_.finished)) {
       auto [trial, worker_s] = std::move(it->second);
       held_.erase(it);
       outcome_.overhead_s += std::max(0.0, worker_s - trial.wall_time);

@@ -15,7 +15,8 @@
 // so trials.jsonl is in the same order whatever finishes first, and a run killed mid-batch has
 // logged a prefix of it. The batch ends early, with the trials after the finished prefix not
 // logged (their partial CSV logs removed; --resume runs them again), when:
-//   - a stop is requested (common/stop_request.hpp): the workers still running are stopped;
+//   - a stop is requested (common/stop_request.hpp): the workers still running are stopped,
+//     and trials that finished after one still running are dropped with them;
 //   - a worker process dies (a crash, the OOM killer): its trial is started once more in a new
 //     worker; if that one dies too, the batch stops with the worker's status in the message.
 //     (Under MPI a rank whose item failed is not retried: the batch stops at once.)
