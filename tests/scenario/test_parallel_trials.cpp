@@ -179,6 +179,23 @@ TEST_F(ParallelTrials, AStopMidBatchKeepsTheFinishedPrefixAndResumeCompletesTheB
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << "trial " << i;
 }
 
+// A stop when the nominal trial is logged, with BO's point beside it under way: the run ends
+// with the nominal trial alone, a summary and BO's surrogate of that one trial.
+TEST_F(ParallelTrials, AStopInBatchZeroKeepsTheNominalTrial) {
+  const std::string dir = temp_dir("parallel_stop_batch0");
+  optim::TaskOptimizationOptions o = options(dir, "bo", 2);
+  o.on_trial = [](const nlohmann::json& trial) {
+    if (trial["trial"] == 0) optim::request_stop();
+  };
+  const nlohmann::json stopped = optim::optimize_task(runner(), o);
+  EXPECT_TRUE(stopped["interrupted"].get<bool>());
+  EXPECT_THAT(stopped["stop_reason"].get<std::string>(), HasSubstr("trial 1"));
+  EXPECT_EQ(stopped["trials"], 1);
+  EXPECT_EQ(log_records(dir).size(), 1u);
+  EXPECT_FALSE(fs::exists(dir + "/trial_0001.csv"));
+  EXPECT_TRUE(fs::exists(dir + "/summary.json"));
+}
+
 TEST_F(ParallelTrials, WidthsOutsideOneToTheBudgetAreRefused) {
   for (int width : {0, -3}) {
     const std::string dir = temp_dir("parallel_bad_" + std::to_string(width + 10));

@@ -275,6 +275,7 @@ class TrialLoop {
         if (trials_.empty()) throw;  // the nominal trial did not finish: nothing did
         interrupted_ = true;
         stop_reason_ = e.what();
+        observe_new_trials();  // the surrogate drawn for the summary knows what finished
       }
     } else if (std::optional<TrialRecord> logged = read_back(omega, 0)) {
       restore_scalings(*logged);
