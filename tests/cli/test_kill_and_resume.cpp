@@ -20,21 +20,6 @@ using Args = std::vector<std::string>;
 
 const std::string kObstacle = std::string(WBTUNE_SOURCE_DIR) + "/scenarios/obstacle_avoidance.yaml";
 
-// Complete lines (ending in a newline) of a file that is being written.
-std::vector<std::string> complete_lines(const fs::path& path) {
-  const std::string text = read_file(path);
-  std::vector<std::string> lines;
-  for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
-    lines.push_back(text.substr(start, end - start));
-  return lines;
-}
-
-std::uintmax_t size_of(const fs::path& path) {
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  return ec ? 0 : size;
-}
-
 // Polls until `done` holds; false after two minutes (or when the process ended first).
 template <class Done>
 bool wait_for(const WbtuneProcess& process, Done&& done) {

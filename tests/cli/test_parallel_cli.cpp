@@ -21,20 +21,6 @@ using Args = std::vector<std::string>;
 
 const std::string kObstacle = std::string(WBTUNE_SOURCE_DIR) + "/scenarios/obstacle_avoidance.yaml";
 
-std::vector<std::string> complete_lines(const fs::path& path) {
-  const std::string text = read_file(path);
-  std::vector<std::string> lines;
-  for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
-    lines.push_back(text.substr(start, end - start));
-  return lines;
-}
-
-std::uintmax_t size_of(const fs::path& path) {
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  return ec ? 0 : size;
-}
-
 Args optimize_args(const fs::path& out) { return {"optimize", kObstacle, "--out", out.string(), "--no-report", "--parallel", "2"}; }
 Args resume_args(const fs::path& out) {
   Args args = optimize_args(out);

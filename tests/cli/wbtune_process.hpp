@@ -26,6 +26,22 @@ inline std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
+// Complete lines (ending in a newline) of a file that is being written.
+inline std::vector<std::string> complete_lines(const std::filesystem::path& path) {
+  const std::string text = read_file(path);
+  std::vector<std::string> lines;
+  for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
+    lines.push_back(text.substr(start, end - start));
+  return lines;
+}
+
+// The size of a file that may not exist yet (0 then).
+inline std::uintmax_t size_of(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  return ec ? 0 : size;
+}
+
 // A fresh, empty directory below the system's temporary folder.
 inline std::filesystem::path fresh_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "wbtune-cli-tests" / name;

@@ -142,7 +142,7 @@ class LocalBatch {
     fs::create_directories(scratch_);
   }
   ~LocalBatch() {
-    for (auto& [k, worker] : running_) parallel::stop_child(worker.child);
+    stop_workers();
     std::error_code ignored;
     fs::remove_all(scratch_, ignored);
   }
