@@ -2,8 +2,10 @@
 # are 50 % heavier than in the controller's model (masses and inertias x 1.5), and the
 # controller does not know: its gravity compensation is short, the hand sags and the nominal
 # trial ends 4.8 cm from the goal at 15 s, standing. With the masses doubled the robot leans
-# past the fall threshold. Measured: paper preset, first success at trial 2 (confidence stop
-# after 9 trials); default preset, first success at trial 7 (stop after 17 trials).
+# past the fall threshold. Measured: default preset (what this file gets: it names no
+# optimiser settings), first success at trial 7 (stop after 17 trials); paper preset with its
+# own length scales (no per-scenario factor), first success at trial 2, no confidence stop
+# within 15 (with the heavy weight's factor 8: trial 2, stop after 9).
 # Shared with heavy_weight.yaml: the floating-base robot stands on its own feet and reaches with
 # its right hand to a target above the table (+0.15 m forward, +0.25 m left, 6.3 s), balancing
 # with a CoM task; omega = [x, y, z, t] of the middle waypoint within +-[0.05, 0.05, 0.02, 1.0].
@@ -72,13 +74,8 @@ optimisation:
     half_widths: [0.05, 0.05, 0.02, 1.0]
   grid: {position: 0.03, time_steps: 20}
   optimizer: bo
-  preset: paper
   max_trials: 30
   seed: 1
-  # The paper preset's length-scale factor, the heavy weight's (the same arm movement, see
-  # heavy_weight.yaml for how it was measured); the default preset does not read it.
-  bo:
-    data_driven: {factor: 8}
 
 disturbances:
   - type: model_error

@@ -1,8 +1,11 @@
 # A push during a reach (issue 14). From t = 1.5 s someone presses down on the right forearm with
 # 4 N (a push for the rest of the trial, world axes). The controller does not know it: the hand
 # sags below its reference and the nominal trial ends 3.8 cm from the goal at 15 s (tolerance
-# 3 cm), standing. Measured: paper preset, first success at trial 2 (confidence stop after 9
-# trials, the nominal one included); default preset, first success at trial 6 (stop after 21).
+# 3 cm), standing. Measured: default preset (what this file gets: it names no optimiser
+# settings), first success at trial 6 (stop after 21); paper preset with its own length
+# scales (the authors' per-scenario factor belongs to their two scenarios only), first
+# success at trial 2, no confidence stop within 15 (with the heavy weight's factor 8: trial 2,
+# stop after 9).
 # A horizontal push of the same size against the movement ([0, -4, 0] N) misses by 4.1 cm and
 # is fixed by the paper preset at trial 6, while the default preset stops on a plateau after 9
 # trials without a success; a 25 N shove of the chest for 0.2 s at t = 2 s is survived by every
@@ -76,13 +79,8 @@ optimisation:
     half_widths: [0.05, 0.05, 0.02, 1.0]
   grid: {position: 0.03, time_steps: 20}
   optimizer: bo
-  preset: paper
   max_trials: 30
   seed: 1
-  # The paper preset's length-scale factor, the heavy weight's (the same arm movement, see
-  # heavy_weight.yaml for how it was measured); the default preset does not read it.
-  bo:
-    data_driven: {factor: 8}
 
 disturbances:
   - type: push

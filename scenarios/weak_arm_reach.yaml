@@ -1,10 +1,12 @@
 # A reach with a weak right arm (issue 14). The shoulder (pitch, roll, yaw) and elbow motors
 # deliver 80 % of the torque the controller commands; the controller assumes full strength.
-# The nominal trial ends 3.8 cm from the goal at 15 s, standing. Measured: default preset, first
-# success at trial 3 (stop after 17 trials); the paper preset does NOT fix it: its second
-# trial, the fast corner of its initial grid (t' = 2 s), topples the robot, it has no treatment
-# of failed trials (cost 10 enters its GP as is), and it stops at 99 % confidence after 8 trials
-# without a success (also with termination.failure_cost 1.5). Weaker set-ups behave alike: the
+# The nominal trial ends 3.8 cm from the goal at 15 s, standing. Measured: default preset (what
+# this file gets: it names no optimiser settings), first success at trial 3 (stop after 17
+# trials). The paper preset's second trial, the fast corner of its initial grid (t' = 2 s),
+# topples the robot, and it has no treatment of failed trials (cost 10 enters its GP as is):
+# with its own length scales (no per-scenario factor) it falls 3 times in 15 trials and first
+# succeeds at trial 8; with the heavy weight's factor 8 it stopped at 99 % confidence after 8
+# trials without a success (also with termination.failure_cost 1.5). Weaker set-ups behave alike: the
 # shoulder pitch alone at 50 % topples the nominal trial, pitch and roll at 70-75 % are fixed
 # by the default preset (trials 10 and 7) and not by the paper preset.
 # Shared with heavy_weight.yaml: the floating-base robot stands on its own feet and reaches with
@@ -75,13 +77,8 @@ optimisation:
     half_widths: [0.05, 0.05, 0.02, 1.0]
   grid: {position: 0.03, time_steps: 20}
   optimizer: bo
-  preset: paper
   max_trials: 30
   seed: 1
-  # The paper preset's length-scale factor, the heavy weight's (the same arm movement, see
-  # heavy_weight.yaml for how it was measured); the default preset does not read it.
-  bo:
-    data_driven: {factor: 8}
 
 disturbances:
   - type: actuator

@@ -14,5 +14,6 @@ wbtune_add_test(test_bo
     test_failure_imputation.cpp
     test_no_collapse.cpp
     test_batch_proposal.cpp
+    test_trust_region.cpp
   DEPS wbtune_bo
   TIMEOUT 120)

@@ -87,7 +87,7 @@ TEST(ProblemFamily, MissingPiecesAreErrorsNamingTheScenario) {
   no_payload.disturbances.remove_type<scenario::PayloadSpec>();
   expect_error_mentioning([&] { generate_instances(Family::weight, no_payload, 1, 1); }, {"heavy_weight.yaml", "payload"});
   expect_error_mentioning([&] { generate_instances(Family::weight, base(Family::weight), 1, 0); }, {"--instances", "0"});
-  expect_error_mentioning([] { family_from_name("stairs"); }, {"--family", "'stairs'", "obstacle, weight, push, model_error, actuator"});
+  expect_error_mentioning([] { family_from_name("stairs"); }, {"--family", "'stairs'", "obstacle, weight, push, model_error, actuator, course"});
 }
 
 TEST(ProblemFamily, DisturbanceFamiliesDrawTheirParameterWithinTheRangesAndEditOnlyIt) {
@@ -138,6 +138,37 @@ TEST(ProblemFamily, DisturbanceFamilyWithoutItsDisturbanceIsAnErrorNamingTheScen
   for (const Family family : {Family::push, Family::model_error, Family::actuator})
     expect_error_mentioning([&] { generate_instances(family, obstacle, 1, 1); },
                             {"obstacle_avoidance.yaml", "the " + family_name(family) + " family needs exactly one"});
+}
+
+TEST(ProblemFamily, CourseInstancesMoveBothPlatesAndCarryTheWeaveAsTheirWitness) {
+  const scenario::Scenario shipped = base(Family::course);
+  const std::vector<ProblemInstance> instances = generate_instances(Family::course, shipped, 3, 6);
+  const FamilyRanges r;
+  for (const ProblemInstance& instance : instances) {
+    const auto plates = instance.scenario.disturbances.of_type<scenario::ObstacleSpec>();
+    ASSERT_EQ(plates.size(), 2u);
+    const double low = instance.parameters.at("low_plate_height_m").get<double>();
+    const double high = instance.parameters.at("high_plate_height_m").get<double>();
+    EXPECT_EQ(plates[0]->offset.z(), low);
+    EXPECT_EQ(plates[1]->offset.z(), high);
+    EXPECT_GE(low, r.low_plate_height_min);
+    EXPECT_LE(low, r.low_plate_height_max);
+    EXPECT_GE(high, r.high_plate_height_min);
+    EXPECT_LE(high, r.high_plate_height_max);
+    // Only the heights change: the plates' sides and times are the shipped ones.
+    EXPECT_EQ(plates[0]->offset.y(), 0.11);
+    EXPECT_EQ(plates[1]->offset.y(), -0.22);
+    ASSERT_EQ(instance.witnesses.size(), 1u);
+    const Eigen::VectorXd& w = instance.witnesses.front();
+    ASSERT_EQ(w.size(), 12);
+    EXPECT_NEAR(w[6], 0.5 * (low + high) + 0.01, 1e-15);  // z'2: between the plates
+    EXPECT_EQ(w[1], -0.15);                               // y': out
+    EXPECT_EQ(w[9], 0.05);                                // y'3: back in
+  }
+  scenario::Scenario one_plate = shipped;
+  one_plate.disturbances.remove_type<scenario::ObstacleSpec>();
+  expect_error_mentioning([&] { generate_instances(Family::course, one_plate, 1, 1); },
+                          {"obstacle_course.yaml", "two obstacle disturbances"});
 }
 
 }  // namespace

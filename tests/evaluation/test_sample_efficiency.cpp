@@ -178,6 +178,31 @@ TEST(SampleEfficiency, RejectsBadOptions) {
   options.optimizers = {"bo"};
   options.jobs = 0;
   expect_error_mentioning([&] { run_sample_efficiency(options); }, {"--jobs", "0"});
+  // The paper's grid cannot hold 12 variables: refused before any instance is checked.
+  options.jobs = 1;
+  options.family = Family::course;
+  options.optimizers = {"bo", "bo-paper"};
+  expect_error_mentioning([&] { run_sample_efficiency(options); },
+                          {"--optimizers", "'bo-paper'", "obstacle_course.yaml", "1.6e+10 points", "--preset default"});
+  EXPECT_FALSE(fs::exists(fs::path(options.out_dir) / "instances.jsonl"));
+}
+
+TEST(InstanceCheck, CourseWitnessSucceedsWhereTheNominalTrialIsBlocked) {
+  // Physics: the hand moving straight up is stopped under the low plate, and the family's
+  // weave (out, up, in, up) reaches the goal past both plates.
+  const scenario::Scenario base = scenario::load_scenario(default_family_scenario(Family::course));
+  const ProblemInstance instance = generate_instances(Family::course, base, 1, 1).front();
+  const InstanceCheck check = check_instance(instance, 0);
+  EXPECT_FALSE(check.nominal_success);
+  EXPECT_GT(check.nominal_goal_error, 0.15);
+  ASSERT_TRUE(check.valid) << check.reason;
+  EXPECT_EQ(check.trials, 2);
+  EXPECT_EQ(*check.success_omega, instance.witnesses.front());
+  // And the success is real: the same omega run again reaches the goal within its tolerance.
+  const scenario::TrialRunner runner(instance.scenario);
+  const scenario::TrialOutcome outcome = runner.run(instance.witnesses.front());
+  EXPECT_TRUE(outcome.success);
+  EXPECT_LE(outcome.goal_error, instance.scenario.termination.goal_tolerance);
 }
 
 }  // namespace

@@ -64,3 +64,30 @@ TEST(MakeOptimizer, UnknownKindListsTheValidOnes) {
 
 }  // namespace
 }  // namespace wbtune::optim
+
+namespace wbtune::optim {
+namespace {
+
+TEST(MakeOptimizer, ThePaperGridIsRefusedBeyondItsBudgetAndTheDefaultPresetRuns) {
+  // 12 variables at the paper's resolution: 9^12 points, far beyond the grid's 1e6.
+  OptimizerRequest r;
+  r.lower = Eigen::VectorXd::Zero(12);
+  r.upper = Eigen::VectorXd::Constant(12, 0.24);
+  r.grid_steps = Eigen::VectorXd::Constant(12, 0.03);
+  r.default_point = Eigen::VectorXd::Constant(12, 0.12);
+  for (int i = 0; i < 12; ++i) r.variable_names.push_back(std::to_string(i));
+  r.kind = "bo-paper";
+  expect_error_mentioning([&] { make_optimizer(r); }, {"optimisation.grid", "2.82e+11 points", "preset 'paper'", "--preset default"});
+  r.kind = "bo";
+  r.preset = "paper";
+  expect_error_mentioning([&] { make_optimizer(r); }, {"optimisation.grid", "preset 'paper'"});
+  r.preset = "default";
+  std::unique_ptr<Optimizer> bo = make_optimizer(r);
+  bo->observe(r.default_point, 1.0);
+  const Eigen::VectorXd x = bo->suggest();
+  EXPECT_EQ(x.size(), 12);
+  EXPECT_TRUE((x.array() >= r.lower.array()).all() && (x.array() <= r.upper.array()).all());
+}
+
+}  // namespace
+}  // namespace wbtune::optim

@@ -22,6 +22,7 @@ wbtune_add_module(bo
     failure_imputation.cpp
     acquisition.cpp
     acquisition_search.cpp
+    trust_region.cpp
     stopping_criteria.cpp
     settings.cpp
     bayesian_optimizer.cpp

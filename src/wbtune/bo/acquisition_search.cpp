@@ -84,11 +84,12 @@ double acquisition_objective(unsigned count, const double* x, double* grad, void
 }
 
 // Runs one NLopt search from x (in place); failures of the line search keep the last point.
-void run_search(nlopt::algorithm algorithm, std::vector<double>& x, int max_evaluations, LocalProblem& problem) {
+void run_search(nlopt::algorithm algorithm, std::vector<double>& x, int max_evaluations, LocalProblem& problem,
+                const UnitBox& region) {
   const auto n = static_cast<unsigned>(x.size());
   nlopt::opt optimizer(algorithm, n);
-  optimizer.set_lower_bounds(std::vector<double>(n, 0.0));
-  optimizer.set_upper_bounds(std::vector<double>(n, 1.0));
+  optimizer.set_lower_bounds(std::vector<double>(region.lower.data(), region.lower.data() + n));
+  optimizer.set_upper_bounds(std::vector<double>(region.upper.data(), region.upper.data() + n));
   optimizer.set_min_objective(acquisition_objective, &problem);
   optimizer.set_maxeval(max_evaluations);
   if (algorithm == nlopt::LD_LBFGS) {
@@ -117,9 +118,10 @@ void run_search(nlopt::algorithm algorithm, std::vector<double>& x, int max_eval
 constexpr double kMinPerturbation = 1e-4;
 constexpr double kMaxPerturbation = 0.1;
 
-// Uniform random candidates, then Gaussian perturbations of the (up to) five best samples:
-// the acquisition minimum is often just beside them.
-Eigen::MatrixXd candidate_points(const GaussianProcess& gp, const ContinuousSearchSettings& settings, Random& random) {
+// Uniform random candidates in the region, then Gaussian perturbations of the (up to) five
+// best samples, kept in the region: the acquisition minimum is often just beside them.
+Eigen::MatrixXd candidate_points(const GaussianProcess& gp, const ContinuousSearchSettings& settings, Random& random,
+                                 const UnitBox& region) {
   const int dim = gp.dimension();
   const Eigen::Index n = gp.sample_count();
   std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
@@ -129,14 +131,15 @@ Eigen::MatrixXd candidate_points(const GaussianProcess& gp, const ContinuousSear
   const Eigen::Index anchors = std::min<Eigen::Index>(n, 5);
   Eigen::MatrixXd candidates(settings.candidates + anchors * settings.local_candidates, dim);
   for (Eigen::Index i = 0; i < settings.candidates; ++i)
-    for (int d = 0; d < dim; ++d) candidates(i, d) = random.uniform();
+    for (int d = 0; d < dim; ++d) candidates(i, d) = random.uniform(region.lower[d], region.upper[d]);
   const double log_min = std::log(kMinPerturbation), log_max = std::log(kMaxPerturbation);
   Eigen::Index row = settings.candidates;
   for (Eigen::Index a = 0; a < anchors; ++a) {
     const auto anchor = gp.inputs().row(order[static_cast<std::size_t>(a)]);
     for (int c = 0; c < settings.local_candidates; ++c, ++row) {
       const double scale = std::exp(random.uniform(log_min, log_max));
-      for (int d = 0; d < dim; ++d) candidates(row, d) = std::clamp(anchor[d] + scale * random.normal(), 0.0, 1.0);
+      for (int d = 0; d < dim; ++d)
+        candidates(row, d) = std::clamp(anchor[d] + scale * random.normal(), region.lower[d], region.upper[d]);
     }
   }
   return candidates;
@@ -145,10 +148,14 @@ Eigen::MatrixXd candidate_points(const GaussianProcess& gp, const ContinuousSear
 }  // namespace
 
 AcquisitionMinimum minimize_continuous(const GaussianProcess& gp, const Acquisition& acquisition,
-                                       const ContinuousSearchSettings& settings, Random& random) {
+                                       const ContinuousSearchSettings& settings, Random& random, const UnitBox* region) {
   check_settings(settings);
   const int dim = gp.dimension();
-  const Eigen::MatrixXd candidates = candidate_points(gp, settings, random);
+  const UnitBox box = region ? *region : UnitBox{Eigen::VectorXd::Zero(dim), Eigen::VectorXd::Ones(dim)};
+  if (box.lower.size() != dim || box.upper.size() != dim || !(box.lower.array() <= box.upper.array()).all() ||
+      (box.lower.array() < 0.0).any() || (box.upper.array() > 1.0).any())
+    throw Error("bo: the acquisition search region must be a box within the unit cube of the GP's dimension");
+  const Eigen::MatrixXd candidates = candidate_points(gp, settings, random, box);
   const Eigen::Index total = candidates.rows();
   Eigen::VectorXd mean(total), variance(total), score(total);
   gp.predict(candidates, mean, variance);
@@ -176,9 +183,10 @@ AcquisitionMinimum minimize_continuous(const GaussianProcess& gp, const Acquisit
     }
   };
   if (settings.method == ContinuousMethod::direct_l) {
-    std::vector<double> x(static_cast<std::size_t>(dim), 0.5);
-    run_search(nlopt::GN_DIRECT_L, x, settings.max_evaluations, problem);
-    run_search(nlopt::LD_LBFGS, x, settings.max_evaluations, problem);
+    const Eigen::VectorXd middle = 0.5 * (box.lower + box.upper);
+    std::vector<double> x(middle.data(), middle.data() + dim);
+    run_search(nlopt::GN_DIRECT_L, x, settings.max_evaluations, problem, box);
+    run_search(nlopt::LD_LBFGS, x, settings.max_evaluations, problem, box);
     consider(x);
   }
   for (std::size_t s = 0; s < starts; ++s) {
@@ -186,7 +194,7 @@ AcquisitionMinimum minimize_continuous(const GaussianProcess& gp, const Acquisit
     std::vector<double> x(static_cast<std::size_t>(dim));
     for (int d = 0; d < dim; ++d) x[static_cast<std::size_t>(d)] = candidates(i, d);
     consider(x);  // the candidate itself, in case the local search does not improve on it
-    run_search(nlopt::LD_LBFGS, x, settings.max_evaluations, problem);
+    run_search(nlopt::LD_LBFGS, x, settings.max_evaluations, problem, box);
     consider(x);
   }
   if (!std::isfinite(best.value)) throw Error("bo: acquisition is not finite at any candidate");

@@ -11,6 +11,7 @@
 #include "wbtune/bo/gaussian_process.hpp"
 #include "wbtune/bo/grid.hpp"
 #include "wbtune/bo/random.hpp"
+#include "wbtune/bo/trust_region.hpp"
 
 #include <Eigen/Core>
 
@@ -43,7 +44,10 @@ struct ContinuousSearchSettings {
 
 void check_settings(const ContinuousSearchSettings& settings);
 
+// Searches `region` (a trust region, trust_region.hpp) instead of the whole unit cube when
+// given; throws wbtune::Error for a region that is not a box within the unit cube.
 AcquisitionMinimum minimize_continuous(const GaussianProcess& gp, const Acquisition& acquisition,
-                                       const ContinuousSearchSettings& settings, Random& random);
+                                       const ContinuousSearchSettings& settings, Random& random,
+                                       const UnitBox* region = nullptr);
 
 }  // namespace wbtune::bo

@@ -163,8 +163,10 @@ Eigen::VectorXd BayesianOptimizer::suggest() {
   const bool needs_incumbent = settings_.acquisition.type == AcquisitionType::expected_improvement ||
                                settings_.acquisition.type == AcquisitionType::probability_of_improvement;
   const Acquisition acquisition(settings_.acquisition, iteration, dimension(), needs_incumbent ? incumbent() : 0.0);
+  const std::optional<UnitBox> region = trust_region();
+  const UnitBox* in = region ? &*region : nullptr;
   AcquisitionMinimum minimum = grid_ ? minimize_on_grid(gp_, acquisition, *grid_)
-                                     : minimize_continuous(gp_, acquisition, settings_.continuous, random_);
+                                     : minimize_continuous(gp_, acquisition, settings_.continuous, random_, in);
   if (repeats_a_sample(minimum.unit_point)) {
     // The model puts its best guess on a point it has already seen and says noise is not the
     // reason: it learns nothing there. Go where it knows least instead (GP-LCB with a huge
@@ -175,7 +177,7 @@ Eigen::VectorXd BayesianOptimizer::suggest() {
     explore.kappa = 1e8;
     const Acquisition variance_search(explore, iteration, dimension(), 0.0);
     minimum = grid_ ? minimize_on_grid(gp_, variance_search, *grid_)
-                    : minimize_continuous(gp_, variance_search, settings_.continuous, random_);
+                    : minimize_continuous(gp_, variance_search, settings_.continuous, random_, in);
   }
   // Rounding in from_unit may step a hair outside the box; the point is ours, so pin it.
   Eigen::VectorXd x = space_.from_unit(minimum.unit_point).cwiseMax(space_.lower()).cwiseMin(space_.upper());
@@ -191,6 +193,14 @@ Eigen::VectorXd BayesianOptimizer::suggest() {
   last_bo_ = s;
   pending_ = x;
   return x;
+}
+
+std::optional<UnitBox> BayesianOptimizer::trust_region() const {
+  if (!settings_.trust_region.enabled || grid_ || gp_.sample_count() == 0) return std::nullopt;
+  const TrustRegionState state = replay_trust_region(settings_.trust_region, ys_, failed_, initial_count(), dimension());
+  Eigen::Index best = 0;
+  gp_.targets().minCoeff(&best);  // the modelled costs: a failed trial is never better than a success
+  return trust_region_box(gp_.inputs().row(best).transpose(), gp_.kernel().length_scales(), state.length);
 }
 
 bool BayesianOptimizer::repeats_a_sample(const Eigen::VectorXd& unit_point) const {

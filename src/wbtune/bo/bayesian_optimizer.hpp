@@ -87,6 +87,8 @@ class BayesianOptimizer {
   double incumbent() const;
   Eigen::VectorXd gp_targets() const;
   std::vector<double> modelled_costs() const;  // ys_ after settings_.failures
+  // The acquisition search's trust region now (settings.trust_region), if any.
+  std::optional<UnitBox> trust_region() const;
   bool repeats_a_sample(const Eigen::VectorXd& unit_point) const;
 
   SearchSpace space_;

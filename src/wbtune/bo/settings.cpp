@@ -110,6 +110,9 @@ void check_settings(const Settings& s, int dimension) {
   check_settings(s.likelihood);
   check_settings(s.acquisition);
   check_settings(s.continuous);
+  check_settings(s.trust_region);
+  if (s.trust_region.enabled && s.search != AcquisitionSearch::continuous)
+    throw Error("bo settings: trust_region.enabled needs search = continuous (a grid is searched whole)");
   check_settings(s.stopping);
   if (s.search == AcquisitionSearch::grid) {
     if (!s.grid_steps.empty() && static_cast<int>(s.grid_steps.size()) != dimension) {
@@ -297,6 +300,7 @@ nlohmann::json settings_to_json(const Settings& s) {
                      {"local_candidates", c.local_candidates},
                      {"local_starts", c.local_starts},
                      {"max_evaluations", c.max_evaluations}};
+  j["trust_region"] = to_json(s.trust_region);
   j["min_suggestion_distance"] = s.min_suggestion_distance;
   j["repeat_noise_variance"] = s.repeat_noise_variance;
   j["initial_design"] = to_string(s.initial_design);
@@ -371,6 +375,16 @@ Settings settings_from_json(const nlohmann::json& j, const Settings& base) {
     rc.read("local_candidates", s.continuous.local_candidates);
     rc.read("local_starts", s.continuous.local_starts);
     rc.read("max_evaluations", s.continuous.max_evaluations);
+  }
+  if (const auto* t = r.section("trust_region")) {
+    Reader rt(*t, "settings.trust_region");
+    rt.read("enabled", s.trust_region.enabled);
+    rt.read("initial_length", s.trust_region.initial_length);
+    rt.read("min_length", s.trust_region.min_length);
+    rt.read("max_length", s.trust_region.max_length);
+    rt.read("success_tolerance", s.trust_region.success_tolerance);
+    rt.read("failure_tolerance", s.trust_region.failure_tolerance);
+    rt.read("improvement", s.trust_region.improvement);
   }
   r.read("min_suggestion_distance", s.min_suggestion_distance);
   r.read("repeat_noise_variance", s.repeat_noise_variance);

@@ -25,6 +25,7 @@
 #include "wbtune/bo/kernel.hpp"
 #include "wbtune/bo/output_transform.hpp"
 #include "wbtune/bo/stopping_criteria.hpp"
+#include "wbtune/bo/trust_region.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -87,6 +88,8 @@ struct Settings {
   std::vector<int> grid_steps;       // per dimension; empty = grid_steps_per_dimension for all
   int grid_steps_per_dimension = 20;
   ContinuousSearchSettings continuous;
+  // Continuous search only: keep it to a TuRBO-style trust region around the best sample.
+  TrustRegionSettings trust_region;
   // A suggestion closer than this (Euclidean, unit cube) to an observed point would repeat a
   // trial the model should already know; unless the fitted noise is at least
   // repeat_noise_variance (then a repeat can tell noise from signal), the most uncertain

@@ -29,6 +29,23 @@ record::TrialRecord scored(int index, scenario::TrialOutcome& outcome, cost::Cos
   return optim::make_trial_record(index, outcome, score, {});
 }
 
+// What a benchmark run asks of the optimiser: `bo` is the default preset, BO never stops itself.
+optim::OptimizerRequest benchmark_request(const scenario::TrialRunner& runner, const std::string& optimizer, std::uint64_t seed) {
+  const scenario::Scenario& s = runner.scenario();
+  optim::OptimizerRequest request;
+  request.kind = optimizer == "bo" ? "bo-default" : optimizer;
+  request.preset = s.optimisation.preset;
+  request.bo_overrides = s.optimisation.bo_overrides.is_null() ? nlohmann::json::object() : s.optimisation.bo_overrides;
+  request.bo_overrides["stopping"] = {{"confidence_threshold", 0.0}, {"max_iterations", 0}, {"no_improvement_iterations", 0}};
+  request.lower = runner.bounds().lower;
+  request.upper = runner.bounds().upper;
+  request.grid_steps = runner.grid_steps();
+  request.variable_names = runner.variable_names();
+  request.default_point = runner.default_omega();
+  request.seed = seed;
+  return request;
+}
+
 }  // namespace
 
 const std::vector<std::string>& benchmark_optimizers() {
@@ -43,6 +60,15 @@ void check_benchmark_optimizer(const std::string& name) {
   throw Error("--optimizers: '" + name + "' is not a benchmark optimiser; expected one of " + expected);
 }
 
+void check_optimizer_fits(const scenario::TrialRunner& runner, const std::string& optimizer) {
+  check_benchmark_optimizer(optimizer);
+  try {
+    (void)optim::make_optimizer(benchmark_request(runner, optimizer, 1));
+  } catch (const Error& e) {
+    throw Error("--optimizers: '" + optimizer + "' cannot run on " + runner.scenario().file + ": " + e.what());
+  }
+}
+
 BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& optimizer, int budget, std::uint64_t seed,
                            bool full_budget, int batch) {
   check_benchmark_optimizer(optimizer);
@@ -52,18 +78,7 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
   const auto start = Clock::now();
   const scenario::TrialRunner runner(instance.scenario);
   const scenario::Scenario& s = runner.scenario();
-
-  optim::OptimizerRequest request;
-  request.kind = optimizer == "bo" ? "bo-default" : optimizer;
-  request.preset = s.optimisation.preset;
-  request.bo_overrides = s.optimisation.bo_overrides.is_null() ? nlohmann::json::object() : s.optimisation.bo_overrides;
-  request.bo_overrides["stopping"] = {{"confidence_threshold", 0.0}, {"max_iterations", 0}, {"no_improvement_iterations", 0}};
-  request.lower = runner.bounds().lower;
-  request.upper = runner.bounds().upper;
-  request.grid_steps = runner.grid_steps();
-  request.default_point = runner.default_omega();
-  request.seed = seed;
-  const std::unique_ptr<optim::Optimizer> opt = optim::make_optimizer(request);
+  const std::unique_ptr<optim::Optimizer> opt = optim::make_optimizer(benchmark_request(runner, optimizer, seed));
 
   BenchmarkRun run;
   run.instance = instance.index;

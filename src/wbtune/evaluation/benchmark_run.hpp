@@ -17,6 +17,10 @@
 #include <string>
 #include <vector>
 
+namespace wbtune::scenario {
+class TrialRunner;
+}
+
 namespace wbtune::evaluation {
 
 // Benchmark optimiser names: the registry's kinds that are not aliases
@@ -25,6 +29,9 @@ namespace wbtune::evaluation {
 const std::vector<std::string>& benchmark_optimizers();
 // Throws wbtune::Error naming the value when it is not one of benchmark_optimizers().
 void check_benchmark_optimizer(const std::string& name);
+// Throws wbtune::Error, naming the optimiser and the scenario, when the optimiser cannot run on
+// the scenario's bounds (the paper preset's grid beyond about 8 variables).
+void check_optimizer_fits(const scenario::TrialRunner& runner, const std::string& optimizer);
 
 struct BenchmarkRun {
   int instance = 0;

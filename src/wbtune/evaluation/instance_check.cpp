@@ -29,8 +29,30 @@ Eigen::VectorXd grid_point(long flat, int levels, const Eigen::VectorXd& lower, 
 
 int check_levels(Family family) { return family_check_levels(family); }
 
+namespace {
+
+// Test 2 for an instance with witnesses: the first of them that succeeds.
+void check_witnesses(const ProblemInstance& instance, const scenario::TrialRunner& runner, InstanceCheck& check) {
+  const int count = static_cast<int>(instance.witnesses.size());
+  check.grid_points = count;
+  for (const Eigen::VectorXd& omega : instance.witnesses) {
+    ++check.trials;
+    if (runner.run(omega).success) {
+      check.success_omega = omega;
+      break;
+    }
+  }
+  check.valid = check.success_omega.has_value();
+  check.reason = check.valid ? "valid: the nominal trial fails and the family's witness " +
+                                   std::to_string(check.trials - 1) + " of " + std::to_string(count) + " succeeds"
+                             : "dropped: none of the family's " + std::to_string(count) + " witness omegas succeeds";
+}
+
+}  // namespace
+
 InstanceCheck check_instance(const ProblemInstance& instance, int levels) {
-  if (levels < 2) throw Error("instance check: grid levels must be >= 2, got " + std::to_string(levels));
+  if (levels < 2 && instance.witnesses.empty())
+    throw Error("instance check: grid levels must be >= 2, got " + std::to_string(levels));
   const auto start = std::chrono::steady_clock::now();
   const scenario::TrialRunner runner(instance.scenario);
   InstanceCheck check;
@@ -43,11 +65,13 @@ InstanceCheck check_instance(const ProblemInstance& instance, int levels) {
   check.nominal_failure = outcome.failure;
   const Eigen::VectorXd& lower = runner.bounds().lower;
   const Eigen::VectorXd& upper = runner.bounds().upper;
-  const long points = std::lround(std::pow(levels, static_cast<double>(lower.size())));
+  const long points = instance.witnesses.empty() ? std::lround(std::pow(levels, static_cast<double>(lower.size()))) : 0;
   check.grid_points = static_cast<int>(points);
   const std::string grid = std::to_string(levels) + "^" + std::to_string(lower.size()) + " grid";
   if (outcome.success) {
     check.reason = "dropped: the nominal trial succeeds (goal error " + number_text(outcome.goal_error) + " m)";
+  } else if (!instance.witnesses.empty()) {
+    check_witnesses(instance, runner, check);
   } else {
     for (long k = 0; k < points && !check.success_omega; ++k) {
       const Eigen::VectorXd omega = grid_point(k, levels, lower, upper);

@@ -3,7 +3,8 @@
 //  1. its nominal trial (the default omega) must fail, else there is nothing to optimise;
 //  2. some omega within the bounds must succeed, found by a fixed search that favours no
 //     optimiser: the full grid of `levels` equally spaced values per variable (bounds
-//     included), tried in lexicographic order, skipping the nominal point, until one succeeds.
+//     included), tried in lexicographic order, skipping the nominal point, until one succeeds;
+//     or, for an instance that carries witnesses (problem_family.hpp), those omegas in order.
 // An instance failing either test is dropped, with the reason.
 #include "wbtune/evaluation/problem_family.hpp"
 
@@ -22,7 +23,7 @@ struct InstanceCheck {
   bool nominal_success = false;
   double nominal_goal_error = 0.0;        // m
   std::string nominal_failure;            // empty, or why the nominal rollout ended abnormally
-  int grid_points = 0;                    // levels^dimension
+  int grid_points = 0;                    // levels^dimension, or the number of witnesses
   int trials = 0;                         // rollouts the check ran (the nominal one included)
   std::optional<Eigen::VectorXd> success_omega;  // the first grid point that succeeded
   double wall_s = 0.0;

@@ -115,13 +115,41 @@ ProblemInstance actuator_instance(const scenario::Scenario& base, int index, bo:
   return instance;
 }
 
+// The course family: the scenario's two plates (low first, as shipped) raised or lowered, and
+// the weave between them as the witness: out (y -0.15 m) and under the low plate's edge by
+// 0.75 s, up to 1 cm above the middle between the plates by 1.5 s, back in (y +0.05 m) by
+// 2.25 s, x unchanged. It needs the shipped layout of omega: three waypoints x [x, y, z, t].
+ProblemInstance course_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
+  ProblemInstance instance = blank_instance(base, index, Family::course);
+  const auto plates = instance.scenario.disturbances.of_type<scenario::ObstacleSpec>();
+  const scenario::OptimisationSpec& o = base.optimisation;
+  const bool layout = o.insert_times.size() == 3 && o.variables.size() == 3 &&
+                      std::all_of(o.variables.begin(), o.variables.end(), [](const scenario::VariableSelection& v) {
+                        return v.time && v.coordinates == std::vector<std::string>{"x", "y", "z"};
+                      });
+  if (plates.size() != 2 || !layout)
+    throw Error(base.file + ": the course family needs two obstacle disturbances (the low plate first) and three inserted "
+                "waypoints optimised in x, y, z and time, as scenarios/obstacle_course.yaml");
+  scenario::ObstacleSpec& low = *plates[0];
+  scenario::ObstacleSpec& high = *plates[1];
+  low.offset.z() = random.uniform(r.low_plate_height_min, r.low_plate_height_max);
+  high.offset.z() = random.uniform(r.high_plate_height_min, r.high_plate_height_max);
+  instance.parameters = {{"low_plate_height_m", low.offset.z()}, {"high_plate_height_m", high.offset.z()}};
+  const double between = 0.5 * (low.offset.z() + high.offset.z()) + 0.01;
+  const std::vector<double>& t = o.insert_times;
+  Eigen::VectorXd weave(12);
+  weave << 0.0, -0.15, 0.03, t[0], 0.0, -0.15, between, t[1], 0.0, 0.05, between, t[2];
+  instance.witnesses.push_back(weave);
+  return instance;
+}
+
 using InstanceGenerator = ProblemInstance (*)(const scenario::Scenario&, int, bo::Random&, const FamilyRanges&);
 
 struct FamilyDefinition {
   Family family;
   const char* name;
   const char* scenario;  // under scenarios/
-  int check_levels;      // 5^2 points for 2 variables, 3^4 for 4
+  int check_levels;      // 5^2 points for 2 variables, 3^4 for 4; 0: the instances carry witnesses
   InstanceGenerator generate;
 };
 
@@ -133,6 +161,7 @@ const std::vector<FamilyDefinition>& families() {
       {Family::push, "push", "push_reach.yaml", 3, push_instance},
       {Family::model_error, "model_error", "model_error_reach.yaml", 3, model_error_instance},
       {Family::actuator, "actuator", "weak_arm_reach.yaml", 3, actuator_instance},
+      {Family::course, "course", "obstacle_course.yaml", 0, course_instance},
   };
   return table;
 }

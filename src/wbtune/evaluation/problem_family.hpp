@@ -9,7 +9,11 @@
 //             direction kept) and its start in [1.0, 2.0] s;
 //   model_error  scenarios/model_error_reach.yaml with the bodies' mass (and inertia) scale in
 //             [1.4, 1.7];
-//   actuator  scenarios/weak_arm_reach.yaml with the motors' torque scale in [0.75, 0.85].
+//   actuator  scenarios/weak_arm_reach.yaml with the motors' torque scale in [0.75, 0.85];
+//   course    scenarios/obstacle_course.yaml (12 variables) with the low plate's height above
+//             the hand's start in [0.07, 0.09] m and the high plate's in [0.22, 0.26] m. Its
+//             instance check tries the family's hand-drawn weave (a witness) instead of a
+//             grid, which would need 3^12 rollouts.
 // Every family is one row of the table in problem_family.cpp: its name, its scenario, how many
 // grid levels the instance check uses and how an instance is drawn.
 // Instance k draws its parameters from its own stream (seed, k), so it is the same whatever
@@ -25,7 +29,7 @@
 
 namespace wbtune::evaluation {
 
-enum class Family { obstacle, weight, push, model_error, actuator };
+enum class Family { obstacle, weight, push, model_error, actuator, course };
 
 // A family by its name; throws wbtune::Error naming the value and the choices otherwise.
 Family family_from_name(const std::string& name);
@@ -43,6 +47,8 @@ struct FamilyRanges {
   double push_time_min = 1.0, push_time_max = 2.0;          // s
   double mass_scale_min = 1.4, mass_scale_max = 1.7;
   double torque_scale_min = 0.75, torque_scale_max = 0.85;
+  double low_plate_height_min = 0.07, low_plate_height_max = 0.09;    // m above the hand's start
+  double high_plate_height_min = 0.22, high_plate_height_max = 0.26;  // m above the hand's start
 };
 
 struct ProblemInstance {
@@ -50,9 +56,14 @@ struct ProblemInstance {
   Family family = Family::obstacle;
   nlohmann::json parameters;  // what was drawn, with units in the key names
   scenario::Scenario scenario;
+  // Omegas (real units) drawn from the instance's geometry, not by any optimiser, that the
+  // family expects to succeed; when there are any, the instance check tries these instead of
+  // its grid (instance_check.hpp).
+  std::vector<Eigen::VectorXd> witnesses;
 };
 
-// Grid levels per variable of the instance check (instance_check.hpp) for this family.
+// Grid levels per variable of the instance check (instance_check.hpp) for this family (0 for
+// a family whose instances carry witnesses instead).
 int family_check_levels(Family family);
 
 // Throws wbtune::Error when the base scenario lacks what the family edits (one obstacle; a

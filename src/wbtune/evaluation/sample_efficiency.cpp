@@ -10,6 +10,7 @@
 #include "wbtune/evaluation/run_statistics.hpp"
 #include "wbtune/evaluation/summary_files.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
+#include "wbtune/scenario/trial_runner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -163,6 +164,10 @@ Sweep prepare_sweep(const SampleEfficiencyOptions& options) {
       throw Error(std::string("--bo-overrides: ") + e.what());
     }
   }
+  {  // an optimiser that cannot run on this family (the paper's grid beyond ~8 variables) is refused now
+    const scenario::TrialRunner runner(base);
+    for (const std::string& name : options.optimizers) check_optimizer_fits(runner, name);
+  }
   sweep.instances = generate_instances(options.family, base, instance_stream_seed(options.seed, options.held_out), options.instances);
   sweep.levels = options.check_levels ? options.check_levels : check_levels(options.family);
   return sweep;
@@ -300,8 +305,10 @@ nlohmann::json summary_rules(const SampleEfficiencyOptions& options, int levels)
                  " would (the nominal trial with what is proposed beside it, then batches; CMA-ES within a generation, "
                  "NLopt one at a time), each batch observed once all of it ran; a success ends the run at the end of its batch"
            : std::string("one point at a time")},
-      {"check", "an instance is kept if its nominal trial fails and a point of a " + std::to_string(levels) +
-                    "-level grid over the bounds succeeds"},
+      {"check", levels > 0 ? "an instance is kept if its nominal trial fails and a point of a " + std::to_string(levels) +
+                                 "-level grid over the bounds succeeds"
+                           : std::string("an instance is kept if its nominal trial fails and one of the family's witness "
+                                         "omegas (drawn from its geometry, by no optimiser) succeeds")},
       {"seeds", "every optimiser runs with seed + instance index on an instance"},
       {"instance_range",
        "tuning: instances drawn from the seed (used while choosing the default preset's rules); held_out: drawn from "

@@ -2,6 +2,7 @@
 
 #include "wbtune/bo/batch_proposal.hpp"
 #include "wbtune/bo/bayesian_optimizer.hpp"
+#include "wbtune/bo/grid.hpp"
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/optimizer_kinds.hpp"
@@ -111,10 +112,14 @@ std::unique_ptr<Optimizer> make_bo_optimizer(const OptimizerRequest& r, const st
   settings.preset = preset;
   settings.seed = r.seed;
   if (settings.search == bo::AcquisitionSearch::grid && settings.grid_steps.empty() && r.grid_steps.size()) {
-    // The paper's grid: a resolution per variable kind (3 cm, t_n / n_g), both bounds included.
-    for (Eigen::Index i = 0; i < r.grid_steps.size(); ++i)
-      settings.grid_steps.push_back(
-          std::max(2, static_cast<int>(std::lround((r.upper(i) - r.lower(i)) / r.grid_steps(i))) + 1));
+    // The paper's grid: a resolution per variable kind (3 cm, t_n / n_g), both bounds included,
+    // refused before anything is allocated when it is too large (beyond ~8 variables).
+    const std::vector<double> values = bo::grid_values(r.upper - r.lower, r.grid_steps);
+    const std::string problem = bo::grid_budget_problem(values, r.variable_names);
+    if (!problem.empty())
+      throw Error("optimisation.grid: " + problem + " (preset '" + preset +
+                  "' searches a grid; the default preset, --preset default, searches continuously)");
+    for (double v : values) settings.grid_steps.push_back(static_cast<int>(v));
   }
   return std::make_unique<BoOptimizer>(r, std::move(settings));
 }

@@ -62,10 +62,11 @@ class Optimizer {
 
 struct OptimizerRequest {
   std::string kind = "bo";        // one of optimizer_kinds()
-  std::string preset = "paper";   // for kind bo: paper | default (bo-paper / bo-default fix it)
+  std::string preset = "default"; // for kind bo: paper | default (bo-paper / bo-default fix it)
   nlohmann::json bo_overrides = nlohmann::json::object();
   Eigen::VectorXd lower, upper;   // bounds, real units
   Eigen::VectorXd grid_steps;     // per-variable grid resolution (paper preset's grid)
+  std::vector<std::string> variable_names;  // for messages (empty: "variable i")
   Eigen::VectorXd default_point;  // the nominal omega, already observed by the caller
   std::uint64_t seed = 1;
 };

@@ -28,11 +28,11 @@ OptimizerKind nlopt_kind(NloptAlgorithm algorithm, std::string description) {
 std::vector<OptimizerKind> build_registry() {
   std::vector<OptimizerKind> kinds{
       {"bo", "Bayesian optimisation (bo/) with the request's preset (--preset paper | default)", false,
-       [](const OptimizerRequest& r) { return make_bo_optimizer(r, r.preset); }},
+       [](const OptimizerRequest& r) { return make_bo_optimizer(r, *bo_preset_of("bo", r.preset)); }},
       {"bo-paper", "Bayesian optimisation with the paper's preset", false,
-       [](const OptimizerRequest& r) { return make_bo_optimizer(r, "paper"); }},
+       [](const OptimizerRequest& r) { return make_bo_optimizer(r, *bo_preset_of("bo-paper", r.preset)); }},
       {"bo-default", "Bayesian optimisation with the default preset (what the benchmark calls bo)", true,
-       [](const OptimizerRequest& r) { return make_bo_optimizer(r, "default"); }},
+       [](const OptimizerRequest& r) { return make_bo_optimizer(r, *bo_preset_of("bo-default", r.preset)); }},
       {"cmaes", "(mu/mu_w, lambda)-CMA-ES, mean started at the nominal omega", false,
        [](const OptimizerRequest& r) {
          return std::unique_ptr<Optimizer>(std::make_unique<CmaEs>(r.lower, r.upper, optional_point(r.default_point), r.seed));

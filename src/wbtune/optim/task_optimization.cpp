@@ -241,6 +241,7 @@ OptimizerRequest optimizer_request(const scenario::TrialRunner& runner, const Ta
   request.lower = runner.bounds().lower;
   request.upper = runner.bounds().upper;
   request.grid_steps = runner.grid_steps();
+  request.variable_names = runner.variable_names();
   request.default_point = runner.default_omega();
   request.seed = options.seed.value_or(s.optimisation.seed);
   return request;

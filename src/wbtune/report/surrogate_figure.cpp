@@ -79,7 +79,11 @@ Figure write_surrogate_figure(const FigureContext& context, const Summary& summa
     if (!unit.empty()) slice_text += " " + unit;
   }
   std::string title = "Surrogate of the cost over (" + x_name + ", " + y_name + ")";
-  if (!slice_text.empty()) title += ": slice through the optimum at " + slice_text;
+  // Beyond two fixed variables the values do not fit on the figure's title line (12 variables:
+  // ten values); the caption gives them in full.
+  if (!slice_text.empty())
+    title += grid.slice_fixed.size() <= 2 ? ": slice through the optimum at " + slice_text
+                                          : ": slice through the optimum (the other values under the figure)";
 
   const bool two_panels = !grid.std.empty();
   std::ostringstream script;

@@ -36,7 +36,7 @@ struct OptimisationSpec {
   Eigen::VectorXd half_widths;               // Box: omega +- half_widths
   trajectory::GridResolution grid;
   std::string optimizer = "bo";              // bo | random
-  std::string preset = "paper";              // paper | default
+  std::string preset = "default";            // paper | default (none named: the default preset)
   nlohmann::json bo_overrides = nlohmann::json::object();  // partial bo::Settings
   int max_trials = 30;                       // optimisation trials after the nominal one
   std::uint64_t seed = 1;
