@@ -193,3 +193,30 @@ TEST(NoCollapse, LikelihoodFitRejectsTheNoiseDominatedMode) {
   RecordProperty("unguarded_signal", std::to_string(collapsed.kernel.signal_variance()));
   EXPECT_GT(collapsed.noise_variance, defaults.likelihood.max_noise_variance);
 }
+
+// A caller's resolution (a scenario's 3 cm, t_n / 20): on a plateau EI creeps by steps the
+// robot cannot tell apart (measured on the actuator family: five trials in a row within 1 mm
+// and 0.01 s). With the resolution given, no suggestion lies within repeat_resolution x
+// resolution of an observed point on every axis; without it, one does on this plateau.
+TEST(NoCollapse, NoSuggestionWithinTheCallersResolutionOfAnObservedPoint) {
+  // Nearly flat, with a shallow tilt towards a corner and a tiny dimple: the GP's best guess
+  // sits just beside the best samples.
+  auto f = [](const Eigen::VectorXd& x) { return 1.0 - 0.01 * x.sum() - 0.002 * std::exp(-50.0 * (x.array() - 0.6).square().sum()); };
+  auto closest_repeat = [&](const std::vector<double>& resolution) {
+    Settings settings = default_settings();
+    settings.seed = 7;
+    settings.resolution = resolution;
+    BayesianOptimizer bo(SearchSpace(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)), settings);
+    std::vector<Eigen::VectorXd> seen;
+    double closest = std::numeric_limits<double>::infinity();  // in half widths of the guard (max over axes)
+    for (int i = 0; i < 25; ++i) {
+      const Eigen::VectorXd x = bo.suggest();
+      for (const Eigen::VectorXd& s : seen) closest = std::min(closest, ((x - s).cwiseAbs() / (0.5 * 0.1)).maxCoeff());
+      bo.observe(x, f(x));
+      seen.push_back(x);
+    }
+    return closest;
+  };
+  EXPECT_GE(closest_repeat({0.1, 0.1, 0.1}), 1.0);
+  EXPECT_LT(closest_repeat({}), 1.0);
+}

@@ -185,6 +185,9 @@ TEST(SampleEfficiency, RejectsBadOptions) {
   expect_error_mentioning([&] { run_sample_efficiency(options); },
                           {"--optimizers", "'bo-paper'", "obstacle_course.yaml", "1.6e+10 points", "--preset default"});
   EXPECT_FALSE(fs::exists(fs::path(options.out_dir) / "instances.jsonl"));
+  options.optimizers = {"bo"};
+  options.check_levels = 3;
+  expect_error_mentioning([&] { run_sample_efficiency(options); }, {"--check-levels 3", "course", "witness"});
 }
 
 TEST(InstanceCheck, CourseWitnessSucceedsWhereTheNominalTrialIsBlocked) {

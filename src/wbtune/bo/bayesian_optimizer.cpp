@@ -6,6 +6,7 @@
 #include "wbtune/common/error.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <sstream>
 
@@ -178,6 +179,9 @@ Eigen::VectorXd BayesianOptimizer::suggest() {
     const Acquisition variance_search(explore, iteration, dimension(), 0.0);
     minimum = grid_ ? minimize_on_grid(gp_, variance_search, *grid_)
                     : minimize_continuous(gp_, variance_search, settings_.continuous, random_, in);
+    // With long length scales the variance peaks at the box's corners, sampled or not: then the
+    // most uncertain of random points that repeat nothing.
+    if (!grid_ && repeats_a_sample(minimum.unit_point)) minimum = least_known_new_point(variance_search, in);
   }
   // Rounding in from_unit may step a hair outside the box; the point is ours, so pin it.
   Eigen::VectorXd x = space_.from_unit(minimum.unit_point).cwiseMax(space_.lower()).cwiseMin(space_.upper());
@@ -195,6 +199,34 @@ Eigen::VectorXd BayesianOptimizer::suggest() {
   return x;
 }
 
+AcquisitionMinimum BayesianOptimizer::least_known_new_point(const Acquisition& variance_search, const UnitBox* region) {
+  const int d = dimension();
+  const Eigen::Index count = settings_.continuous.candidates;
+  Eigen::MatrixXd candidates(count, d);
+  for (Eigen::Index i = 0; i < count; ++i)
+    for (int k = 0; k < d; ++k)
+      candidates(i, k) = region ? random_.uniform(region->lower[k], region->upper[k]) : random_.uniform();
+  Eigen::VectorXd mean(count), variance(count);
+  gp_.predict(candidates, mean, variance);
+  AcquisitionMinimum best;
+  best.value = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const double value = variance_search.value(mean[i], variance[i]);
+    if (value >= best.value || repeats_a_sample(candidates.row(i).transpose())) continue;
+    best.value = value;
+    best.mean = mean[i];
+    best.variance = variance[i];
+    best.unit_point = candidates.row(i).transpose();
+  }
+  if (!std::isfinite(best.value)) {  // every candidate repeats a sample: the first one, then
+    best.unit_point = candidates.row(0).transpose();
+    best.mean = mean[0];
+    best.variance = variance[0];
+    best.value = variance_search.value(mean[0], variance[0]);
+  }
+  return best;
+}
+
 std::optional<UnitBox> BayesianOptimizer::trust_region() const {
   if (!settings_.trust_region.enabled || grid_ || gp_.sample_count() == 0) return std::nullopt;
   const TrustRegionState state = replay_trust_region(settings_.trust_region, ys_, failed_, initial_count(), dimension());
@@ -204,10 +236,17 @@ std::optional<UnitBox> BayesianOptimizer::trust_region() const {
 }
 
 bool BayesianOptimizer::repeats_a_sample(const Eigen::VectorXd& unit_point) const {
-  if (!(settings_.min_suggestion_distance > 0.0) || gp_.sample_count() == 0) return false;
-  if (gp_.noise_variance() >= settings_.repeat_noise_variance) return false;
-  const double nearest = (gp_.inputs().rowwise() - unit_point.transpose()).rowwise().norm().minCoeff();
-  return nearest < settings_.min_suggestion_distance;
+  if (gp_.sample_count() == 0 || gp_.noise_variance() >= settings_.repeat_noise_variance) return false;
+  const Eigen::MatrixXd offsets = gp_.inputs().rowwise() - unit_point.transpose();
+  if (settings_.min_suggestion_distance > 0.0 && offsets.rowwise().norm().minCoeff() < settings_.min_suggestion_distance)
+    return true;
+  if (!(settings_.repeat_resolution > 0.0) || settings_.resolution.empty()) return false;
+  const auto dims = static_cast<Eigen::Index>(settings_.resolution.size());
+  const Eigen::RowVectorXd half_widths =
+      settings_.repeat_resolution * Eigen::Map<const Eigen::RowVectorXd>(settings_.resolution.data(), dims);
+  for (Eigen::Index i = 0; i < offsets.rows(); ++i)
+    if ((offsets.row(i).cwiseAbs().array() < half_widths.array()).all()) return true;
+  return false;
 }
 
 Observation BayesianOptimizer::best() const {

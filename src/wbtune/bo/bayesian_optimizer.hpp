@@ -90,6 +90,9 @@ class BayesianOptimizer {
   // The acquisition search's trust region now (settings.trust_region), if any.
   std::optional<UnitBox> trust_region() const;
   bool repeats_a_sample(const Eigen::VectorXd& unit_point) const;
+  // The most uncertain of settings.continuous.candidates random points (in `region` if given)
+  // that repeat no sample.
+  AcquisitionMinimum least_known_new_point(const Acquisition& variance_search, const UnitBox* region);
 
   SearchSpace space_;
   Settings settings_;

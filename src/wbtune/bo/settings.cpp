@@ -24,6 +24,7 @@ Settings paper_settings() {
   s.jitter = 1e-10;  // as before the default preset's floor came down (see default_settings)
   s.failures = FailureImputation::none;  // the scenario's failure_cost enters the GP
   s.min_suggestion_distance = 0.0;       // a grid point may be proposed again
+  s.repeat_resolution = 0.0;
   s.hyperparameters = HyperparameterPolicy::data_driven_length_scales;
   s.acquisition.type = AcquisitionType::lcb_variance;
   s.acquisition.kappa_schedule = KappaSchedule::paper_text;
@@ -106,6 +107,16 @@ void check_settings(const Settings& s, int dimension) {
     fail("min_suggestion_distance", "a finite value >= 0 (0 = off)", s.min_suggestion_distance);
   if (!std::isfinite(s.repeat_noise_variance) || s.repeat_noise_variance < 0.0)
     fail("repeat_noise_variance", "a finite value >= 0", s.repeat_noise_variance);
+  if (!std::isfinite(s.repeat_resolution) || s.repeat_resolution < 0.0)
+    fail("repeat_resolution", "a finite value >= 0 (0 = off)", s.repeat_resolution);
+  if (!s.resolution.empty() && static_cast<int>(s.resolution.size()) != dimension) {
+    std::ostringstream msg;
+    msg << "bo settings: resolution has " << s.resolution.size() << " entries; expected " << dimension
+        << " (one per dimension) or none";
+    throw Error(msg.str());
+  }
+  for (double r : s.resolution)
+    if (!std::isfinite(r) || !(r > 0.0)) fail("resolution entry", "a finite value > 0 (unit cube)", r);
   check_settings(s.data_driven);
   check_settings(s.likelihood);
   check_settings(s.acquisition);
@@ -303,6 +314,8 @@ nlohmann::json settings_to_json(const Settings& s) {
   j["trust_region"] = to_json(s.trust_region);
   j["min_suggestion_distance"] = s.min_suggestion_distance;
   j["repeat_noise_variance"] = s.repeat_noise_variance;
+  j["resolution"] = s.resolution;
+  j["repeat_resolution"] = s.repeat_resolution;
   j["initial_design"] = to_string(s.initial_design);
   j["initial_points"] = s.initial_points;
   j["stopping"] = {{"confidence_threshold", s.stopping.confidence_threshold},
@@ -388,6 +401,8 @@ Settings settings_from_json(const nlohmann::json& j, const Settings& base) {
   }
   r.read("min_suggestion_distance", s.min_suggestion_distance);
   r.read("repeat_noise_variance", s.repeat_noise_variance);
+  r.read("resolution", s.resolution);
+  r.read("repeat_resolution", s.repeat_resolution);
   r.read_enum("initial_design", s.initial_design, initial_design_type_from_string);
   r.read("initial_points", s.initial_points);
   if (const auto* st = r.section("stopping")) {

@@ -14,7 +14,8 @@
 //                       point, and a plain iteration budget (measurements: settings.cpp).
 //                       Failed trials enter the GP at the worst successful cost; the noise
 //                       is kept below the signal and a tenth of the observed spread, and a
-//                       suggestion never repeats an observed point (no collapse into noise).
+//                       suggestion never repeats an observed point (no collapse into noise),
+//                       nor lands within half the caller's resolution of one on every axis.
 // Settings convert to and from JSON; reading accepts a partial object on top of a preset
 // (key "preset": "paper" | "default") and rejects unknown keys.
 #include "wbtune/bo/acquisition.hpp"
@@ -98,6 +99,12 @@ struct Settings {
   // 1e-3 cost Branin's median regret a factor of 3 in `bench bo`.
   double min_suggestion_distance = 1e-5;
   double repeat_noise_variance = 0.05;  // GP output units
+  // The caller's resolution per dimension, in unit-cube units (optim fills it from the
+  // scenario's grid resolution: 3 cm, t_n / 20; empty: none). A suggestion within
+  // repeat_resolution x resolution of an observed point on every axis is the same trial to the
+  // robot, so it is treated like a repeat above (0 switches this off).
+  std::vector<double> resolution;
+  double repeat_resolution = 0.5;
 
   InitialDesignType initial_design = InitialDesignType::sobol;
   int initial_points = 5;  // in addition to the caller's default point, if one is given

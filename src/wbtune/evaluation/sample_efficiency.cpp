@@ -170,6 +170,9 @@ Sweep prepare_sweep(const SampleEfficiencyOptions& options) {
   }
   sweep.instances = generate_instances(options.family, base, instance_stream_seed(options.seed, options.held_out), options.instances);
   sweep.levels = options.check_levels ? options.check_levels : check_levels(options.family);
+  if (options.check_levels && check_levels(options.family) == 0)
+    throw Error("--check-levels " + std::to_string(options.check_levels) + ": the " + family_name(options.family) +
+                " family checks its instances with witness omegas, not a grid");
   return sweep;
 }
 

@@ -121,6 +121,10 @@ std::unique_ptr<Optimizer> make_bo_optimizer(const OptimizerRequest& r, const st
                   "' searches a grid; the default preset, --preset default, searches continuously)");
     for (double v : values) settings.grid_steps.push_back(static_cast<int>(v));
   }
+  if (settings.resolution.empty() && r.grid_steps.size() == r.upper.size() && r.upper.size() > 0) {
+    // What the robot can tell apart (the scenario's grid resolution), for the repeat guard.
+    for (Eigen::Index i = 0; i < r.grid_steps.size(); ++i) settings.resolution.push_back(r.grid_steps(i) / (r.upper(i) - r.lower(i)));
+  }
   return std::make_unique<BoOptimizer>(r, std::move(settings));
 }
 
