@@ -8,6 +8,7 @@
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/bo/hyperparameter_policy.hpp"
 #include "wbtune/bo/random.hpp"
+#include "wbtune/common/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -219,4 +220,17 @@ TEST(NoCollapse, NoSuggestionWithinTheCallersResolutionOfAnObservedPoint) {
   };
   EXPECT_GE(closest_repeat({0.1, 0.1, 0.1}), 1.0);
   EXPECT_LT(closest_repeat({}), 1.0);
+}
+
+TEST(NoCollapse, ResolutionMustHaveOnePositiveEntryPerDimension) {
+  Settings s = default_settings();
+  s.resolution = {0.1};
+  EXPECT_THROW(check_settings(s, 2), wbtune::Error);
+  s.resolution = {0.1, 0.0};
+  EXPECT_THROW(check_settings(s, 2), wbtune::Error);
+  s.resolution = {0.1, 0.2};
+  EXPECT_NO_THROW(check_settings(s, 2));
+  EXPECT_EQ(settings_from_json(settings_to_json(s)).resolution, s.resolution);
+  s.repeat_resolution = -1.0;
+  EXPECT_THROW(check_settings(s, 2), wbtune::Error);
 }

@@ -87,6 +87,14 @@ void fail(const std::string& field, const std::string& expected, double value) {
   throw Error(msg.str());
 }
 
+// A per-dimension list: empty, or one entry per dimension.
+void check_per_dimension(const char* field, std::size_t size, int dimension) {
+  if (size == 0 || static_cast<int>(size) == dimension) return;
+  std::ostringstream msg;
+  msg << "bo settings: " << field << " has " << size << " entries; expected " << dimension << " (one per dimension) or none";
+  throw Error(msg.str());
+}
+
 }  // namespace
 
 void check_settings(const Settings& s, int dimension) {
@@ -109,12 +117,7 @@ void check_settings(const Settings& s, int dimension) {
     fail("repeat_noise_variance", "a finite value >= 0", s.repeat_noise_variance);
   if (!std::isfinite(s.repeat_resolution) || s.repeat_resolution < 0.0)
     fail("repeat_resolution", "a finite value >= 0 (0 = off)", s.repeat_resolution);
-  if (!s.resolution.empty() && static_cast<int>(s.resolution.size()) != dimension) {
-    std::ostringstream msg;
-    msg << "bo settings: resolution has " << s.resolution.size() << " entries; expected " << dimension
-        << " (one per dimension) or none";
-    throw Error(msg.str());
-  }
+  check_per_dimension("resolution", s.resolution.size(), dimension);
   for (double r : s.resolution)
     if (!std::isfinite(r) || !(r > 0.0)) fail("resolution entry", "a finite value > 0 (unit cube)", r);
   check_settings(s.data_driven);
@@ -126,12 +129,7 @@ void check_settings(const Settings& s, int dimension) {
     throw Error("bo settings: trust_region.enabled needs search = continuous (a grid is searched whole)");
   check_settings(s.stopping);
   if (s.search == AcquisitionSearch::grid) {
-    if (!s.grid_steps.empty() && static_cast<int>(s.grid_steps.size()) != dimension) {
-      std::ostringstream msg;
-      msg << "bo settings: grid_steps has " << s.grid_steps.size() << " entries; expected " << dimension
-          << " (one per dimension) or none";
-      throw Error(msg.str());
-    }
+    check_per_dimension("grid_steps", s.grid_steps.size(), dimension);
     for (int steps : s.grid_steps)
       if (steps < 2) fail("grid_steps entry", "an integer >= 2 (steps include both bounds)", steps);
     if (s.grid_steps.empty() && s.grid_steps_per_dimension < 2)
