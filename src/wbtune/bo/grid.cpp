@@ -39,6 +39,14 @@ std::string grid_budget_problem(const std::vector<double>& values, const std::ve
   return {};
 }
 
+std::string grid_refusal(const Eigen::VectorXd& extent, const Eigen::VectorXd& resolution,
+                         const std::vector<std::string>& names, const std::string& preset, const std::string& how_to_ask) {
+  const std::string problem = grid_budget_problem(grid_values(extent, resolution), names);
+  if (problem.empty()) return {};
+  return "optimisation.grid: " + problem + " (preset '" + preset + "' searches a grid; the default preset, " + how_to_ask +
+         ", searches continuously)";
+}
+
 Grid::Grid(std::vector<int> steps) : steps_(std::move(steps)) {
   if (steps_.empty()) throw Error("bo: grid needs a number of steps for at least one dimension");
   size_ = 1;

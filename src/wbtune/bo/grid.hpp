@@ -22,6 +22,11 @@ std::vector<double> grid_values(const Eigen::VectorXd& extent, const Eigen::Vect
 // Empty when such a grid fits the budget; else why not, naming the axis (`names`), the counts,
 // the memory and the limits.
 std::string grid_budget_problem(const std::vector<double>& values, const std::vector<std::string>& names);
+// The same for the grid of `extent` at `resolution` that `preset` would search, worded as a
+// refusal that names the way out: the default preset searches continuously (`how_to_ask`:
+// how the caller asks for it, e.g. "--preset default").
+std::string grid_refusal(const Eigen::VectorXd& extent, const Eigen::VectorXd& resolution,
+                         const std::vector<std::string>& names, const std::string& preset, const std::string& how_to_ask);
 
 class Grid {
  public:

@@ -114,12 +114,9 @@ std::unique_ptr<Optimizer> make_bo_optimizer(const OptimizerRequest& r, const st
   if (settings.search == bo::AcquisitionSearch::grid && settings.grid_steps.empty() && r.grid_steps.size()) {
     // The paper's grid: a resolution per variable kind (3 cm, t_n / n_g), both bounds included,
     // refused before anything is allocated when it is too large (beyond ~8 variables).
-    const std::vector<double> values = bo::grid_values(r.upper - r.lower, r.grid_steps);
-    const std::string problem = bo::grid_budget_problem(values, r.variable_names);
-    if (!problem.empty())
-      throw Error("optimisation.grid: " + problem + " (preset '" + preset +
-                  "' searches a grid; the default preset, --preset default, searches continuously)");
-    for (double v : values) settings.grid_steps.push_back(static_cast<int>(v));
+    const std::string refusal = bo::grid_refusal(r.upper - r.lower, r.grid_steps, r.variable_names, preset, "--preset default");
+    if (!refusal.empty()) throw Error(refusal);
+    for (double v : bo::grid_values(r.upper - r.lower, r.grid_steps)) settings.grid_steps.push_back(static_cast<int>(v));
   }
   if (settings.resolution.empty() && r.grid_steps.size() == r.upper.size() && r.upper.size() > 0) {
     // What the robot can tell apart (the scenario's grid resolution), for the repeat guard.

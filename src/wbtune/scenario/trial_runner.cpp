@@ -170,11 +170,9 @@ void TrialRunner::reject_oversized_grid() const {
   const std::optional<std::string> preset = bo_preset_of(o.optimizer, o.preset);
   if (!preset || bo::settings_from_json(o.bo_overrides, bo::preset_settings(*preset)).search != bo::AcquisitionSearch::grid)
     return;
-  const Eigen::VectorXd extent = bounds().upper - bounds().lower;
-  const std::string grid_problem = bo::grid_budget_problem(bo::grid_values(extent, grid_steps()), variable_names());
-  if (!grid_problem.empty())
-    throw Error(scenario_.file + ": optimisation.grid: " + grid_problem + " (preset '" + *preset +
-                "' searches a grid; the default preset, preset: default, searches continuously)");
+  const std::string refusal =
+      bo::grid_refusal(bounds().upper - bounds().lower, grid_steps(), variable_names(), *preset, "preset: default");
+  if (!refusal.empty()) throw Error(scenario_.file + ": " + refusal);
 }
 
 Eigen::VectorXd TrialRunner::grid_steps() const {
