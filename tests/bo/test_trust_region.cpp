@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 using namespace wbtune::bo;
@@ -119,6 +120,44 @@ TEST(TrustRegion, EverySuggestionLiesInTheRegionAroundTheBestSample) {
     failed.push_back(false);
   }
   EXPECT_LT(bo.best().y, 0.05);
+}
+
+TEST(TrustRegion, ABatchsLiesLeaveTheRegionAsTheTrialsSetIt) {
+  // With failure tolerance 1 every non-improving trial halves the region. A lie (a stand-in for
+  // a trial still running, batch_proposal.hpp) must not: it is no evidence.
+  const int d = 2;
+  Settings settings = default_settings();
+  settings.trust_region.enabled = true;
+  settings.trust_region.failure_tolerance = 1;
+  settings.seed = 2;
+  BayesianOptimizer bo(SearchSpace(Eigen::VectorXd::Zero(d), Eigen::VectorXd::Ones(d)), settings);
+  auto f = [](const Eigen::VectorXd& x) { return (x.array() - 0.3).square().sum(); };
+  for (int i = 0; i < settings.initial_points + 3; ++i) {
+    const Eigen::VectorXd x = bo.suggest();
+    bo.observe(x, f(x));
+  }
+  const Eigen::VectorXd x = bo.suggest();  // refits the kernel, which the box follows
+  const std::optional<UnitBox> before = bo.trust_region();
+  ASSERT_TRUE(before.has_value());
+  const double worst = 10.0;  // far above every cost seen: a real trial of this cost halves the region
+
+  BayesianOptimizer believer = bo;
+  believer.observe_believed(x, worst);
+  const std::optional<UnitBox> with_lie = believer.trust_region();
+  ASSERT_TRUE(with_lie.has_value());
+  // The same centre, length and length scales (observing refits nothing): the same box.
+  EXPECT_LT((with_lie->lower - before->lower).cwiseAbs().maxCoeff(), 1e-12) << "a lie moved or shrank the region";
+  EXPECT_LT((with_lie->upper - before->upper).cwiseAbs().maxCoeff(), 1e-12) << "a lie moved or shrank the region";
+  EXPECT_THROW(believer.observe(x, 0.0), wbtune::Error);  // trials come before lies
+  // The same lie round-trips through the saved state.
+  EXPECT_NEAR((BayesianOptimizer::from_json(believer.to_json()).trust_region()->upper - with_lie->upper).norm(), 0.0, 1e-12);
+
+  BayesianOptimizer real = bo;
+  real.observe(x, worst);
+  const std::optional<UnitBox> after_trial = real.trust_region();
+  ASSERT_TRUE(after_trial.has_value());
+  const Eigen::VectorXd edge_before = before->upper - before->lower, edge_trial = after_trial->upper - after_trial->lower;
+  EXPECT_LT(edge_trial.prod(), 0.9 * edge_before.prod()) << "a real non-improving trial did not shrink the region";
 }
 
 TEST(TrustRegion, SettingsRoundTripAndRefuseAGrid) {

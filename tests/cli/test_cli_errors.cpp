@@ -220,6 +220,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCommand{"preset_bogus",
                    [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.out(), "--preset", "bogus"}; },
                    [](const Places&) { return Args{"--preset", "bogus", "paper"}; }},
+        BadCommand{"paper_grid_beyond_eight_variables",
+                   [](const Places& p) {
+                     return Args{"optimize", std::string(WBTUNE_SOURCE_DIR) + "/scenarios/obstacle_course.yaml", "--out",
+                                 p.out(), "--preset", "paper"};
+                   },
+                   [](const Places&) { return Args{"obstacle_course.yaml: ", "1.6e+10 points", "--preset default"}; }},
         BadCommand{"optimizer_bogus",
                    [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.out(), "--optimizer", "bogus"}; },
                    [](const Places&) { return Args{"--optimizer", "bogus"}; }},

@@ -56,7 +56,7 @@ bool in_batch(const std::vector<BatchPoint>& batch, const Eigen::VectorXd& x) {
 void extend_batch(BayesianOptimizer& believer, std::vector<BatchPoint>& batch, std::size_t size) {
   while (batch.size() < size) {
     const Eigen::VectorXd& previous = batch.back().x;
-    believer.observe(previous, batch_lie(believer, previous));
+    believer.observe_believed(previous, batch_lie(believer, previous));
     const Eigen::VectorXd next = believer.suggest();
     if (in_batch(batch, next)) return;
     batch.push_back({next, suggestion_confidence(believer, next)});

@@ -3,8 +3,10 @@
 // their costs is known: the first is the optimiser's own suggestion; each further one is what
 // a copy of the optimiser suggests once the points before it are observed at a made-up cost,
 // the "lie" of settings.batch_lie (constant liar, the default, or Kriging believer;
-// Ginsbourger, Le Riche & Carraro 2010). The lie is observed on the copy only: the optimiser itself is left as it was,
-// and its caller observes the real costs, in the batch's order, when they come in.
+// Ginsbourger, Le Riche & Carraro 2010). The lie is observed on the copy only
+// (observe_believed: in the GP, not in the trust region's counters, so every point of a batch
+// is searched in the same region): the optimiser itself is left as it was, and its caller
+// observes the real costs, in the batch's order, when they come in.
 // Deterministic: the same optimiser state gives the same batch. During the initial design the
 // points are the design's next ones, whatever the lies.
 #include "wbtune/bo/bayesian_optimizer.hpp"

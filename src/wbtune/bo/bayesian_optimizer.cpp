@@ -105,7 +105,17 @@ void BayesianOptimizer::update_learned_mean() {
   gp_.set_targets(gp_.targets(), gp_.generalized_least_squares_mean());
 }
 
+void BayesianOptimizer::observe_believed(const Eigen::VectorXd& x, double y) {
+  add_sample(x, y, false);
+  ++believed_;
+}
+
 void BayesianOptimizer::observe(const Eigen::VectorXd& x, double y, bool failed) {
+  if (believed_ > 0) throw Error("bo: a trial observed after a batch's lie; lies come last, in a copy (observe_believed)");
+  add_sample(x, y, failed);
+}
+
+void BayesianOptimizer::add_sample(const Eigen::VectorXd& x, double y, bool failed) {
   space_.check_point(x, "observed x");
   if (!std::isfinite(y)) {
     std::ostringstream msg;
@@ -228,10 +238,13 @@ AcquisitionMinimum BayesianOptimizer::least_known_new_point(const Acquisition& v
 }
 
 std::optional<UnitBox> BayesianOptimizer::trust_region() const {
-  if (!settings_.trust_region.enabled || grid_ || gp_.sample_count() == 0) return std::nullopt;
-  const TrustRegionState state = replay_trust_region(settings_.trust_region, ys_, failed_, initial_count(), dimension());
+  if (!settings_.trust_region.enabled || grid_ || ys_.size() == believed_) return std::nullopt;
+  const auto real = static_cast<std::ptrdiff_t>(ys_.size() - believed_);
+  const std::vector<double> costs(ys_.begin(), ys_.begin() + real);
+  const std::vector<bool> failed(failed_.begin(), failed_.begin() + real);
+  const TrustRegionState state = replay_trust_region(settings_.trust_region, costs, failed, initial_count(), dimension());
   Eigen::Index best = 0;
-  gp_.targets().minCoeff(&best);  // the modelled costs: a failed trial is never better than a success
+  gp_.targets().head(real).minCoeff(&best);  // the modelled costs: a failed trial is never better than a success
   return trust_region_box(gp_.inputs().row(best).transpose(), gp_.kernel().length_scales(), state.length);
 }
 
@@ -320,7 +333,7 @@ nlohmann::json BayesianOptimizer::to_json() const {
   j["design"] = design;
   nlohmann::json xs = nlohmann::json::array();
   for (const auto& o : observations_) xs.push_back(vector_to_json(o.x));
-  j["samples"] = {{"x", xs}, {"y", ys_}, {"failed", failed_}};
+  j["samples"] = {{"x", xs}, {"y", ys_}, {"failed", failed_}, {"believed", believed_}};
   j["hyperparameters"] = {{"length_scales", vector_to_json(gp_.kernel().length_scales())},
                           {"signal_variance", gp_.kernel().signal_variance()},
                           {"noise_variance", gp_.noise_variance()},
@@ -365,6 +378,8 @@ BayesianOptimizer BayesianOptimizer::from_json(const nlohmann::json& state) {
                                          ? state.at("samples").at("failed").get<std::vector<bool>>()
                                          : std::vector<bool>(ys.size(), false);
     if (failed.size() != ys.size()) throw Error("bo state: samples.failed and samples.y differ in length");
+    bo.believed_ = state.at("samples").value("believed", std::size_t{0});  // older states hold no lies
+    if (bo.believed_ > ys.size()) throw Error("bo state: samples.believed exceeds the number of samples");
     Eigen::MatrixXd unit(static_cast<Eigen::Index>(ys.size()), d);
     for (std::size_t i = 0; i < ys.size(); ++i) {
       const Eigen::VectorXd x = vector_from_json(xs[i], d, "samples.x row");

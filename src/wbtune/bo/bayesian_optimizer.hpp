@@ -59,6 +59,11 @@ class BayesianOptimizer {
   // sees it per settings.failures). Throws for x of the wrong size, outside the box or
   // non-finite, or a non-finite y.
   void observe(const Eigen::VectorXd& x, double y, bool failed = false);
+  // A batch's stand-in for a trial still running (batch_proposal.hpp: a lie). It enters the GP
+  // like a sample but not the trust region, whose counters and centre stay those of the real
+  // samples: a lie is no evidence that the region should shrink. Only after every real sample
+  // (observe() afterwards throws); the optimiser holding lies is a throw-away copy.
+  void observe_believed(const Eigen::VectorXd& x, double y);
 
   std::size_t evaluation_count() const { return ys_.size(); }
   int iteration_count() const;  // observations after the initial design
@@ -75,20 +80,22 @@ class BayesianOptimizer {
   void predict(const Eigen::MatrixXd& points, Eigen::VectorXd& mean, Eigen::VectorXd& variance) const;
   const GaussianProcess& model() const { return gp_; }
   const std::optional<Grid>& grid() const { return grid_; }
+  // The box (unit cube) the next acquisition search is kept to (settings.trust_region), from
+  // the real samples only; none when the region is off or nothing was observed.
+  std::optional<UnitBox> trust_region() const;
 
   nlohmann::json to_json() const;
   static BayesianOptimizer from_json(const nlohmann::json& state);
 
  private:
   int initial_count() const;
+  void add_sample(const Eigen::VectorXd& x, double y, bool failed);  // observe()'s checks and bookkeeping
   void update_output_transform();
   void update_learned_mean();
   void update_hyperparameters();
   double incumbent() const;
   Eigen::VectorXd gp_targets() const;
   std::vector<double> modelled_costs() const;  // ys_ after settings_.failures
-  // The acquisition search's trust region now (settings.trust_region), if any.
-  std::optional<UnitBox> trust_region() const;
   bool repeats_a_sample(const Eigen::VectorXd& unit_point) const;
   // The most uncertain of settings.continuous.candidates random points (in `region` if given)
   // that repeat no sample.
@@ -101,6 +108,7 @@ class BayesianOptimizer {
   std::vector<Observation> observations_;
   std::vector<double> ys_;
   std::vector<bool> failed_;
+  std::size_t believed_ = 0;  // the last samples that are lies (observe_believed), not trials
   GaussianProcess gp_;
   Random random_;
   std::optional<Grid> grid_;

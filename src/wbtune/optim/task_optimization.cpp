@@ -543,9 +543,16 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   if (options.parallel > max_trials)
     throw Error("--parallel " + std::to_string(options.parallel) + " is larger than the budget of " +
                 std::to_string(max_trials) + " trials (--max-trials): no batch could be that wide");
-  const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, input_files(s)});
+  // The optimiser first: one that cannot run on this scenario (the paper's grid beyond ~8
+  // variables) is refused, naming the scenario file, before --out is touched.
   const OptimizerRequest request = optimizer_request(runner, options);
-  std::unique_ptr<Optimizer> optimizer = make_optimizer(request);
+  std::unique_ptr<Optimizer> optimizer;
+  try {
+    optimizer = make_optimizer(request);
+  } catch (const Error& e) {
+    throw Error(s.file + ": " + e.what());
+  }
+  const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, input_files(s)});
 
   // A resumed run replays its finished trials instead of running them again.
   record::TrialLogFile finished;
