@@ -47,6 +47,28 @@ TEST(ProblemFamily, ObstacleInstancesAreDeterministicAndWithinTheRanges) {
   EXPECT_GT(*heights.rbegin(), 0.14);
 }
 
+TEST(ProblemFamily, EarlyObstacleInstancesPutThePlateSoonerAndHigher) {
+  const scenario::Scenario obstacle = base(Family::obstacle_early);
+  EXPECT_EQ(family_name(Family::obstacle_early), "obstacle_early");
+  EXPECT_EQ(family_from_name("obstacle_early"), Family::obstacle_early);
+  const std::vector<ProblemInstance> a = generate_instances(Family::obstacle_early, obstacle, 7, 20);
+  std::set<double> times;
+  for (const ProblemInstance& instance : a) {
+    EXPECT_EQ(instance.family, Family::obstacle_early);
+    const scenario::ObstacleSpec& plate = *instance.scenario.disturbances.of_type<scenario::ObstacleSpec>().at(0);
+    EXPECT_GE(plate.offset.z(), 0.12);
+    EXPECT_LE(plate.offset.z(), 0.16);
+    EXPECT_GE(plate.time, 0.5);
+    EXPECT_LE(plate.time, 0.7);
+    EXPECT_DOUBLE_EQ(instance.parameters.at("plate_time_s").get<double>(), plate.time);
+    times.insert(plate.time);
+  }
+  EXPECT_LT(*times.begin(), 0.55);
+  EXPECT_GT(*times.rbegin(), 0.65);
+  // The same draws as the obstacle family's, mapped to the other ranges: not the same instances.
+  EXPECT_NE(a[0].parameters, generate_instances(Family::obstacle, obstacle, 7, 1)[0].parameters);
+}
+
 TEST(ProblemFamily, InstanceKIsTheSameWhateverTheCountAndTheSeedMatters) {
   const scenario::Scenario obstacle = base(Family::obstacle);
   const std::vector<ProblemInstance> few = generate_instances(Family::obstacle, obstacle, 3, 2);
@@ -87,7 +109,9 @@ TEST(ProblemFamily, MissingPiecesAreErrorsNamingTheScenario) {
   no_payload.disturbances.remove_type<scenario::PayloadSpec>();
   expect_error_mentioning([&] { generate_instances(Family::weight, no_payload, 1, 1); }, {"heavy_weight.yaml", "payload"});
   expect_error_mentioning([&] { generate_instances(Family::weight, base(Family::weight), 1, 0); }, {"--instances", "0"});
-  expect_error_mentioning([] { family_from_name("stairs"); }, {"--family", "'stairs'", "obstacle, weight, push, model_error, actuator, course"});
+  expect_error_mentioning([] { family_from_name("stairs"); }, {"--family", "'stairs'", "obstacle, obstacle_early, weight, push, model_error, actuator, course"});
+  expect_error_mentioning([&] { generate_instances(Family::obstacle_early, no_plate, 1, 1); },
+                          {"obstacle_avoidance.yaml", "obstacle_early family", "exactly one obstacle"});
 }
 
 TEST(ProblemFamily, DisturbanceFamiliesDrawTheirParameterWithinTheRangesAndEditOnlyIt) {

@@ -102,7 +102,7 @@ const wbtune::cli::RegisterCommand reg{
        app.add_option("--out", args.out, "Output directory (instances.jsonl, runs.jsonl, summary.json/csv/md, success_rate.png)")
            ->required();
        app.add_option("--check-levels", args.check_levels,
-                      "Grid levels per variable of the instance check (default: 5 for obstacle, 3 for the 4-variable families; "
+                      "Grid levels per variable of the instance check (default: 5 for the obstacle families, 3 for the 4-variable ones; "
                       "course checks witnesses instead)")
            ->check(CLI::Range(2, 50));
        app.add_option("--failure-cost", args.failure_cost,

@@ -25,20 +25,33 @@ std::uint64_t mix(std::uint64_t x) {
 
 std::uint64_t instance_seed(std::uint64_t seed, int index) { return mix(mix(seed) ^ static_cast<std::uint64_t>(index)); }
 
-ProblemInstance obstacle_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
+// The scenario's one plate moved to a height in [height_min, height_max] above the hand's
+// start, appearing at a time in [time_min, time_max].
+ProblemInstance plate_instance(const scenario::Scenario& base, int index, Family family, bo::Random& random, double height_min,
+                               double height_max, double time_min, double time_max) {
   const std::size_t obstacles = base.disturbances.of_type<scenario::ObstacleSpec>().size();
   if (obstacles != 1)
-    throw Error(base.file + ": the obstacle family needs exactly one obstacle disturbance, the scenario has " +
+    throw Error(base.file + ": the " + family_name(family) + " family needs exactly one obstacle disturbance, the scenario has " +
                 std::to_string(obstacles));
   ProblemInstance instance;
   instance.index = index;
-  instance.family = Family::obstacle;
+  instance.family = family;
   instance.scenario = base;
   scenario::ObstacleSpec& plate = *instance.scenario.disturbances.of_type<scenario::ObstacleSpec>().front();
-  plate.offset.z() = random.uniform(r.plate_height_min, r.plate_height_max);
-  plate.time = random.uniform(r.plate_time_min, r.plate_time_max);
+  plate.offset.z() = random.uniform(height_min, height_max);
+  plate.time = random.uniform(time_min, time_max);
   instance.parameters = {{"plate_height_m", plate.offset.z()}, {"plate_time_s", plate.time}};
   return instance;
+}
+
+ProblemInstance obstacle_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
+  return plate_instance(base, index, Family::obstacle, random, r.plate_height_min, r.plate_height_max, r.plate_time_min,
+                        r.plate_time_max);
+}
+
+ProblemInstance obstacle_early_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
+  return plate_instance(base, index, Family::obstacle_early, random, r.early_plate_height_min, r.early_plate_height_max,
+                        r.early_plate_time_min, r.early_plate_time_max);
 }
 
 ProblemInstance weight_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
@@ -157,6 +170,7 @@ struct FamilyDefinition {
 const std::vector<FamilyDefinition>& families() {
   static const std::vector<FamilyDefinition> table{
       {Family::obstacle, "obstacle", "obstacle_avoidance.yaml", 5, obstacle_instance},
+      {Family::obstacle_early, "obstacle_early", "obstacle_avoidance.yaml", 5, obstacle_early_instance},
       {Family::weight, "weight", "heavy_weight.yaml", 3, weight_instance},
       {Family::push, "push", "push_reach.yaml", 3, push_instance},
       {Family::model_error, "model_error", "model_error_reach.yaml", 3, model_error_instance},

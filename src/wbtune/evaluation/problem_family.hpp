@@ -3,6 +3,8 @@
 // editing a loaded scenario (never its YAML text):
 //   obstacle  scenarios/obstacle_avoidance.yaml with the plate's height above the hand's start
 //             (its offset z) in [0.08, 0.16] m and the time it appears in [0.8, 1.2] s;
+//   obstacle_early  the same plate sooner and higher: [0.12, 0.16] m, [0.5, 0.7] s, a smaller
+//             success region (on obstacle random search needs a median of 3 to 5 trials);
 //   weight    scenarios/heavy_weight.yaml with the payload (cube) mass in [0.8, 1.5] kg and the
 //             target, the last waypoint of the optimised task, moved by up to 3 cm per axis;
 //   push      scenarios/push_reach.yaml with the push's force scaled to [3.5, 5] N (its
@@ -29,7 +31,7 @@
 
 namespace wbtune::evaluation {
 
-enum class Family { obstacle, weight, push, model_error, actuator, course };
+enum class Family { obstacle, obstacle_early, weight, push, model_error, actuator, course };
 
 // A family by its name; throws wbtune::Error naming the value and the choices otherwise.
 Family family_from_name(const std::string& name);
@@ -41,6 +43,11 @@ std::string default_family_scenario(Family family);
 struct FamilyRanges {
   double plate_height_min = 0.08, plate_height_max = 0.16;  // m above the hand's start
   double plate_time_min = 0.8, plate_time_max = 1.2;        // s
+  // obstacle_early: the plate appears sooner and higher, so the hand must be up faster: at the
+  // corners of these ranges 8-11 of the 81 points of a 9 x 9 grid over omega succeed (at the
+  // obstacle family's, 14-28).
+  double early_plate_height_min = 0.12, early_plate_height_max = 0.16;  // m above the hand's start
+  double early_plate_time_min = 0.5, early_plate_time_max = 0.7;        // s
   double mass_min = 0.8, mass_max = 1.5;                    // kg
   double target_offset = 0.03;                              // m, per axis, either sign
   double push_force_min = 3.5, push_force_max = 5.0;        // N, magnitude
