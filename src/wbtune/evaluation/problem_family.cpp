@@ -25,10 +25,9 @@ std::uint64_t mix(std::uint64_t x) {
 
 std::uint64_t instance_seed(std::uint64_t seed, int index) { return mix(mix(seed) ^ static_cast<std::uint64_t>(index)); }
 
-// The scenario's one plate moved to a height in [height_min, height_max] above the hand's
-// start, appearing at a time in [time_min, time_max].
-ProblemInstance plate_instance(const scenario::Scenario& base, int index, Family family, bo::Random& random, double height_min,
-                               double height_max, double time_min, double time_max) {
+// The scenario's one plate moved to a height and an appearance time drawn from `ranges`.
+ProblemInstance plate_instance(const scenario::Scenario& base, int index, Family family, bo::Random& random,
+                               const PlateRanges& ranges) {
   const std::size_t obstacles = base.disturbances.of_type<scenario::ObstacleSpec>().size();
   if (obstacles != 1)
     throw Error(base.file + ": the " + family_name(family) + " family needs exactly one obstacle disturbance, the scenario has " +
@@ -38,20 +37,18 @@ ProblemInstance plate_instance(const scenario::Scenario& base, int index, Family
   instance.family = family;
   instance.scenario = base;
   scenario::ObstacleSpec& plate = *instance.scenario.disturbances.of_type<scenario::ObstacleSpec>().front();
-  plate.offset.z() = random.uniform(height_min, height_max);
-  plate.time = random.uniform(time_min, time_max);
+  plate.offset.z() = random.uniform(ranges.height_min, ranges.height_max);
+  plate.time = random.uniform(ranges.time_min, ranges.time_max);
   instance.parameters = {{"plate_height_m", plate.offset.z()}, {"plate_time_s", plate.time}};
   return instance;
 }
 
 ProblemInstance obstacle_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
-  return plate_instance(base, index, Family::obstacle, random, r.plate_height_min, r.plate_height_max, r.plate_time_min,
-                        r.plate_time_max);
+  return plate_instance(base, index, Family::obstacle, random, r.plate);
 }
 
 ProblemInstance obstacle_early_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
-  return plate_instance(base, index, Family::obstacle_early, random, r.early_plate_height_min, r.early_plate_height_max,
-                        r.early_plate_time_min, r.early_plate_time_max);
+  return plate_instance(base, index, Family::obstacle_early, random, r.early_plate);
 }
 
 ProblemInstance weight_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {

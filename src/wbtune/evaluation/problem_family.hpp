@@ -40,14 +40,18 @@ std::string family_name(Family family);
 // The shipped scenario file a family is built on (absolute).
 std::string default_family_scenario(Family family);
 
+// Where the obstacle families put their one plate.
+struct PlateRanges {
+  double height_min, height_max;  // m above the hand's start
+  double time_min, time_max;      // s, when it appears
+};
+
 struct FamilyRanges {
-  double plate_height_min = 0.08, plate_height_max = 0.16;  // m above the hand's start
-  double plate_time_min = 0.8, plate_time_max = 1.2;        // s
+  PlateRanges plate{0.08, 0.16, 0.8, 1.2};
   // obstacle_early: the plate appears sooner and higher, so the hand must be up faster: at the
   // corners of these ranges 8-11 of the 81 points of a 9 x 9 grid over omega succeed (at the
   // obstacle family's, 14-28).
-  double early_plate_height_min = 0.12, early_plate_height_max = 0.16;  // m above the hand's start
-  double early_plate_time_min = 0.5, early_plate_time_max = 0.7;        // s
+  PlateRanges early_plate{0.12, 0.16, 0.5, 0.7};
   double mass_min = 0.8, mass_max = 1.5;                    // kg
   double target_offset = 0.03;                              // m, per axis, either sign
   double push_force_min = 3.5, push_force_max = 5.0;        // N, magnitude
