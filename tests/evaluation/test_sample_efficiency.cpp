@@ -16,6 +16,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace wbtune::evaluation {
@@ -120,6 +122,7 @@ TEST(SampleEfficiency, TinyBenchmarkWritesEveryFileWithTheRightKeys) {
   std::map<std::string, int> successes;
   for (const nlohmann::json& r : runs) {
     EXPECT_FALSE(r.contains("error")) << r.dump();
+    EXPECT_EQ(r.at("seed").get<std::uint64_t>(), run_seed(3, false, r.at("instance").get<int>()));
     const nlohmann::json& trials = r.at("trials");
     ASSERT_GE(trials.size(), 2u);
     EXPECT_LE(trials.size(), 5u);
@@ -166,6 +169,16 @@ TEST(SampleEfficiency, TinyBenchmarkWritesEveryFileWithTheRightKeys) {
   EXPECT_EQ(png.width, 1100u);
   EXPECT_EQ(png.height, 650u);
   EXPECT_FALSE(fs::exists(out / ".workers"));
+}
+
+TEST(SampleEfficiency, HeldOutRunsShareNoOptimiserSeedWithTheTuningRuns) {
+  // Otherwise a held-out run would replay the tuning run's design points on a new instance,
+  // and the check would test the instances, not the preset's rules.
+  std::set<std::uint64_t> tuning;
+  for (int i = 0; i < 1000; ++i) tuning.insert(run_seed(1, false, i));
+  EXPECT_EQ(tuning.size(), 1000u);
+  for (int i = 0; i < 1000; ++i) EXPECT_EQ(tuning.count(run_seed(1, true, i)), 0u) << i;
+  EXPECT_EQ(run_seed(1, false, 4), 5u);  // the tuning range keeps seed + instance
 }
 
 TEST(SampleEfficiency, RejectsBadOptions) {

@@ -272,7 +272,7 @@ std::map<std::string, std::vector<BenchmarkRun>> run_runs(const Sweep& sweep, co
   std::vector<nlohmann::json> items;
   for (int instance : valid)
     for (const std::string& optimizer : options.optimizers)
-      items.push_back(run_item(sweep, instance, optimizer, options.seed + static_cast<std::uint64_t>(instance)));
+      items.push_back(run_item(sweep, instance, optimizer, run_seed(options.seed, options.held_out, instance)));
   std::map<std::string, std::vector<BenchmarkRun>> runs;
   JsonLines log(fs::path(options.out_dir) / "runs.jsonl");
   spread("run", items, [&](int j, const nlohmann::json& result) {
@@ -312,7 +312,8 @@ nlohmann::json summary_rules(const SampleEfficiencyOptions& options, int levels)
                                  "-level grid over the bounds succeeds"
                            : std::string("an instance is kept if its nominal trial fails and one of the family's witness "
                                          "omegas (drawn from its geometry, by no optimiser) succeeds")},
-      {"seeds", "every optimiser runs with seed + instance index on an instance"},
+      {"seeds",
+       "every optimiser runs with seed + instance index on an instance (held_out: seed + 2^63 + instance index)"},
       {"instance_range",
        "tuning: instances drawn from the seed (used while choosing the default preset's rules); held_out: drawn from "
        "seed + 2^63, measured only at the end"},
@@ -392,6 +393,10 @@ std::unique_ptr<MpiWorld> start_mpi(const SampleEfficiencyOptions& options) {
 
 std::uint64_t instance_stream_seed(std::uint64_t seed, bool held_out) {
   return held_out ? seed + (std::uint64_t{1} << 63) : seed;
+}
+
+std::uint64_t run_seed(std::uint64_t seed, bool held_out, int instance) {
+  return instance_stream_seed(seed, held_out) + static_cast<std::uint64_t>(instance);
 }
 
 nlohmann::json run_sample_efficiency(const SampleEfficiencyOptions& options) {

@@ -16,7 +16,7 @@
 //   summary.md           the same as a Markdown table
 //   success_rate.png     success rate vs optimisation trials, one line per optimiser (gnuplot;
 //                        success_rate.gp and success_rate.dat stay next to it)
-// Run seeds: every optimiser gets seed + instance index on an instance.
+// Run seeds: every optimiser gets the range's stream seed + instance index on an instance.
 // Held-out check: the instances used while choosing the default preset's rules (the tuning
 // range: instance seed = --seed) are kept apart from a second range drawn from seed + 2^63
 // (held_out), a stream no tuning seed (0 .. 2^63 - 1) reaches; it is measured only at the end.
@@ -58,6 +58,10 @@ struct SampleEfficiencyOptions {
 
 // The seed the instances are drawn from: `seed` itself, or seed + 2^63 for the held-out range.
 std::uint64_t instance_stream_seed(std::uint64_t seed, bool held_out);
+// The seed of every optimiser's run on instance `instance`: that range's stream seed + the
+// index. A held-out run so shares neither its instance nor its optimiser's random draws (the
+// default preset's design points) with the tuning run of the same index.
+std::uint64_t run_seed(std::uint64_t seed, bool held_out, int instance);
 
 // Returns the summary (also written as summary.json). Throws wbtune::Error for bad options, an
 // unwritable output folder, or an MPI launcher with K > 1 ranks when MPI is not built in;
