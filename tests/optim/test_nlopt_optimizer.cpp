@@ -80,19 +80,16 @@ TEST(NloptOptimizer, GlobalAlgorithmsFindBraninsGlobalMinimum) {
 
 TEST(NloptOptimizer, SameSeedSameRunAndCrs2DependsOnTheSeed) {
   const bo::BenchmarkFunction branin = bo::branin();
-  const auto trace = [&](NloptAlgorithm a, std::uint64_t seed) {
+  const auto trace = [&](NloptAlgorithm a, std::uint64_t seed, int trials = 60) {
     NloptOptimizer optimizer(a, branin.lower, branin.upper, Eigen::Vector2d(2.0, 3.0), seed);
-    return run(optimizer, branin.f, 60);
+    return run(optimizer, branin.f, trials);
   };
   for (NloptAlgorithm a : kAll) EXPECT_EQ(trace(a, 4), trace(a, 4)) << nlopt_algorithm_name(a);
   EXPECT_NE(trace(NloptAlgorithm::crs2, 4), trace(NloptAlgorithm::crs2, 5));
   // NLopt's generator keeps 32 bits of its seed; the high half must still count (the
   // benchmark's held-out seeds differ from the tuning ones by 2^63). The first 10 points come
   // from CRS2's initial population, before any restart could draw from wbtune's own stream.
-  const auto first_points = [&](std::uint64_t seed) {
-    NloptOptimizer optimizer(NloptAlgorithm::crs2, branin.lower, branin.upper, Eigen::Vector2d(2.0, 3.0), seed);
-    return run(optimizer, branin.f, 10);
-  };
+  const auto first_points = [&](std::uint64_t seed) { return trace(NloptAlgorithm::crs2, seed, 10); };
   EXPECT_NE(first_points(4), first_points(4 + (std::uint64_t{1} << 63)));
   EXPECT_NE(first_points(4), first_points(4 + (std::uint64_t{1} << 32)));
 }
