@@ -5,6 +5,9 @@
 
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
+
+#include <algorithm>
 
 #include <fstream>
 #include <sstream>
@@ -17,10 +20,11 @@ bo::BayesianOptimizer make_bo(const py::object& lower_value, const py::object& u
                               const py::object& settings, const py::object& default_point, const py::object& seed) {
   const Eigen::VectorXd lower = to_vector(lower_value, "lower");
   const Eigen::VectorXd upper = to_vector(upper_value, "upper", lower.size());
-  if (!py::isinstance<py::str>(preset)) throw py::type_error("preset: expected 'paper' or 'default'");
+  const std::vector<std::string> presets = bo::preset_names();
+  if (!py::isinstance<py::str>(preset)) throw py::type_error("preset: expected one of " + joined(presets));
   const std::string preset_name = preset.cast<std::string>();
-  if (preset_name != "paper" && preset_name != "default")
-    throw Error("preset: '" + preset_name + "' is not one of paper, default");
+  if (std::find(presets.begin(), presets.end(), preset_name) == presets.end())
+    throw Error("preset: '" + preset_name + "' is not one of " + joined(presets));
   bo::Settings s = bo::preset_settings(preset_name);
   if (!settings.is_none()) {
     if (!py::isinstance<py::dict>(settings)) throw py::type_error("settings: expected a dict of bo settings (partial)");

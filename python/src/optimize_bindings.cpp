@@ -6,9 +6,9 @@
 #include "conversions.hpp"
 
 #include "wbtune/common/error.hpp"
-#include "wbtune/common/optimizer_kinds.hpp"
 #include "wbtune/common/text.hpp"
 #include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/report/movie.hpp"
 #include "wbtune/report/write_report.hpp"
 
@@ -49,8 +49,8 @@ optim::TaskOptimizationOptions options_from(const py::object& optimizer, const p
                                             bool resume) {
   optim::TaskOptimizationOptions options;
   options.out_dir = out;
-  if (!optimizer.is_none()) options.optimizer = checked_choice(optimizer, "optimizer", optimizer_kinds());
-  if (!preset.is_none()) options.preset = checked_choice(preset, "preset", {"paper", "default"});
+  if (!optimizer.is_none()) options.optimizer = checked_choice(optimizer, "optimizer", optimizers::optimizer_names());
+  if (!preset.is_none()) options.preset = checked_choice(preset, "preset", optimizers::preset_names());
   if (!max_trials.is_none()) options.max_trials = static_cast<int>(checked_int(max_trials, "max_trials", 1));
   if (!seed.is_none()) options.seed = static_cast<std::uint64_t>(checked_int(seed, "seed", 0));
   options.parallel = static_cast<int>(checked_int(parallel, "parallel", 1));

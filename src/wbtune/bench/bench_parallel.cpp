@@ -14,6 +14,7 @@
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 
 #include <unistd.h>
@@ -126,7 +127,7 @@ const wbtune::cli::RegisterCommand registration{
            ->check(wbtune::cli::whole_number(2, 1024));
        app.add_option("--repeats", repeats, "sequential and parallel runs, alternately (default 3)")
            ->check(wbtune::cli::whole_number(1, 1000));
-       app.add_option("--preset", preset, "BO preset (default: the scenario's)")->check(CLI::IsMember({"paper", "default"}));
+       app.add_option("--preset", preset, "BO preset (default: the scenario's)")->check(CLI::IsMember(wbtune::optimizers::preset_names()));
        app.add_option("--scenario", scenario, "scenario file (default: scenarios/heavy_weight.yaml)");
        app.callback([] { run(scenario, parallel, repeats, preset, json); });
      }}};

@@ -73,6 +73,8 @@ Settings paper_settings() {
 // same seeds end there with every setting above.
 Settings default_settings() { return Settings{}; }
 
+std::vector<std::string> preset_names() { return {"default", "paper"}; }
+
 Settings preset_settings(const std::string& name) {
   if (name == "paper") return paper_settings();
   if (name == "default") return default_settings();

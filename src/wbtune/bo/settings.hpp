@@ -117,7 +117,9 @@ struct Settings {
 
 Settings paper_settings();
 Settings default_settings();
-// "paper" or "default"; throws wbtune::Error otherwise.
+// The presets' names, the default first: "default", "paper".
+std::vector<std::string> preset_names();
+// One of preset_names(); throws wbtune::Error otherwise.
 Settings preset_settings(const std::string& name);
 
 // Throws wbtune::Error naming the field for any inconsistent value.

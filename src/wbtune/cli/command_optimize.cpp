@@ -2,7 +2,8 @@
 #include "wbtune/cli/command_registry.hpp"
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
-#include "wbtune/optim/optimizer_registry.hpp"
+#include "wbtune/common/text.hpp"
+#include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/optim/trial_batch.hpp"
 #include "wbtune/parallel/mpi_pool.hpp"
@@ -59,11 +60,12 @@ const wbtune::cli::RegisterCommand optimize_command{{
       static OptimizeArgs args;
       app.add_option("scenario", args.scenario, "Scenario YAML file")->required();
       app.add_option("--out", args.out, "Output directory (trials.jsonl, CSV logs, figures, report.html)")->required();
-      app.add_option("--preset", args.preset, "BO preset: paper or default (overrides the scenario)")
-          ->check(CLI::IsMember({"paper", "default"}));
+      app.add_option("--preset", args.preset,
+                     "BO preset: " + wbtune::joined(wbtune::optimizers::preset_names()) + " (overrides the scenario)")
+          ->check(CLI::IsMember(wbtune::optimizers::preset_names()));
       app.add_option("--optimizer", args.optimizer,
-                     "Optimiser (overrides the scenario), one of:" + wbtune::optim::optimizer_kinds_help())
-          ->check(CLI::IsMember(wbtune::optim::optimizer_kind_names()));
+                     "Optimiser (overrides the scenario), one of:" + wbtune::optimizers::optimizer_names_help())
+          ->check(CLI::IsMember(wbtune::optimizers::optimizer_names()));
       app.add_option("--max-trials", args.max_trials, "Maximum optimisation trials after the nominal one")
           ->check(wbtune::cli::whole_number(1, 100000));
       app.add_option("--parallel", args.parallel,

@@ -1,7 +1,7 @@
 #pragma once
 // The column names of a trial's two CSV logs, defined once for the writer (scenario/trial_log)
-// and every reader (report/, the Python module). Kept below every module, like
-// optimizer_kinds.hpp, so that report/ can read the logs without depending on scenario/.
+// and every reader (report/, the Python module). Kept below every module, so that report/ can
+// read the logs without depending on scenario/.
 //
 //   trial_NNN.csv       t, ref_x, ref_y, ref_z, act_x, act_y, act_z, goal_err,
 //                       tau_<actuated joint>..., err_<task>...    (one row per control step)

@@ -4,8 +4,7 @@
 #include "wbtune/common/text.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/optim/trial_score.hpp"
-#include "wbtune/optim/optimizer.hpp"
-#include "wbtune/optim/optimizer_registry.hpp"
+#include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
 #include <algorithm>
@@ -29,14 +28,14 @@ record::TrialRecord scored(int index, scenario::TrialOutcome& outcome, cost::Cos
   return optim::make_trial_record(index, outcome, score, {});
 }
 
-// What a benchmark run asks of the optimiser: `bo` is the default preset, BO never stops itself.
-optim::OptimizerRequest benchmark_request(const scenario::TrialRunner& runner, const std::string& optimizer, std::uint64_t seed) {
+// What a benchmark run asks of the optimiser: a name of benchmark_optimizers() (a kind alone
+// is its default preset, whatever the scenario's `preset` says), the scenario's settings
+// blocks, and the whole budget spent (no optimiser stops itself).
+optimizers::OptimizerRequest benchmark_request(const scenario::TrialRunner& runner, const std::string& optimizer, std::uint64_t seed) {
   const scenario::Scenario& s = runner.scenario();
-  optim::OptimizerRequest request;
-  request.kind = optimizer == "bo" ? "bo-default" : optimizer;
-  request.preset = s.optimisation.preset;
-  request.bo_overrides = s.optimisation.bo_overrides.is_null() ? nlohmann::json::object() : s.optimisation.bo_overrides;
-  request.bo_overrides["stopping"] = {{"confidence_threshold", 0.0}, {"max_iterations", 0}, {"no_improvement_iterations", 0}};
+  optimizers::OptimizerRequest request;
+  request.identity = optimizers::identify_optimizer({optimizer, std::nullopt, s.optimisation.optimizer.settings});
+  request.may_stop = false;
   request.lower = runner.bounds().lower;
   request.upper = runner.bounds().upper;
   request.grid_steps = runner.grid_steps();
@@ -49,7 +48,7 @@ optim::OptimizerRequest benchmark_request(const scenario::TrialRunner& runner, c
 }  // namespace
 
 const std::vector<std::string>& benchmark_optimizers() {
-  static const std::vector<std::string> names = optim::non_alias_kind_names();
+  static const std::vector<std::string> names = optimizers::distinct_optimizer_names();
   return names;
 }
 
@@ -63,7 +62,7 @@ void check_benchmark_optimizer(const std::string& name) {
 void check_optimizer_fits(const scenario::TrialRunner& runner, const std::string& optimizer) {
   check_benchmark_optimizer(optimizer);
   try {
-    (void)optim::make_optimizer(benchmark_request(runner, optimizer, 1));
+    (void)optimizers::make_optimizer(benchmark_request(runner, optimizer, 1));
   } catch (const Error& e) {
     throw Error("--optimizers: '" + optimizer + "' cannot run on " + runner.scenario().file + ": " + e.what());
   }
@@ -78,7 +77,7 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
   const auto start = Clock::now();
   const scenario::TrialRunner runner(instance.scenario);
   const scenario::Scenario& s = runner.scenario();
-  const std::unique_ptr<optim::Optimizer> opt = optim::make_optimizer(benchmark_request(runner, optimizer, seed));
+  const std::unique_ptr<optimizers::Optimizer> opt = optimizers::make_optimizer(benchmark_request(runner, optimizer, seed));
 
   BenchmarkRun run;
   run.instance = instance.index;
@@ -98,10 +97,10 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
   };
   const auto observe = [&](const record::TrialRecord& t) { opt->observe_trial(as_vector(t.omega), t.cost.objective, t.failure.has_value()); };
   // Batch 0: the nominal trial, with what the optimiser proposes beside it (as optimize --parallel).
-  std::vector<optim::Suggestion> beside = batch > 1 ? opt->suggest_alongside(runner.default_omega(), std::min(batch - 1, budget))
-                                                    : std::vector<optim::Suggestion>{};
+  std::vector<optimizers::Suggestion> beside = batch > 1 ? opt->suggest_alongside(runner.default_omega(), std::min(batch - 1, budget))
+                                                    : std::vector<optimizers::Suggestion>{};
   run_trial(0, runner.default_omega());
-  for (const optim::Suggestion& p : beside) run_trial(static_cast<int>(run.trials.size()), p.omega);
+  for (const optimizers::Suggestion& p : beside) run_trial(static_cast<int>(run.trials.size()), p.omega);
   if (run.trials.front().success) {
     run.end_reason = "the nominal trial succeeded";
   } else {
@@ -109,9 +108,9 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
     bool stop_now = run.trials_to_success && !full_budget;
     while (!stop_now && static_cast<int>(run.trials.size()) <= budget) {
       const int next = static_cast<int>(run.trials.size());
-      const std::vector<optim::Suggestion> proposed = batch > 1 ? opt->suggest_batch(std::min(batch, budget - next + 1))
-                                                                : std::vector<optim::Suggestion>{{opt->suggest(), std::nullopt}};
-      for (const optim::Suggestion& p : proposed) run_trial(static_cast<int>(run.trials.size()), p.omega);
+      const std::vector<optimizers::Suggestion> proposed = batch > 1 ? opt->suggest_batch(std::min(batch, budget - next + 1))
+                                                                : std::vector<optimizers::Suggestion>{{opt->suggest(), std::nullopt}};
+      for (const optimizers::Suggestion& p : proposed) run_trial(static_cast<int>(run.trials.size()), p.omega);
       for (std::size_t k = static_cast<std::size_t>(next); k < run.trials.size(); ++k) observe(run.trials[k]);
       stop_now = run.trials_to_success && !full_budget;
       if (const std::string reason = opt->stop_reason(); !stop_now && !reason.empty()) {

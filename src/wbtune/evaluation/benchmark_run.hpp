@@ -23,9 +23,9 @@ class TrialRunner;
 
 namespace wbtune::evaluation {
 
-// Benchmark optimiser names: the registry's kinds that are not aliases
-// (optim/optimizer_registry.hpp), "bo" being BO with the default preset (the alias bo-default
-// is left out).
+// Benchmark optimiser names: one per optimiser the registry can build
+// (optimizers::distinct_optimizer_names: "bo" is BO with the default preset, "bo-paper" the
+// paper's, then cmaes, random and NLopt's methods).
 const std::vector<std::string>& benchmark_optimizers();
 // Throws wbtune::Error naming the value when it is not one of benchmark_optimizers().
 void check_benchmark_optimizer(const std::string& name);

@@ -1,6 +1,6 @@
 #include "wbtune/evaluation/sample_efficiency.hpp"
 
-#include "wbtune/bo/settings.hpp"
+#include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
 #include "wbtune/evaluation/benchmark_run.hpp"
@@ -9,6 +9,7 @@
 #include "wbtune/parallel/process_pool.hpp"
 #include "wbtune/evaluation/run_statistics.hpp"
 #include "wbtune/evaluation/summary_files.hpp"
+#include "wbtune/io/file_hash.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
@@ -121,12 +122,8 @@ std::map<std::string, InstanceCheck> earlier_checks(const std::string& file) {
 
 // FNV-1a (64 bit) of the scenario file's text: an edited file never reuses an old check.
 std::string file_fingerprint(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  char c = 0;
-  while (in.get(c)) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
   std::ostringstream text;
-  text << std::hex << hash;
+  text << std::hex << io::fnv1a_of_file(file).value_or(0xcbf29ce484222325ULL);  // unreadable: the hash of nothing
   return text.str();
 }
 
@@ -156,10 +153,8 @@ Sweep prepare_sweep(const SampleEfficiencyOptions& options) {
   }
   if (!options.bo_overrides.is_null()) {
     if (!options.bo_overrides.is_object()) throw Error("--bo-overrides must be a JSON object, got " + options.bo_overrides.dump());
-    if (base.optimisation.bo_overrides.is_null()) base.optimisation.bo_overrides = nlohmann::json::object();
-    base.optimisation.bo_overrides.merge_patch(options.bo_overrides);
     try {
-      (void)bo::settings_from_json(base.optimisation.bo_overrides, bo::default_settings());
+      base.optimisation.optimizer = optimizers::with_settings_patch(base.optimisation.optimizer, "bo", options.bo_overrides.dump());
     } catch (const Error& e) {
       throw Error(std::string("--bo-overrides: ") + e.what());
     }

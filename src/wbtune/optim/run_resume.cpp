@@ -3,6 +3,7 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
 #include "wbtune/common/trial_log_columns.hpp"
+#include "wbtune/io/file_hash.hpp"
 #include "wbtune/io/yaml_map.hpp"
 
 #include <algorithm>
@@ -43,19 +44,10 @@ record::TrialLogFile read_finished_trials(const std::string& dir, std::ostream* 
 // What a run was started with; a resumed run must match it.
 // FNV-1a (64 bits) of a file's bytes, as 16 hex digits; "unreadable" when it cannot be read.
 std::string file_hash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "unreadable";
-  std::uint64_t h = 1469598103934665603ull;
-  char buffer[1 << 14];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      h ^= static_cast<unsigned char>(buffer[i]);
-      h *= 1099511628211ull;
-    }
-    if (!in) break;
-  }
+  const std::optional<std::uint64_t> hash = io::fnv1a_of_file(path);
+  if (!hash) return "unreadable";
   char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(*hash));
   return text;
 }
 

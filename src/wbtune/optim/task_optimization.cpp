@@ -4,7 +4,7 @@
 #include "wbtune/common/text.hpp"
 #include "wbtune/common/stop_request.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
-#include "wbtune/optim/optimizer.hpp"
+#include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/optim/results_folder.hpp"
 #include "wbtune/optim/run_resume.hpp"
 #include "wbtune/optim/trial_batch.hpp"
@@ -39,6 +39,8 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 std::vector<double> to_std(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
 using io::CheckedFile;
+using optimizers::Optimizer;
+using optimizers::Suggestion;
 
 // Appends one line per trial and flushes it, so a killed run loses at most the trial under way.
 // Opened for a resumed run, it first rewrites the lines that were read back intact.
@@ -70,10 +72,10 @@ bool failed(const TrialRecord& t) { return t.failure.has_value(); }
 
 // A run with --parallel N > 1 proposes other points than a sequential one, so N is part of it
 // (absent for N = 1, as in runs made before --parallel).
-nlohmann::json run_identity(const scenario::TrialRunner& runner, const OptimizerRequest& request, int parallel) {
+nlohmann::json run_identity(const scenario::TrialRunner& runner, const optimizers::OptimizerRequest& request, int parallel) {
   nlohmann::json identity = {{"scenario_file", runner.scenario().file},
-                             {"optimizer", request.kind},
-                             {"preset", request.preset},
+                             {"optimizer", request.identity.name()},
+                             {"preset", request.identity.preset},
                              {"seed", request.seed},
                              {"omega_names", runner.variable_names()}};
   if (parallel > 1) identity["parallel"] = parallel;
@@ -232,12 +234,15 @@ TrialRecord run_logged(const scenario::TrialRunner& runner, const Eigen::VectorX
 }
 
 // What the optimiser is asked for, from the scenario and the command's overrides.
-OptimizerRequest optimizer_request(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
+optimizers::OptimizerRequest optimizer_request(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
   const scenario::Scenario& s = runner.scenario();
-  OptimizerRequest request;
-  request.kind = options.optimizer.value_or(s.optimisation.optimizer);
-  request.preset = options.preset.value_or(s.optimisation.preset);
-  request.bo_overrides = s.optimisation.bo_overrides;
+  optimizers::OptimizerRequest request;
+  try {
+    request.identity = optimizers::identify_optimizer(with_overrides(s.optimisation.optimizer, options.optimizer, options.preset));
+  } catch (const optimizers::OptimizerChoiceError& e) {
+    using Part = optimizers::OptimizerChoiceError::Part;
+    throw Error((e.part() == Part::name ? "--optimizer: " : e.part() == Part::preset ? "--preset: " : "") + std::string(e.what()));
+  }
   request.lower = runner.bounds().lower;
   request.upper = runner.bounds().upper;
   request.grid_steps = runner.grid_steps();
@@ -522,7 +527,7 @@ nlohmann::json TrialLoop::outcome_summary() const {
 // For --resume: the finished trials of the run in the folder, or the summary of a run that
 // had finished (then there is nothing to do). Otherwise records what the run is started with.
 std::optional<nlohmann::json> start_or_resume(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options,
-                                              const OptimizerRequest& request, int max_trials,
+                                              const optimizers::OptimizerRequest& request, int max_trials,
                                               record::TrialLogFile& finished) {
   nlohmann::json identity = run_identity(runner, request, options.parallel);
   identity["inputs"] = input_hashes(runner.scenario());
@@ -545,10 +550,10 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
                 std::to_string(max_trials) + " trials (--max-trials): no batch could be that wide");
   // The optimiser first: one that cannot run on this scenario (the paper's grid beyond ~8
   // variables) is refused, naming the scenario file, before --out is touched.
-  const OptimizerRequest request = optimizer_request(runner, options);
-  std::unique_ptr<Optimizer> optimizer;
+  const optimizers::OptimizerRequest request = optimizer_request(runner, options);
+  std::unique_ptr<optimizers::Optimizer> optimizer;
   try {
-    optimizer = make_optimizer(request);
+    optimizer = optimizers::make_optimizer(request);
   } catch (const Error& e) {
     throw Error(s.file + ": " + e.what());
   }
@@ -566,8 +571,8 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   loop.close_log();
 
   nlohmann::json summary = base_summary(runner);
-  summary["preset"] = request.kind == "bo" ? request.preset : request.kind.rfind("bo-", 0) == 0 ? request.kind.substr(3) : "";
-  summary["optimizer"] = optimizer->name();
+  summary["preset"] = request.identity.preset;
+  summary["optimizer"] = request.identity.name();
   summary["seed"] = request.seed;
   summary.update(loop.outcome_summary());
   if (!loop.nominal_succeeded()) {

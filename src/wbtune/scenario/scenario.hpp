@@ -6,6 +6,7 @@
 // (relative to the YAML file).
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/model/robot_model.hpp"
+#include "wbtune/optimizers/optimizer_identity.hpp"
 #include "wbtune/scenario/disturbance.hpp"
 #include "wbtune/scenario/task_spec.hpp"
 #include "wbtune/trajectory/optimisable_trajectory.hpp"
@@ -35,9 +36,9 @@ struct OptimisationSpec {
   trajectory::MinMaxBoundsOptions min_max;   // eq. 17 with time margins
   Eigen::VectorXd half_widths;               // Box: omega +- half_widths
   trajectory::GridResolution grid;
-  std::string optimizer = "bo";              // bo | random
-  std::string preset = "default";            // paper | default (none named: the default preset)
-  nlohmann::json bo_overrides = nlohmann::json::object();  // partial bo::Settings
+  // Which optimiser tunes it, as the file names it (optimizers/optimizer_identity.hpp; checked by
+  // the registry at load): `optimizer` (default bo), `preset` and every kind's settings block.
+  optimizers::OptimizerChoice optimizer;
   int max_trials = 30;                       // optimisation trials after the nominal one
   std::uint64_t seed = 1;
 };

@@ -1,7 +1,6 @@
 #include "wbtune/scenario/scenario_loader.hpp"
 
-#include "wbtune/bo/settings.hpp"
-#include "wbtune/common/optimizer_kinds.hpp"
+#include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/common/text.hpp"
 #include "wbtune/scenario/disturbance_registry.hpp"
 #include "wbtune/scenario/scenario_limits.hpp"
@@ -35,25 +34,25 @@ std::string resolve_file(const io::YamlMap& map, const std::string& key, const f
   return path.string();
 }
 
-// The `bo` section as JSON for bo::settings_from_json. Anchors and aliases can make a small
+// An optimiser's settings block (`bo`) as JSON, for its registry entry to check. Anchors and aliases can make a small
 // file describe a huge tree, or an endless one (an alias to an enclosing node): the conversion
 // stops after kMaxBoNodes nodes or kMaxBoDepth levels (the settings have 2).
 constexpr int kMaxBoNodes = 10000;
 constexpr int kMaxBoDepth = 16;
 
-nlohmann::json to_json(const io::YamlMap& map, const YAML::Node& node, int& budget, int depth = 0) {
-  if (--budget < 0) map.fail("bo", "is too large (more than " + std::to_string(kMaxBoNodes) + " entries; aliases repeat theirs)");
+nlohmann::json to_json(const io::YamlMap& map, const std::string& key, const YAML::Node& node, int& budget, int depth = 0) {
+  if (--budget < 0) map.fail(key, "is too large (more than " + std::to_string(kMaxBoNodes) + " entries; aliases repeat theirs)");
   if (depth > kMaxBoDepth)
-    map.fail("bo", "is nested more than " + std::to_string(kMaxBoDepth) + " levels deep (an alias to an enclosing entry?)");
+    map.fail(key, "is nested more than " + std::to_string(kMaxBoDepth) + " levels deep (an alias to an enclosing entry?)");
   if (node.IsMap()) {
     nlohmann::json out = nlohmann::json::object();
-    io::reject_duplicate_keys(node, map.file(), "optimisation.bo");
-    for (const auto& item : node) out[map.key_text(item.first)] = to_json(map, item.second, budget, depth + 1);
+    io::reject_duplicate_keys(node, map.file(), "optimisation." + key);
+    for (const auto& item : node) out[map.key_text(item.first)] = to_json(map, key, item.second, budget, depth + 1);
     return out;
   }
   if (node.IsSequence()) {
     nlohmann::json out = nlohmann::json::array();
-    for (const auto& item : node) out.push_back(to_json(map, item, budget, depth + 1));
+    for (const auto& item : node) out.push_back(to_json(map, key, item, budget, depth + 1));
     return out;
   }
   if (!node.IsScalar()) return nullptr;
@@ -73,6 +72,28 @@ nlohmann::json to_json(const io::YamlMap& map, const YAML::Node& node, int& budg
   if (text == "true") return true;
   if (text == "false") return false;
   return text;
+}
+
+// The optimiser as data (optimizers/optimizer_identity.hpp): its name, preset and every
+// kind's settings block, checked now by the registry (unknown names, presets, settings).
+optimizers::OptimizerChoice read_optimizer_choice(const io::YamlMap& map) {
+  optimizers::OptimizerChoice choice;
+  choice.name = map.text_or("optimizer", choice.name);
+  if (map.has("preset")) choice.preset = map.text("preset");
+  nlohmann::json blocks = nlohmann::json::object();
+  for (const optimizers::OptimizerKind& kind : optimizers::optimizer_registry()) {
+    if (kind.settings_key.empty() || !map.has(kind.settings_key) || blocks.contains(kind.settings_key)) continue;
+    int budget = kMaxBoNodes;
+    blocks[kind.settings_key] = to_json(map, kind.settings_key, map.map(kind.settings_key).node(), budget);
+  }
+  choice.settings = blocks.dump();
+  try {
+    (void)optimizers::identify_optimizer(choice);
+  } catch (const optimizers::OptimizerChoiceError& e) {
+    using Part = optimizers::OptimizerChoiceError::Part;
+    map.fail(e.part() == Part::name ? "optimizer" : e.part() == Part::preset ? "preset" : e.settings_key(), e.what());
+  }
+  return choice;
 }
 
 OptimisationSpec read_optimisation(const io::YamlMap& map) {
@@ -118,8 +139,6 @@ OptimisationSpec read_optimisation(const io::YamlMap& map) {
     if (spec.grid.time_steps < 2) grid->fail("time_steps", "must be >= 2");
     grid->reject_unknown_keys();
   }
-  spec.optimizer = map.choice_or("optimizer", optimizer_kinds(), spec.optimizer);
-  spec.preset = map.choice_or("preset", {"paper", "default"}, spec.preset);
   spec.max_trials = map.integer_or("max_trials", spec.max_trials);
   if (spec.max_trials > limits::kMaxTrials)
     map.fail("max_trials", std::to_string(spec.max_trials) + " is more than the limit of " + std::to_string(limits::kMaxTrials) +
@@ -128,16 +147,7 @@ OptimisationSpec read_optimisation(const io::YamlMap& map) {
   const int seed = map.integer_or("seed", 1);
   if (seed < 0) map.fail("seed", "must be >= 0");
   spec.seed = static_cast<std::uint64_t>(seed);
-  // Checked now by bo::settings_from_json (unknown settings, bad values), used by the optimiser.
-  if (map.has("bo")) {
-    int budget = kMaxBoNodes;
-    spec.bo_overrides = to_json(map, map.map("bo").node(), budget);
-    try {
-      bo::settings_from_json(spec.bo_overrides, bo::preset_settings(spec.preset));
-    } catch (const Error& e) {
-      map.fail("bo", e.what());
-    }
-  }
+  spec.optimizer = read_optimizer_choice(map);
   map.reject_unknown_keys();
   return spec;
 }

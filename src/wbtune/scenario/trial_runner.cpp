@@ -1,8 +1,6 @@
 #include "wbtune/scenario/trial_runner.hpp"
 
-#include "wbtune/bo/grid.hpp"
 #include "wbtune/bo/settings.hpp"
-#include "wbtune/common/optimizer_kinds.hpp"
 #include "wbtune/common/stop_request.hpp"
 #include "wbtune/common/text.hpp"
 #include "wbtune/control/whole_body_controller.hpp"
@@ -155,24 +153,11 @@ TrialRunner::TrialRunner(Scenario scenario)
   PreparedTrial check(scenario_, robot_, scene_, default_trajectory_.trajectory());
   reject_self_contacts(scenario_, check.sim);
   formulation_summary_ = check.controller.formulation_summary();
-  reject_oversized_grid();
   const int dimension = static_cast<int>(default_trajectory_.omega().size());
   for (int d : scenario_.report.surrogate_dims)
     if (d >= dimension)
       throw Error(scenario_.file + ": report.surrogate_dims: omega index " + std::to_string(d) + " does not exist (omega has " +
                   std::to_string(dimension) + " variables, indices 0 to " + std::to_string(dimension - 1) + ")");
-}
-
-// The grid of the scenario's own optimiser, if it searches one (the paper preset), checked
-// against its budget now, at load time; a continuous search has no grid to check.
-void TrialRunner::reject_oversized_grid() const {
-  const OptimisationSpec& o = scenario_.optimisation;
-  const std::optional<std::string> preset = bo_preset_of(o.optimizer, o.preset);
-  if (!preset || bo::settings_from_json(o.bo_overrides, bo::preset_settings(*preset)).search != bo::AcquisitionSearch::grid)
-    return;
-  const std::string refusal =
-      bo::grid_refusal(bounds().upper - bounds().lower, grid_steps(), variable_names(), *preset, "preset: default");
-  if (!refusal.empty()) throw Error(scenario_.file + ": " + refusal);
 }
 
 Eigen::VectorXd TrialRunner::grid_steps() const {

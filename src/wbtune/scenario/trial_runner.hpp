@@ -50,8 +50,6 @@ class TrialRunner {
                    const StepObserver& observe = {}) const;
 
  private:
-  void reject_oversized_grid() const;
-
   Scenario scenario_;
   model::RobotModel robot_;
   simulation::Scene scene_;  // compiled once; each trial simulates a copy

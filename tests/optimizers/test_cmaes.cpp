@@ -2,7 +2,7 @@
 // convergence on the sphere with a shrinking step size, the Rosenbrock valley followed to
 // (1, ..., 1), bounds that are never left, and the ask-tell protocol.
 #include "../common/expect_error.hpp"
-#include "wbtune/optim/cmaes.hpp"
+#include "wbtune/optimizers/cmaes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <functional>
 #include <vector>
 
-namespace wbtune::optim {
+namespace wbtune::optimizers {
 namespace {
 
 using Function = std::function<double(const Eigen::VectorXd&)>;
@@ -196,4 +196,4 @@ TEST(Cmaes, RejectsBadInput) {
 }
 
 }  // namespace
-}  // namespace wbtune::optim
+}  // namespace wbtune::optimizers

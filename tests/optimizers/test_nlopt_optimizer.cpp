@@ -4,14 +4,14 @@
 // a converged run restarts; destroying the optimiser mid-run stops NLopt's thread cleanly.
 #include "../common/expect_error.hpp"
 #include "wbtune/bo/benchmark_functions.hpp"
-#include "wbtune/optim/nlopt_optimizer.hpp"
+#include "wbtune/optimizers/nlopt_optimizer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <vector>
 
-namespace wbtune::optim {
+namespace wbtune::optimizers {
 namespace {
 
 using Function = std::function<double(const Eigen::VectorXd&)>;
@@ -145,4 +145,4 @@ TEST(NloptOptimizer, RejectsBadInput) {
 }
 
 }  // namespace
-}  // namespace wbtune::optim
+}  // namespace wbtune::optimizers

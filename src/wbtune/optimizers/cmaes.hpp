@@ -17,7 +17,7 @@
 // point, so the update always uses the point that was actually evaluated. The mean, a convex
 // combination of in-bounds points, never leaves the box.
 #include "wbtune/bo/random.hpp"
-#include "wbtune/optim/optimizer.hpp"
+#include "wbtune/optimizers/optimizer.hpp"
 
 #include <Eigen/Core>
 
@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-namespace wbtune::optim {
+namespace wbtune::optimizers {
 
 struct CmaesSettings {
   double initial_sigma = 0.3;   // unit-cube units: 30 % of each range
@@ -103,4 +103,4 @@ class CmaEs final : public Optimizer {
   std::string stop_reason_;
 };
 
-}  // namespace wbtune::optim
+}  // namespace wbtune::optimizers

@@ -1,4 +1,4 @@
-#include "wbtune/optim/nlopt_optimizer.hpp"
+#include "wbtune/optimizers/nlopt_optimizer.hpp"
 
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
@@ -10,7 +10,7 @@
 #include <limits>
 #include <sstream>
 
-namespace wbtune::optim {
+namespace wbtune::optimizers {
 
 namespace {
 
@@ -304,4 +304,4 @@ int NloptOptimizer::cache_hits() const {
   return cache_hits_;
 }
 
-}  // namespace wbtune::optim
+}  // namespace wbtune::optimizers

@@ -1,19 +1,18 @@
 // make_optimizer builds every kind it lists, each keeps to the bounds and improves on a simple
 // cost within a small budget, and an unknown kind is an error that lists the valid ones.
 #include "../common/expect_error.hpp"
-#include "wbtune/optim/optimizer.hpp"
+#include "wbtune/optimizers/optimizer_registry.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-namespace wbtune::optim {
+namespace wbtune::optimizers {
 namespace {
 
-OptimizerRequest request(const std::string& kind) {
+OptimizerRequest request(const std::string& name) {
   OptimizerRequest r;
-  r.kind = kind;
-  r.preset = "default";
+  r.identity = identify_optimizer({name, "default", "{}"});
   r.lower = Eigen::Vector2d(0.0, 0.25);
   r.upper = Eigen::Vector2d(0.25, 2.4);
   r.grid_steps = Eigen::Vector2d(0.03, 0.125);
@@ -26,7 +25,7 @@ OptimizerRequest request(const std::string& kind) {
 double bowl(const Eigen::VectorXd& x) { return std::pow((x(0) - 0.2) / 0.25, 2) + std::pow((x(1) - 0.6) / 2.15, 2); }
 
 TEST(MakeOptimizer, EveryListedKindRunsWithinTheBoundsAndImprovesOnTheNominal) {
-  for (const std::string& kind : optimizer_kinds()) {
+  for (const std::string& kind : optimizer_names()) {
     const OptimizerRequest r = request(kind);
     std::unique_ptr<Optimizer> optimizer = make_optimizer(r);
     const double nominal = bowl(r.default_point);
@@ -59,13 +58,15 @@ TEST(MakeOptimizer, NamesSayWhichOptimiserAndPreset) {
 }
 
 TEST(MakeOptimizer, UnknownKindListsTheValidOnes) {
-  expect_error_mentioning([] { make_optimizer(request("simplex")); }, {"'simplex'", "bo-paper", "cmaes", "direct-l"});
+  OptimizerRequest r = request("cmaes");
+  r.identity.kind = "simplex";
+  expect_error_mentioning([&] { make_optimizer(r); }, {"'simplex'", "bo-paper", "cmaes", "direct-l"});
 }
 
 }  // namespace
-}  // namespace wbtune::optim
+}  // namespace wbtune::optimizers
 
-namespace wbtune::optim {
+namespace wbtune::optimizers {
 namespace {
 
 TEST(MakeOptimizer, ThePaperGridIsRefusedBeyondItsBudgetAndTheDefaultPresetRuns) {
@@ -76,12 +77,11 @@ TEST(MakeOptimizer, ThePaperGridIsRefusedBeyondItsBudgetAndTheDefaultPresetRuns)
   r.grid_steps = Eigen::VectorXd::Constant(12, 0.03);
   r.default_point = Eigen::VectorXd::Constant(12, 0.12);
   for (int i = 0; i < 12; ++i) r.variable_names.push_back(std::to_string(i));
-  r.kind = "bo-paper";
+  r.identity = identify_optimizer({"bo-paper", std::nullopt, "{}"});
   expect_error_mentioning([&] { make_optimizer(r); }, {"optimisation.grid", "2.82e+11 points", "preset 'paper'", "--preset default"});
-  r.kind = "bo";
-  r.preset = "paper";
+  r.identity = identify_optimizer({"bo", "paper", "{}"});
   expect_error_mentioning([&] { make_optimizer(r); }, {"optimisation.grid", "preset 'paper'"});
-  r.preset = "default";
+  r.identity = identify_optimizer({"bo", "default", "{}"});
   std::unique_ptr<Optimizer> bo = make_optimizer(r);
   bo->observe(r.default_point, 1.0);
   const Eigen::VectorXd x = bo->suggest();
@@ -90,4 +90,4 @@ TEST(MakeOptimizer, ThePaperGridIsRefusedBeyondItsBudgetAndTheDefaultPresetRuns)
 }
 
 }  // namespace
-}  // namespace wbtune::optim
+}  // namespace wbtune::optimizers

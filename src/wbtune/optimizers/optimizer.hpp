@@ -2,8 +2,9 @@
 // What the task optimisation loop needs from an optimiser, whatever its kind (ask-tell):
 // Bayesian optimisation, random search, and the baselines of the sample-efficiency benchmark
 // all sit behind this one interface, so they are compared on exactly the same trials.
+#include "wbtune/optimizers/optimizer_identity.hpp"
+
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <memory>
@@ -11,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace wbtune::optim {
+namespace wbtune::optimizers {
 
 // One point an optimiser proposes.
 struct Suggestion {
@@ -60,23 +61,23 @@ class Optimizer {
   }
 };
 
+// What an optimiser is built for: which one (its identity, optimizer_identity.hpp) and the
+// problem it tunes.
 struct OptimizerRequest {
-  std::string kind = "bo";        // one of optimizer_kinds()
-  std::string preset = "default"; // for kind bo: paper | default (bo-paper / bo-default fix it)
-  nlohmann::json bo_overrides = nlohmann::json::object();
+  OptimizerIdentity identity;     // from identify_optimizer (optimizer_registry.hpp)
   Eigen::VectorXd lower, upper;   // bounds, real units
   Eigen::VectorXd grid_steps;     // per-variable grid resolution (paper preset's grid)
   std::vector<std::string> variable_names;  // for messages (empty: "variable i")
   Eigen::VectorXd default_point;  // the nominal omega, already observed by the caller
   std::uint64_t seed = 1;
+  // False for benchmark runs, which spend their whole budget: an optimiser whose stop rule is
+  // one of its settings (BO's confidence and iteration limits) then never stops by itself.
+  bool may_stop = true;
 };
 
-// The names of every kind make_optimizer accepts (common/optimizer_kinds.hpp); each is
-// registered, with its description and factory, in optimizer_registry.hpp. Every one uses
-// `seed` for all its randomness, so a run is reproducible.
-const std::vector<std::string>& optimizer_kinds();
-
-// The registry's factory for request.kind; throws wbtune::Error for an unknown kind or preset.
+// The registry's factory for request.identity.kind (optimizer_registry.hpp); throws
+// wbtune::Error when the optimiser cannot run on the request (the paper's grid beyond its
+// budget). Every kind uses `seed` for all its randomness, so a run is reproducible.
 std::unique_ptr<Optimizer> make_optimizer(const OptimizerRequest& request);
 
-}  // namespace wbtune::optim
+}  // namespace wbtune::optimizers

@@ -14,7 +14,7 @@
 // reached) before the caller is done, it is restarted from a uniformly random start point
 // (and, for CRS2, a new seed); if several restarts in a row propose nothing new, the
 // optimiser reports a stop reason (and suggest() throws).
-#include "wbtune/optim/optimizer.hpp"
+#include "wbtune/optimizers/optimizer.hpp"
 
 #include <Eigen/Core>
 
@@ -26,7 +26,7 @@
 #include <thread>
 #include <vector>
 
-namespace wbtune::optim {
+namespace wbtune::optimizers {
 
 enum class NloptAlgorithm { bobyqa, sbplx, nelder_mead, crs2, direct_l };
 
@@ -101,4 +101,4 @@ class NloptOptimizer final : public Optimizer {
   double best_cost_ = 0.0;
 };
 
-}  // namespace wbtune::optim
+}  // namespace wbtune::optimizers

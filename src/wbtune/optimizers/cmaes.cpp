@@ -1,4 +1,4 @@
-#include "wbtune/optim/cmaes.hpp"
+#include "wbtune/optimizers/cmaes.hpp"
 
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
@@ -10,7 +10,7 @@
 #include <numeric>
 #include <sstream>
 
-namespace wbtune::optim {
+namespace wbtune::optimizers {
 
 namespace {
 
@@ -212,4 +212,4 @@ Eigen::VectorXd CmaEs::recommendation() const {
   return best_;
 }
 
-}  // namespace wbtune::optim
+}  // namespace wbtune::optimizers
