@@ -11,6 +11,7 @@
 #include "wbtune/scenario/disturbances/push.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
+#include "wbtune/simulation/whole_body_control_law.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,7 +74,8 @@ TEST(ModelError, ScalesTheSimulatedBodiesAndNotTheControllersModel) {
   EXPECT_EQ(error.inertia_scale, 1.5);  // follows the mass unless given
   // Applied to a simulator of the same scene, as prepare() does for every trial.
   control::WholeBodyController controller(runner.robot());
-  simulation::Simulator sim(simulation::load_scene(s.scene), controller);
+  simulation::WholeBodyControlLaw law(controller);
+  simulation::Simulator sim(simulation::load_scene(s.scene), law);
   const mjModel original = *sim.scene_model();
   const int hand = sim.scene_body("r_hand");
   const double mass = original.body_mass[hand], inertia = original.body_inertia[3 * hand];

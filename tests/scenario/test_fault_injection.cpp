@@ -4,6 +4,7 @@
 #include "../common/expect_error.hpp"
 #include "scenario_test_support.hpp"
 #include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/scenario/fault_injection.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
@@ -160,9 +161,9 @@ TEST(FaultInjection, FallEndsTheTrialAsFallen) {
 }
 
 TEST(FaultInjection, ImpossibleFaultsAreErrors) {
-  expect_error_mentioning([] { obstacle().run(obstacle().default_omega(), {}, {FaultKind::Fall, 0.1}); },
+  expect_error_mentioning([] { run_with_fault(obstacle(), obstacle().default_omega(), {}, {FaultKind::Fall, 0.1}); },
                           {"fall", "floating-base"});
-  expect_error_mentioning([] { obstacle().run(obstacle().default_omega(), {}, {FaultKind::NonFiniteState, -1.0}); },
+  expect_error_mentioning([] { run_with_fault(obstacle(), obstacle().default_omega(), {}, {FaultKind::NonFiniteState, -1.0}); },
                           {"fault injection", "-1"});
 }
 

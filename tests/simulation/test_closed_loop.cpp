@@ -1,5 +1,6 @@
 // Closed-loop behaviour in MuJoCo: tracking on the fixed-base robot, balance on the floating
-// robot (standing, reaching, push recovery). Torque limits are checked at every control step.
+// robot (standing, reaching, with a payload). Torque limits are checked at every control step.
+// (Push recovery, which needs the push disturbance, is tested in tests/scenario.)
 #include "closed_loop_setup.hpp"
 
 #include <cmath>
@@ -15,7 +16,8 @@ TEST(ClosedLoop, FixedBaseHandRisesTwentyFiveCentimetres) {
   control::WholeBodyController controller(robot);
   const Eigen::VectorXd home = robot.keyframe_qpos("home");
   const control::FixedBaseReachingTasks tasks = control::add_fixed_base_reaching_tasks(robot, controller, home);
-  Simulator sim(model_path("scene_obstacle.xml"), controller);
+  WholeBodyControlLaw law(controller);
+  Simulator sim(model_path("scene_obstacle.xml"), law);
   sim.reset("home");
   const Eigen::Vector3d start = tasks.hand->reference_position();
   const Eigen::Vector3d rise(0.0, 0.0, 0.25);
@@ -30,8 +32,9 @@ TEST(ClosedLoop, FixedBaseHandRisesTwentyFiveCentimetres) {
       },
       [&](const StepReport& r) {
         expect_torques_within_limits(controller, r);
-        EXPECT_EQ(r.control->mode, control::ControlMode::Optimal) << r.control->message;
-        squared_error += r.control->tasks[2].error.squaredNorm();
+        const control::ControlOutput& c = *law.last_output();
+        EXPECT_EQ(c.mode, control::ControlMode::Optimal) << c.message;
+        squared_error += c.tasks[2].error.squaredNorm();
         ++samples;
         return true;
       });
@@ -54,7 +57,8 @@ TEST(ClosedLoop, JointLimitBoundsStopAJointAtItsLimit) {
       robot, "elbow", std::vector<std::string>{"r_elbow"}, 100.0));
   elbow.set_reference(Eigen::VectorXd::Constant(1, 3.0));
   controller.task("right_hand").set_weight(0.0);
-  Simulator sim(model_path("scene_obstacle.xml"), controller);
+  WholeBodyControlLaw law(controller);
+  Simulator sim(model_path("scene_obstacle.xml"), law);
   sim.reset("home");
   const int dof = robot.joint_dof("r_elbow");
   const double upper = robot.position_upper()[dof];
@@ -62,7 +66,7 @@ TEST(ClosedLoop, JointLimitBoundsStopAJointAtItsLimit) {
   double highest = -1e9;
   const StepReport& last = sim.run(1.5, {}, [&](const StepReport& r) {
     expect_torques_within_limits(controller, r);
-    EXPECT_EQ(r.control->mode, control::ControlMode::Optimal) << r.control->message;
+    EXPECT_EQ(law.last_output()->mode, control::ControlMode::Optimal) << law.last_output()->message;
     highest = std::max(highest, sim.scene_data()->qpos[scene_qpos]);
     return true;
   });
@@ -81,17 +85,17 @@ struct BalanceRun {
   std::string message;
 };
 
-// Standing on both feet for `duration`; optional hand reach (forward `reach` m over 2 s) and push.
-BalanceRun balance(double duration, const Eigen::Vector3d& reach, const Push* push,
-                   const std::string& scene = "icub_floating.xml", bool compensate_payload = false) {
+// Standing on both feet for `duration`; optional hand reach (forward `reach` m over 2 s).
+BalanceRun balance(double duration, const Eigen::Vector3d& reach, const std::string& scene = "icub_floating.xml",
+                   bool compensate_payload = false) {
   const model::RobotModel robot = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   control::WholeBodyController controller(robot);
   const Eigen::VectorXd stand = robot.keyframe_qpos("stand");
   const bool with_hand = reach.norm() > 0.0;
   const control::BalancingTasks tasks = control::add_balancing_tasks(robot, controller, stand, with_hand);
-  Simulator sim(model_path(scene), controller);
+  WholeBodyControlLaw law(controller);
+  Simulator sim(model_path(scene), law);
   sim.reset("stand");
-  if (push) sim.add_push(*push);
   if (compensate_payload) {
     // The cube's centre in the hand frame, read from the scene at the keyframe.
     const mjModel* sm = sim.scene_model();
@@ -119,7 +123,7 @@ BalanceRun balance(double duration, const Eigen::Vector3d& reach, const Push* pu
       },
       [&](const StepReport& r) {
         expect_torques_within_limits(controller, r);
-        const control::ControlOutput& c = *r.control;
+        const control::ControlOutput& c = *law.last_output();
         // CoM task is the first task added by add_balancing_tasks.
         out.final_com_error = c.tasks[0].error.cwiseAbs().maxCoeff();
         out.max_com_error = std::max(out.max_com_error, out.final_com_error);
@@ -140,7 +144,7 @@ BalanceRun balance(double duration, const Eigen::Vector3d& reach, const Push* pu
 }
 
 TEST(ClosedLoop, FloatingBaseStandsTwentySeconds) {
-  const BalanceRun run = balance(20.0, Eigen::Vector3d::Zero(), nullptr);
+  const BalanceRun run = balance(20.0, Eigen::Vector3d::Zero());
   ASSERT_EQ(run.status, StepStatus::Ok) << run.message;
   std::printf("standing 20 s: max CoM x-y error %.4f mm, max foot slip %.3f mm\n", 1e3 * run.max_com_error,
               1e3 * run.max_foot_slip);
@@ -149,26 +153,12 @@ TEST(ClosedLoop, FloatingBaseStandsTwentySeconds) {
 }
 
 TEST(ClosedLoop, FloatingBaseReachesForwardWhileBalancing) {
-  const BalanceRun run = balance(3.5, Eigen::Vector3d(0.10, 0.0, 0.0), nullptr);
+  const BalanceRun run = balance(3.5, Eigen::Vector3d(0.10, 0.0, 0.0));
   ASSERT_EQ(run.status, StepStatus::Ok) << run.message;
   std::printf("reach 10 cm: hand RMS error %.3f mm, max CoM x-y error %.3f mm, foot slip %.3f mm\n",
               1e3 * run.hand_rms, 1e3 * run.max_com_error, 1e3 * run.max_foot_slip);
   EXPECT_LT(run.hand_rms, 0.01);
   EXPECT_LT(run.max_com_error, 0.01);
-}
-
-TEST(ClosedLoop, FloatingBaseRecoversFromChestPush) {
-  Push push;
-  push.body = "chest";
-  push.force = Eigen::Vector3d(30.0, 0.0, 0.0);
-  push.start = 0.5;
-  push.duration = 0.1;
-  const BalanceRun run = balance(3.6, Eigen::Vector3d::Zero(), &push);
-  ASSERT_EQ(run.status, StepStatus::Ok) << run.message;
-  std::printf("30 N push: max CoM x-y error %.3f mm, final %.3f mm, max foot slip %.3f mm\n",
-              1e3 * run.max_com_error, 1e3 * run.final_com_error, 1e3 * run.max_foot_slip);
-  EXPECT_LT(run.max_foot_slip, 0.01);
-  EXPECT_LT(run.final_com_error, 0.005);  // back over its reference 3 s after the push
 }
 
 }  // namespace
@@ -183,9 +173,9 @@ namespace {
 // remains comes mostly from the wrist motors (0.45-0.65 N m limits), too weak to hold 1 kg a
 // few centimetres off the wrist axes (iCub's arm payload is about 0.5 kg).
 TEST(ClosedLoop, FloatingBaseReachesWithAPayload) {
-  const BalanceRun unmodelled = balance(3.5, Eigen::Vector3d(0.10, 0.0, 0.0), nullptr, "scene_heavy_weight.xml", false);
+  const BalanceRun unmodelled = balance(3.5, Eigen::Vector3d(0.10, 0.0, 0.0), "scene_heavy_weight.xml", false);
   ASSERT_EQ(unmodelled.status, StepStatus::Ok) << unmodelled.message;
-  const BalanceRun compensated = balance(3.5, Eigen::Vector3d(0.10, 0.0, 0.0), nullptr, "scene_heavy_weight.xml", true);
+  const BalanceRun compensated = balance(3.5, Eigen::Vector3d(0.10, 0.0, 0.0), "scene_heavy_weight.xml", true);
   ASSERT_EQ(compensated.status, StepStatus::Ok) << compensated.message;
   for (const BalanceRun* run : {&unmodelled, &compensated})
     std::printf("reach 10 cm with 1 kg payload (%s): hand RMS error %.3f mm, max CoM x-y error %.3f mm, foot slip %.3f mm\n",

@@ -63,8 +63,9 @@ TEST(Scene, EachSimulatorChangesOnlyItsOwnCopy) {
   const model::RobotModel robot = model::RobotModel::load_description(model_path("icub_floating.robot.yaml"));
   const Scene scene = load_scene(model_path("scene_heavy_weight.xml"));
   control::WholeBodyController controller(robot);
-  Simulator first(scene, controller);
-  Simulator second(scene, controller);
+  WholeBodyControlLaw law(controller);
+  Simulator first(scene, law);
+  Simulator second(scene, law);
   const int payload = first.scene_body("payload");
   const double mass = scene.model->body_mass[payload];
   first.mutable_scene_model()->body_mass[payload] = 2.0 * mass;

@@ -27,16 +27,16 @@ struct RunFigures {
   std::string status;
 };
 
-void collect(RunFigures& f, const simulation::StepReport& r) {
-  f.control_us.push_back(r.control->timings.total);
-  f.cpu_us.push_back(r.control->timings.cpu_total);
-  f.qp_us.push_back(r.control->timings.qp);
-  f.model_us.push_back(r.control->timings.model);
-  f.build_us.push_back(r.control->timings.build);
-  f.iterations.push_back(r.control->qp_iterations);
-  if (r.control->qp_direct_warm_start) ++f.direct_warm_starts;
+void collect(RunFigures& f, const simulation::StepReport& r, const control::ControlOutput& c) {
+  f.control_us.push_back(c.timings.total);
+  f.cpu_us.push_back(c.timings.cpu_total);
+  f.qp_us.push_back(c.timings.qp);
+  f.model_us.push_back(c.timings.model);
+  f.build_us.push_back(c.timings.build);
+  f.iterations.push_back(c.qp_iterations);
+  if (c.qp_direct_warm_start) ++f.direct_warm_starts;
   if (r.physics_steps > 0) f.physics_us.push_back(r.physics_us / r.physics_steps);
-  if (r.control->mode != control::ControlMode::Optimal) ++f.fallbacks;
+  if (c.mode != control::ControlMode::Optimal) ++f.fallbacks;
 }
 
 // The nominal trial of one scenario, every control step observed.
@@ -51,9 +51,9 @@ RunFigures run_scenario(const std::string& file, double period) {
   const std::string& task = s.optimisation.task;
   double squared = 0.0;
   const scenario::TrialOutcome outcome =
-      runner.run(runner.default_omega(), {}, {}, [&](const simulation::StepReport& r) {
-        collect(f, r);
-        for (const auto& t : r.control->tasks)
+      runner.run(runner.default_omega(), {}, [&](const simulation::StepReport& r, const control::ControlOutput& c) {
+        collect(f, r, c);
+        for (const auto& t : c.tasks)
           if (t.name == task) squared += t.error.squaredNorm();
       });
   if (f.control_us.empty()) throw Error("bench control: " + file + ": the trial ended before its first control step");

@@ -11,6 +11,7 @@
 // The mode and the first QP's status are reported in ControlOutput; its message names the
 // joints, actuators, contacts and constraint rows the solver's message refers to by index.
 #include "wbtune/control/controller_settings.hpp"
+#include "wbtune/control/robot_state.hpp"
 #include "wbtune/control/sole_contact.hpp"
 #include "wbtune/control/task.hpp"
 #include "wbtune/control/whole_body_formulation.hpp"
@@ -22,11 +23,6 @@
 #include <vector>
 
 namespace wbtune::control {
-
-struct RobotState {
-  Eigen::VectorXd qpos;  // nq of the controller's robot model
-  Eigen::VectorXd qvel;  // nv
-};
 
 enum class ControlMode {
   Optimal,       // the full QP was solved

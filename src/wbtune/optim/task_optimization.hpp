@@ -15,6 +15,7 @@
 // The folder is made safe first (results_folder.hpp: refused when dangerous or holding another
 // run, locked for the run), every file is written without following links and every write is
 // checked (an Error names the file and the system's reason).
+#include "wbtune/scenario/fault_injection.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
 #include <nlohmann/json.hpp>

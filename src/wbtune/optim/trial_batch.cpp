@@ -302,7 +302,7 @@ std::string trial_stem(const std::string& dir, int index) {
 scenario::TrialOutcome run_trial_logs(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index,
                                       const std::string& dir, const scenario::FaultInjection& fault) {
   const std::string stem = trial_stem(dir, index);
-  scenario::TrialOutcome outcome = runner.run(omega, {stem + ".csv", stem + "_qpos.csv"}, fault);
+  scenario::TrialOutcome outcome = scenario::run_with_fault(runner, omega, {stem + ".csv", stem + "_qpos.csv"}, fault);
   if (outcome.interrupted) {  // no result: nothing of it stays in the folder, --resume runs it again
     remove_logs(dir, index);
     throw Interrupted("interrupted during trial " + std::to_string(index) + " at t = " + number_text(outcome.sim_time) +

@@ -3,9 +3,11 @@
 // obstacle, an unmodelled payload, a push, a wrong model, a weak actuator). A DisturbanceSpec is
 // what the YAML says; it is checked against the robot and scene once (check), changes the
 // simulated scene or the controller before each trial's reset (prepare), and may act during the
-// trial through an ActiveDisturbance (start). Types are registered in disturbance_registry.cpp;
-// each lives in disturbances/ with its reader. Several disturbances of a scenario combine:
-// each is applied in file order.
+// trial through an ActiveDisturbance (start) and through perturbations it registers with the
+// trial's simulator (simulation/perturbation.hpp: hooks on the torque path and on the external
+// forces, which the simulator runs without knowing what they do). Types are registered in
+// disturbance_registry.cpp; each lives in disturbances/ with its reader and its mechanics.
+// Several disturbances of a scenario combine: each is applied in file order.
 #include "wbtune/control/whole_body_controller.hpp"
 #include "wbtune/model/robot_model.hpp"
 #include "wbtune/simulation/simulator.hpp"

@@ -66,6 +66,11 @@ FaultInjector::FaultInjector(const FaultInjection& fault, const model::RobotMode
   }
 }
 
+TrialOutcome run_with_fault(const TrialRunner& runner, const Eigen::VectorXd& omega, const TrialLogFiles& logs,
+                            const FaultInjection& fault) {
+  return runner.run_trial(omega, logs, {}, &fault);
+}
+
 int FaultInjector::scene_joint(int robot_joint) const {
   const char* name = mj_id2name(robot_.mj(), mjOBJ_JOINT, robot_joint);
   const int id = name ? mj_name2id(sim_.scene_model(), mjOBJ_JOINT, name) : -1;
@@ -77,7 +82,7 @@ void FaultInjector::before_control(double trial_time) {
   if (fault_.kind == FaultKind::None || trial_time < fault_.time) return;
   if (!struck_) strike();
   struck_ = true;
-  // The shove lasts: the simulator clears only the wrenches of its own pushes.
+  // The shove lasts: the push disturbance clears only the wrenches of the bodies it pushes.
   if (fault_.kind == FaultKind::Fall) sim_.scene_data()->xfrc_applied[6 * target_body_] = shove_;
 }
 

@@ -2,10 +2,12 @@
 // Test seam: forces one way a trial can fail into a running trial, through the path a real
 // fault takes (the scene's state or applied forces, the controller's torque limits), so tests
 // can check that each kind of failure ends as a failed trial with its reason and that the
-// optimisation goes on. Only code sets it (TrialRunner::run, optim::TaskOptimizationOptions);
-// no scenario file or command-line flag reaches it.
+// optimisation goes on. Only code sets it (run_with_fault below, which optim's
+// TaskOptimizationOptions::inject_fault reaches); no scenario file or command-line flag does,
+// and TrialRunner's public API does not offer it.
 #include "wbtune/control/whole_body_controller.hpp"
 #include "wbtune/model/robot_model.hpp"
+#include "wbtune/scenario/trial_runner.hpp"
 #include "wbtune/simulation/simulator.hpp"
 
 #include <string>
@@ -25,6 +27,11 @@ struct FaultInjection {
   FaultKind kind = FaultKind::None;
   double time = 0.5;  // s of trial time at (or after) which the fault strikes
 };
+
+// TrialRunner::run with `fault` forced into the trial (FaultKind::None: the same as run). Throws
+// Error as run does, and when this robot cannot have the fault (FaultInjector).
+TrialOutcome run_with_fault(const TrialRunner& runner, const Eigen::VectorXd& omega, const TrialLogFiles& logs,
+                            const FaultInjection& fault);
 
 // Applies one FaultInjection to one trial: built once the simulation is reset, called before
 // every control step.

@@ -7,8 +7,10 @@
 #include "wbtune/common/text.hpp"
 #include "wbtune/control/whole_body_controller.hpp"
 #include "wbtune/model/kinematics.hpp"
+#include "wbtune/scenario/fault_injection.hpp"
 #include "wbtune/scenario/trial_scoring.hpp"
 #include "wbtune/simulation/simulator.hpp"
+#include "wbtune/simulation/whole_body_control_law.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -48,7 +50,7 @@ class PreparedTrial {
  public:
   PreparedTrial(const Scenario& s, const model::RobotModel& robot, const simulation::Scene& scene,
                 const trajectory::WaypointTrajectory& optimised)
-      : controller(robot), sim(scene, controller, simulator_settings(s)) {
+      : controller(robot), control_law(controller), sim(scene, control_law, simulator_settings(s)) {
     limit_torques(s, robot);
     TrialPreparation preparation{robot, sim, controller};
     for (const auto& d : s.disturbances.all()) d->prepare(preparation);
@@ -67,6 +69,7 @@ class PreparedTrial {
   }
 
   control::WholeBodyController controller;
+  simulation::WholeBodyControlLaw control_law;  // the controller as the simulator steps it
   simulation::Simulator sim;
   double start_time = 0.0;
   control::RobotState initial;
@@ -192,8 +195,12 @@ std::vector<std::string> TrialRunner::variable_units() const {
   return units;
 }
 
-TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles& logs, const FaultInjection& fault,
-                              const StepObserver& observe) const {
+TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles& logs, const StepObserver& observe) const {
+  return run_trial(omega, logs, observe, nullptr);
+}
+
+TrialOutcome TrialRunner::run_trial(const Eigen::VectorXd& omega, const TrialLogFiles& logs, const StepObserver& observe,
+                                    const FaultInjection* fault) const {
   const auto wall_start = std::chrono::steady_clock::now();
   TrialOutcome outcome;
   outcome.omega = omega;
@@ -201,7 +208,7 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
   optimised.set_omega(omega);
 
   PreparedTrial trial(scenario_, robot_, scene_, optimised.trajectory());
-  FaultInjector injector(fault, robot_, trial.sim, trial.controller);
+  FaultInjector injector(fault ? *fault : FaultInjection{}, robot_, trial.sim, trial.controller);
   mjData& scene_data = *trial.sim.scene_data();
   TrialLog log(logs, robot_, trial.controller, *trial.sim.scene_model(), trial.disturbances);
   TrialScoring scoring(scenario_, *trial.tasks);
@@ -219,10 +226,11 @@ TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles&
       return false;
     }
     // A step that failed before its physics (non-finite state, controller exception) sent no
-    // new command: its `control` is still the previous step's, already scored.
-    if (!report.control || (report.status != simulation::StepStatus::Ok && report.physics_steps == 0)) return false;
-    if (observe) observe(report);
-    const control::ControlOutput& c = *report.control;
+    // new command: its `command` (and the controller's output) is still the previous step's,
+    // already scored.
+    if (!report.command || (report.status != simulation::StepStatus::Ok && report.physics_steps == 0)) return false;
+    const control::ControlOutput& c = *trial.control_law.last_output();
+    if (observe) observe(report, c);
     const double t = c.time - trial.start_time;
     scoring.add_step(t, c);
     const control::PositionTask& scored = *trial.tasks->scored().task;

@@ -7,8 +7,9 @@
 // time is up or the simulator ends the trial. Every trial starts from the same keyframe, so the
 // same omega always gives the same trial. The constructor prepares one trial without running
 // it, so that a frame, joint or body the robot or scene lacks is an error at load time.
+// Tests force faults into a trial through scenario/fault_injection.hpp, not through this API.
+#include "wbtune/control/whole_body_controller.hpp"
 #include "wbtune/model/robot_model.hpp"
-#include "wbtune/scenario/fault_injection.hpp"
 #include "wbtune/scenario/scenario.hpp"
 #include "wbtune/scenario/trial_log.hpp"
 #include "wbtune/scenario/trial_outcome.hpp"
@@ -24,6 +25,8 @@
 #include <vector>
 
 namespace wbtune::scenario {
+
+struct FaultInjection;  // fault_injection.hpp
 
 class TrialRunner {
  public:
@@ -43,13 +46,19 @@ class TrialRunner {
   const std::string& formulation_summary() const { return formulation_summary_; }
 
   // Throws Error for an omega of the wrong size, outside the bounds or with unordered times;
-  // a failing simulation is an outcome, not an exception. `fault` is the tests' seam.
-  // `observe` sees every control step's report (benchmarks time the controller with it).
-  using StepObserver = std::function<void(const simulation::StepReport&)>;
-  TrialOutcome run(const Eigen::VectorXd& omega, const TrialLogFiles& logs = {}, const FaultInjection& fault = {},
-                   const StepObserver& observe = {}) const;
+  // a failing simulation is an outcome, not an exception. `observe` sees every control step
+  // that sent a command: the simulator's report and the controller's whole output
+  // (benchmarks time the controller with it).
+  using StepObserver = std::function<void(const simulation::StepReport&, const control::ControlOutput&)>;
+  TrialOutcome run(const Eigen::VectorXd& omega, const TrialLogFiles& logs = {}, const StepObserver& observe = {}) const;
 
  private:
+  // The tests' seam, declared and documented in fault_injection.hpp.
+  friend TrialOutcome run_with_fault(const TrialRunner&, const Eigen::VectorXd&, const TrialLogFiles&,
+                                     const FaultInjection&);
+  // run() with `fault` (null: none) forced into the trial.
+  TrialOutcome run_trial(const Eigen::VectorXd& omega, const TrialLogFiles& logs, const StepObserver& observe,
+                         const FaultInjection* fault) const;
   void reject_oversized_grid() const;
 
   Scenario scenario_;

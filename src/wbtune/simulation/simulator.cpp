@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <set>
+#include <span>
 
 namespace wbtune::simulation {
 
@@ -24,10 +25,10 @@ std::string to_string(StepStatus status) {
   return names.name(status);
 }
 
-Simulator::Simulator(const std::string& scene_file, control::WholeBodyController& controller, SimulatorSettings settings)
+Simulator::Simulator(const std::string& scene_file, ControlLaw& controller, SimulatorSettings settings)
     : Simulator(load_scene(scene_file), controller, settings) {}
 
-Simulator::Simulator(const Scene& scene, control::WholeBodyController& controller, SimulatorSettings settings)
+Simulator::Simulator(const Scene& scene, ControlLaw& controller, SimulatorSettings settings)
     : controller_(controller), settings_(settings) {
   const std::string& scene_file = scene.file;
   model_.reset(mj_copyModel(nullptr, scene.model.get()));
@@ -43,9 +44,18 @@ Simulator::Simulator(const Scene& scene, control::WholeBodyController& controlle
   if (!(settings_.fall_height >= 0.0) || !(settings_.fall_tilt > 0.0))
     throw Error("simulator: fall_height must be >= 0 and fall_tilt > 0");
 
-  // Joints by name.
   const model::RobotModel& robot = controller.model();
-  const mjModel* rm = robot.mj();
+  map_joints(robot.mj(), scene_file);
+  if (!robot.floating_base()) root_body_ = -1;
+  map_actuators(robot, scene_file);
+  state_.qpos = Eigen::VectorXd::Zero(robot.nq());
+  state_.qvel = Eigen::VectorXd::Zero(robot.nv());
+  delivered_ = Eigen::VectorXd::Zero(robot.nu());
+  reset();
+}
+
+// Joints by name, and the scene bodies that are the robot's.
+void Simulator::map_joints(const mjModel* rm, const std::string& scene_file) {
   for (int j = 0; j < rm->njnt; ++j) {
     const int sj = scene_joint(rm, j, scene_file);
     const std::string name = joint_label(rm, j);
@@ -55,14 +65,16 @@ Simulator::Simulator(const Scene& scene, control::WholeBodyController& controlle
     qvel_map_.push_back({rm->jnt_dofadr[j], model_->jnt_dofadr[sj], joint_dof_size(rm->jnt_type[j])});
     if (rm->jnt_type[j] == mjJNT_FREE) root_body_ = model_->jnt_bodyid[sj];
   }
-  if (!robot.floating_base()) root_body_ = -1;
   robot_body_.assign(static_cast<std::size_t>(model_->nbody), false);
   for (int b = 1; b < rm->nbody; ++b)
     if (const char* name = mj_id2name(rm, mjOBJ_BODY, b))
       if (const int sb = mj_name2id(model_.get(), mjOBJ_BODY, name); sb > 0) robot_body_[static_cast<std::size_t>(sb)] = true;
+}
 
-  // Actuators: robot actuator column j drives robot dof d with gear S(d, j); the scene motor on
-  // the same joint gets the ctrl that produces the same generalised force.
+// Actuators: robot actuator column j drives robot dof d with gear S(d, j); the scene motor on
+// the same joint gets the ctrl that produces the same generalised force.
+void Simulator::map_actuators(const model::RobotModel& robot, const std::string& scene_file) {
+  const mjModel* rm = robot.mj();
   const Eigen::MatrixXd& S = robot.actuation_selection();
   for (int j = 0; j < robot.nu(); ++j) {
     int robot_dof = -1;
@@ -83,9 +95,6 @@ Simulator::Simulator(const Scene& scene, control::WholeBodyController& controlle
     if (force_per_ctrl == 0.0) throw Error("scene '" + scene_file + "': actuator on '" + joint_name + "' has zero gain");
     actuator_map_.push_back({found, S(robot_dof, j) / force_per_ctrl});
   }
-  state_.qpos = Eigen::VectorXd::Zero(robot.nq());
-  state_.qvel = Eigen::VectorXd::Zero(robot.nv());
-  reset();
 }
 
 // The scene's joint that is robot joint `j`: by name, or for an unnamed free joint (the norm in
@@ -163,7 +172,7 @@ void Simulator::reset(const std::string& scene_keyframe) {
   mj_forward(model_.get(), data_.get());
   for (int i = 0; i < mjNWARNING; ++i) warning_counts_[i] = data_->warning[i].number;
   finished_ = false;
-  command_history_.assign(actuator_map_.size(), {});
+  for (const auto& p : perturbations_) p->reset();
   report_ = StepReport{};
   report_.time = data_->time;
 }
@@ -190,60 +199,10 @@ const control::RobotState& Simulator::robot_state() {
   return state_;
 }
 
-void Simulator::add_push(Push push) {
-  if (!push.force.allFinite() || !push.torque.allFinite() || !std::isfinite(push.start) || !(push.duration >= 0.0))
-    throw Error("simulator: push on '" + push.body + "' needs finite force/torque/start and duration >= 0");
-  push_bodies_.push_back(scene_body(push.body));
-  pushes_.push_back(std::move(push));
-}
-
-void Simulator::apply_pushes(double t) {
-  for (std::size_t i = 0; i < pushes_.size(); ++i) {
-    mjtNum* wrench = data_->xfrc_applied + 6 * push_bodies_[i];
-    for (int k = 0; k < 6; ++k) wrench[k] = 0.0;
-  }
-  for (std::size_t i = 0; i < pushes_.size(); ++i) {
-    const Push& p = pushes_[i];
-    if (t < p.start || t >= p.start + p.duration) continue;
-    const int body = push_bodies_[i];
-    mjtNum* wrench = data_->xfrc_applied + 6 * body;
-    Eigen::Vector3d force = p.force, torque = p.torque;
-    if (p.body_axes) {  // xmat is the body's rotation, row-major: world = R * body
-      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rotation(data_->xmat + 9 * body);
-      force = rotation * force;
-      torque = rotation * torque;
-    }
-    for (int k = 0; k < 3; ++k) {
-      wrench[k] += force[k];
-      wrench[3 + k] += torque[k];
-    }
-  }
-}
-
-void Simulator::add_actuator_fault(const ActuatorFault& fault) {
-  const std::vector<std::string>& joints = controller_.model().actuated_joint_names();
-  const auto found = std::find(joints.begin(), joints.end(), fault.joint);
-  if (found == joints.end()) throw Error("simulator: actuator fault on '" + fault.joint + "', which is not an actuated joint");
-  if (!(fault.torque_scale > 0.0 && fault.torque_scale <= 1.0))
-    throw Error("simulator: actuator fault on '" + fault.joint + "': torque_scale must lie in (0, 1]");
-  if (!(fault.torque_limit > 0.0)) throw Error("simulator: actuator fault on '" + fault.joint + "': torque_limit must be > 0");
-  if (fault.delay_periods < 0) throw Error("simulator: actuator fault on '" + fault.joint + "': delay must be >= 0");
-  ActuatorMap& a = actuator_map_[static_cast<std::size_t>(found - joints.begin())];
-  a.torque_scale *= fault.torque_scale;
-  a.torque_limit = std::min(a.torque_limit, fault.torque_limit);
-  a.delay_periods += fault.delay_periods;
-}
-
-double Simulator::delivered_torque(std::size_t j, double tau) {
-  const ActuatorMap& a = actuator_map_[j];
-  if (a.delay_periods > 0) {
-    std::deque<double>& history = command_history_[j];
-    history.push_back(tau);
-    // Until `delay` commands have gone by, the motor still holds the torque of the reset: none.
-    tau = history.size() > static_cast<std::size_t>(a.delay_periods) ? history.front() : 0.0;
-    if (history.size() > static_cast<std::size_t>(a.delay_periods)) history.pop_front();
-  }
-  return std::clamp(a.torque_scale * tau, -a.torque_limit, a.torque_limit);
+Perturbation& Simulator::add_perturbation(std::unique_ptr<Perturbation> perturbation) {
+  if (!perturbation) throw Error("simulator: add_perturbation needs a perturbation, not null");
+  perturbations_.push_back(std::move(perturbation));
+  return *perturbations_.back();
 }
 
 void Simulator::fail(StepStatus status, std::string message) {
@@ -275,21 +234,40 @@ const StepReport& Simulator::step() {
     fail(StepStatus::NonFiniteState, "robot state is not finite at t = " + number_text(data_->time));
     return report_;
   }
-  try {
-    const control::ControlOutput& out = controller_.compute(state, data_->time);
-    report_.control = &out;
-    for (std::size_t j = 0; j < actuator_map_.size(); ++j)
-      data_->ctrl[actuator_map_[j].scene_actuator] =
-          delivered_torque(j, out.tau[static_cast<Eigen::Index>(j)]) * actuator_map_[j].ctrl_per_torque;
-  } catch (const std::exception& e) {
-    fail(StepStatus::ControllerFailure, std::string("controller: ") + e.what());
-    return report_;
-  }
+  if (!command_motors(state)) return report_;
 
   const auto start = std::chrono::steady_clock::now();
+  step_physics();
+  report_.physics_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  report_.time = data_->time;
+  if (!finished_) check_fall();
+  return report_;
+}
+
+bool Simulator::command_motors(const control::RobotState& state) {
+  try {
+    const Eigen::VectorXd& command = controller_.command(state, data_->time);
+    if (command.size() != delivered_.size())
+      throw Error("it returned " + std::to_string(command.size()) + " torques for " + std::to_string(delivered_.size()) +
+                  " actuators");
+    report_.command = &command;
+    delivered_ = command;
+  } catch (const std::exception& e) {
+    fail(StepStatus::ControllerFailure, std::string("controller: ") + e.what());
+    return false;
+  }
+  const std::span<double> torques(delivered_.data(), static_cast<std::size_t>(delivered_.size()));
+  for (const auto& p : perturbations_) p->on_torques(data_->time, torques);
+  for (std::size_t j = 0; j < actuator_map_.size(); ++j)
+    data_->ctrl[actuator_map_[j].scene_actuator] = delivered_[static_cast<Eigen::Index>(j)] * actuator_map_[j].ctrl_per_torque;
+  return true;
+}
+
+void Simulator::step_physics() {
   for (int s = 0; s < steps_per_control_; ++s) {
     const double before = data_->time;
-    apply_pushes(before);
+    for (const auto& p : perturbations_) p->before_physics(before, *data_);
     mj_step(model_.get(), data_.get());
     ++report_.physics_steps;
     for (int i = 0; i < mjNWARNING; ++i) {
@@ -300,20 +278,15 @@ const StepReport& Simulator::step() {
     }
     // MuJoCo resets the state (time back to 0) after a bad acceleration.
     if (!finished_ && data_->time <= before) fail(StepStatus::MujocoWarning, "MuJoCo reset the simulation state");
-    if (finished_) break;
+    if (finished_) return;
     bool finite = true;
     for (int i = 0; i < model_->nq && finite; ++i) finite = std::isfinite(data_->qpos[i]);
     for (int i = 0; i < model_->nv && finite; ++i) finite = std::isfinite(data_->qvel[i]);
     if (!finite) {
       fail(StepStatus::NonFiniteState, "scene state is not finite at t = " + number_text(data_->time));
-      break;
+      return;
     }
   }
-  report_.physics_us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-  report_.time = data_->time;
-  if (!finished_) check_fall();
-  return report_;
 }
 
 const StepReport& Simulator::run(double duration, const std::function<void(double)>& before_control,

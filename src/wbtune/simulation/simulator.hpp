@@ -1,24 +1,28 @@
 #pragma once
-// Closed-loop simulation of the whole-body controller in a MuJoCo scene. The scene (robot +
-// environment: floor, table, payload, mocap obstacle) is a separate model from the
-// controller's robot-only model; states and torques are mapped by joint names.
+// Closed-loop simulation of a controller in a MuJoCo scene. The scene (robot + environment:
+// floor, table, payload, mocap obstacle) is a separate model from the controller's robot-only
+// model; states and torques are mapped by joint names. The simulator steps the controller
+// through the small interface it owns (control_law.hpp) and knows no disturbance: those act
+// through the perturbations registered with it (perturbation.hpp), on the torque path and on
+// the external forces.
 //
 // Timing: physics at the scene's timestep (1 ms for the iCub scenes); the controller runs
-// every `control_period` and its torques are held in between (zero-order hold). No real-time
-// pacing: the loop runs as fast as the CPU allows.
+// every `control_period` and its torques, after the perturbations' torque hooks, are held in
+// between (zero-order hold); the perturbations' force hooks run before every physics step. No
+// real-time pacing: the loop runs as fast as the CPU allows.
 //
 // A trial ends cleanly: MuJoCo warnings (e.g. bad qacc, after which MuJoCo resets its state),
 // a non-finite state, a fall or a controller exception become a StepStatus, never a crash.
-#include "wbtune/control/whole_body_controller.hpp"
+#include "wbtune/control/robot_state.hpp"
+#include "wbtune/simulation/control_law.hpp"
+#include "wbtune/simulation/perturbation.hpp"
 #include "wbtune/simulation/scene.hpp"
 
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
 
-#include <deque>
 #include <functional>
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,27 +43,6 @@ struct SimulatorSettings {
   double fall_tilt = 0.7;
 };
 
-// A force/torque applied at a body's centre of mass (MuJoCo xfrc_applied) during
-// [start, start + duration), in world axes or in the body's own axes (turning with it).
-struct Push {
-  std::string body;
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
-  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
-  double start = 0.0;
-  double duration = 0.0;
-  bool body_axes = false;
-};
-
-// An actuator that is weaker or slower than the controller assumes: the torque reaching the
-// joint is clamp(scale * tau(t - delay periods), -limit, limit), tau being the controller's
-// command. The controller is not told (it keeps its own limits and its own model).
-struct ActuatorFault {
-  std::string joint;         // actuated joint of the robot model
-  double torque_scale = 1.0; // in (0, 1]: fraction of the command delivered
-  double torque_limit = std::numeric_limits<double>::infinity();  // N m, > 0
-  int delay_periods = 0;     // control periods between a command and its effect, >= 0
-};
-
 enum class StepStatus { Ok, MujocoWarning, NonFiniteState, Fallen, ControllerFailure };
 std::string to_string(StepStatus status);
 
@@ -67,7 +50,9 @@ struct StepReport {
   double time = 0.0;  // simulation time at the end of the control period
   StepStatus status = StepStatus::Ok;
   std::string message;
-  const control::ControlOutput* control = nullptr;  // the command that was held
+  // The controller's command of the period (ControlLaw::command, before the perturbations'
+  // torque hooks); null until the first. A step that failed before its physics keeps the last.
+  const Eigen::VectorXd* command = nullptr;
   double physics_us = 0.0;  // wall time of the physics steps of this period
   int physics_steps = 0;
 };
@@ -75,10 +60,11 @@ struct StepReport {
 class Simulator {
  public:
   // Loads the scene (MJCF); throws Error naming the file, or a robot joint/actuator that the
-  // scene lacks. `controller` must outlive the simulator.
-  Simulator(const std::string& scene_file, control::WholeBodyController& controller, SimulatorSettings settings = {});
+  // scene lacks, or a controller whose model has an unnamed joint. `controller` must outlive the
+  // simulator.
+  Simulator(const std::string& scene_file, ControlLaw& controller, SimulatorSettings settings = {});
   // Simulates a copy of an already compiled scene (load_scene), which it leaves untouched.
-  Simulator(const Scene& scene, control::WholeBodyController& controller, SimulatorSettings settings = {});
+  Simulator(const Scene& scene, ControlLaw& controller, SimulatorSettings settings = {});
 
   // Scene keyframe (all scene coordinates, e.g. the plate's mocap pose too), or qpos0 when empty.
   void reset(const std::string& scene_keyframe = {});
@@ -87,13 +73,21 @@ class Simulator {
   // The robot's state read from the scene, in the controller model's coordinates.
   const control::RobotState& robot_state();
 
-  void add_push(Push push);
-  // Throws Error for a joint without an actuator or values outside the ranges above. Several
-  // faults on one joint compose (scales multiply, the lowest limit holds, delays add).
-  void add_actuator_fault(const ActuatorFault& fault);
+  // Registers a perturbation (perturbation.hpp), owned by the simulator from now on; its hooks
+  // run after those of the perturbations added before it. Returns it.
+  Perturbation& add_perturbation(std::unique_ptr<Perturbation> perturbation);
+  // The first perturbation added of type T, null if none: lets a disturbance type keep all its
+  // instances in one perturbation (e.g. several faults on one motor compose).
+  template <class T>
+  T* find_perturbation() {
+    for (const auto& p : perturbations_)
+      if (auto* t = dynamic_cast<T*>(p.get())) return t;
+    return nullptr;
+  }
 
-  // One control period: controller at the current state, then the physics steps with the
-  // torques held. Once a step reports a non-Ok status the trial is over (further calls throw).
+  // One control period: controller at the current state, the torque hooks, then the physics
+  // steps (each after the force hooks) with the torques held. Once a step reports a non-Ok
+  // status the trial is over (further calls throw).
   const StepReport& step();
   // Steps until `duration` more seconds have passed or a step is not Ok. `before_control(t)`
   // runs before each controller call (set task references there); `after_step` may return
@@ -125,14 +119,14 @@ class Simulator {
   struct ActuatorMap {
     int scene_actuator;
     double ctrl_per_torque;  // ctrl = tau * this
-    // Weakness and delay (ActuatorFault): identity unless a fault was added.
-    double torque_scale = 1.0;
-    double torque_limit = std::numeric_limits<double>::infinity();
-    int delay_periods = 0;
   };
-  void apply_pushes(double t);
-  // The torque of robot actuator j that reaches the joint for the command `tau` of this period.
-  double delivered_torque(std::size_t j, double tau);
+  void map_joints(const mjModel* robot, const std::string& scene_file);
+  void map_actuators(const model::RobotModel& robot, const std::string& scene_file);
+  // The command of this period through the torque hooks into the scene's ctrl; false (the
+  // trial failed) when the controller threw.
+  bool command_motors(const control::RobotState& state);
+  // The physics steps of one period, each after the force hooks.
+  void step_physics();
   void fail(StepStatus status, std::string message);
   void check_fall();
 
@@ -144,17 +138,15 @@ class Simulator {
   };
   std::unique_ptr<mjModel, ModelDeleter> model_;
   std::unique_ptr<mjData, DataDeleter> data_;
-  control::WholeBodyController& controller_;
+  ControlLaw& controller_;
   SimulatorSettings settings_;
   int steps_per_control_ = 1;
   std::vector<Range> qpos_map_, qvel_map_;
   std::vector<ActuatorMap> actuator_map_;
   int root_body_ = -1;  // scene body of the floating base, -1 for a fixed robot
   std::vector<bool> robot_body_;  // per scene body: one of the robot model's bodies (by name)
-  std::vector<Push> pushes_;
-  std::vector<int> push_bodies_;
-  // Past commands of delayed actuators, newest last (one entry per control period).
-  std::vector<std::deque<double>> command_history_;
+  std::vector<std::unique_ptr<Perturbation>> perturbations_;
+  Eigen::VectorXd delivered_;  // nu: the command after the torque hooks
   control::RobotState state_;
   StepReport report_;
   int warning_counts_[mjNWARNING] = {};

@@ -1,7 +1,9 @@
 #pragma once
 // Disturbance "actuator": named joints weaker or slower than the controller assumes — a lower
-// torque limit, a fraction of the commanded torque, a delay of whole control periods
-// (simulation::ActuatorFault). The controller keeps its own torque limits and is not told.
+// torque limit, a fraction of the commanded torque, a delay of whole control periods, applied
+// on the torque path by a perturbation of the trial's simulator (all the trial's faults in one:
+// faults on one joint compose, scales multiply, the lowest limit holds, delays add). The
+// controller keeps its own torque limits and is not told.
 #include "wbtune/scenario/disturbance.hpp"
 
 #include <limits>

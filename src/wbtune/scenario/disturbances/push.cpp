@@ -5,6 +5,9 @@
 #include "wbtune/scenario/disturbances/scene_names.hpp"
 #include "wbtune/scenario/scenario.hpp"
 #include "wbtune/scenario/scenario_reading.hpp"
+#include "wbtune/simulation/perturbation.hpp"
+
+#include <cmath>
 
 namespace wbtune::scenario {
 
@@ -12,6 +15,49 @@ namespace {
 // Far beyond any push a humanoid survives (the iCub weighs about 330 N), still finite for MuJoCo.
 constexpr double kMaxForce = 1.0e5;   // N
 constexpr double kMaxTorque = 1.0e4;  // N m
+
+// Every push of one trial, as one perturbation of its simulator: before every physics step the
+// wrench (xfrc_applied) of each pushed body is cleared, then each push whose window
+// [start, start + duration) holds the step's time adds its own, so that pushes on one body add
+// up and a wrench set on another body by anything else stays.
+class Pushes final : public simulation::Perturbation {
+ public:
+  // `start` in simulation time.
+  void add(const PushSpec& p, int body, double start) {
+    if (!p.force.allFinite() || !p.torque.allFinite() || !std::isfinite(start) || !(p.duration >= 0.0))
+      throw Error("push on '" + p.body + "' needs finite force/torque/start and duration >= 0");
+    pushes_.push_back({body, p.force, p.torque, start, p.duration, p.body_axes});
+  }
+
+  void before_physics(double t, mjData& data) override {
+    for (const Push& p : pushes_)
+      for (int k = 0; k < 6; ++k) data.xfrc_applied[6 * p.body + k] = 0.0;
+    for (const Push& p : pushes_) {
+      if (t < p.start || t >= p.start + p.duration) continue;
+      mjtNum* wrench = data.xfrc_applied + 6 * p.body;
+      Eigen::Vector3d force = p.force, torque = p.torque;
+      if (p.body_axes) {  // xmat is the body's rotation, row-major: world = R * body
+        const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rotation(data.xmat + 9 * p.body);
+        force = rotation * force;
+        torque = rotation * torque;
+      }
+      for (int k = 0; k < 3; ++k) {
+        wrench[k] += force[k];
+        wrench[3 + k] += torque[k];
+      }
+    }
+  }
+
+ private:
+  struct Push {
+    int body;  // scene body
+    Eigen::Vector3d force, torque;
+    double start, duration;
+    bool body_axes;
+  };
+  std::vector<Push> pushes_;
+};
+
 }  // namespace
 
 void PushSpec::prepare(TrialPreparation& trial) const {
@@ -19,8 +65,13 @@ void PushSpec::prepare(TrialPreparation& trial) const {
 }
 
 std::unique_ptr<ActiveDisturbance> PushSpec::start(const TrialStart& trial) const {
-  // The simulator applies it at every physics step of [start, start + duration).
-  trial.sim.add_push({body, force, torque, trial.start_time + time, duration, body_axes});
+  at_disturbance(*this, [&] {
+    simulation::Simulator& sim = trial.sim;
+    Pushes* pushes = sim.find_perturbation<Pushes>();
+    if (!pushes) pushes = &static_cast<Pushes&>(sim.add_perturbation(std::make_unique<Pushes>()));
+    pushes->add(*this, scene_body_id(*sim.scene_model(), body), trial.start_time + time);
+    return 0;
+  });
   return nullptr;
 }
 

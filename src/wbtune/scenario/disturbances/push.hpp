@@ -1,7 +1,9 @@
 #pragma once
 // Disturbance "push": an external force (and torque) on a scene body's centre of mass from a
-// trial time for a duration, in world axes or in the body's own axes (turning with it). The
-// controller does not know it; it sees only its effect on the state.
+// trial time for a duration, in world axes or in the body's own axes (turning with it), applied
+// before every physics step of its window by a perturbation of the trial's simulator (all the
+// trial's pushes in one: pushes on one body add up). The controller does not know it; it sees
+// only its effect on the state.
 #include "wbtune/scenario/disturbance.hpp"
 
 namespace wbtune::scenario {
