@@ -21,7 +21,6 @@ class WholeBodyControlLaw final : public ControlLaw {
   // The output of the last successful command (null before the first): after a step, the
   // output behind its StepReport::command.
   const control::ControlOutput* last_output() const { return last_; }
-  control::WholeBodyController& controller() { return controller_; }
 
  private:
   control::WholeBodyController& controller_;
