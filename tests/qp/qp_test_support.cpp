@@ -120,4 +120,16 @@ double relative_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return inf_norm(a - b) / (1.0 + inf_norm(b));
 }
 
+RandomQpSpec many_active_spec() {
+  RandomQpSpec spec;
+  spec.variables = 70;
+  spec.equalities = 38;
+  spec.inequality_rows = 100;
+  spec.bounded_variables = 26;
+  spec.active = 30;
+  spec.two_sided_fraction = 0.5;
+  spec.condition = 1e6;
+  return spec;
+}
+
 }  // namespace wbtune::qp::test

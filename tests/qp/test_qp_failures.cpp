@@ -140,7 +140,7 @@ TEST(QpFailures, InvalidInputNamesTheCulprit) {
 
 TEST(QpFailures, IterationLimitReturnsTheLastFiniteIterate) {
   std::mt19937_64 rng(12);
-  const KnownOptimumQp known = make_known_optimum_qp(controller_sized_spec(), rng);
+  const KnownOptimumQp known = make_known_optimum_qp(test::many_active_spec(), rng);
   ActiveSetSettings settings;
   settings.max_iterations = 5;  // ~30 constraints must become active
   ActiveSetSolver solver(settings);

@@ -56,7 +56,7 @@ TEST(QpRandom, MatchesKnownOptimumAndAlglibAcrossSizes) {
 TEST(QpRandom, MultipliersEqualTheConstructedOnes) {
   // With strict complementarity and independent active normals the multipliers are unique.
   std::mt19937_64 rng(7);
-  RandomQpSpec spec = controller_sized_spec();
+  const RandomQpSpec spec = test::many_active_spec();
   const KnownOptimumQp known = make_known_optimum_qp(spec, rng);
   ActiveSetSolver solver;
   const QpResult r = solver.solve(known.problem);
@@ -66,10 +66,20 @@ TEST(QpRandom, MultipliersEqualTheConstructedOnes) {
   EXPECT_LT(relative_difference(r.y_x, known.y_x), 1e-6);
 }
 
-TEST(QpRandom, ControllerSizedProblems) {
+TEST(QpRandom, ManyActiveConstraints) {
   std::mt19937_64 rng(38);
   for (int trial = 0; trial < 4; ++trial)
-    expect_solves(make_known_optimum_qp(controller_sized_spec(), rng), "trial " + std::to_string(trial));
+    expect_solves(make_known_optimum_qp(test::many_active_spec(), rng), "trial " + std::to_string(trial));
+}
+
+// Every shape the controller builds today (test_qp_shapes checks them against the controller),
+// against the known optimum: ALGLIB's dense IPM misses it by up to 3e-4 on some of these
+// (nearly every row inactive), where the solver meets it to 1e-6.
+TEST(QpRandom, ControllerShapedProblems) {
+  std::mt19937_64 rng(39);
+  for (const ControllerQpShape& shape : controller_qp_shapes())
+    for (int trial = 0; trial < 4; ++trial)
+      expect_solves(make_known_optimum_qp(shape.spec, rng), shape.key + " trial " + std::to_string(trial), false);
 }
 
 TEST(QpRandom, FullyActiveVertexAndUnconstrainedExtremes) {

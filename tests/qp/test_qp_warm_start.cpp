@@ -37,7 +37,7 @@ std::vector<int> active_signature(const QpResult& r) {
 
 TEST(QpWarmStart, SlowlyVaryingSequenceSameAnswersFewerIterations) {
   std::mt19937_64 rng(2016);
-  const KnownOptimumQp base = make_known_optimum_qp(controller_sized_spec(), rng);
+  const KnownOptimumQp base = make_known_optimum_qp(test::many_active_spec(), rng);
   const std::vector<QpProblem> sequence = make_slowly_varying_sequence(base.problem, 60, 0.3, 0.02, 0.05, rng);
   ActiveSetSolver warm, cold(cold_settings());
   long warm_iterations = 0, cold_iterations = 0;
@@ -64,11 +64,11 @@ TEST(QpWarmStart, SlowlyVaryingSequenceSameAnswersFewerIterations) {
 
 TEST(QpWarmStart, ResolvingTheSameProblemTakesNoIterations) {
   std::mt19937_64 rng(1);
-  const KnownOptimumQp known = make_known_optimum_qp(controller_sized_spec(), rng);
+  const KnownOptimumQp known = make_known_optimum_qp(test::many_active_spec(), rng);
   ActiveSetSolver solver;
   const QpResult first = solver.solve(known.problem);
   ASSERT_EQ(first.status, QpStatus::Optimal);
-  EXPECT_GE(first.iterations, controller_sized_spec().active);
+  EXPECT_GE(first.iterations, test::many_active_spec().active);
   const QpResult second = solver.solve(known.problem);
   ASSERT_EQ(second.status, QpStatus::Optimal);
   EXPECT_EQ(second.iterations, 0);
@@ -79,8 +79,8 @@ TEST(QpWarmStart, ResolvingTheSameProblemTakesNoIterations) {
 
 TEST(QpWarmStart, StaleActiveSetOfAnUnrelatedProblemStillGivesTheOptimum) {
   std::mt19937_64 rng(77);
-  const KnownOptimumQp a = make_known_optimum_qp(controller_sized_spec(), rng);
-  const KnownOptimumQp b = make_known_optimum_qp(controller_sized_spec(), rng);  // same sizes, other data
+  const KnownOptimumQp a = make_known_optimum_qp(test::many_active_spec(), rng);
+  const KnownOptimumQp b = make_known_optimum_qp(test::many_active_spec(), rng);  // same sizes, other data
   ActiveSetSolver solver;
   ASSERT_EQ(solver.solve(a.problem).status, QpStatus::Optimal);
   const QpResult r = solver.solve(b.problem);

@@ -6,28 +6,35 @@
 // which leaves only the unactuated (floating-base) rows as equalities.
 //
 //   minimise    sum_tasks |A qdd - b|^2_W + reg_a |qdd|^2 + reg_tau |tau|^2 + reg_f |f|^2
-//   subject to  unactuated rows of the dynamics            (equalities)
+//   subject to  unactuated rows of the dynamics            (equalities, 6 for a floating base)
 //               J_sole qdd + Jdot_sole qd = -k v_sole       (6 per active sole)
-//               tau_min <= tau(x) <= tau_max                 (rows)
-//               f in linearised friction cone, f_n >= f_min  (rows)
-//               joint-limit acceleration bounds on qdd (approach limits exponentially)
+//               tau_min <= tau(x) <= tau_max                 (nu two-sided rows)
+//               f in linearised friction cone, f_n >= f_min  (faces + 1 one-sided rows per point)
+//               joint-limit acceleration bounds on qdd (approach limits exponentially; variable
+//               bounds on the kept accelerations, rows on eliminated ones)
 //
 // Three variants of the same problem (Variant):
 //  * Explicit: x = [qdd (nv); f (3 per contact point, world axes)], sole accelerations as
-//    equalities (62 variables, 18 equalities for the standing iCub).
+//    equalities (62 variables, 18 equalities, 72 rows, 32 bounded variables for the standing
+//    iCub).
 //  * Reduced (default): the 6 sole-acceleration rows of a contact fix 6 accelerations of its
 //    chain (the actuated dofs from the sole to the root) given the others: qdd_6 = -J_6^-1
 //    (J_rest qdd_rest + drift). Substituting this removes 6 variables and 6 equalities per
-//    sole (50 / 6 for the standing iCub), which is what makes the solve fast; the optimum is
-//    the same. A chain of exactly 6 joints (an iCub leg) is eliminated whole; of a longer
-//    chain the 6 joints whose 6 x 6 Jacobian block is best conditioned are eliminated and the
-//    others stay variables (chosen at the first build after resize() and again when that
-//    block's conditioning falls to a tenth of what it was when chosen). A chain of fewer than
-//    6 joints, or one sharing joints with another active contact so that fewer than 6 are its
-//    own, keeps its sole rows as equalities (contact_chains() says which and why). When a
-//    block is near singular (straight knee) build() reports it and the controller uses Explicit.
+//    sole (50 variables, 6 equalities, 84 rows, 20 bounded variables for the standing iCub),
+//    which is what makes the solve fast; the optimum is the same. A chain of exactly 6 joints
+//    (an iCub leg) is eliminated whole; of a longer chain the 6 joints whose 6 x 6 Jacobian
+//    block is best conditioned are eliminated and the others stay variables (chosen at the
+//    first build after resize() and again when that block's conditioning falls to a tenth of
+//    what it was when chosen). A chain of fewer than 6 joints, or one sharing joints with
+//    another active contact so that fewer than 6 are its own, keeps its sole rows as
+//    equalities (contact_chains() says which and why). When a block is near singular
+//    (straight knee) build() reports it and the controller uses Explicit.
 //  * Softened (fallback): sole accelerations become stiff penalties and joint-limit bounds
 //    are dropped, so the problem is always feasible.
+// Every shape the shipped robots get (a fixed-base iCub: 32 variables, no equalities, 32 rows,
+// 32 bounded variables), with the active-set sizes measured on their scenarios, is in
+// qp::controller_qp_shapes() (wbtune/qp/random_qp.hpp), which `bench qp` times and
+// test_qp_shapes checks against this class.
 #include "wbtune/control/controller_settings.hpp"
 #include "wbtune/control/sole_contact.hpp"
 #include "wbtune/control/task.hpp"

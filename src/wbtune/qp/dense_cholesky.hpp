@@ -2,9 +2,10 @@
 // Cholesky factorisation H = L L' of a small dense symmetric positive definite matrix, and
 // the triangular solves the QP solver needs. Left-looking (each column of L is the column of
 // H minus multiples of the previous columns, four at a time, on contiguous vectorised loops):
-// at the controller's sizes (30-70 variables) Eigen's LLT works in 8-column blocks whose
-// packing and dispatch cost more than the arithmetic. Measured with callgrind on the n = 50
-// floating-base controller QP: 110k instructions per factorisation with Eigen's LLT, 83k here.
+// at the controller's sizes (23-65 variables, controller_qp_shapes() in random_qp.hpp) Eigen's
+// LLT works in 8-column blocks whose packing and dispatch cost more than the arithmetic.
+// Measured with callgrind on the n = 50 floating-base controller QP: 110k instructions per
+// factorisation with Eigen's LLT, 83k here.
 #include <Eigen/Core>
 
 namespace wbtune::qp {

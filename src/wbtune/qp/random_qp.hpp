@@ -6,6 +6,7 @@
 #include "wbtune/qp/qp_problem.hpp"
 
 #include <random>
+#include <string>
 #include <vector>
 
 namespace wbtune::qp {
@@ -32,16 +33,42 @@ struct KnownOptimumQp {
 // linearly independent with probability one) and active + weakly_active <= rows + bounds.
 KnownOptimumQp make_known_optimum_qp(const RandomQpSpec& spec, std::mt19937_64& rng);
 
-// The controller's problem size: 70 variables, 38 equalities, 100 rows of C, bounds on 26
-// "torques", about 30 active constraints, H conditioned like a weighted task QP.
+// A QP shape the whole-body controller builds (control/whole_body_formulation.hpp) as a
+// RandomQpSpec: variables, equalities, rows of C, the fraction of them with two sides and the
+// bounded variables are what the controller builds for `scenario`; `active` is the median
+// over its nominal trial (controller_qp_shapes() in the .cpp has the spread). The condition of
+// H is the measured one capped at 1e4 (the .cpp says why). test_qp_shapes
+// (tests/qp/test_controller_shapes.cpp) builds each scenario's QP and checks the dimensions.
+struct ControllerQpShape {
+  std::string key;          // for `bench qp --shape`, e.g. "floating_icub"
+  std::string description;  // what the controller's QP consists of, in words
+  std::string scenario;     // the shipped scenario it is measured on, relative to the source tree
+  bool reduced = true;      // the controller's default Reduced variant (else Explicit)
+  RandomQpSpec spec;
+  double measured_condition = 0.0;  // median condition number of the controller's H
+};
+
+// The shapes the controller builds for the shipped robots today, the default first:
+// floating_icub, the paper's heavy-weight scenario (and the push, weak-arm and model-error ones).
+const std::vector<ControllerQpShape>& controller_qp_shapes();
+// The shape of that key; throws Error listing the keys for an unknown one.
+const ControllerQpShape& controller_qp_shape(const std::string& key);
+
+// controller_qp_shapes().front().spec: the floating-base iCub standing on both soles with both
+// legs eliminated (scenarios/heavy_weight.yaml).
 RandomQpSpec controller_sized_spec();
 
-// Not built around a known optimum: a QP with the structure of the structure of the whole-body controller's: variables
-// [joint accelerations (32), torques (26), two 6-D contact wrenches (12)], equalities from
-// random "dynamics" M qdd - S' tau - Jc' f = -h and one foot's contact acceleration, friction
-// pyramid and centre-of-pressure rows, acceleration limit rows, torque bounds, and task +
-// regularisation weights like the controller's (1e-7, 1e-8, 1e-9).
+// Not built around a known optimum: a QP with the structure of an older, larger formulation of
+// the whole-body controller, with torques as variables, that the controller no longer builds
+// (it eliminates the torques and, standing, the legs: controller_qp_shapes()). Variables
+// [joint accelerations (32), torques (26), two 6-D contact wrenches (12)] = 70; 38 equalities
+// from random "dynamics" M qdd - S' tau - Jc' f = -h and one foot's contact acceleration; 100
+// rows of friction pyramid, centre-of-pressure and acceleration limits; torque bounds; task +
+// regularisation weights like the controller's (1e-7, 1e-8, 1e-9), so that H spans about ten
+// decades. Kept as a badly scaled test problem (tests/qp/data records two of them).
 QpProblem make_controller_structured_qp(std::mt19937_64& rng, double task_acceleration = 30.0);
+// make_controller_structured_qp's shape in one line, for reports.
+std::string structured_qp_description();
 
 // A sequence of problems drifting smoothly from `base`: every entry of g and b_eq follows a
 // sinusoid with its own random phase, of amplitude g_amplitude * |g|_inf (b_amplitude *
