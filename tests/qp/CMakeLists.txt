@@ -22,8 +22,3 @@ wbtune_add_test(test_qp_shapes
 add_executable(qp_make_recorded_problems make_recorded_problems.cpp)
 target_link_libraries(qp_make_recorded_problems PRIVATE wbtune_qp_test_support)
 target_compile_definitions(qp_make_recorded_problems PRIVATE WBTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-# Prints the QP shapes the controller builds over scenarios' nominal trials, with their active
-# set sizes (run by hand to re-measure the figures of controller_qp_shapes(), not a test).
-add_executable(qp_measure_controller_shapes measure_controller_shapes.cpp)
-target_link_libraries(qp_measure_controller_shapes PRIVATE wbtune_scenario)

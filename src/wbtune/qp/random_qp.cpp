@@ -189,8 +189,8 @@ ControllerQpShape make_shape(std::string key, std::string description, std::stri
 
 }  // namespace
 
-// Measured with qp_measure_controller_shapes (tests/qp/measure_controller_shapes.cpp) on the
-// scenarios' nominal trials, every control step's QP solved cold (2026-12-24). Active: sides
+// Measured on the scenarios' nominal trials, every control step's QP (the controller's
+// last_problem) solved once more, cold (2026-12-24; test_qp_shapes checks the dimensions). Active: sides
 // with a nonzero multiplier, median over the trial [90th percentile, maximum]; condition:
 // median of H's condition number (the spec's is capped at kConditionCap).
 //  * heavy_weight: 1 [1, 2] active, 1.7e11 (9.5e9 on the null space of A_eq); push_reach,
