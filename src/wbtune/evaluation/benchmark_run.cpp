@@ -33,15 +33,9 @@ record::TrialRecord scored(int index, scenario::TrialOutcome& outcome, cost::Cos
 // blocks, and the whole budget spent (no optimiser stops itself).
 optimizers::OptimizerRequest benchmark_request(const scenario::TrialRunner& runner, const std::string& optimizer, std::uint64_t seed) {
   const scenario::Scenario& s = runner.scenario();
-  optimizers::OptimizerRequest request;
-  request.identity = optimizers::identify_optimizer({optimizer, std::nullopt, s.optimisation.optimizer.settings});
+  optimizers::OptimizerRequest request =
+      runner.optimizer_request(optimizers::identify_optimizer({optimizer, std::nullopt, s.optimisation.optimizer.settings}), seed);
   request.may_stop = false;
-  request.lower = runner.bounds().lower;
-  request.upper = runner.bounds().upper;
-  request.grid_steps = runner.grid_steps();
-  request.variable_names = runner.variable_names();
-  request.default_point = runner.default_omega();
-  request.seed = seed;
   return request;
 }
 

@@ -236,19 +236,14 @@ TrialRecord run_logged(const scenario::TrialRunner& runner, const Eigen::VectorX
 // What the optimiser is asked for, from the scenario and the command's overrides.
 optimizers::OptimizerRequest optimizer_request(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
   const scenario::Scenario& s = runner.scenario();
-  optimizers::OptimizerRequest request;
+  optimizers::OptimizerIdentity identity;
   try {
-    request.identity = optimizers::identify_optimizer(with_overrides(s.optimisation.optimizer, options.optimizer, options.preset));
+    identity = optimizers::identify_optimizer(with_overrides(s.optimisation.optimizer, options.optimizer, options.preset));
   } catch (const optimizers::OptimizerChoiceError& e) {
     using Part = optimizers::OptimizerChoiceError::Part;
     throw Error((e.part() == Part::name ? "--optimizer: " : e.part() == Part::preset ? "--preset: " : "") + std::string(e.what()));
   }
-  request.lower = runner.bounds().lower;
-  request.upper = runner.bounds().upper;
-  request.grid_steps = runner.grid_steps();
-  request.variable_names = runner.variable_names();
-  request.default_point = runner.default_omega();
-  request.seed = options.seed.value_or(s.optimisation.seed);
+  const optimizers::OptimizerRequest request = runner.optimizer_request(identity, options.seed.value_or(s.optimisation.seed));
   return request;
 }
 

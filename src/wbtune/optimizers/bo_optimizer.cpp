@@ -50,13 +50,17 @@ bo::Settings settings_of(const std::string& settings, const std::string& preset)
   return bo::settings_from_json(nlohmann::json::parse(settings), bo::preset_settings(preset));
 }
 
-// The paper's grid: a resolution per variable kind (3 cm, t_n / n_g), both bounds included,
-// refused before anything is allocated when it is too large (beyond ~8 variables).
-void use_the_problems_grid(bo::Settings& settings, const OptimizerRequest& r) {
-  const std::string refusal =
-      bo::grid_refusal(r.upper - r.lower, r.grid_steps, r.variable_names, settings.preset, "--preset default");
+// The paper's grid: a resolution per variable kind (3 cm, t_n / n_g), both bounds included, when
+// the settings search a grid and give no steps of their own.
+bool searches_the_problems_grid(const bo::Settings& settings, const OptimizerRequest& r) {
+  return settings.search == bo::AcquisitionSearch::grid && settings.grid_steps.empty() && r.grid_steps.size();
+}
+
+// Refused before anything is allocated when it is too large (beyond ~8 variables).
+void refuse_an_oversized_grid(const OptimizerRequest& r) {
+  const std::string refusal = bo::grid_refusal(r.upper - r.lower, r.grid_steps, r.variable_names, r.identity.preset,
+                                               "preset: default in the scenario, or --preset default");
   if (!refusal.empty()) throw Error(refusal);
-  for (double v : bo::grid_values(r.upper - r.lower, r.grid_steps)) settings.grid_steps.push_back(static_cast<int>(v));
 }
 
 }  // namespace
@@ -68,13 +72,20 @@ const std::vector<std::string>& bo_presets() {
 
 void check_bo_settings(const std::string& settings, const std::string& preset) { (void)settings_of(settings, preset); }
 
+void check_bo_problem(const OptimizerRequest& r) {
+  const bo::Settings settings = settings_of(r.identity.settings, r.identity.preset);
+  if (searches_the_problems_grid(settings, r)) refuse_an_oversized_grid(r);
+}
+
 std::unique_ptr<Optimizer> make_bo_optimizer(const OptimizerRequest& r) {
   bo::Settings settings = settings_of(r.identity.settings, r.identity.preset);
   settings.preset = r.identity.preset;
   settings.seed = r.seed;
   if (!r.may_stop) settings.stopping = {0.0, 0, 0};  // no confidence, iteration or stall limit
-  if (settings.search == bo::AcquisitionSearch::grid && settings.grid_steps.empty() && r.grid_steps.size())
-    use_the_problems_grid(settings, r);
+  if (searches_the_problems_grid(settings, r)) {
+    refuse_an_oversized_grid(r);
+    for (double v : bo::grid_values(r.upper - r.lower, r.grid_steps)) settings.grid_steps.push_back(static_cast<int>(v));
+  }
   if (settings.resolution.empty() && r.grid_steps.size() == r.upper.size() && r.upper.size() > 0) {
     // What the robot can tell apart (the scenario's grid resolution), for the repeat guard.
     for (Eigen::Index i = 0; i < r.grid_steps.size(); ++i) settings.resolution.push_back(r.grid_steps(i) / (r.upper(i) - r.lower(i)));

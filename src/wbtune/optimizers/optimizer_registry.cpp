@@ -31,7 +31,7 @@ OptimizerKind nlopt_kind(NloptAlgorithm algorithm, std::string description) {
 
 std::vector<OptimizerKind> build_registry() {
   return {{"bo", "Bayesian optimisation (bo/), with a preset: default, or the paper's Algorithm 1 (bo-paper)", bo_presets(), "bo",
-           check_bo_settings, make_bo_optimizer},
+           check_bo_settings, make_bo_optimizer, check_bo_problem},
           {"cmaes", "(mu/mu_w, lambda)-CMA-ES, mean started at the nominal omega", {}, "", {},
            [](const OptimizerRequest& r) {
              return std::unique_ptr<Optimizer>(std::make_unique<CmaEs>(r.lower, r.upper, optional_point(r.default_point), r.seed));
@@ -146,6 +146,12 @@ std::unique_ptr<Optimizer> make_optimizer(const OptimizerRequest& r) {
   const OptimizerKind* kind = find_optimizer_kind(r.identity.kind);
   if (!kind) throw Error("unknown optimizer '" + r.identity.kind + "' (expected one of " + joined(optimizer_names()) + ")");
   return kind->make(r);
+}
+
+void check_optimizer_fits(const OptimizerRequest& r) {
+  const OptimizerKind* kind = find_optimizer_kind(r.identity.kind);
+  if (!kind) throw Error("unknown optimizer '" + r.identity.kind + "' (expected one of " + joined(optimizer_names()) + ")");
+  if (kind->check_problem) kind->check_problem(r);
 }
 
 std::vector<std::string> optimizer_names() {

@@ -27,6 +27,9 @@ struct OptimizerKind {
   // accepts with `preset`.
   std::function<void(const std::string& settings, const std::string& preset)> check_settings;
   std::function<std::unique_ptr<Optimizer>(const OptimizerRequest&)> make;
+  // Throws wbtune::Error when the kind cannot run on the request's problem (BO's paper grid
+  // beyond its budget), without building it; empty: it runs on any problem.
+  std::function<void(const OptimizerRequest&)> check_problem = {};
 };
 
 // In registration order.
@@ -45,6 +48,10 @@ OptimizerChoice with_overrides(OptimizerChoice choice, const std::optional<std::
 // `kind`, checked with the kind's default preset; for the benchmark's --bo-overrides. Throws
 // OptimizerChoiceError for a kind without settings or a setting its entry refuses.
 OptimizerChoice with_settings_patch(OptimizerChoice choice, const std::string& kind, const std::string& patch);
+
+// What make_optimizer would refuse about the request's problem, checked without building the
+// optimiser (cheap: a scenario is checked when it is loaded). Throws wbtune::Error.
+void check_optimizer_fits(const OptimizerRequest& request);
 
 // Every name a choice may give: each kind, then each kind-preset, in registration order.
 std::vector<std::string> optimizer_names();

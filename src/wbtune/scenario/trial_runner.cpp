@@ -1,5 +1,7 @@
 #include "wbtune/scenario/trial_runner.hpp"
 
+#include "wbtune/optimizers/optimizer_registry.hpp"
+
 #include "wbtune/bo/settings.hpp"
 #include "wbtune/common/stop_request.hpp"
 #include "wbtune/common/text.hpp"
@@ -156,11 +158,34 @@ TrialRunner::TrialRunner(Scenario scenario)
   PreparedTrial check(scenario_, robot_, scene_, default_trajectory_.trajectory());
   reject_self_contacts(scenario_, check.sim);
   formulation_summary_ = check.controller.formulation_summary();
+  reject_an_optimizer_that_cannot_run();
   const int dimension = static_cast<int>(default_trajectory_.omega().size());
   for (int d : scenario_.report.surrogate_dims)
     if (d >= dimension)
       throw Error(scenario_.file + ": report.surrogate_dims: omega index " + std::to_string(d) + " does not exist (omega has " +
                   std::to_string(dimension) + " variables, indices 0 to " + std::to_string(dimension - 1) + ")");
+}
+
+// The scenario's own optimiser must be able to run on it (the paper's grid beyond ~8 variables
+// cannot): checked now, at load time, through the registry.
+void TrialRunner::reject_an_optimizer_that_cannot_run() const {
+  try {
+    optimizers::check_optimizer_fits(optimizer_request(optimizers::identify_optimizer(scenario_.optimisation.optimizer), 1));
+  } catch (const Error& e) {
+    throw Error(scenario_.file + ": " + e.what());
+  }
+}
+
+optimizers::OptimizerRequest TrialRunner::optimizer_request(const optimizers::OptimizerIdentity& identity, std::uint64_t seed) const {
+  optimizers::OptimizerRequest request;
+  request.identity = identity;
+  request.lower = bounds().lower;
+  request.upper = bounds().upper;
+  request.grid_steps = grid_steps();
+  request.variable_names = variable_names();
+  request.default_point = default_omega();
+  request.seed = seed;
+  return request;
 }
 
 Eigen::VectorXd TrialRunner::grid_steps() const {

@@ -10,6 +10,7 @@
 // Tests force faults into a trial through scenario/fault_injection.hpp, not through this API.
 #include "wbtune/control/whole_body_controller.hpp"
 #include "wbtune/model/robot_model.hpp"
+#include "wbtune/optimizers/optimizer.hpp"
 #include "wbtune/scenario/scenario.hpp"
 #include "wbtune/scenario/trial_log.hpp"
 #include "wbtune/scenario/trial_outcome.hpp"
@@ -38,6 +39,9 @@ class TrialRunner {
   const trajectory::OptimisableTrajectory& default_trajectory() const { return default_trajectory_; }
   Eigen::VectorXd default_omega() const { return default_trajectory_.omega(); }
   const trajectory::SearchBounds& bounds() const { return default_trajectory_.bounds(); }
+  // What an optimiser of `identity` is built for on this scenario: its bounds, grid resolution,
+  // variable names and nominal point (optimizers/optimizer.hpp).
+  optimizers::OptimizerRequest optimizer_request(const optimizers::OptimizerIdentity& identity, std::uint64_t seed) const;
   Eigen::VectorXd grid_steps() const;
   std::vector<std::string> variable_names() const;
   std::vector<std::string> variable_units() const;
@@ -59,6 +63,7 @@ class TrialRunner {
   // run() with `fault` (null: none) forced into the trial.
   TrialOutcome run_trial(const Eigen::VectorXd& omega, const TrialLogFiles& logs, const StepObserver& observe,
                          const FaultInjection* fault) const;
+  void reject_an_optimizer_that_cannot_run() const;
 
   Scenario scenario_;
   model::RobotModel robot_;
