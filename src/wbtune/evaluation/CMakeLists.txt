@@ -4,3 +4,4 @@
 wbtune_add_module(evaluation
   SOURCES problem_family.cpp instance_check.cpp benchmark_run.cpp run_statistics.cpp summary_files.cpp sample_efficiency.cpp
   DEPS wbtune_parallel wbtune_optim wbtune_optimizers wbtune_scenario wbtune_report wbtune_bo nlohmann_json::nlohmann_json)
+wbtune_source_dir_for(problem_family.cpp)  # the shipped scenarios the families are built on

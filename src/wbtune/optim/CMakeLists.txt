@@ -3,3 +3,4 @@
 wbtune_add_module(optim
   SOURCES trial_score.cpp results_folder.cpp trial_batch.cpp run_resume.cpp task_optimization.cpp
   DEPS wbtune_record wbtune_parallel wbtune_scenario wbtune_optimizers wbtune_cost Threads::Threads nlohmann_json::nlohmann_json)
+wbtune_source_dir_for(results_folder.cpp)  # refuses the source tree as a results folder
