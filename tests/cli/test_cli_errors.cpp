@@ -1,6 +1,10 @@
-// Bad command lines against the real executable: each one exits with a non-zero status and a
-// message that names the flag (or file) and the value, never with a crash, an abort, an
-// "internal error" (an exception that is not wbtune::Error) or an exception trace.
+// Bad command lines against the real executable: each one exits with status 2 (scenarios/README.md,
+// "exit status": an error in the input, a bad command line included) and a message on stderr,
+// starting "wbtune: error: ", that names the flag (or file) and the value, never with a crash,
+// an abort, an "internal error" (an exception that is not wbtune::Error) or an exception trace.
+// `--help` and `--version` of a real command exit 0. Each case makes the folders it checks
+// (a repository, $HOME), so the cases hold wherever the checkout is (issue 34).
+#include "../common/scoped_env.hpp"
 #include "wbtune_process.hpp"
 
 #include <gmock/gmock.h>
@@ -14,6 +18,7 @@
 #include <functional>
 #include <iterator>
 #include <sstream>
+#include <utility>
 
 namespace wbtune::cli::testing {
 namespace {
@@ -133,16 +138,30 @@ struct Places {
   }
   // The shipped scenario with kp given as a word.
   std::string bad_scenario() const {
+    std::string yaml = obstacle_yaml_anywhere();
+    yaml.replace(yaml.find("    kp: 20\n"), 11, "    kp: fast\n");
+    std::ofstream(dir / "bad.yaml") << yaml;
+    return (dir / "bad.yaml").string();
+  }
+  // A git repository (a .git folder) in a folder whose name has a space and a non-ASCII
+  // letter, holding a copy of the shipped scenario that the run reads.
+  fs::path repository_ancestor() const { return dir / "ancestor with space \u00e9"; }
+  std::string scenario_in_a_repository() const {
+    const fs::path repo = repository_ancestor() / "repo";
+    fs::create_directories(repo / ".git");
+    std::ofstream(repo / "scenario.yaml") << obstacle_yaml_anywhere();
+    return (repo / "scenario.yaml").string();
+  }
+  // The shipped scenario's text with its model paths made absolute, so a copy works anywhere.
+  static std::string obstacle_yaml_anywhere() {
     std::ifstream in(kObstacle);
     std::stringstream text;
     text << in.rdbuf();
     std::string yaml = text.str();
-    yaml.replace(yaml.find("    kp: 20\n"), 11, "    kp: fast\n");
     const std::string relative = "../models/", absolute = std::string(WBTUNE_SOURCE_DIR) + "/models/";
     for (std::size_t at = yaml.find(relative); at != std::string::npos; at = yaml.find(relative, at + absolute.size()))
       yaml.replace(at, relative.size(), absolute);
-    std::ofstream(dir / "bad.yaml") << yaml;
-    return (dir / "bad.yaml").string();
+    return yaml;
   }
 };
 
@@ -158,23 +177,57 @@ void PrintTo(const BadCommand& c, std::ostream* out) { *out << c.name; }
 
 class BadCommandLine : public ::testing::TestWithParam<BadCommand> {};
 
-TEST_P(BadCommandLine, FailsWithAMessageNamingFlagAndValue) {
-  const BadCommand& c = GetParam();
-  const Places places{fresh_dir(std::string("errors_") + c.name)};
-  const std::vector<std::string> args = c.args(places);
-  const Finished run = run_wbtune(args, places.dir);
+// What every bad command line shares: status 2, a message, nothing started.
+void expect_refused(const Finished& run, const Places& places, const std::vector<std::string>& expected) {
   SCOPED_TRACE("stderr: " + run.err);
   EXPECT_TRUE(run.exited) << "killed by signal " << run.signal;
   EXPECT_FALSE(run.core_dumped);
-  EXPECT_NE(run.exit_code, 0);
-  EXPECT_NE(run.exit_code, 3) << "an exception other than wbtune::Error reached main";
-  for (const std::string& part : c.expected(places)) EXPECT_THAT(run.err, HasSubstr(part));
+  EXPECT_EQ(run.exit_code, 2) << "3 means an exception other than wbtune::Error reached main";
+  EXPECT_THAT(run.err, ::testing::StartsWith("wbtune: error: "));
+  for (const std::string& part : expected) EXPECT_THAT(run.err, HasSubstr(part));
   EXPECT_THAT(run.err, ::testing::Not(HasSubstr("terminate called")));
   EXPECT_THAT(run.err, ::testing::Not(HasSubstr("internal error")));
   EXPECT_THAT(run.err, ::testing::Not(HasSubstr("179769313486")));  // DBL_MAX written out: a bound nobody set
   EXPECT_FALSE(fs::exists(places.dir / "core"));
   // Nothing was started: no trial ran for a command line that is wrong.
   EXPECT_FALSE(fs::exists(places.dir / "out" / "trials.jsonl"));
+}
+
+TEST_P(BadCommandLine, FailsWithAMessageNamingFlagAndValue) {
+  const BadCommand& c = GetParam();
+  const Places places{fresh_dir(std::string("errors_") + c.name)};
+  const Finished run = run_wbtune(c.args(places), places.dir);
+  expect_refused(run, places, c.expected(places));  // after args(): some expectations name what it made
+}
+
+// Issue 34: the repository cloned into the home folder, and its parent given as --out. Both
+// reasons are named (results_folder.hpp).
+TEST(BadCommandLineWithHome, OutThatIsTheHomeFolderAndAnAncestorOfTheRepositoryNamesBoth) {
+  const Places places{fresh_dir("errors_out_is_home_and_an_ancestor_of_a_repository")};
+  const std::string scenario = places.scenario_in_a_repository();
+  const fs::path home = fs::canonical(places.repository_ancestor());
+  const wbtune::test_support::ScopedEnv scoped("HOME", home.string());
+  expect_refused(run_wbtune({"optimize", scenario, "--out", home.string()}, places.dir), places,
+                 {"--out " + home.string() + ": refusing to write results into this folder: it is the home folder ($HOME); "
+                  "it is an ancestor of the repository " + (home / "repo").string() + "; name a new folder below it"});
+}
+
+// `--help` and `--version` are not bad command lines: the text on stdout, nothing on stderr, status 0.
+TEST(GoodCommandLine, HelpOfARealCommandAndVersionExitZero) {
+  const fs::path dir = fresh_dir("help_of_real_commands");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"--help"}, "optimize"},
+      {{"optimize", "--help"}, "--max-trials"},
+      {{"bench", "--help"}, "sample-efficiency"},
+      {{"bench", "sample-efficiency", "--help"}, "--instances"},
+      {{"--version"}, "wbtune 0.1.0"}};
+  for (const auto& [args, shown] : cases) {
+    const Finished run = run_wbtune(args, dir);
+    SCOPED_TRACE(args.front() + (args.size() > 1 ? " " + args[1] : std::string()));
+    EXPECT_EQ(run.exit_code, 0);
+    EXPECT_THAT(run.out, HasSubstr(shown));
+    EXPECT_EQ(run.err, "");
+  }
 }
 
 using Args = std::vector<std::string>;
@@ -186,8 +239,31 @@ INSTANTIATE_TEST_SUITE_P(
                    [](const Places&) { return Args{"--bogus"}; }},
         BadCommand{"unknown_command", [](const Places&) { return Args{"frobnicate"}; },
                    [](const Places&) { return Args{"unknown command 'frobnicate'", "optimize"}; }},
+        // Issue 27: CLI11 printed the top-level help and exited 0 for this.
+        BadCommand{"unknown_command_with_help", [](const Places&) { return Args{"recommend", "--help"}; },
+                   [](const Places&) { return Args{"unknown command 'recommend' (commands: ", "optimize"}; }},
+        BadCommand{"unknown_benchmark", [](const Places&) { return Args{"bench", "frobnicate"}; },
+                   [](const Places&) { return Args{"unknown command 'bench frobnicate' (bench commands: ", "sample-efficiency"}; }},
+        BadCommand{"no_command", [](const Places&) { return Args{}; },
+                   [](const Places&) { return Args{"no command given (commands: ", "optimize"}; }},
+        BadCommand{"no_benchmark", [](const Places&) { return Args{"bench"}; },
+                   [](const Places&) { return Args{"no command given after 'bench' (bench commands: ", "sample-efficiency"}; }},
+        BadCommand{"unknown_flag_of_a_benchmark",
+                   [](const Places& p) { return Args{"bench", "sample-efficiency", "--out", p.out(), "--bogus"}; },
+                   [](const Places&) { return Args{"--bogus"}; }},
+        BadCommand{"unknown_flag_before_the_command", [](const Places&) { return Args{"--bogus", "optimize"}; },
+                   [](const Places&) { return Args{"unknown flag '--bogus'; name a command first (commands: "}; }},
+        BadCommand{"unknown_flag_before_a_benchmark", [](const Places&) { return Args{"bench", "--bogus"}; },
+                   [](const Places&) { return Args{"unknown flag '--bogus' for 'bench'; name a command first (bench commands: "}; }},
+        BadCommand{"unknown_flag_alone", [](const Places&) { return Args{"--bogus=1"}; },
+                   [](const Places&) { return Args{"unknown flag '--bogus=1'"}; }},
         BadCommand{"missing_out", [](const Places&) { return Args{"optimize", kObstacle}; },
                    [](const Places&) { return Args{"--out", "required"}; }},
+        BadCommand{"missing_scenario", [](const Places& p) { return Args{"optimize", "--out", p.out()}; },
+                   [](const Places&) { return Args{"scenario", "required"}; }},
+        BadCommand{"flag_without_its_value",
+                   [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.out(), "--max-trials"}; },
+                   [](const Places&) { return Args{"--max-trials"}; }},
         BadCommand{"max_trials_negative",
                    [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.out(), "--max-trials", "-3"}; },
                    [](const Places&) { return Args{"--max-trials", "'-3'", "whole number"}; }},
@@ -270,11 +346,27 @@ INSTANTIATE_TEST_SUITE_P(
         // Issue 18 items 5, 6, 11, 17, 20: the results folder and the input files.
         BadCommand{"out_is_the_root", [](const Places&) { return Args{"rollout", kObstacle, "--out", "/"}; },
                    [](const Places&) { return Args{"--out /", "root folder"}; }},
-        BadCommand{"out_is_the_repository", [](const Places&) { return Args{"rollout", kObstacle, "--out", WBTUNE_SOURCE_DIR}; },
-                   [](const Places&) { return Args{"repository", "refusing"}; }},
-        BadCommand{"out_is_an_ancestor_of_the_repository",
+        BadCommand{"out_is_the_source_tree", [](const Places&) { return Args{"rollout", kObstacle, "--out", WBTUNE_SOURCE_DIR}; },
+                   [](const Places&) {
+                     return Args{"--out " + std::string(WBTUNE_SOURCE_DIR) + ": refusing to write results into this folder: it is "};
+                   }},
+        // Its parent may be $HOME too (issue 34): every reason is named, so this one is.
+        BadCommand{"out_is_an_ancestor_of_the_source_tree",
                    [](const Places&) { return Args{"optimize", kObstacle, "--out", fs::path(WBTUNE_SOURCE_DIR).parent_path().string()}; },
-                   [](const Places&) { return Args{"ancestor", "refusing"}; }},
+                   [](const Places&) {
+                     return Args{"refusing", "it is an ancestor of wbtune's source tree " + fs::canonical(WBTUNE_SOURCE_DIR).string()};
+                   }},
+        BadCommand{"out_is_an_ancestor_of_the_repository",
+                   [](const Places& p) { return Args{"optimize", p.scenario_in_a_repository(), "--out", p.repository_ancestor().string()}; },
+                   [](const Places& p) {
+                     return Args{"refusing", "it is an ancestor of the repository " + fs::canonical(p.repository_ancestor() / "repo").string()};
+                   }},
+        BadCommand{"out_is_a_repository",
+                   [](const Places& p) {
+                     const std::string scenario = p.scenario_in_a_repository();
+                     return Args{"rollout", scenario, "--out", fs::path(scenario).parent_path().string()};
+                   },
+                   [](const Places&) { return Args{"refusing", "it is a git repository (it holds .git)"}; }},
         BadCommand{"out_holds_another_run", [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.other_run()}; },
                    [](const Places&) { return Args{"not empty", "--resume", "--overwrite"}; }},
         BadCommand{"out_holds_a_summary_directory",

@@ -1,11 +1,14 @@
 // The results folder of a run (issue 18 items 5, 6, 8, 11) and its checked files (item 7):
-// dangerous folders refused, a folder holding another run refused unless resumed or
+// dangerous folders refused (each test makes the folder, repository and $HOME it checks, so
+// the tests hold wherever the checkout is; issue 34), with every reason that applies named in
+// the one message, a folder holding another run refused unless resumed or
 // overwritten, a second run on a locked folder refused naming the first one's process, result
 // files never written through a link, and a full disk reported with the file and the reason.
 #include "wbtune/common/error.hpp"
 #include "wbtune/parallel/process_pool.hpp"
 #include "wbtune/optim/results_folder.hpp"
 #include "wbtune/io/checked_file.hpp"
+#include "../common/scoped_env.hpp"
 
 #include <gmock/gmock.h>
 
@@ -61,22 +64,82 @@ std::string text_of(const fs::path& p) {
   return s.str();
 }
 
-TEST(ResultsFolder, RefusesTheRootTheHomeFolderAndTheRepository) {
-  EXPECT_THAT(error_of(req("/")), HasSubstr("root folder"));
-  const fs::path home = fresh("home");
-  const char* old_home = std::getenv("HOME");
-  const std::string saved = old_home ? old_home : "";
-  setenv("HOME", home.c_str(), 1);
-  EXPECT_THAT(error_of(req(home.string())), HasSubstr("home folder"));
-  if (old_home) setenv("HOME", saved.c_str(), 1); else unsetenv("HOME");
-  EXPECT_THAT(error_of(req(WBTUNE_SOURCE_DIR)), HasSubstr("repository"));
-  EXPECT_THAT(error_of(req(fs::path(WBTUNE_SOURCE_DIR).parent_path().string())), HasSubstr("ancestor"));
-  const fs::path repo = fresh("repo");
-  fs::create_directories(repo / ".git");
-  EXPECT_THAT(error_of(req(repo.string())), HasSubstr("git repository"));
-  // A folder below the source tree is fine (build/out, say).
-  const fs::path below = fresh("below");
-  EXPECT_EQ(error_of(req(below.string())), "");
+// A folder made for the test (a space and a non-ASCII letter in its name, as a user's may
+// have) holding a git repository (a .git folder) with an input file in it: the situation each
+// refusal checks, wherever this checkout happens to be.
+struct RepositoryBelow {
+  fs::path ancestor = fs::canonical(fresh("ancestor with space \u00e9"));
+  fs::path repo = ancestor / "repo";
+  fs::path input = repo / "scenario.yaml";
+  RepositoryBelow() {
+    fs::create_directories(repo / ".git");
+    std::ofstream(input) << "name: x\n";
+  }
+  ResultsFolderRequest reading_input(const fs::path& out) const {
+    ResultsFolderRequest r = req(out.string());
+    r.inputs = {input.string()};
+    return r;
+  }
+};
+
+TEST(ResultsFolder, RefusesTheRootFolder) {
+  const std::string refused = error_of(req("/"));
+  EXPECT_THAT(refused, HasSubstr("--out /: refusing to write results into this folder: it is the root folder"));
+}
+
+TEST(ResultsFolder, RefusesTheHomeFolderButNotAFolderBelowIt) {
+  const fs::path home = fresh("home \u00e9");
+  const wbtune::test_support::ScopedEnv scoped("HOME", home.string());
+  const std::string refused = error_of(req(home.string()));
+  EXPECT_THAT(refused, HasSubstr("it is the home folder ($HOME); name a new folder below it"));
+  EXPECT_THAT(refused, ::testing::Not(HasSubstr("ancestor"))) << "no other reason applies here";
+  EXPECT_EQ(error_of(req((home / "results").string())), "");
+}
+
+TEST(ResultsFolder, RefusesARepositoryHoldingAnInputAndItsAncestorsButNotAFolderBelowIt) {
+  const RepositoryBelow made;
+  EXPECT_THAT(error_of(made.reading_input(made.repo)), HasSubstr("it is a git repository (it holds .git)"));
+  const std::string ancestor = "it is an ancestor of the repository " + made.repo.string();
+  EXPECT_THAT(error_of(made.reading_input(made.ancestor)), HasSubstr(ancestor));
+  // Paths are compared resolved: a link to the ancestor is the ancestor.
+  const fs::path link = fresh("links") / "to the ancestor";
+  fs::create_directory_symlink(made.ancestor, link);
+  EXPECT_THAT(error_of(made.reading_input(link)), HasSubstr(ancestor));
+  // A worktree's .git is a file naming the real one: still a repository.
+  fs::create_directories(made.ancestor / "worktree");
+  std::ofstream(made.ancestor / "worktree" / ".git") << "gitdir: " << made.repo.string() << "/.git\n";
+  EXPECT_THAT(error_of(req((made.ancestor / "worktree").string())), HasSubstr("it is a git repository"));
+  // Below the repository is fine (build/out, say), and so is the ancestor of a repository the
+  // run does not read from.
+  EXPECT_EQ(error_of(made.reading_input(made.repo / "build" / "out")), "");
+  EXPECT_EQ(error_of(req((made.ancestor / "elsewhere").string())), "");
+}
+
+// The rule of results_folder.hpp: one message names every reason that applies, in order.
+TEST(ResultsFolder, AFolderRefusedForSeveralReasonsNamesEveryOne) {
+  const RepositoryBelow made;
+  {
+    // The repository cloned into the home folder (issue 34), whose parent is given as --out.
+    const wbtune::test_support::ScopedEnv scoped("HOME", made.ancestor.string());
+    EXPECT_THAT(error_of(made.reading_input(made.ancestor)),
+                HasSubstr(": refusing to write results into this folder: it is the home folder ($HOME); it is an "
+                          "ancestor of the repository " + made.repo.string() + "; name a new folder below it"));
+  }
+  EXPECT_THAT(error_of(made.reading_input("/")),
+              HasSubstr("it is the root folder; it is an ancestor of wbtune's source tree"));
+  EXPECT_THAT(error_of(made.reading_input("/")), HasSubstr("; it is an ancestor of the repository " + made.repo.string()));
+  const wbtune::test_support::ScopedEnv scoped("HOME", made.repo.string());
+  EXPECT_THAT(error_of(made.reading_input(made.repo)),
+              HasSubstr("it is the home folder ($HOME); it is a git repository (it holds .git); name a new folder below it"));
+}
+
+// wbtune's own checkout, wherever it is (issue 34: its parent was the home folder there).
+TEST(ResultsFolder, RefusesTheSourceTreeAndItsAncestorsWhereverTheCheckoutIs) {
+  const fs::path source = fs::canonical(WBTUNE_SOURCE_DIR);
+  EXPECT_THAT(error_of(req(source.string())),
+              HasSubstr(fs::exists(source / ".git") ? "it is a git repository" : "it is wbtune's source tree"));
+  EXPECT_THAT(error_of(req(source.parent_path().string())),
+              HasSubstr("it is an ancestor of wbtune's source tree " + source.string()));
 }
 
 TEST(ResultsFolder, RefusesAFolderHoldingAnotherRunUnlessResumedOrOverwritten) {

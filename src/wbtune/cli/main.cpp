@@ -1,4 +1,7 @@
 // wbtune command line: `wbtune <command> ...`; every command registers itself (command_registry.hpp).
+// Exit status: 0 (also for --help and --version), kExitError for any input error, a bad command
+// line included (unknown command or flag, missing argument, bad value), kExitInternalError for a bug,
+// or what the command set (exit_status()).
 #include "wbtune/cli/command_registry.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/stop_request.hpp"
@@ -7,9 +10,13 @@
 #include <CLI/CLI.hpp>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace wbtune::cli {
 std::vector<CommandSpec>& command_registry() {
@@ -22,12 +29,50 @@ int& exit_status() {
 }
 }  // namespace wbtune::cli
 
+namespace {
+
+std::vector<const CLI::App*> commands_of(const CLI::App& level) {
+  return level.get_subcommands([](const CLI::App*) { return true; });
+}
+
+// What is wrong with the command words of argv (`bench sample-efficiency`), if anything: a word
+// that names no command where one is expected, a flag before the command, or no command at all.
+// CLI11 would only say "A subcommand is required" (`wbtune frobnicate`, `wbtune --bogus`), or
+// print the top-level help and exit 0 (`wbtune recommend --help`). The arguments of a command
+// are CLI11's to check.
+std::optional<std::string> bad_command_words(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* level = &app;
+  std::string words;  // the command words before argv[i]: "", "bench"
+  for (int i = 1;; ++i) {
+    const std::vector<const CLI::App*> commands = commands_of(*level);
+    if (commands.empty()) return std::nullopt;
+    const std::string choices = " (" + (words.empty() ? "" : words + " ") +
+                                "commands: " + wbtune::joined(commands, [](const CLI::App* c) { return c->get_name(); }) + ")";
+    if (i == argc) return "no command given" + (words.empty() ? "" : " after '" + words + "'") + choices;
+    const std::string word = argv[i];
+    if (word.starts_with('-')) {  // --help and --version are CLI11's; it would not name another flag here
+      if (level->get_option_no_throw(word.substr(0, word.find('=')))) return std::nullopt;
+      return "unknown flag '" + word + "'" + (words.empty() ? "" : " for '" + words + "'") + "; name a command first" + choices;
+    }
+    const auto next = std::find_if(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->get_name() == word; });
+    if (next == commands.end()) return "unknown command '" + (words.empty() ? word : words + " " + word) + "'" + choices;
+    level = *next;
+    words += (words.empty() ? "" : " ") + word;
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace wbtune::cli;
   // MuJoCo would append its warnings to MUJOCO_LOG.TXT in the user's working directory; the
   // simulator already turns them into trial failures, so they only need to be visible here.
   mju_user_warning = [](const char* message) { std::cerr << "mujoco: warning: " << message << "\n"; };
   CLI::App app{"wbtune: Bayesian optimisation of whole-body-control task trajectories"};
+  // Set before the commands are added: each copies it.
+  app.failure_message([](const CLI::App* failed, const CLI::Error& e) {
+    return "wbtune: error: " + CLI::FailureMessage::simple(failed, e);
+  });
   app.require_subcommand(1);
   app.set_version_flag("--version", "wbtune 0.1.0");
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print measured figures (--json: one JSON object on the last line)");
@@ -40,24 +85,22 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // CLI11 only says "A subcommand is required" for `wbtune frobnicate`: name the word instead.
-    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
-      const CLI::App& top = app;
-      const std::string commands = wbtune::joined(top.get_subcommands([](const CLI::App*) { return true; }),
-                                                  [](const CLI::App* sub) { return sub->get_name(); });
-      std::cerr << "wbtune: unknown command '" << argv[1] << "' (commands: " << commands << ")\n";
-      return e.get_exit_code();
+    if (const auto wrong = bad_command_words(app, argc, argv)) {
+      std::cerr << "wbtune: error: " << *wrong << "\n";
+      return kExitError;
     }
-    return app.exit(e);
+    // --help and --version reach here as CLI11 "errors" of status 0; anything else is a bad
+    // command line, which exits like every other input error (CLI11's own codes are 105-114).
+    return app.exit(e) == 0 ? 0 : kExitError;
   } catch (const wbtune::Interrupted& e) {  // stopped before anything finished (e.g. in the nominal trial)
     std::cerr << "wbtune: " << e.what() << "\n";
     return kExitInterrupted;
   } catch (const wbtune::Error& e) {
     std::cerr << "wbtune: error: " << e.what() << "\n";
-    return 2;
+    return kExitError;
   } catch (const std::exception& e) {
     std::cerr << "wbtune: internal error: " << e.what() << "\n";
-    return 3;
+    return kExitInternalError;
   }
   return exit_status();
 }

@@ -1,6 +1,7 @@
 #include "wbtune/optim/results_folder.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -11,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <optional>
+#include <string_view>
 
 namespace wbtune::optim {
 
@@ -43,26 +45,60 @@ std::optional<fs::path> repository_of(fs::path start) {
   return std::nullopt;
 }
 
-void refuse_dangerous(const ResultsFolderRequest& r, const fs::path& dir) {
-  const std::string head = r.flag + " " + r.dir + ": ";
-  if (dir == dir.root_path()) throw Error(head + "refusing to write results into the root folder; name a new folder");
-  if (const char* home = std::getenv("HOME"); home && *home)
-    if (const auto h = canonical_or_none(home); h && *h == dir)
-      throw Error(head + "refusing to write results into the home folder; name a new folder below it");
+bool is_home(const fs::path& dir) {
+  const char* home = std::getenv("HOME");
+  if (!home || !*home) return false;
+  const auto h = canonical_or_none(home);
+  return h && *h == dir;
+}
+
+// A tree that results must never be written into or above, and what to call it in a message.
+struct ProtectedTree {
+  fs::path path;
+  std::string label;  // "wbtune's source tree", "the repository"
+};
+
+// wbtune's source tree, then the repositories holding the working directory and the inputs,
+// each named once (the checkout is usually both the source tree and the working repository).
+std::vector<ProtectedTree> protected_trees(const ResultsFolderRequest& r) {
+  std::vector<ProtectedTree> trees;
+  const auto add = [&trees](const fs::path& path, const char* label) {
+    for (const ProtectedTree& t : trees)
+      if (t.path == path) return;
+    trees.push_back({path, label});
+  };
+  if (const auto source = canonical_or_none(WBTUNE_SOURCE_DIR)) add(*source, "wbtune's source tree");
   std::error_code ec;
-  if (fs::exists(dir / ".git", ec))
-    throw Error(head + "is a git repository; refusing to write results into it; name a new folder");
-  std::vector<fs::path> protected_trees;
-  if (const auto source = canonical_or_none(WBTUNE_SOURCE_DIR)) protected_trees.push_back(*source);
   std::vector<fs::path> starts{fs::current_path(ec)};
   for (const std::string& input : r.inputs)
     if (const auto c = canonical_or_none(input)) starts.push_back(c->parent_path());
   for (const fs::path& start : starts)
-    if (const auto repo = repository_of(start)) protected_trees.push_back(*repo);
-  for (const fs::path& tree : protected_trees)
-    if (is_same_or_ancestor(dir, tree))
-      throw Error(head + "holds the repository " + tree.string() +
-                  "; refusing to write results into it or an ancestor of it; name a new folder");
+    if (const auto repo = repository_of(start)) add(*repo, "the repository");
+  return trees;
+}
+
+// Every reason (the header's order) why `dir` (canonical) must not hold results.
+std::vector<std::string> refusal_reasons(const ResultsFolderRequest& r, const fs::path& dir) {
+  std::vector<std::string> reasons;
+  if (dir == dir.root_path()) reasons.push_back("it is the root folder");
+  if (is_home(dir)) reasons.push_back("it is the home folder ($HOME)");
+  std::error_code ec;
+  const bool git = fs::exists(dir / ".git", ec);
+  if (git) reasons.push_back("it is a git repository (it holds .git)");
+  for (const ProtectedTree& tree : protected_trees(r)) {
+    if (tree.path == dir && !git) reasons.push_back("it is " + tree.label + " " + tree.path.string());
+    if (tree.path != dir && is_same_or_ancestor(dir, tree.path))
+      reasons.push_back("it is an ancestor of " + tree.label + " " + tree.path.string());
+  }
+  return reasons;
+}
+
+void refuse_dangerous(const ResultsFolderRequest& r, const fs::path& dir) {
+  const std::vector<std::string> reasons = refusal_reasons(r, dir);
+  if (reasons.empty()) return;
+  // Below $HOME is where results usually go; the other reasons suggest no place.
+  throw Error(r.flag + " " + r.dir + ": refusing to write results into this folder: " + joined(reasons, std::string_view("; ")) +
+              "; name a new folder" + (is_home(dir) ? " below it" : ""));
 }
 
 std::vector<fs::path> entries_of(const fs::path& dir) {

@@ -1,8 +1,13 @@
 #pragma once
 // The results folder of a run (`--out DIR`), made safe before anything is written to it:
 //  - refused outright: the root folder, the home folder ($HOME), a folder that is a git
-//    repository (holds .git) or an ancestor of one the command works in, and wbtune's own
-//    source tree or any ancestor of it;
+//    repository (holds .git), wbtune's own source tree, and the repository holding the working
+//    directory or an input file (request.inputs), or any ancestor of these (all compared as
+//    canonical paths, so a link to one is refused too). A folder below them is fine. When a
+//    folder is refused for several of these reasons the one message names every one of them,
+//    in that order, e.g. "--out /root: refusing to write results into this folder: it is the
+//    home folder ($HOME); it is an ancestor of wbtune's source tree /root/wbtune; name a new
+//    folder below it" (no reason hides another, wherever the checkout is);
 //  - a folder that already holds files is refused unless the run resumes it, or the user asked
 //    to overwrite it (then it is cleared first, and only if it looks like a wbtune results
 //    folder: it holds run.json, trials.jsonl or summary.json);
