@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
-# Issue 34: runs the results-folder and command-line tests from clones of this checkout's HEAD
-# at places unlike the developer's: one directly below $HOME (so --out of its parent is the home
-# folder as well as an ancestor of the checkout), and one below a folder whose name has a space
-# and a non-ASCII letter, configured and built through a symbolic link to it.
+# Issue 34: runs the results-folder and command-line tests from a clone of this checkout's HEAD
+# at a place unlike the developer's: directly below $HOME (so --out of its parent is the home
+# folder as well as an ancestor of the checkout), in a folder whose name has a space and a
+# non-ASCII letter, configured and built through a symbolic link to it. One clone has all three,
+# so the stage builds once.
 # Usage: scripts/check-clone-paths.sh [CLONE_DIR...]
-#   Without arguments, the two clones above (made with mktemp, never an existing folder); with
+#   Without arguments, the clone above (made with mktemp, never an existing folder); with
 #   arguments, one clone at each CLONE_DIR (which must not exist yet), built at its own path.
 # Each clone builds only wbtune, test_cli and test_optim, with the options of run-tests.sh's
 # stage 1, so ccache serves every file but those that embed the checkout's path (see
 # wbtune_source_dir_for in cmake/wbtune.cmake). Uncommitted changes are not in the clones.
-# The clones are removed at the end, also when a step fails. Prints each clone's time and
-# ccache's hits and misses (other builds on the machine at the same time count too).
+# The clones are removed at the end, also when a step fails. Prints each clone's time and its
+# own ccache results (from ccache's stats log, so other builds on the machine do not count).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 filter_optim='ResultsFolder.*'
@@ -19,32 +20,28 @@ made=()
 cleanup() { for dir in "${made[@]}"; do rm -rf -- "$dir"; done; }
 trap cleanup EXIT
 
-ccache_count() {  # hits or misses so far ("" without ccache)
-  command -v ccache >/dev/null || return 0
-  ccache --print-stats | awk -v want="$1" '
-    want == "hits" && ($1 == "direct_cache_hit" || $1 == "preprocessed_cache_hit") { n += $2 }
-    want == "misses" && $1 == "cache_miss" { n += $2 }
-    END { print n + 0 }'
+# The results of the compilations a ccache stats log recorded (a direct hit skips the preprocessor).
+ccache_results() {
+  awk '{ n[$1]++ } END { printf "ccache: %d direct hits, %d preprocessed hits, %d misses",
+                         n["direct_cache_hit"], n["preprocessed_cache_hit"], n["cache_miss"] }' "$1"
 }
 
 # check CLONE_DIR [BUILD_VIA]: clones HEAD into CLONE_DIR, builds it through BUILD_VIA (the
 # clone's path or a link to it), runs the tests there.
 check() {
-  local clone=$1 via=${2:-$1} start hits misses log
+  local clone=$1 via=${2:-$1} start log stats
   start=$(date +%s)
-  log=$(mktemp)
-  made+=("$log")
-  hits=$(ccache_count hits) misses=$(ccache_count misses)
+  log=$(mktemp) stats=$(mktemp)
+  made+=("$log" "$stats")
   git clone --quiet --no-checkout "$root" "$clone"
   git -C "$clone" fetch --quiet "$root" HEAD  # HEAD even when detached or on no branch
   git -C "$clone" checkout --quiet --detach FETCH_HEAD
-  WBTUNE_BUILD_TARGETS="wbtune test_cli test_optim" \
+  CCACHE_STATSLOG=$stats WBTUNE_BUILD_TARGETS="wbtune test_cli test_optim" \
     "$via/scripts/build.sh" "$via/build" -DWBTUNE_BUILD_TESTS=ON -DWBTUNE_PYTHON=ON >"$log" 2>&1 ||
     { cat "$log"; return 1; }
   (cd "$via/build" && tests/optim/test_optim --gtest_brief=1 --gtest_filter="$filter_optim" &&
      tests/cli/test_cli --gtest_brief=1 --gtest_filter="$filter_cli")
-  echo "check-clone-paths: $via: passed in $(($(date +%s) - start)) s; ccache hits" \
-       "$(($(ccache_count hits) - hits)), misses $(($(ccache_count misses) - misses))"
+  echo "check-clone-paths: $via: passed in $(($(date +%s) - start)) s; $(ccache_results "$stats")"
 }
 
 if git -C "$root" status --porcelain | grep -q .; then
@@ -58,10 +55,7 @@ if [ $# -gt 0 ]; then
   done
   exit 0
 fi
-home_clone=$(mktemp -d "$HOME/wbtune-clone-check.XXXXXX")
-made+=("$home_clone")
-check "$home_clone"
-spaced=$(mktemp -d "${TMPDIR:-/tmp}/with space é.XXXXXX")
-made+=("$spaced")
-ln -s "$spaced/wbtune" "$spaced/link to wbtune"
-check "$spaced/wbtune" "$spaced/link to wbtune"
+clone=$(mktemp -d "$HOME/wbtune check é.XXXXXX")  # a space, a non-ASCII letter, directly below $HOME
+made+=("$clone" "$clone.link")
+ln -s "$clone" "$clone.link"
+check "$clone" "$clone.link"

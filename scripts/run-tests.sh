@@ -7,9 +7,10 @@
 #     optimiser's quality, which stage 1 does, and would take minutes under the sanitizers);
 #  3. the scenario loader fuzzed for 60 s by libFuzzer (clang, ASan + UBSan) in build-fuzz/
 #     (scripts/run-fuzz.sh);
-#  4. the results-folder and command-line tests from clones of HEAD directly below $HOME and
-#     below a folder with a space in its name (scripts/check-clone-paths.sh; issue 34): stage 1's
-#     ccache serves all but the few files that embed the checkout's path.
+#  4. the results-folder and command-line tests from a clone of HEAD directly below $HOME, in a
+#     folder whose name has a space and a non-ASCII letter, built through a symbolic link
+#     (scripts/check-clone-paths.sh; issue 34): stage 1's ccache serves all but the few files
+#     that embed the checkout's path.
 # WBTUNE_SKIP_SANITIZERS=1 skips stage 2, WBTUNE_SKIP_FUZZ=1 stage 3, WBTUNE_SKIP_CLONE_PATHS=1 stage 4.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
