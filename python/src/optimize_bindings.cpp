@@ -9,6 +9,8 @@
 #include "wbtune/common/text.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/optimizers/optimizer_registry.hpp"
+#include "wbtune/record/run_summary.hpp"
+#include "wbtune/record/trial_record.hpp"
 #include "wbtune/report/movie.hpp"
 #include "wbtune/report/write_report.hpp"
 
@@ -87,17 +89,17 @@ py::object optimize(const PyScenario& scenario, const py::object& out_value, con
   optim::TaskOptimizationOptions options = options_from(optimizer, preset, max_trials, seed, parallel, out, resume);
   if (progress) options.progress = &std::cout;
   std::exception_ptr raised;
-  options.on_trial = [&](const nlohmann::json& trial) {
+  options.on_trial = [&](const record::TrialRecord& trial) {
     py::gil_scoped_acquire acquire;
     try {
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C: KeyboardInterrupt
-      if (!on_trial.is_none()) on_trial(to_python(trial));
+      if (!on_trial.is_none()) on_trial(to_python(record::to_json(trial)));  // the trials.jsonl line as a dict
     } catch (py::error_already_set&) {
       raised = std::current_exception();
       throw PythonRaised{};
     }
   };
-  nlohmann::json summary;
+  record::RunSummary summary;
   std::vector<std::string> warnings;
   try {
     py::gil_scoped_release release;
@@ -110,7 +112,7 @@ py::object optimize(const PyScenario& scenario, const py::object& out_value, con
     warnings = write_movie_and_report(out, movie, report);
   }
   for (const std::string& w : warnings) warn(w);
-  return to_python(summary);
+  return to_python(record::to_json(summary));  // summary.json's keys (record/run_summary.hpp)
 }
 
 py::object movie(const py::object& dir_value, const py::object& out_value, const py::object& trials, const py::object& speed) {

@@ -154,13 +154,14 @@ TEST(ResultsReader, RecommendationIsReadBesideTheBestObservedAndShownAsSuch) {
   const fs::path file = dir / "summary.json";
   const nlohmann::json summary = read_json_file(file);
   nlohmann::json with = summary;
-  with["recommended"] = {{"trial", 8}, {"success", false}, {"goal_error_m", 0.162}, {"omega", {0.25, 0.5}}};
+  with["recommended"] = {{"trial", 8}, {"success", false}, {"goal_error_m", 0.162}, {"omega", {0.25, 0.5}}, {"cost", 2.5}, {"fell", false}};
   std::ofstream(file) << with.dump();
   const Summary read = read_summary(dir);
-  ASSERT_TRUE(read.recommended.has_value());
-  EXPECT_EQ(read.recommended->trial, 8);
-  EXPECT_FALSE(read.recommended->success);
-  EXPECT_DOUBLE_EQ(read.recommended->goal_error_m, 0.162);
+  ASSERT_TRUE(read.optimisation.has_value());
+  ASSERT_TRUE(read.optimisation->recommended.has_value());
+  EXPECT_EQ(read.optimisation->recommended->trial, 8);
+  EXPECT_FALSE(read.optimisation->recommended->success);
+  EXPECT_EQ(read.optimisation->recommended->goal_error_m, 0.162);
   EXPECT_EQ(read.optimized.trial, 7);
   const std::string html = render_html(read, TrialLog{}, {}, {});
   EXPECT_THAT(html, HasSubstr("<tr><th>optimised (best observed)</th><td class=num>7</td><td><span class=ok>yes"));
@@ -170,9 +171,11 @@ TEST(ResultsReader, RecommendationIsReadBesideTheBestObservedAndShownAsSuch) {
   for (const bool null : {true, false}) {
     nlohmann::json older = summary;
     if (null) older["recommended"] = nullptr;
+    else older.erase("recommended");
     std::ofstream(file) << older.dump();
     const Summary s = read_summary(dir);
-    EXPECT_FALSE(s.recommended.has_value()) << (null ? "null" : "absent");
+    ASSERT_TRUE(s.optimisation.has_value());
+    EXPECT_FALSE(s.optimisation->recommended.has_value()) << (null ? "null" : "absent");
     EXPECT_THAT(render_html(s, TrialLog{}, {}, {}), ::testing::Not(HasSubstr("recommendation"))) << (null ? "null" : "absent");
   }
 

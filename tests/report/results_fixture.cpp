@@ -1,5 +1,8 @@
 #include "results_fixture.hpp"
 
+#include "wbtune/record/run_summary.hpp"
+#include "wbtune/record/surrogate_record.hpp"
+
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
@@ -103,6 +106,77 @@ std::vector<double> omega_of_trial(int trial, int dims) {
   return omega;
 }
 
+// summary.json as a real BO run with the paper's preset writes it (record::write_run_summary,
+// the writer optimize uses): "optimizer" is the optimiser's own name, "bo-paper".
+void write_summary(const fs::path& dir, int n) {
+  record::RunSummary s;
+  s.scenario = "obstacle_avoidance";
+  s.scenario_file = std::string(WBTUNE_SOURCE_DIR) + "/scenarios/obstacle_avoidance.yaml";
+  s.scene_model = scene_model_path().string();
+  s.robot_model = (fs::path(WBTUNE_SOURCE_DIR) / "models" / "icub_fixed.xml").string();
+  s.omega_names = {"z'", "t'"};
+  s.omega_units = {"m", "s"};
+  s.lower = {-0.1, 0.25};
+  s.upper = {0.35, 2.4};
+  for (int k = 2; k < n; ++k) {
+    s.omega_names.push_back("w_" + std::to_string(k));
+    s.omega_units.push_back("");
+    s.lower.push_back(0.0);
+    s.upper.push_back(1.0);
+  }
+  s.snapshot_times = {0.5, 1.0, 1.5, 2.5};
+  s.camera = {std::array<double, 3>{0.0, -0.1, 0.75}, 1.7, 150.0, -15.0};
+  s.preset = "paper";
+  s.optimizer = "bo-paper";
+  s.nominal = {kNominalTrial, false, 0.1, omega_of_trial(kNominalTrial, n), 1.0, false};
+  s.optimized = {kOptimizedTrial, true, 0.02, omega_of_trial(kOptimizedTrial, n), 0.35, false};
+  s.trials = kTrials;
+  s.trials_to_success = kOptimizedTrial;
+  s.confidence = 99.2;
+  s.converged = true;
+  s.sim_s = 72.2;
+  s.rollout_wall_s = 2.41;
+  s.rollout_realtime_factor = 30.0;
+  s.wall_s = 20.1;
+  record::OptimisationEnd& end = s.optimisation.emplace();
+  end.seed = 1;
+  end.recommended = s.optimized;
+  end.stop_reason = "confidence 99.2 % reached the target";
+  end.cost_scalings = {250.0, 12.0};
+  record::write_run_summary(dir / "summary.json", s);
+}
+
+// surrogate.json as optimize writes it (record::write_surrogate_record). Mean: a bowl around the
+// optimum; std: small near samples, large away from them.
+void write_surrogate(const fs::path& dir, int n) {
+  record::SurrogateRecord g;
+  g.names = {"z'", "t'"};
+  g.optimum = omega_of_trial(kOptimizedTrial, n);
+  for (int i = 0; i < 46; ++i) g.x.push_back(-0.1 + 0.01 * i);
+  for (int j = 0; j < 44; ++j) g.y.push_back(0.25 + 0.05 * j);
+  for (int trial = 0; trial < kTrials; ++trial) {
+    g.samples.push_back(omega_of_trial(trial, n));
+    g.costs.push_back(trial == kOptimizedTrial ? 0.35 : 1.0);
+  }
+  for (const double y : g.y) {
+    std::vector<double> mean_row, std_row;
+    for (const double x : g.x) {
+      const double dx = (x - g.optimum[0]) / 0.15, dy = (y - g.optimum[1]) / 0.8;
+      mean_row.push_back(0.35 + dx * dx + dy * dy + 0.2 * std::sin(8.0 * x));
+      double nearest = 1e9;
+      for (const std::vector<double>& sample : g.samples) {
+        const double ex = (x - sample[0]) / 0.1, ey = (y - sample[1]) / 0.5;
+        nearest = std::min(nearest, ex * ex + ey * ey);
+      }
+      std_row.push_back(0.05 + 0.5 * (1.0 - std::exp(-nearest)));
+    }
+    g.mean.push_back(mean_row);
+    g.std.push_back(std_row);
+  }
+  for (int k = 2; k < n; ++k) g.slice_fixed[k] = g.optimum[static_cast<std::size_t>(k)];
+  record::write_surrogate_record(dir / "surrogate.json", g);
+}
+
 }  // namespace
 
 fs::path scene_model_path() { return fs::path(WBTUNE_SOURCE_DIR) / "models" / "scene_obstacle.xml"; }
@@ -113,36 +187,9 @@ fs::path make_results_dir(const std::string& name, const FixtureOptions& options
   fs::create_directories(dir);
   const int n = options.omega_dims;
 
-  json names = json::array({"z'", "t'"}), units = json::array({"m", "s"}), lower = json::array({-0.1, 0.25}),
-       upper = json::array({0.35, 2.4});
-  for (int k = 2; k < n; ++k) {
-    names.push_back("w_" + std::to_string(k));
-    units.push_back("");
-    lower.push_back(0.0);
-    upper.push_back(1.0);
-  }
-  json summary = {
-      {"scenario", "obstacle_avoidance"},
-      {"scenario_file", std::string(WBTUNE_SOURCE_DIR) + "/scenarios/obstacle_avoidance.yaml"},
-      {"scene_model", scene_model_path().string()},
-      {"preset", "paper"},
-      {"optimizer", "bo"},
-      {"seed", 1},
-      {"omega_names", names},
-      {"omega_units", units},
-      {"bounds", {{"lower", lower}, {"upper", upper}}},
-      {"nominal", {{"trial", kNominalTrial}, {"success", false}, {"goal_error_m", 0.1}, {"omega", omega_of_trial(0, n)}}},
-      {"optimized",
-       {{"trial", kOptimizedTrial}, {"success", true}, {"goal_error_m", 0.02}, {"omega", omega_of_trial(7, n)}}},
-      {"trials", kTrials},
-      {"trials_to_success", 7},
-      {"converged", true},
-      {"confidence", 99.2},
-      {"wall_s", 20.1},
-      {"rollout_realtime_factor", 30.0},
-      {"snapshot_times", {0.5, 1.0, 1.5, 2.5}},
-      {"camera", {{"lookat", {0.0, -0.1, 0.75}}, {"distance", 1.7}, {"azimuth", 150}, {"elevation", -15}}}};
-  write(dir / "summary.json", summary.dump(2));
+  json names = json::array({"z'", "t'"});
+  for (int k = 2; k < n; ++k) names.push_back("w_" + std::to_string(k));
+  write_summary(dir, n);
 
   std::string lines;
   for (int trial = 0; trial < kTrials; ++trial) {
@@ -177,42 +224,7 @@ fs::path make_results_dir(const std::string& name, const FixtureOptions& options
   write_trial_files(dir, kNominalTrial, true, options);
   write_trial_files(dir, kOptimizedTrial, false, options);
 
-  if (options.surrogate) {
-    // Mean: a bowl around the optimum; std: small near samples, large away from them.
-    const std::vector<double> optimum = omega_of_trial(kOptimizedTrial, n);
-    json x = json::array(), y = json::array(), mean = json::array(), stdev = json::array(), samples = json::array(),
-         costs = json::array();
-    for (int i = 0; i < 46; ++i) x.push_back(-0.1 + 0.01 * i);
-    for (int j = 0; j < 44; ++j) y.push_back(0.25 + 0.05 * j);
-    for (int trial = 0; trial < kTrials; ++trial) {
-      samples.push_back(omega_of_trial(trial, n));
-      costs.push_back(trial == kOptimizedTrial ? 0.35 : 1.0);
-    }
-    for (const auto& yj : y) {
-      json mean_row = json::array(), std_row = json::array();
-      for (const auto& xi : x) {
-        const double dx = (xi.get<double>() - optimum[0]) / 0.15, dy = (yj.get<double>() - optimum[1]) / 0.8;
-        mean_row.push_back(0.35 + dx * dx + dy * dy + 0.2 * std::sin(8.0 * xi.get<double>()));
-        double nearest = 1e9;
-        for (const auto& s : samples) {
-          const double ex = (xi.get<double>() - s[0].get<double>()) / 0.1, ey = (yj.get<double>() - s[1].get<double>()) / 0.5;
-          nearest = std::min(nearest, ex * ex + ey * ey);
-        }
-        std_row.push_back(0.05 + 0.5 * (1.0 - std::exp(-nearest)));
-      }
-      mean.push_back(mean_row);
-      stdev.push_back(std_row);
-    }
-    json surrogate = {{"dims", {0, 1}}, {"names", {"z'", "t'"}}, {"x", x},       {"y", y},
-                      {"mean", mean},   {"std", stdev},          {"samples", samples}, {"costs", costs},
-                      {"optimum", optimum}, {"slice", nullptr}};
-    if (n > 2) {
-      json fixed = json::object();
-      for (int k = 2; k < n; ++k) fixed[std::to_string(k)] = optimum[static_cast<std::size_t>(k)];
-      surrogate["slice"] = {{"fixed", fixed}};
-    }
-    write(dir / "surrogate.json", surrogate.dump());
-  }
+  if (options.surrogate) write_surrogate(dir, n);
   return dir;
 }
 

@@ -2,6 +2,7 @@
 #include "png_check.hpp"
 #include "results_fixture.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/record/run_summary.hpp"
 #include "wbtune/report/csv_table.hpp"
 #include "wbtune/report/png_image.hpp"
 #include "wbtune/report/results_reader.hpp"
@@ -137,6 +138,30 @@ TEST(WriteReport, MissingOptionalFilesLeaveTheirFiguresOutWithWarnings) {
   const std::string html = read_text(result.html);
   EXPECT_THAT(html, ::testing::Not(HasSubstr("<img")));
   EXPECT_THAT(html, HasSubstr("No trials recorded"));
+}
+
+// Issue 27: the report warns of a missing surrogate.json for every BO run as a real run names
+// its optimiser ("bo-paper", "bo-default"; the check once compared the name with "bo" and never
+// fired), and for no optimiser without a surrogate.
+TEST(WriteReport, AMissingSurrogateIsWarnedAboutForEveryBoRunAsRealRunsNameThem) {
+  struct Run {
+    const char* optimizer;
+    const char* preset;
+    bool warned;
+  };
+  for (const Run& run : {Run{"bo-paper", "paper", true}, Run{"bo-default", "default", true}, Run{"random", "", false},
+                         Run{"cmaes", "", false}}) {
+    const fs::path dir = make_results_dir(std::string("surrogate_warning_") + run.optimizer,
+                                          {.surrogate = false, .qpos = false, .trial_csv = false});
+    record::RunSummary summary = read_summary(dir);
+    summary.optimizer = run.optimizer;
+    summary.preset = run.preset;
+    record::write_run_summary(dir / "summary.json", summary);
+    const std::vector<std::string> warnings = write_report(dir, {.snapshots = false}).warnings;
+    const bool warned = std::any_of(warnings.begin(), warnings.end(),
+                                    [](const std::string& w) { return w.find("no surrogate.json") != std::string::npos; });
+    EXPECT_EQ(warned, run.warned) << run.optimizer;
+  }
 }
 
 TEST(WriteReport, FourDimensionalOmegaGivesASliceThroughTheOptimum) {

@@ -120,13 +120,13 @@ void expect_optimisation_succeeds(const std::string& preset) {
   optim::TaskOptimizationOptions options;
   options.out_dir = temp_dir("heavy_weight_optimize_" + preset);
   options.preset = preset;
-  const nlohmann::json summary = optim::optimize_task(runner, options);
-  EXPECT_FALSE(summary["nominal"]["success"].get<bool>());
-  EXPECT_FALSE(summary["nominal"]["fell"].get<bool>());
-  EXPECT_TRUE(summary["optimized"]["success"].get<bool>()) << summary.dump(2);
-  ASSERT_TRUE(summary["trials_to_success"].is_number()) << summary.dump(2);
-  EXPECT_LE(summary["trials_to_success"].get<int>(), 11);
-  EXPECT_LE(summary["optimized"]["goal_error_m"].get<double>(), 0.03);
+  const record::RunSummary summary = optim::optimize_task(runner, options);
+  EXPECT_FALSE(summary.nominal.success);
+  EXPECT_FALSE(summary.nominal.fell);
+  EXPECT_TRUE(summary.optimized.success) << record::to_json(summary).dump(2);
+  ASSERT_TRUE(summary.trials_to_success.has_value()) << record::to_json(summary).dump(2);
+  EXPECT_LE(*summary.trials_to_success, 11);
+  EXPECT_LE(summary.optimized.goal_error_m.value(), 0.03);
 }
 
 TEST(HeavyWeightScenario, PaperPresetFindsASuccessfulWaypointWithinElevenTrials) { expect_optimisation_succeeds("paper"); }

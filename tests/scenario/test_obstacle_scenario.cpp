@@ -83,10 +83,10 @@ TEST(ObstacleScenario, GoalReachedFromTheStartEndsAfterOneControlPeriod) {
   const TrialRunner runner(load_scenario(write_temp("goal_at_start.yaml", yaml)));
   optim::TaskOptimizationOptions options;
   options.out_dir = temp_dir("goal_at_start");
-  const nlohmann::json summary = optim::optimize_task(runner, options);
-  EXPECT_TRUE(summary["nominal"]["success"].get<bool>());
-  EXPECT_EQ(summary["trials"].get<int>(), 1);
-  EXPECT_NEAR(summary["sim_s"].get<double>(), runner.scenario().control_period, 1e-9);
+  const record::RunSummary summary = optim::optimize_task(runner, options);
+  EXPECT_TRUE(summary.nominal.success);
+  EXPECT_EQ(summary.trials, 1);
+  EXPECT_NEAR(summary.sim_s, runner.scenario().control_period, 1e-9);
 }
 
 TEST(ObstacleScenario, OmegaOutsideTheBoundsIsRejected) {
@@ -99,13 +99,13 @@ TEST(ObstacleScenario, PaperAlgorithmSucceedsWithinSevenTrialsAndLogsEveryTrial)
   const TrialRunner runner(load_scenario(shipped()));
   optim::TaskOptimizationOptions options;
   options.out_dir = temp_dir("optimize_paper");
-  const nlohmann::json summary = optim::optimize_task(runner, options);
-  EXPECT_FALSE(summary["nominal"]["success"].get<bool>());
-  EXPECT_TRUE(summary["optimized"]["success"].get<bool>());
-  ASSERT_TRUE(summary["trials_to_success"].is_number());
-  EXPECT_LE(summary["trials_to_success"].get<int>(), 7);
-  EXPECT_TRUE(summary["converged"].get<bool>());
-  EXPECT_GE(summary["confidence"].get<double>(), 99.0);
+  const record::RunSummary summary = optim::optimize_task(runner, options);
+  EXPECT_FALSE(summary.nominal.success);
+  EXPECT_TRUE(summary.optimized.success);
+  ASSERT_TRUE(summary.trials_to_success.has_value());
+  EXPECT_LE(*summary.trials_to_success, 7);
+  EXPECT_TRUE(summary.converged);
+  EXPECT_GE(summary.confidence.value(), 99.0);
   // One flushed line per trial, the nominal one first.
   std::ifstream log(options.out_dir + "/trials.jsonl");
   std::string line;
@@ -115,7 +115,7 @@ TEST(ObstacleScenario, PaperAlgorithmSucceedsWithinSevenTrialsAndLogsEveryTrial)
     EXPECT_EQ(trial["trial"].get<int>(), lines);
     ++lines;
   }
-  EXPECT_EQ(lines, summary["trials"].get<int>() + (summary["optimized"]["trial"].get<int>() >= summary["trials"].get<int>()));
+  EXPECT_EQ(lines, summary.trials + (summary.optimized.trial >= summary.trials));
   EXPECT_TRUE(std::filesystem::exists(options.out_dir + "/surrogate.json"));
   EXPECT_TRUE(std::filesystem::exists(options.out_dir + "/trial_0000_qpos.csv"));
   // The goal, for plots: 25 cm above the reference's start (first row of the nominal series).
@@ -126,10 +126,10 @@ TEST(ObstacleScenario, PaperAlgorithmSucceedsWithinSevenTrialsAndLogsEveryTrial)
   std::vector<double> first;
   for (std::string cell; std::getline(row, cell, ',') && first.size() < 4;) first.push_back(std::stod(cell));
   ASSERT_EQ(first.size(), 4u);
-  ASSERT_EQ(summary["goal"].size(), 3u);
-  EXPECT_NEAR(summary["goal"][0].get<double>(), first[1], 1e-4);
-  EXPECT_NEAR(summary["goal"][1].get<double>(), first[2], 1e-4);
-  EXPECT_NEAR(summary["goal"][2].get<double>(), first[3] + 0.25, 1e-4);
+  ASSERT_TRUE(summary.goal.has_value());
+  EXPECT_NEAR((*summary.goal)[0], first[1], 1e-4);
+  EXPECT_NEAR((*summary.goal)[1], first[2], 1e-4);
+  EXPECT_NEAR((*summary.goal)[2], first[3] + 0.25, 1e-4);
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ TEST_F(ParallelTrials, RandomSearchAndCmaesGiveTheSequentialTrials) {
   for (const std::string optimizer : {"random", "cmaes"}) {
     const std::string seq = temp_dir("parallel_seq_" + optimizer), par = temp_dir("parallel_par_" + optimizer);
     optim::optimize_task(runner(), options(seq, optimizer, 1));
-    const nlohmann::json summary = optim::optimize_task(runner(), options(par, optimizer, 2));
+    const record::RunSummary summary = optim::optimize_task(runner(), options(par, optimizer, 2));
     const auto a = log_records(seq), b = log_records(par);
     ASSERT_EQ(a.size(), b.size()) << optimizer;
     ASSERT_GE(a.size(), 5u);
@@ -78,9 +78,10 @@ TEST_F(ParallelTrials, RandomSearchAndCmaesGiveTheSequentialTrials) {
     EXPECT_EQ(b[1]["batch"], optimizer == "random" ? 0 : 1) << optimizer;
     for (std::size_t i = 1; i < b.size(); ++i)
       EXPECT_LE(b[i]["batch"].get<int>() - b[i - 1]["batch"].get<int>(), 1) << "batches are logged in order";
-    EXPECT_EQ(summary["parallel"]["width"], 2);
-    EXPECT_EQ(summary["parallel"]["workers"], "processes");
-    EXPECT_GT(summary["parallel"]["trials_in_workers"].get<int>(), 0);
+    const record::ParallelRun& parallel = summary.optimisation.value().parallel.value();
+    EXPECT_EQ(parallel.width, 2);
+    EXPECT_EQ(parallel.workers, "processes");
+    EXPECT_GT(parallel.trials_in_workers, 0);
   }
 }
 
@@ -88,7 +89,7 @@ TEST_F(ParallelTrials, RandomSearchAndCmaesGiveTheSequentialTrials) {
 // no batch holds the same point twice, and the optimisation still reaches the goal.
 TEST_F(ParallelTrials, BatchBoIsDeterministicAndReachesTheGoal) {
   const std::string a = temp_dir("parallel_bo_a"), b = temp_dir("parallel_bo_b");
-  const nlohmann::json summary = optim::optimize_task(runner(), options(a, "bo", 2, 8));
+  const record::RunSummary summary = optim::optimize_task(runner(), options(a, "bo", 2, 8));
   optim::optimize_task(runner(), options(b, "bo", 2, 8));
   const auto ra = log_records(a), rb = log_records(b);
   ASSERT_EQ(ra.size(), rb.size());
@@ -98,8 +99,8 @@ TEST_F(ParallelTrials, BatchBoIsDeterministicAndReachesTheGoal) {
       EXPECT_NE(ra[i]["omega"], ra[i - 1]["omega"]) << "trial " << i;
     }
   }
-  EXPECT_TRUE(summary["optimized"]["success"].get<bool>());
-  EXPECT_LE(summary["optimized"]["goal_error_m"].get<double>(), runner().scenario().termination.goal_tolerance);
+  EXPECT_TRUE(summary.optimized.success);
+  EXPECT_LE(summary.optimized.goal_error_m.value(), runner().scenario().termination.goal_tolerance);
 }
 
 // A worker killed by a signal (here SIGKILL, as the OOM killer would) in trial 3: the trial is
@@ -117,9 +118,9 @@ TEST_F(ParallelTrials, AWorkerThatDiesOnceIsReplaced) {
     }
     return FaultInjection{};
   };
-  const nlohmann::json summary = optim::optimize_task(runner(), o);
+  const record::RunSummary summary = optim::optimize_task(runner(), o);
   EXPECT_TRUE(fs::exists(marker)) << "the fault never struck";
-  EXPECT_FALSE(summary["interrupted"].get<bool>());
+  EXPECT_FALSE(summary.optimisation.value().interrupted);
   const auto a = log_records(clean), b = log_records(crashed);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << "trial " << i;
@@ -135,19 +136,19 @@ TEST_F(ParallelTrials, ATrialWhoseWorkersDieTwiceStopsTheRunAndResumeCompletesIt
     if (trial == 3) raise(SIGKILL);  // not SIGSEGV: a sanitizer build turns that into an exit status
     return FaultInjection{};
   };
-  const nlohmann::json stopped = optim::optimize_task(runner(), o);
-  EXPECT_TRUE(stopped["interrupted"].get<bool>());
-  EXPECT_THAT(stopped["stop_reason"].get<std::string>(), HasSubstr("trial 3 could not be run"));
-  EXPECT_THAT(stopped["stop_reason"].get<std::string>(), HasSubstr("killed by signal 9"));
-  EXPECT_THAT(stopped["stop_reason"].get<std::string>(), HasSubstr("--resume"));
+  const record::RunSummary stopped = optim::optimize_task(runner(), o);
+  EXPECT_TRUE(stopped.optimisation.value().interrupted);
+  EXPECT_THAT(stopped.optimisation.value().stop_reason, HasSubstr("trial 3 could not be run"));
+  EXPECT_THAT(stopped.optimisation.value().stop_reason, HasSubstr("killed by signal 9"));
+  EXPECT_THAT(stopped.optimisation.value().stop_reason, HasSubstr("--resume"));
   EXPECT_EQ(log_records(crashed).size(), 3u);
   EXPECT_FALSE(fs::exists(crashed + "/trial_0003.csv"));
   EXPECT_FALSE(fs::exists(crashed + "/trial_0004.csv"));
   optim::TaskOptimizationOptions resume = options(crashed, "random", 2);
   resume.resume = true;
-  const nlohmann::json resumed = optim::optimize_task(runner(), resume);
-  EXPECT_FALSE(resumed["interrupted"].get<bool>());
-  EXPECT_EQ(resumed["resumed_trials"], 3);
+  const record::RunSummary resumed = optim::optimize_task(runner(), resume);
+  EXPECT_FALSE(resumed.optimisation.value().interrupted);
+  EXPECT_EQ(resumed.optimisation.value().resumed_trials, 3);
   const auto a = log_records(clean), b = log_records(crashed);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << "trial " << i;
@@ -159,12 +160,12 @@ TEST_F(ParallelTrials, AStopMidBatchKeepsTheFinishedPrefixAndResumeCompletesTheB
   const std::string clean = temp_dir("parallel_clean_stop"), stopped_dir = temp_dir("parallel_stop");
   optim::optimize_task(runner(), options(clean, "random", 2));
   optim::TaskOptimizationOptions o = options(stopped_dir, "random", 2);
-  o.on_trial = [](const nlohmann::json& trial) {
-    if (trial["trial"] == 2) optim::request_stop();
+  o.on_trial = [](const record::TrialRecord& trial) {
+    if (trial.trial == 2) optim::request_stop();
   };
-  const nlohmann::json stopped = optim::optimize_task(runner(), o);
-  EXPECT_TRUE(stopped["interrupted"].get<bool>());
-  EXPECT_THAT(stopped["stop_reason"].get<std::string>(), HasSubstr("trial 3"));
+  const record::RunSummary stopped = optim::optimize_task(runner(), o);
+  EXPECT_TRUE(stopped.optimisation.value().interrupted);
+  EXPECT_THAT(stopped.optimisation.value().stop_reason, HasSubstr("trial 3"));
   const auto partial = log_records(stopped_dir);
   ASSERT_EQ(partial.size(), 3u);
   EXPECT_EQ(partial[2]["batch"], 1);
@@ -184,13 +185,13 @@ TEST_F(ParallelTrials, AStopMidBatchKeepsTheFinishedPrefixAndResumeCompletesTheB
 TEST_F(ParallelTrials, AStopInBatchZeroKeepsTheNominalTrial) {
   const std::string dir = temp_dir("parallel_stop_batch0");
   optim::TaskOptimizationOptions o = options(dir, "bo", 2);
-  o.on_trial = [](const nlohmann::json& trial) {
-    if (trial["trial"] == 0) optim::request_stop();
+  o.on_trial = [](const record::TrialRecord& trial) {
+    if (trial.trial == 0) optim::request_stop();
   };
-  const nlohmann::json stopped = optim::optimize_task(runner(), o);
-  EXPECT_TRUE(stopped["interrupted"].get<bool>());
-  EXPECT_THAT(stopped["stop_reason"].get<std::string>(), HasSubstr("trial 1"));
-  EXPECT_EQ(stopped["trials"], 1);
+  const record::RunSummary stopped = optim::optimize_task(runner(), o);
+  EXPECT_TRUE(stopped.optimisation.value().interrupted);
+  EXPECT_THAT(stopped.optimisation.value().stop_reason, HasSubstr("trial 1"));
+  EXPECT_EQ(stopped.trials, 1);
   EXPECT_EQ(log_records(dir).size(), 1u);
   EXPECT_FALSE(fs::exists(dir + "/trial_0001.csv"));
   EXPECT_TRUE(fs::exists(dir + "/summary.json"));
@@ -221,8 +222,8 @@ TEST_F(ParallelTrials, WidthsOutsideOneToTheBudgetAreRefused) {
 TEST_F(ParallelTrials, ResumeWithAnotherWidthIsRefused) {
   const std::string dir = temp_dir("parallel_resume_width");
   optim::TaskOptimizationOptions o = options(dir, "random", 2);
-  o.on_trial = [](const nlohmann::json& trial) {
-    if (trial["trial"] == 1) optim::request_stop();
+  o.on_trial = [](const record::TrialRecord& trial) {
+    if (trial.trial == 1) optim::request_stop();
   };
   optim::optimize_task(runner(), o);
   optim::testing_clear_stop();

@@ -37,7 +37,7 @@ class ResumeTest : public ::testing::Test {
     return r;
   }
   // 6 trials after the nominal one: the Sobol design, then BO with fitted hyperparameters.
-  static nlohmann::json optimize(const std::string& dir, bool resume = false, int max_trials = 6) {
+  static record::RunSummary optimize(const std::string& dir, bool resume = false, int max_trials = 6) {
     optim::TaskOptimizationOptions options;
     options.out_dir = dir;
     options.resume = resume;
@@ -57,7 +57,7 @@ TEST_F(ResumeTest, SameSeedGivesIdenticalTrialLogs) {
 
 TEST_F(ResumeTest, KilledRunWithHalfWrittenLineResumesToTheSameResult) {
   const std::string full = temp_dir("resume_full"), killed = temp_dir("resume_killed");
-  const nlohmann::json uninterrupted = optimize(full);
+  const record::RunSummary uninterrupted = optimize(full);
   // What SIGKILL during trial 5 leaves: trials 0-3 complete, trial 4 half written.
   optimize(killed);
   auto lines = log_lines(killed);
@@ -68,12 +68,12 @@ TEST_F(ResumeTest, KilledRunWithHalfWrittenLineResumesToTheSameResult) {
     out << lines[4].substr(0, lines[4].size() / 2);
   }
   std::filesystem::remove(killed + "/summary.json");
-  const nlohmann::json resumed = optimize(killed, true);
+  const record::RunSummary resumed = optimize(killed, true);
   expect_same_trials(full, killed);
-  EXPECT_EQ(resumed["resumed_trials"].get<int>(), 4);
-  EXPECT_EQ(resumed["optimized"], uninterrupted["optimized"]);
-  EXPECT_EQ(resumed["trials_to_success"], uninterrupted["trials_to_success"]);
-  EXPECT_EQ(resumed["stop_reason"], uninterrupted["stop_reason"]);
+  EXPECT_EQ(resumed.optimisation.value().resumed_trials, 4);
+  EXPECT_EQ(record::to_json(resumed)["optimized"], record::to_json(uninterrupted)["optimized"]);
+  EXPECT_EQ(resumed.trials_to_success, uninterrupted.trials_to_success);
+  EXPECT_EQ(resumed.optimisation.value().stop_reason, uninterrupted.optimisation.value().stop_reason);
 }
 
 // A stop requested while the nominal trial runs (here before it starts, as a signal would):
@@ -89,8 +89,8 @@ TEST_F(ResumeTest, StopRequestDuringTheNominalTrialLeavesNothingAndResumeStartsO
   EXPECT_FALSE(std::filesystem::exists(stopped + "/summary.json"));
   EXPECT_FALSE(std::filesystem::exists(stopped + "/trial_0000.csv"));
   optim::testing_clear_stop();  // as a new process starts
-  const nlohmann::json resumed = optimize(stopped, true);
-  EXPECT_FALSE(resumed["interrupted"].get<bool>());
+  const record::RunSummary resumed = optimize(stopped, true);
+  EXPECT_FALSE(resumed.optimisation.value().interrupted);
   expect_same_trials(full, stopped);
 }
 

@@ -60,15 +60,16 @@ TEST(StopRequest, AnOptimisationStoppedBetweenTrialsSummarisesWhatFinished) {
   std::filesystem::remove_all(out);
   optim::TaskOptimizationOptions options;
   options.out_dir = out.string();
-  options.on_trial = [](const nlohmann::json& trial) {
-    if (trial["trial"].get<int>() == 1) request_stop();
+  options.on_trial = [](const record::TrialRecord& trial) {
+    if (trial.trial == 1) request_stop();
   };
-  const nlohmann::json summary = optim::optimize_task(runner, options);
-  EXPECT_TRUE(summary["interrupted"].get<bool>());
-  EXPECT_EQ(summary["trials"].get<int>(), 2);
-  EXPECT_NE(summary["stop_reason"].get<std::string>().find("after trial 1"), std::string::npos);
-  EXPECT_NE(summary["stop_reason"].get<std::string>().find("--resume"), std::string::npos);
-  EXPECT_TRUE(summary["recommended"].is_null());
+  const record::RunSummary summary = optim::optimize_task(runner, options);
+  ASSERT_TRUE(summary.optimisation.has_value());
+  EXPECT_TRUE(summary.optimisation->interrupted);
+  EXPECT_EQ(summary.trials, 2);
+  EXPECT_NE(summary.optimisation->stop_reason.find("after trial 1"), std::string::npos);
+  EXPECT_NE(summary.optimisation->stop_reason.find("--resume"), std::string::npos);
+  EXPECT_FALSE(summary.optimisation->recommended.has_value());
   std::filesystem::remove_all(out);
 }
 

@@ -63,14 +63,14 @@ TEST(StriderScenarios, ObstacleFailsNominallyAndBayesianOptimisationGetsPast) {
   optim::TaskOptimizationOptions options;
   options.out_dir = temp_dir("strider_obstacle");
   options.max_trials = 12;
-  const nlohmann::json summary = optim::optimize_task(runner, options);
-  EXPECT_FALSE(summary["nominal"]["success"].get<bool>());
-  EXPECT_TRUE(summary["optimized"]["success"].get<bool>()) << summary.dump(2);
-  ASSERT_TRUE(summary["trials_to_success"].is_number());
-  EXPECT_LE(summary["trials_to_success"].get<int>(), 8);
+  const record::RunSummary summary = optim::optimize_task(runner, options);
+  EXPECT_FALSE(summary.nominal.success);
+  EXPECT_TRUE(summary.optimized.success) << record::to_json(summary).dump(2);
+  ASSERT_TRUE(summary.trials_to_success.has_value());
+  EXPECT_LE(*summary.trials_to_success, 8);
   // The run says which robot the controller knew, for the report and the user's own tools.
-  EXPECT_TRUE(summary["robot_description"].get<std::string>().ends_with("models/strider_fixed.robot.yaml"));
-  EXPECT_TRUE(summary["robot_model"].get<std::string>().ends_with("models/strider_fixed.xml"));
+  EXPECT_TRUE(summary.robot_description.ends_with("models/strider_fixed.robot.yaml"));
+  EXPECT_TRUE(summary.robot_model.ends_with("models/strider_fixed.xml"));
 }
 
 }  // namespace

@@ -50,18 +50,17 @@ RunFigures optimise_once(const wbtune::scenario::TrialRunner& runner, int parall
   if (!preset.empty()) options.preset = preset;
   RunFigures figures;
   const auto start = Clock::now();
-  options.on_trial = [&](const nlohmann::json& trial) {
-    if (trial.at("success").get<bool>() && !(figures.first_success_s >= 0.0))
+  options.on_trial = [&](const wbtune::record::TrialRecord& trial) {
+    if (trial.success && !(figures.first_success_s >= 0.0))
       figures.first_success_s = std::chrono::duration<double>(Clock::now() - start).count();
   };
-  const nlohmann::json summary = wbtune::optim::optimize_task(runner, options);
+  const wbtune::record::RunSummary summary = wbtune::optim::optimize_task(runner, options);
   figures.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  if (summary.at("trials_to_success").is_number_integer()) figures.trials_to_success = summary.at("trials_to_success").get<int>();
-  if (summary.contains("parallel")) {
-    const nlohmann::json& p = summary.at("parallel");
-    figures.overhead_fraction = p.at("worker_overhead_fraction").get<double>();
-    const int in_workers = p.at("trials_in_workers").get<int>();
-    figures.overhead_per_trial_s = in_workers > 0 ? p.at("worker_overhead_s").get<double>() / in_workers : 0.0;
+  figures.trials_to_success = summary.trials_to_success;
+  if (summary.optimisation && summary.optimisation->parallel) {
+    const wbtune::record::ParallelRun& p = *summary.optimisation->parallel;
+    figures.overhead_fraction = p.worker_overhead_fraction;
+    figures.overhead_per_trial_s = p.trials_in_workers > 0 ? p.worker_overhead_s / p.trials_in_workers : 0.0;
   }
   return figures;
 }

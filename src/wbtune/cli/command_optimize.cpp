@@ -47,11 +47,44 @@ void catch_stop_signals() {
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &action, nullptr);
 }
 
-std::string outcome_text(const nlohmann::json& t) {
+std::string outcome_text(const wbtune::record::TrialOutcome& t) {
   std::ostringstream out;
-  out << (t["success"].get<bool>() ? "succeeded" : "failed") << " (trial " << t["trial"] << ", goal error "
-      << t["goal_error_m"].get<double>() << " m)";
+  out << (t.success ? "succeeded" : "failed") << " (trial " << t.trial << ", goal error ";
+  if (t.goal_error_m) out << *t.goal_error_m << " m)";
+  else out << "unknown)";
   return out.str();
+}
+
+// One line: why the run stopped, the nominal trial, the best observed, the recommendation.
+void print_outcome(const wbtune::record::RunSummary& summary) {
+  const wbtune::record::OptimisationEnd& end = summary.optimisation.value();
+  std::cout << "optimize: " << (summary.already_finished ? "the run had finished: " : "") << end.stop_reason << "; nominal "
+            << (summary.nominal.success ? "succeeded" : "failed") << ", best observed " << outcome_text(summary.optimized);
+  if (end.recommended && end.recommended->trial != summary.optimized.trial)
+    std::cout << ", optimiser's recommendation " << outcome_text(*end.recommended);
+  std::cout << " after " << summary.trials << " trials, " << summary.wall_s << " s\n";
+}
+
+// The movie, then the report, which embeds it. The trials are already safe on disk: a movie or a
+// report that cannot be made is a warning, not a failure.
+void write_movie_and_report(const OptimizeArgs& args) {
+  if (!args.no_movie) {
+    try {
+      const auto movie = wbtune::report::write_movie(args.out, std::filesystem::path(args.out) / wbtune::report::kNominalVsOptimisedMovie);
+      std::cout << "optimize: movie " << movie.file.string() << " (" << movie.frames << " frames, " << movie.wall_s << " s)\n";
+    } catch (const wbtune::Error& e) {
+      std::cerr << "optimize: the movie could not be written: " << e.what() << "\n";
+    }
+  }
+  if (!args.no_report) {
+    try {
+      const wbtune::report::ReportResult report = wbtune::report::write_report(args.out);
+      for (const std::string& warning : report.warnings) std::cerr << "optimize: report warning: " << warning << "\n";
+      std::cout << "optimize: report " << report.html.string() << "\n";
+    } catch (const wbtune::Error& e) {
+      std::cerr << "optimize: the report could not be written: " << e.what() << "\n";
+    }
+  }
 }
 
 const wbtune::cli::RegisterCommand optimize_command{{
@@ -106,35 +139,11 @@ const wbtune::cli::RegisterCommand optimize_command{{
         options.resume = args.resume;
         options.overwrite = args.overwrite;
         catch_stop_signals();
-        const nlohmann::json summary = wbtune::optim::optimize_task(runner, options);
-        const bool already_finished = summary.value("already_finished", false);
-        std::cout << "optimize: " << (already_finished ? "the run had finished: " : "")
-                  << summary["stop_reason"].get<std::string>() << "; nominal "
-                  << (summary["nominal"]["success"].get<bool>() ? "succeeded" : "failed") << ", best observed "
-                  << outcome_text(summary["optimized"]);
-        if (summary.contains("recommended") && summary["recommended"].is_object() &&
-            summary["recommended"]["trial"] != summary["optimized"]["trial"])
-          std::cout << ", optimiser's recommendation " << outcome_text(summary["recommended"]);
-        std::cout << " after " << summary["trials"] << " trials, " << summary["wall_s"].get<double>() << " s\n";
-        if (summary.value("interrupted", false)) wbtune::cli::exit_status() = wbtune::cli::kExitInterrupted;
-        if (!args.no_movie && !already_finished) {  // before the report, which embeds it; a failure is a warning like the report's
-          try {
-            const auto movie = wbtune::report::write_movie(args.out, std::filesystem::path(args.out) / wbtune::report::kNominalVsOptimisedMovie);
-            std::cout << "optimize: movie " << movie.file.string() << " (" << movie.frames << " frames, " << movie.wall_s << " s)\n";
-          } catch (const wbtune::Error& e) {
-            std::cerr << "optimize: the movie could not be written: " << e.what() << "\n";
-          }
-        }
-        if (!args.no_report && !already_finished) {
-          // The trials are already safe on disk: a report that cannot be made is a warning, not a failure.
-          try {
-            const wbtune::report::ReportResult report = wbtune::report::write_report(args.out);
-            for (const std::string& warning : report.warnings) std::cerr << "optimize: report warning: " << warning << "\n";
-            std::cout << "optimize: report " << report.html.string() << "\n";
-          } catch (const wbtune::Error& e) {
-            std::cerr << "optimize: the report could not be written: " << e.what() << "\n";
-          }
-        }
+        const wbtune::record::RunSummary summary = wbtune::optim::optimize_task(runner, options);
+        const bool already_finished = summary.already_finished;  // its movie and report are there
+        print_outcome(summary);
+        if (summary.optimisation->interrupted) wbtune::cli::exit_status() = wbtune::cli::kExitInterrupted;
+        if (!already_finished) write_movie_and_report(args);
         std::cout << "optimize: results in " << args.out << "\n";
       });
     }}};

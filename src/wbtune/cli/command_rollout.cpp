@@ -39,9 +39,11 @@ const wbtune::cli::RegisterCommand rollout_command{{
             throw wbtune::Error("--omega " + args.omega + ": " + e.what());
           }
         }
-        const nlohmann::json summary = wbtune::optim::rollout_task(runner, omega, args.out, &std::cout, args.overwrite);
-        std::cout << "rollout: " << (summary["nominal"]["success"].get<bool>() ? "success" : "failure") << ", goal error "
-                  << summary["nominal"]["goal_error_m"].get<double>() << " m; results in " << args.out << "\n";
+        const wbtune::record::RunSummary summary = wbtune::optim::rollout_task(runner, omega, args.out, &std::cout, args.overwrite);
+        std::cout << "rollout: " << (summary.nominal.success ? "success" : "failure") << ", goal error ";
+        if (summary.nominal.goal_error_m) std::cout << *summary.nominal.goal_error_m << " m";
+        else std::cout << "unknown";
+        std::cout << "; results in " << args.out << "\n";
       });
     }}};
 

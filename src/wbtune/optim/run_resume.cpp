@@ -6,6 +6,8 @@
 #include "wbtune/io/file_hash.hpp"
 #include "wbtune/io/yaml_map.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -52,30 +54,31 @@ std::string file_hash(const std::string& path) {
 }
 
 
-// A resumed run must have been started with the same identity; the input files must not have
-// changed since (run.json of runs made before the hashes were recorded has none to compare).
-void check_same_run(const std::string& run_file, const nlohmann::json& started, const nlohmann::json& identity) {
-  for (const auto& [key, value] : identity.items()) {
-    if (key == "inputs") continue;
-    if (started.value(key, nlohmann::json()) != value)
-      throw Error(run_file + ": the run was started with " + key + " = " + started.value(key, nlohmann::json()).dump() +
-                  ", this command gives " + value.dump());
-  }
+// A resumed run must have been started with the same identity (compared in run.json's own
+// form, so a message shows both values as the file does; a width absent there is 1); the input
+// files must not have changed since (run.json of runs made before the hashes were recorded has
+// none to compare).
+void check_same_run(const std::string& run_file, const record::RunInfo& started, const record::RunInfo& identity) {
+  nlohmann::json before = record::to_json(started), now = record::to_json(identity);
+  before.erase("inputs");
+  now.erase("inputs");
+  for (const nlohmann::json* keys : {&now, &before})
+    for (const auto& [key, value] : keys->items())
+      if (before.value(key, nlohmann::json()) != now.value(key, nlohmann::json()))
+        throw Error(run_file + ": the run was started with " + key + " = " + before.value(key, nlohmann::json()).dump() +
+                    ", this command gives " + now.value(key, nlohmann::json()).dump());
   // Without the hashes nothing tells an edited scenario from the one the run was made with
   // (removing the field must not switch the check off): such a run cannot be continued.
-  if (!started.contains("inputs"))
+  if (!started.inputs)
     throw Error(run_file + ": no field 'inputs' (the hashes of the scenario, model and scene files the run was started "
                 "with; runs from before they were recorded lack them), so resuming could mix trials of two scenarios: "
                 "start a new run (or --overwrite this one)");
-  if (!started.at("inputs").is_object())
-    throw Error(run_file + ": field 'inputs' is " + started.at("inputs").dump() + ", expected an object of file hashes");
-  for (const auto& [role, now] : identity.at("inputs").items()) {
-    const nlohmann::json before = started.at("inputs").value(role, nlohmann::json());
-    const bool known = before.is_object() && before.contains("hash") && before.at("hash").is_string();
-    if (!known || before.at("hash") != now.at("hash"))
-      throw Error(run_file + ": " + role + " file " + now.at("file").get<std::string>() +
-                  " has changed since the run started (hash " + (known ? before.at("hash").get<std::string>() : "none") +
-                  ", now " + now.at("hash").get<std::string>() +
+  for (const auto& [role, input] : identity.inputs.value()) {
+    const auto it = started.inputs->find(role);
+    const bool known = it != started.inputs->end();
+    if (!known || it->second.hash != input.hash)
+      throw Error(run_file + ": " + role + " file " + input.file + " has changed since the run started (hash " +
+                  (known ? it->second.hash : "none") + ", now " + input.hash +
                   "); resuming would mix trials of two scenarios: start a new run (or --overwrite this one)");
   }
 }
@@ -154,12 +157,11 @@ std::optional<double> last_logged_time(const std::string& path) {
 }  // namespace
 
 // The files a run reads, by role, with their hashes: a resumed run must read the same bytes.
-nlohmann::json input_hashes(const scenario::Scenario& s) {
-  nlohmann::json hashes = {{"scenario", {{"file", s.file}, {"hash", file_hash(s.file)}}},
-                            {"robot.model", {{"file", s.robot_model}, {"hash", file_hash(s.robot_model)}}},
-                            {"robot.scene", {{"file", s.scene}, {"hash", file_hash(s.scene)}}}};
-  if (!s.robot_description.empty())
-    hashes["robot.description"] = {{"file", s.robot_description}, {"hash", file_hash(s.robot_description)}};
+std::map<std::string, record::InputFile> input_hashes(const scenario::Scenario& s) {
+  std::map<std::string, record::InputFile> hashes = {{"scenario", {s.file, file_hash(s.file)}},
+                                                     {"robot.model", {s.robot_model, file_hash(s.robot_model)}},
+                                                     {"robot.scene", {s.scene, file_hash(s.scene)}}};
+  if (!s.robot_description.empty()) hashes["robot.description"] = {s.robot_description, file_hash(s.robot_description)};
   return hashes;
 }
 
@@ -172,49 +174,51 @@ bool logs_complete(const std::string& stem, const record::TrialRecord& t, double
   return series && qpos && std::abs(*series - t.sim_s) <= tol && *qpos >= t.sim_s - control_period - tol;
 }
 
+namespace {
+
+// The summary of a run that finished (not interrupted, every trial it counts in the log), with
+// already_finished set; nullopt when there is none. An unreadable summary is rewritten by the
+// resumed run.
+std::optional<record::RunSummary> finished_summary(const std::string& summary_file, std::size_t logged) {
+  std::error_code ec;
+  if (!fs::exists(summary_file, ec)) return std::nullopt;
+  try {
+    record::RunSummary done = record::read_run_summary(summary_file);
+    if (!done.optimisation || done.optimisation->interrupted || done.trials < 1 || static_cast<std::size_t>(done.trials) > logged)
+      return std::nullopt;
+    done.already_finished = true;
+    return done;
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
 // The run in the results folder, for --resume: run.json must match this command and its
 // input files' hashes, every logged record must be consistent. Fills `finished`; returns the
 // summary of a run that had finished (nothing to resume), else nullopt.
-std::optional<nlohmann::json> read_run_to_resume(const ResumeRequest& options, const scenario::Scenario& s,
-                                                 const nlohmann::json& identity, int max_trials,
-                                                 record::TrialLogFile& finished) {
+std::optional<record::RunSummary> read_run_to_resume(const ResumeRequest& options, const scenario::Scenario& s,
+                                                     const record::RunInfo& identity, int max_trials,
+                                                     record::TrialLogFile& finished) {
   const std::string run_file = (fs::path(options.out_dir) / "run.json").string();
   const std::string summary_file = (fs::path(options.out_dir) / "summary.json").string();
   require_regular(run_file);
   require_regular(summary_file);
-  std::ifstream in(run_file);
-  if (!in) throw Error(run_file + ": not found: " + options.out_dir + " holds no run to resume");
-  nlohmann::json started;
-  try {
-    started = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(run_file + ": unreadable (" + e.what() + ")");
-  }
-  if (!started.is_object()) throw Error(run_file + ": unreadable (expected a JSON object)");
-  check_same_run(run_file, started, identity);
+  std::error_code ec;
+  if (!fs::exists(run_file, ec)) throw Error(run_file + ": not found: " + options.out_dir + " holds no run to resume");
+  check_same_run(run_file, record::read_run_info(run_file), identity);
   finished = read_finished_trials(options.out_dir, options.progress);
   if (static_cast<int>(finished.records.size()) > max_trials + 2)
     throw Error(options.out_dir + ": the log holds " + std::to_string(finished.records.size()) +
                 " trials, more than --max-trials " + std::to_string(max_trials) + " allows");
   for (const record::TrialRecord& t : finished.records) check_replayed_record(t, s, (fs::path(options.out_dir) / "trials.jsonl").string());
   // A run that finished keeps its summary and its figures: there is nothing to resume.
-  if (std::ifstream previous{summary_file}) {
-    try {
-      nlohmann::json done = nlohmann::json::parse(previous);
-      if (done.is_object() && done.value("interrupted", true) == false && done.value("trials", -1) >= 1 &&
-          static_cast<std::size_t>(done.value("trials", 0)) <= finished.records.size()) {
-        if (options.progress)
-          *options.progress << "resume: the run in " << options.out_dir << " finished already ("
-                            << done.value("stop_reason", std::string("?")) << "); its results are kept as they are"
-                            << std::endl;
-        done["already_finished"] = true;
-        return done;
-      }
-    } catch (const nlohmann::json::exception&) {
-      // An unreadable summary is rewritten by the resumed run.
-    }
-  }
-  return std::nullopt;
+  std::optional<record::RunSummary> done = finished_summary(summary_file, finished.records.size());
+  if (done && options.progress)
+    *options.progress << "resume: the run in " << options.out_dir << " finished already (" << done->optimisation->stop_reason
+                      << "); its results are kept as they are" << std::endl;
+  return done;
 }
 
 }  // namespace wbtune::optim

@@ -9,12 +9,18 @@
 #include "wbtune/optim/run_resume.hpp"
 #include "wbtune/optim/trial_batch.hpp"
 #include "wbtune/optim/trial_score.hpp"
+#include "wbtune/record/run_info.hpp"
+#include "wbtune/record/run_summary.hpp"
+#include "wbtune/record/surrogate_record.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/io/checked_file.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -72,13 +78,14 @@ bool failed(const TrialRecord& t) { return t.failure.has_value(); }
 
 // A run with --parallel N > 1 proposes other points than a sequential one, so N is part of it
 // (absent for N = 1, as in runs made before --parallel).
-nlohmann::json run_identity(const scenario::TrialRunner& runner, const optimizers::OptimizerRequest& request, int parallel) {
-  nlohmann::json identity = {{"scenario_file", runner.scenario().file},
-                             {"optimizer", request.identity.name()},
-                             {"preset", request.identity.preset},
-                             {"seed", request.seed},
-                             {"omega_names", runner.variable_names()}};
-  if (parallel > 1) identity["parallel"] = parallel;
+record::RunInfo run_identity(const scenario::TrialRunner& runner, const optimizers::OptimizerRequest& request, int parallel) {
+  record::RunInfo identity;
+  identity.scenario_file = runner.scenario().file;
+  identity.optimizer = request.identity.name();
+  identity.preset = request.identity.preset;
+  identity.seed = request.seed;
+  identity.omega_names = runner.variable_names();
+  identity.parallel = parallel;
   return identity;
 }
 
@@ -101,111 +108,72 @@ void print_progress(std::ostream* out, const TrialRecord& t, const std::vector<s
   *out << line.str() << std::endl;
 }
 
-nlohmann::json surrogate_json(const Optimizer& optimizer, const scenario::TrialRunner& runner,
-                              const std::vector<TrialRecord>& trials, const Eigen::VectorXd& optimum) {
+// The omega components on the surrogate plot's axes: the scenario's, or the first two.
+std::array<int, 2> surrogate_dims(const scenario::TrialRunner& runner, int dim) {
+  const std::vector<int>& dims = runner.scenario().report.surrogate_dims;
+  if (dims.size() != 2 || dims[0] < 0 || dims[1] < 0 || dims[0] >= dim || dims[1] >= dim || dims[0] == dims[1]) return {0, 1};
+  return {dims[0], dims[1]};
+}
+
+// The optimiser's surrogate on a 61 x 61 grid over two omega components through `optimum`
+// (surrogate.json, record/surrogate_record.hpp); nullopt for a one-component omega or an
+// optimiser without a surrogate.
+std::optional<record::SurrogateRecord> surrogate_record(const Optimizer& optimizer, const scenario::TrialRunner& runner,
+                                                        const std::vector<TrialRecord>& trials, const Eigen::VectorXd& optimum) {
   const int dim = static_cast<int>(optimum.size());
-  if (dim < 2) return nullptr;
-  std::vector<int> dims = runner.scenario().report.surrogate_dims;
-  if (dims.size() != 2 || dims[0] < 0 || dims[1] < 0 || dims[0] >= dim || dims[1] >= dim || dims[0] == dims[1]) dims = {0, 1};
+  if (dim < 2) return std::nullopt;
+  record::SurrogateRecord g;
+  g.dims = surrogate_dims(runner, dim);
+  const auto [dx, dy] = g.dims;
   const Eigen::VectorXd& lower = runner.bounds().lower;
   const Eigen::VectorXd& upper = runner.bounds().upper;
   constexpr int kSteps = 61;
-  Eigen::MatrixXd points(kSteps * kSteps, dim);
-  std::vector<double> xs(kSteps), ys(kSteps);
   for (int i = 0; i < kSteps; ++i) {
-    xs[static_cast<std::size_t>(i)] = lower(dims[0]) + (upper(dims[0]) - lower(dims[0])) * i / (kSteps - 1);
-    ys[static_cast<std::size_t>(i)] = lower(dims[1]) + (upper(dims[1]) - lower(dims[1])) * i / (kSteps - 1);
+    g.x.push_back(lower(dx) + (upper(dx) - lower(dx)) * i / (kSteps - 1));
+    g.y.push_back(lower(dy) + (upper(dy) - lower(dy)) * i / (kSteps - 1));
   }
+  Eigen::MatrixXd points = optimum.transpose().replicate(kSteps * kSteps, 1);
   for (int r = 0; r < kSteps; ++r)
     for (int c = 0; c < kSteps; ++c) {
-      Eigen::RowVectorXd p = optimum.transpose();
-      p(dims[0]) = xs[static_cast<std::size_t>(c)];
-      p(dims[1]) = ys[static_cast<std::size_t>(r)];
-      points.row(r * kSteps + c) = p;
+      points(r * kSteps + c, dx) = g.x[static_cast<std::size_t>(c)];
+      points(r * kSteps + c, dy) = g.y[static_cast<std::size_t>(r)];
     }
   Eigen::VectorXd mean, variance;
-  if (!optimizer.predict(points, mean, variance)) return nullptr;
-  nlohmann::json j;
-  j["dims"] = dims;
+  if (!optimizer.predict(points, mean, variance)) return std::nullopt;
   const auto names = runner.variable_names();
-  j["names"] = {names[static_cast<std::size_t>(dims[0])], names[static_cast<std::size_t>(dims[1])]};
-  j["x"] = xs;
-  j["y"] = ys;
-  nlohmann::json mean_rows = nlohmann::json::array(), std_rows = nlohmann::json::array();
+  g.names = {names[static_cast<std::size_t>(dx)], names[static_cast<std::size_t>(dy)]};
   for (int r = 0; r < kSteps; ++r) {
-    std::vector<double> m(kSteps), s(kSteps);
-    for (int c = 0; c < kSteps; ++c) {
-      m[static_cast<std::size_t>(c)] = mean(r * kSteps + c);
-      s[static_cast<std::size_t>(c)] = std::sqrt(std::max(0.0, variance(r * kSteps + c)));
-    }
-    mean_rows.push_back(m);
-    std_rows.push_back(s);
+    g.mean.emplace_back(mean.data() + r * kSteps, mean.data() + (r + 1) * kSteps);
+    g.std.emplace_back();
+    for (int c = 0; c < kSteps; ++c) g.std.back().push_back(std::sqrt(std::max(0.0, variance(r * kSteps + c))));
   }
-  j["mean"] = mean_rows;
-  j["std"] = std_rows;
-  nlohmann::json samples = nlohmann::json::array(), costs = nlohmann::json::array();
   for (const TrialRecord& t : trials) {
     if (t.replay) continue;
-    samples.push_back(t.omega);
-    costs.push_back(t.cost.objective);
+    g.samples.push_back(t.omega);
+    g.costs.push_back(t.cost.objective);
   }
-  j["samples"] = samples;
-  j["costs"] = costs;
-  j["optimum"] = to_std(optimum);
-  if (dim > 2) {
-    nlohmann::json fixed = nlohmann::json::object();
-    for (int i = 0; i < dim; ++i)
-      if (i != dims[0] && i != dims[1]) fixed[std::to_string(i)] = optimum(i);
-    j["slice"] = {{"fixed", fixed}};
-  } else {
-    j["slice"] = nullptr;
-  }
-  return j;
+  g.optimum = to_std(optimum);
+  for (int i = 0; i < dim; ++i)
+    if (i != dx && i != dy) g.slice_fixed[i] = optimum(i);
+  return g;
 }
 
-// Written to PATH.tmp (a new file: a link or anything else in its place is removed, never
-// followed), checked, then renamed over PATH, so a reader never sees a half-written file.
-void write_json(const std::string& path, const nlohmann::json& j) {
-  const std::string tmp = path + ".tmp";
-  std::error_code ec;
-  if (fs::is_directory(fs::symlink_status(path, ec)))
-    throw Error(path + ": cannot write the file (a directory is in its place)");
-  if (fs::symlink_status(tmp, ec).type() != fs::file_type::not_found && !fs::is_directory(fs::symlink_status(tmp, ec)))
-    fs::remove(tmp, ec);
-  CheckedFile out(tmp, CheckedFile::Mode::Exclusive);
-  // Non-UTF-8 text (a scenario name) is written with replacement characters, not an exception.
-  out.stream() << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-  out.close();
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp);
-    throw Error(path + ": cannot write the file (" + ec.message() + ")");
-  }
-}
-
-nlohmann::json outcome_json(const TrialRecord& t) {
-  return {{"trial", t.trial},
-          {"success", t.success},
-          {"goal_error_m", t.goal_error_m ? nlohmann::json(*t.goal_error_m) : nlohmann::json(nullptr)},
-          {"omega", t.omega},
-          {"cost", t.cost.objective},
-          {"fell", t.fell}};
-}
-
-nlohmann::json base_summary(const scenario::TrialRunner& runner) {
+// What every summary records of the scenario (record/run_summary.hpp).
+record::RunSummary base_summary(const scenario::TrialRunner& runner) {
   const scenario::Scenario& s = runner.scenario();
-  nlohmann::json j;
-  j["scenario"] = s.name;
-  j["scenario_file"] = s.file;
-  j["scene_model"] = s.scene;
-  j["robot_model"] = s.robot_model;
-  if (!s.robot_description.empty()) j["robot_description"] = s.robot_description;
-  j["omega_names"] = runner.variable_names();
-  j["omega_units"] = runner.variable_units();
-  j["bounds"] = {{"lower", to_std(runner.bounds().lower)}, {"upper", to_std(runner.bounds().upper)}};
-  j["snapshot_times"] = s.report.snapshot_times;
-  j["camera"] = s.report.camera;
-  return j;
+  record::RunSummary summary;
+  summary.scenario = s.name;
+  summary.scenario_file = s.file;
+  summary.scene_model = s.scene;
+  summary.robot_model = s.robot_model;
+  summary.robot_description = s.robot_description;
+  summary.omega_names = runner.variable_names();
+  summary.omega_units = runner.variable_units();
+  summary.lower = to_std(runner.bounds().lower);
+  summary.upper = to_std(runner.bounds().upper);
+  summary.snapshot_times = s.report.snapshot_times;
+  summary.camera = record::camera_from_json(s.report.camera, s.file, "report.camera");
+  return summary;
 }
 
 // The files a run reads: a results folder must not be placed where one of them lives.
@@ -355,7 +323,7 @@ class TrialLoop {
   const std::vector<TrialRecord>& trials() const { return trials_; }
 
   // The summary's fields about the trials (optimize_task adds the run's).
-  nlohmann::json outcome_summary() const;
+  void outcome_summary(record::RunSummary& summary) const;
 
  private:
   // Trial i: the optimiser's suggestion, read back from the log or run.
@@ -430,11 +398,10 @@ class TrialLoop {
   }
 
   void log_and_keep(TrialRecord t) {
-    const nlohmann::json line = to_json(t);
-    log_.append(line);
+    log_.append(to_json(t));
     print_progress(options_.progress, t, names_);
     keep(std::move(t));
-    if (options_.on_trial) options_.on_trial(line);
+    if (options_.on_trial) options_.on_trial(trials_.back());
   }
 
   // Trial i from the log when it is there (else nullopt: run it). A logged trial whose CSV logs
@@ -484,57 +451,48 @@ class TrialLoop {
   double worker_overhead_s_ = 0.0;   // their time beyond the rollouts (trial_batch.hpp)
 };
 
-nlohmann::json TrialLoop::outcome_summary() const {
+void TrialLoop::outcome_summary(record::RunSummary& summary) const {
   const TrialRecord& nominal = trials_.front();
-  nlohmann::json summary;
-  summary["goal"] = nominal.goal_m ? nlohmann::json(*nominal.goal_m) : nlohmann::json(nullptr);
-  summary["nominal"] = outcome_json(nominal);
+  summary.goal = nominal.goal_m;
+  summary.nominal = record::outcome_of(nominal);
   // The result is the best trial observed (a success first, then the lowest cost), whatever
   // stopped the run; the optimiser's own recommendation is kept beside it.
-  summary["optimized"] = outcome_json(best_observed(trials_));
-  summary["recommended"] = recommended_ ? outcome_json(trials_[*recommended_]) : nlohmann::json(nullptr);
-  summary["trials"] = static_cast<int>(std::count_if(trials_.begin(), trials_.end(), [](const TrialRecord& t) { return !t.replay; }));
-  summary["trials_to_success"] = trials_to_success_ ? nlohmann::json(*trials_to_success_) : nlohmann::json(nullptr);
-  const std::optional<double> confidence = optimizer_.confidence();
-  summary["confidence"] = confidence ? nlohmann::json(*confidence) : nlohmann::json(nullptr);
-  summary["converged"] = stop_reason_.find("confidence") != std::string::npos || nominal.success;
-  summary["stop_reason"] = stop_reason_;
-  summary["interrupted"] = interrupted_;
-  summary["resumed_trials"] = static_cast<int>(finished_.records.size());
-  if (options_.parallel > 1) {
-    summary["parallel"] = {{"width", options_.parallel},
-                           {"workers", options_.mpi ? "mpi_ranks" : "processes"},
-                           {"batches", batches_},
-                           {"trials_in_workers", parallel_trials_},
-                           {"worker_overhead_s", worker_overhead_s_},
-                           {"worker_overhead_fraction", worker_rollout_s_ > 0 ? worker_overhead_s_ / worker_rollout_s_ : 0.0}};
-  }
-  summary["sim_s"] = sim_seconds_;
-  summary["rollout_wall_s"] = rollout_seconds_;
-  summary["rollout_realtime_factor"] = rollout_seconds_ > 0 ? sim_seconds_ / rollout_seconds_ : 0.0;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const cost::CostScalings scalings = normaliser_.has_scalings() ? normaliser_.scalings() : cost::CostScalings{nan, nan};
-  summary["cost_scalings"] = {{"first_trial_max_energy", scalings.first_trial_max_energy},
-                              {"first_trial_total", scalings.first_trial_total}};
-  return summary;
+  summary.optimized = record::outcome_of(best_observed(trials_));
+  summary.trials = static_cast<int>(std::count_if(trials_.begin(), trials_.end(), [](const TrialRecord& t) { return !t.replay; }));
+  summary.trials_to_success = trials_to_success_;
+  summary.confidence = optimizer_.confidence();
+  summary.converged = stop_reason_.find("confidence") != std::string::npos || nominal.success;
+  summary.sim_s = sim_seconds_;
+  summary.rollout_wall_s = rollout_seconds_;
+  summary.rollout_realtime_factor = rollout_seconds_ > 0 ? sim_seconds_ / rollout_seconds_ : 0.0;
+  record::OptimisationEnd& end = summary.optimisation.emplace();
+  if (recommended_) end.recommended = record::outcome_of(trials_[*recommended_]);
+  end.stop_reason = stop_reason_;
+  end.interrupted = interrupted_;
+  end.resumed_trials = static_cast<int>(finished_.records.size());
+  if (options_.parallel > 1)
+    end.parallel = record::ParallelRun{options_.parallel, options_.mpi ? "mpi_ranks" : "processes", batches_, parallel_trials_,
+                                       worker_overhead_s_, worker_rollout_s_ > 0 ? worker_overhead_s_ / worker_rollout_s_ : 0.0};
+  if (normaliser_.has_scalings())
+    end.cost_scalings = {normaliser_.scalings().first_trial_max_energy, normaliser_.scalings().first_trial_total};
 }
 
 // For --resume: the finished trials of the run in the folder, or the summary of a run that
 // had finished (then there is nothing to do). Otherwise records what the run is started with.
-std::optional<nlohmann::json> start_or_resume(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options,
-                                              const optimizers::OptimizerRequest& request, int max_trials,
-                                              record::TrialLogFile& finished) {
-  nlohmann::json identity = run_identity(runner, request, options.parallel);
-  identity["inputs"] = input_hashes(runner.scenario());
+std::optional<record::RunSummary> start_or_resume(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options,
+                                                  const optimizers::OptimizerRequest& request, int max_trials,
+                                                  record::TrialLogFile& finished) {
+  record::RunInfo identity = run_identity(runner, request, options.parallel);
+  identity.inputs = input_hashes(runner.scenario());
   if (options.resume)
     return read_run_to_resume({options.out_dir, options.progress}, runner.scenario(), identity, max_trials, finished);
-  write_json((fs::path(options.out_dir) / "run.json").string(), identity);
+  record::write_run_info(fs::path(options.out_dir) / "run.json", identity);
   return std::nullopt;
 }
 
 }  // namespace
 
-nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
+record::RunSummary optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
   const auto wall_start = Clock::now();
   const scenario::Scenario& s = runner.scenario();
   const int max_trials = options.max_trials.value_or(s.optimisation.max_trials);
@@ -556,7 +514,7 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
 
   // A resumed run replays its finished trials instead of running them again.
   record::TrialLogFile finished;
-  if (std::optional<nlohmann::json> done = start_or_resume(runner, options, request, max_trials, finished)) return *done;
+  if (std::optional<record::RunSummary> done = start_or_resume(runner, options, request, max_trials, finished)) return *done;
   TrialLoop loop(runner, options, *optimizer, finished);
   loop.nominal(max_trials);
   if (!loop.nominal_succeeded() && !loop.interrupted()) {
@@ -565,18 +523,18 @@ nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOpti
   }
   loop.close_log();
 
-  nlohmann::json summary = base_summary(runner);
-  summary["preset"] = request.identity.preset;
-  summary["optimizer"] = request.identity.name();
-  summary["seed"] = request.seed;
-  summary.update(loop.outcome_summary());
+  record::RunSummary summary = base_summary(runner);
+  summary.preset = request.identity.preset;
+  summary.optimizer = request.identity.name();
+  loop.outcome_summary(summary);
+  summary.optimisation->seed = request.seed;
   if (!loop.nominal_succeeded()) {
     const Eigen::VectorXd optimum = as_vector(best_observed(loop.trials()).omega);
-    const nlohmann::json surrogate = surrogate_json(*optimizer, runner, loop.trials(), optimum);
-    if (!surrogate.is_null()) write_json((fs::path(options.out_dir) / "surrogate.json").string(), surrogate);
+    if (const auto surrogate = surrogate_record(*optimizer, runner, loop.trials(), optimum))
+      record::write_surrogate_record(fs::path(options.out_dir) / "surrogate.json", *surrogate);
   }
-  summary["wall_s"] = seconds_since(wall_start);
-  write_json((fs::path(options.out_dir) / "summary.json").string(), summary);
+  summary.wall_s = seconds_since(wall_start);
+  record::write_run_summary(fs::path(options.out_dir) / "summary.json", summary);
   return summary;
 }
 
@@ -584,8 +542,8 @@ void request_stop() { wbtune::request_stop(); }
 bool stop_requested() { return wbtune::stop_requested(); }
 void testing_clear_stop() { wbtune::clear_stop_request(); }
 
-nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::optional<Eigen::VectorXd>& omega,
-                            const std::string& out_dir, std::ostream* progress, bool overwrite) {
+record::RunSummary rollout_task(const scenario::TrialRunner& runner, const std::optional<Eigen::VectorXd>& omega,
+                                const std::string& out_dir, std::ostream* progress, bool overwrite) {
   const auto wall_start = Clock::now();
   const scenario::Scenario& s = runner.scenario();
   const ResultsFolder folder({out_dir, "--out", false, overwrite, input_files(s)});
@@ -596,21 +554,18 @@ nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::opti
   log.append(to_json(t));
   log.close();
   print_progress(progress, t, names);
-  nlohmann::json summary = base_summary(runner);
-  summary["preset"] = "";
-  summary["optimizer"] = "rollout";
-  summary["goal"] = t.goal_m ? nlohmann::json(*t.goal_m) : nlohmann::json(nullptr);
-  summary["nominal"] = outcome_json(t);
-  summary["optimized"] = outcome_json(t);
-  summary["trials"] = 1;
-  summary["trials_to_success"] = t.success ? nlohmann::json(0) : nlohmann::json(nullptr);
-  summary["confidence"] = nullptr;
-  summary["converged"] = false;
-  summary["sim_s"] = t.sim_s;
-  summary["rollout_wall_s"] = t.rollout_wall_s;
-  summary["rollout_realtime_factor"] = t.rollout_wall_s > 0 ? t.sim_s / t.rollout_wall_s : 0.0;
-  summary["wall_s"] = seconds_since(wall_start);
-  write_json((fs::path(out_dir) / "summary.json").string(), summary);
+  record::RunSummary summary = base_summary(runner);
+  summary.optimizer = "rollout";
+  summary.goal = t.goal_m;
+  summary.nominal = record::outcome_of(t);
+  summary.optimized = record::outcome_of(t);
+  summary.trials = 1;
+  if (t.success) summary.trials_to_success = 0;
+  summary.sim_s = t.sim_s;
+  summary.rollout_wall_s = t.rollout_wall_s;
+  summary.rollout_realtime_factor = t.rollout_wall_s > 0 ? t.sim_s / t.rollout_wall_s : 0.0;
+  summary.wall_s = seconds_since(wall_start);
+  record::write_run_summary(fs::path(out_dir) / "summary.json", summary);
   return summary;
 }
 

@@ -7,18 +7,21 @@
 //   trial_NNNN.csv         the trial's time series (reference, actual, torques, task errors;
 //                          columns: common/trial_log_columns.hpp)
 //   trial_NNNN_qpos.csv    the scene's qpos per control step (for rendering snapshots)
-//   surrogate.json         the surrogate mean/std on a 2-D grid (BO only)
-//   run.json               what the run was started with (checked on --resume)
-//   summary.json           the outcome (written last): "optimized" is the best trial observed
-//                          (a success first, then the lowest cost), "recommended" the
-//                          optimiser's own recommendation (null when the run was interrupted)
+//   surrogate.json         the surrogate mean/std on a 2-D grid (BO only; its form:
+//                          record/surrogate_record.hpp)
+//   run.json               what the run was started with, checked on --resume
+//                          (record/run_info.hpp)
+//   summary.json           the outcome, written last (record/run_summary.hpp): "optimized" is
+//                          the best trial observed (a success first, then the lowest cost),
+//                          "recommended" the optimiser's own recommendation (null when the run
+//                          was interrupted)
 // The folder is made safe first (results_folder.hpp: refused when dangerous or holding another
 // run, locked for the run), every file is written without following links and every write is
 // checked (an Error names the file and the system's reason).
+#include "wbtune/record/run_summary.hpp"
+#include "wbtune/record/trial_record.hpp"
 #include "wbtune/scenario/fault_injection.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <functional>
@@ -56,7 +59,7 @@ struct TaskOptimizationOptions {
   std::function<scenario::FaultInjection(int trial)> inject_fault;
   // Called with the trials.jsonl record of each trial run (not of those --resume reads back),
   // once it is logged; an exception it throws ends the run and propagates (the Python module).
-  std::function<void(const nlohmann::json& trial)> on_trial;
+  std::function<void(const record::TrialRecord& trial)> on_trial;
 };
 
 // Asks a running optimize_task to stop (e.g. from a SIGINT handler: it only sets an atomic
@@ -72,11 +75,12 @@ void testing_clear_stop();
 
 // Returns the summary (also written as summary.json). Throws Error for bad options or an
 // unwritable output directory; failing trials are results, not errors. Resuming a run that
-// finished returns its summary untouched, with "already_finished": true added (not written).
-nlohmann::json optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options);
+// finished returns its summary as read back, with already_finished set (not written).
+record::RunSummary optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options);
 
-// One trial at a given omega (the default one when empty), logged like an optimisation trial.
-nlohmann::json rollout_task(const scenario::TrialRunner& runner, const std::optional<Eigen::VectorXd>& omega,
-                            const std::string& out_dir, std::ostream* progress, bool overwrite = false);
+// One trial at a given omega (the default one when empty), logged like an optimisation trial;
+// returns its summary (also written as summary.json; no optimisation block).
+record::RunSummary rollout_task(const scenario::TrialRunner& runner, const std::optional<Eigen::VectorXd>& omega,
+                                const std::string& out_dir, std::ostream* progress, bool overwrite = false);
 
 }  // namespace wbtune::optim

@@ -1,7 +1,9 @@
-# The JSON form of what a run writes and every reader reads back: one trials.jsonl record
-# (trial_record.hpp) and typed field access with file/line/field errors (json_fields.hpp).
-# Below optim/, evaluation/ and report/ (it needs only wbtune_common and nlohmann-json), so the
-# writer and all three readers share it.
+# The JSON form of what a run writes and every reader reads back, one typed record per file:
+# trials.jsonl (trial_record.hpp), summary.json (run_summary.hpp), surrogate.json
+# (surrogate_record.hpp), run.json (run_info.hpp); typed field access with file/line/field
+# errors and the one JSON file writer (json_fields.hpp). Below optim/, evaluation/ and report/
+# (it needs only wbtune_common, wbtune_io and nlohmann-json), so the writer and every reader
+# share it.
 wbtune_add_module(record
-  SOURCES json_fields.cpp trial_record.cpp
-  DEPS wbtune_common nlohmann_json::nlohmann_json)
+  SOURCES json_fields.cpp trial_record.cpp run_summary.cpp surrogate_record.cpp run_info.cpp
+  DEPS wbtune_common wbtune_io nlohmann_json::nlohmann_json)

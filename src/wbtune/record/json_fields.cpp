@@ -1,6 +1,7 @@
 #include "wbtune/record/json_fields.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/io/atomic_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -17,6 +18,10 @@ nlohmann::json read_json_file(const std::filesystem::path& file) {
     // nlohmann's message carries "at line L, column C".
     throw Error(file.string() + ": malformed JSON: " + e.what());
   }
+}
+
+void write_json_file(const std::filesystem::path& file, const nlohmann::json& j) {
+  io::write_file_atomically(file.string(), j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 JsonFields::JsonFields(const nlohmann::json& object, std::string where, std::string path)
@@ -74,6 +79,13 @@ int JsonFields::integer(std::string_view key) const {
       value.get<long long>() > std::numeric_limits<int>::max())
     fail(key, "an integer", value);
   return value.get<int>();
+}
+
+std::uint64_t JsonFields::unsigned_integer(std::string_view key) const {
+  const nlohmann::json& value = required(key);
+  if (!value.is_number_integer() || (!value.is_number_unsigned() && value.get<long long>() < 0))
+    fail(key, "a whole number >= 0", value);
+  return value.get<std::uint64_t>();
 }
 
 std::optional<int> JsonFields::optional_integer(std::string_view key) const {

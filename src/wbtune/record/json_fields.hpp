@@ -3,6 +3,7 @@
 // where the object came from (file, line) and the dotted field path, so a user can fix the file.
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -16,6 +17,12 @@ namespace wbtune::record {
 
 // Parses a whole JSON file; a syntax error names the file, line and column.
 nlohmann::json read_json_file(const std::filesystem::path& file);
+
+// Writes `j` as a results file is written (two-space indent, keys sorted, a newline at the end;
+// text that is not UTF-8, a scenario's name, with replacement characters rather than an
+// exception), replacing FILE at once (io/atomic_file.hpp). The one writer of summary.json,
+// surrogate.json and run.json.
+void write_json_file(const std::filesystem::path& file, const nlohmann::json& j);
 
 class JsonFields {
  public:
@@ -33,6 +40,8 @@ class JsonFields {
   std::optional<double> nullable_number(std::string_view key) const;
   int integer(std::string_view key) const;
   std::optional<int> optional_integer(std::string_view key) const;
+  // A whole number in [0, 2^64) (a seed).
+  std::uint64_t unsigned_integer(std::string_view key) const;
   bool boolean(std::string_view key) const;
   std::optional<bool> optional_boolean(std::string_view key) const;
   std::string string(std::string_view key) const;

@@ -107,15 +107,15 @@ void trials_table(std::ostream& h, const Summary& s, const TrialLog& log) {
 // Wall, simulated and BO update times, summed over the trials.
 void timings_list(std::ostream& h, const Summary& s, const TrialLog& log) {
   h << "<h2>Timings</h2>\n<dl>\n";
-  if (s.wall_s) h << "<dt>wall time</dt><dd>" << fixed(*s.wall_s, 1) << " s</dd>\n";
-  if (s.parallel)
-    h << "<dt>trials at a time</dt><dd>" << s.parallel->width << " ("
-      << (s.parallel->workers == "mpi_ranks" ? "on MPI ranks" : "in worker processes") << "), " << s.parallel->batches
-      << " batches after the nominal one's; the workers' overhead (process start, transfer) "
-      << fixed(100.0 * s.parallel->overhead_fraction, 1) << " % of their rollout time</dd>\n";
-  if (s.rollout_realtime_factor)
-    h << "<dt>rollout realtime factor</dt><dd>" << general(*s.rollout_realtime_factor)
-      << " (simulated seconds per wall-clock second)</dd>\n";
+  h << "<dt>wall time</dt><dd>" << fixed(s.wall_s, 1) << " s</dd>\n";
+  if (s.optimisation && s.optimisation->parallel) {
+    const ParallelRun& p = *s.optimisation->parallel;
+    h << "<dt>trials at a time</dt><dd>" << p.width << " (" << (p.workers == "mpi_ranks" ? "on MPI ranks" : "in worker processes")
+      << "), " << p.batches << " batches after the nominal one's; the workers' overhead (process start, transfer) "
+      << fixed(100.0 * p.worker_overhead_fraction, 1) << " % of their rollout time</dd>\n";
+  }
+  h << "<dt>rollout realtime factor</dt><dd>" << general(s.rollout_realtime_factor)
+    << " (simulated seconds per wall-clock second)</dd>\n";
   const auto total = [&](double TrialRecord::*member) {
     std::vector<double> v;
     for (const TrialRecord& r : log.trials) v.push_back(r.*member);
@@ -151,7 +151,7 @@ std::string render_html(const Summary& s, const TrialLog& log, const std::vector
   if (!s.scene_model.empty()) h << "<dt>scene model</dt><dd><code>" << html_escape(s.scene_model) << "</code></dd>\n";
   h << "<dt>preset</dt><dd>" << html_escape(s.preset.empty() ? "-" : s.preset) << "</dd>\n"
     << "<dt>optimizer</dt><dd>" << html_escape(s.optimizer.empty() ? "-" : s.optimizer) << "</dd>\n";
-  if (s.seed) h << "<dt>seed</dt><dd>" << *s.seed << "</dd>\n";
+  if (s.optimisation) h << "<dt>seed</dt><dd>" << s.optimisation->seed << "</dd>\n";
   h << "<dt>parameters</dt><dd>";
   for (std::size_t i = 0; i < s.omega_names.size(); ++i) {
     h << (i ? ", " : "") << html_escape(s.omega_names[i]);
@@ -167,16 +167,16 @@ std::string render_html(const Summary& s, const TrialLog& log, const std::vector
   // is its own row, since a run ended at max_trials may recommend a worse trial.
   std::vector<std::pair<const char*, const TrialOutcome*>> rows{{"nominal", &s.nominal},
                                                                  {"optimised (best observed)", &s.optimized}};
-  if (s.recommended) rows.emplace_back("optimiser's recommendation", &*s.recommended);
+  if (s.optimisation && s.optimisation->recommended) rows.emplace_back("optimiser's recommendation", &*s.optimisation->recommended);
   for (const auto& [label, o] : rows)
     h << "<tr><th>" << html_escape(label) << "</th><td class=num>" << o->trial << "</td><td>" << yes_no(o->success)
-      << "</td><td class=num>" << fixed(o->goal_error_m * 1000.0, 1) << " mm</td><td>" << omega_text(o->omega, s)
+      << "</td><td class=num>" << millimetres(o->goal_error_m) << "</td><td>" << omega_text(o->omega, s)
       << "</td></tr>\n";
   h << "</table>\n<dl>\n";
-  if (s.trials) h << "<dt>trials</dt><dd>" << *s.trials << "</dd>\n";
+  h << "<dt>trials</dt><dd>" << s.trials << "</dd>\n";
   h << "<dt>trials to success</dt><dd>"
     << (s.trials_to_success ? std::to_string(*s.trials_to_success) : std::string("none succeeded")) << "</dd>\n";
-  if (s.converged) h << "<dt>converged</dt><dd>" << yes_no(*s.converged) << "</dd>\n";
+  h << "<dt>converged</dt><dd>" << yes_no(s.converged) << "</dd>\n";
   if (s.confidence) h << "<dt>confidence</dt><dd>" << fixed(*s.confidence, 1) << " %</dd>\n";
   h << "</dl>\n";
 

@@ -1,6 +1,7 @@
 #pragma once
-// Reads the JSON files of a results directory into results_data.hpp structures. A file that
-// exists but is malformed throws wbtune::Error naming file, line and field.
+// Reads the files of a results directory into results_data.hpp structures, each through its
+// record's reader (record/: the same reader --resume uses). A file that exists but is
+// malformed throws wbtune::Error naming file, line and field.
 #include "wbtune/report/results_data.hpp"
 
 #include <filesystem>
@@ -8,7 +9,7 @@
 
 namespace wbtune::report {
 
-// DIR/summary.json (required).
+// DIR/summary.json (required; record::read_run_summary).
 Summary read_summary(const std::filesystem::path& dir);
 
 // DIR/trials.jsonl, read by record::read_trial_log (the reader --resume uses too); empty log
@@ -16,7 +17,7 @@ Summary read_summary(const std::filesystem::path& dir);
 // writing) is skipped with a warning; any other bad line throws, naming file, line and field.
 TrialLog read_trials(const std::filesystem::path& dir);
 
-// DIR/surrogate.json, or nullopt when absent.
+// DIR/surrogate.json (record::read_surrogate_record), or nullopt when absent.
 std::optional<SurrogateGrid> read_surrogate(const std::filesystem::path& dir);
 
 // Path of DIR/trial_NNNN.csv and DIR/trial_NNNN_qpos.csv.

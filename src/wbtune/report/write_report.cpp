@@ -144,7 +144,8 @@ ReportResult write_report(const fs::path& dir_argument, const ReportOptions& opt
                               "the green sphere marks the goal, the time under each panel is the simulated time shown."});
   if (options.plots) {
     if (surrogate) plots.push_back(write_surrogate_figure(context, summary, *surrogate));
-    else if (summary.optimizer == "bo") result.warnings.push_back("no surrogate.json: surrogate figure omitted");
+    // Asked of the summary, not of the optimiser's name (a BO run names itself "bo-PRESET").
+    else if (summary.surrogate_expected()) result.warnings.push_back("no surrogate.json: surrogate figure omitted");
     const bool any_cost = std::any_of(log.trials.begin(), log.trials.end(), [](const TrialRecord& r) {
       return r.cost.j_T_normalised || r.cost.j_T;
     });
