@@ -2,6 +2,7 @@
 // message that names the flag (or file) and the value, never with a crash, an abort, an
 // "internal error" (an exception that is not wbtune::Error) or an exception trace.
 #include "wbtune_process.hpp"
+#include "wbtune/record/run_summary.hpp"
 
 #include <gmock/gmock.h>
 
@@ -43,6 +44,25 @@ const std::string& obstacle_run_json() {
     return json;
   }();
   return text;
+}
+
+// The summary.json of a rollout of a one-variable scenario, as `wbtune rollout` writes it (the
+// record's own writer), with `snapshots` snapshot times.
+std::string rollout_summary_text(std::size_t snapshots = 0) {
+  wbtune::record::RunSummary s;
+  s.scenario = "s";
+  s.scenario_file = "/nowhere/s.yaml";
+  s.scene_model = "/nowhere/scene.xml";
+  s.omega_names = {"a"};
+  s.omega_units = {""};
+  s.lower = {-1.0};
+  s.upper = {1.0};
+  s.snapshot_times.assign(snapshots, 0.5);
+  s.optimizer = "rollout";
+  s.nominal = {0, false, 0.1, {0.0}, 1.0, false};
+  s.optimized = s.nominal;
+  s.trials = 1;
+  return wbtune::record::to_json(s).dump(2);
 }
 
 // Paths that the cases refer to, made in the case's own directory.
@@ -301,13 +321,7 @@ INSTANTIATE_TEST_SUITE_P(
                    [](const Places& p) { return Args{"report", p.results_with_summary(std::string(17u << 20, ' ') + "{}")}; },
                    [](const Places&) { return Args{"summary.json", "more than the 16 MB"}; }},
         BadCommand{"report_too_many_snapshots",
-                   [](const Places& p) {
-                     std::string times;
-                     for (int i = 0; i < 51; ++i) times += (i ? ", " : "") + std::string("0.5");
-                     const std::string outcome = R"({"trial": 0, "success": false, "goal_error_m": 0.1, "omega": [0]})";
-                     return Args{"report", p.results_with_summary(R"({"scenario": "s", "omega_names": ["a"], "nominal": )" + outcome +
-                                                                  R"(, "optimized": )" + outcome + R"(, "snapshot_times": [)" + times + "]}")};
-                   },
+                   [](const Places& p) { return Args{"report", p.results_with_summary(rollout_summary_text(51))}; },
                    [](const Places&) { return Args{"snapshot_times", "51 entries", "at most 50"}; }},
         BadCommand{"resume_trials_log_is_a_fifo",
                    [](const Places& p) { return Args{"optimize", kObstacle, "--out", p.run_with_fifo_log(), "--resume"}; },
@@ -326,9 +340,7 @@ INSTANTIATE_TEST_SUITE_P(
                    [](const Places&) { return Args{"loop_a.yaml", "cannot open", "Too many levels of symbolic links"}; }},
         BadCommand{"report_trials_log_is_a_fifo",
                    [](const Places& p) {
-                     const std::string outcome = R"({"trial": 0, "success": false, "goal_error_m": 0.1, "omega": [0]})";
-                     const std::string dir = p.results_with_summary(R"({"scenario": "s", "omega_names": ["a"], "nominal": )" + outcome +
-                                                                    R"(, "optimized": )" + outcome + "}");
+                     const std::string dir = p.results_with_summary(rollout_summary_text());
                      mkfifo((fs::path(dir) / "trials.jsonl").c_str(), 0644);
                      return Args{"report", dir};
                    },

@@ -55,18 +55,25 @@ std::string file_hash(const std::string& path) {
 
 
 // A resumed run must have been started with the same identity (compared in run.json's own
-// form, so a message shows both values as the file does; a width absent there is 1); the input
+// form, so a message shows every differing field with both values as the file does; a width
+// absent there is 1); the input
 // files must not have changed since (run.json of runs made before the hashes were recorded has
 // none to compare).
 void check_same_run(const std::string& run_file, const record::RunInfo& started, const record::RunInfo& identity) {
   nlohmann::json before = record::to_json(started), now = record::to_json(identity);
   before.erase("inputs");
   now.erase("inputs");
-  for (const nlohmann::json* keys : {&now, &before})
-    for (const auto& [key, value] : keys->items())
-      if (before.value(key, nlohmann::json()) != now.value(key, nlohmann::json()))
-        throw Error(run_file + ": the run was started with " + key + " = " + before.value(key, nlohmann::json()).dump() +
-                    ", this command gives " + now.value(key, nlohmann::json()).dump());
+  nlohmann::json keys = before;
+  keys.update(now);
+  std::string started_with, given;  // every field that differs, e.g. both optimizer and preset
+  for (const auto& [key, value] : keys.items()) {
+    const nlohmann::json was = before.value(key, nlohmann::json()), is = now.value(key, nlohmann::json());
+    if (was == is) continue;
+    started_with += (started_with.empty() ? "" : ", ") + key + " = " + was.dump();
+    given += (given.empty() ? "" : ", ") + key + " = " + is.dump();
+  }
+  if (!started_with.empty())
+    throw Error(run_file + ": the run was started with " + started_with + "; this command gives " + given);
   // Without the hashes nothing tells an edited scenario from the one the run was made with
   // (removing the field must not switch the check off): such a run cannot be continued.
   if (!started.inputs)
