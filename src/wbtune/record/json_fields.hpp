@@ -1,6 +1,8 @@
 #pragma once
 // Typed access to the fields of one JSON object read from a results file. Every failure names
 // where the object came from (file, line) and the dotted field path, so a user can fix the file.
+// Also the one way a whole results JSON file is read (read_json_file) and written
+// (write_json_file, replaced at once), shared by the records of record/.
 #include <nlohmann/json.hpp>
 
 #include <cstdint>

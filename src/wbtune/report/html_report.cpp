@@ -135,6 +135,27 @@ void timings_list(std::ostream& h, const Summary& s, const TrialLog& log) {
       << fixed(*std::max_element(bo.begin(), bo.end()) * 1000.0, 1) << " ms over " << bo.size() << " updates</dd>\n";
 }
 
+// The nominal, best observed and recommended trials, and how the run ended.
+void outcome_section(std::ostream& h, const Summary& s) {
+  h << "<h2>Outcome</h2>\n<table>\n<tr><th></th><th>trial</th><th>success</th><th>goal error</th><th>omega</th></tr>\n";
+  // The result is the best trial observed; the optimiser's recommendation (the paper's result)
+  // is its own row, since a run ended at max_trials may recommend a worse trial.
+  std::vector<std::pair<const char*, const TrialOutcome*>> rows{{"nominal", &s.nominal},
+                                                                 {"optimised (best observed)", &s.optimized}};
+  if (s.optimisation && s.optimisation->recommended) rows.emplace_back("optimiser's recommendation", &*s.optimisation->recommended);
+  for (const auto& [label, o] : rows)
+    h << "<tr><th>" << html_escape(label) << "</th><td class=num>" << o->trial << "</td><td>" << yes_no(o->success)
+      << "</td><td class=num>" << millimetres(o->goal_error_m) << "</td><td>" << omega_text(o->omega, s)
+      << "</td></tr>\n";
+  h << "</table>\n<dl>\n";
+  h << "<dt>trials</dt><dd>" << s.trials << "</dd>\n";
+  h << "<dt>trials to success</dt><dd>"
+    << (s.trials_to_success ? std::to_string(*s.trials_to_success) : std::string("none succeeded")) << "</dd>\n";
+  h << "<dt>converged</dt><dd>" << yes_no(s.converged) << "</dd>\n";
+  if (s.confidence) h << "<dt>confidence</dt><dd>" << fixed(*s.confidence, 1) << " %</dd>\n";
+  h << "</dl>\n";
+}
+
 }  // namespace
 
 std::string render_html(const Summary& s, const TrialLog& log, const std::vector<Figure>& figures,
@@ -162,23 +183,7 @@ std::string render_html(const Summary& s, const TrialLog& log, const std::vector
 
   for (const std::string& w : warnings) h << "<p class=warning>" << html_escape(w) << "</p>\n";
 
-  h << "<h2>Outcome</h2>\n<table>\n<tr><th></th><th>trial</th><th>success</th><th>goal error</th><th>omega</th></tr>\n";
-  // The result is the best trial observed; the optimiser's recommendation (the paper's result)
-  // is its own row, since a run ended at max_trials may recommend a worse trial.
-  std::vector<std::pair<const char*, const TrialOutcome*>> rows{{"nominal", &s.nominal},
-                                                                 {"optimised (best observed)", &s.optimized}};
-  if (s.optimisation && s.optimisation->recommended) rows.emplace_back("optimiser's recommendation", &*s.optimisation->recommended);
-  for (const auto& [label, o] : rows)
-    h << "<tr><th>" << html_escape(label) << "</th><td class=num>" << o->trial << "</td><td>" << yes_no(o->success)
-      << "</td><td class=num>" << millimetres(o->goal_error_m) << "</td><td>" << omega_text(o->omega, s)
-      << "</td></tr>\n";
-  h << "</table>\n<dl>\n";
-  h << "<dt>trials</dt><dd>" << s.trials << "</dd>\n";
-  h << "<dt>trials to success</dt><dd>"
-    << (s.trials_to_success ? std::to_string(*s.trials_to_success) : std::string("none succeeded")) << "</dd>\n";
-  h << "<dt>converged</dt><dd>" << yes_no(s.converged) << "</dd>\n";
-  if (s.confidence) h << "<dt>confidence</dt><dd>" << fixed(*s.confidence, 1) << " %</dd>\n";
-  h << "</dl>\n";
+  outcome_section(h, s);
 
   h << "<h2>Figures</h2>\n";
   if (figures.empty()) h << "<p>No figures were produced.</p>\n";
