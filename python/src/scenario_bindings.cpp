@@ -8,7 +8,7 @@
 #include "wbtune/common/text.hpp"
 #include "wbtune/common/trial_log_columns.hpp"
 #include "wbtune/record/trial_record.hpp"
-#include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/optim/rollout_task.hpp"
 #include "wbtune/report/csv_table.hpp"
 #include "wbtune/report/results_reader.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"

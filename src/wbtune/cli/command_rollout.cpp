@@ -3,7 +3,7 @@
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
-#include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/optim/rollout_task.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 
 #include <iostream>

@@ -17,7 +17,8 @@
 //                          was interrupted)
 // The folder is made safe first (results_folder.hpp: refused when dangerous or holding another
 // run, locked for the run), every file is written without following links and every write is
-// checked (an Error names the file and the system's reason).
+// checked (an Error names the file and the system's reason). The loop itself is
+// trial_loop.hpp, the files beside the trials run_output.hpp; `wbtune rollout` is rollout_task.hpp.
 #include "wbtune/record/run_summary.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/scenario/fault_injection.hpp"
@@ -77,10 +78,5 @@ void testing_clear_stop();
 // unwritable output directory; failing trials are results, not errors. Resuming a run that
 // finished returns its summary as read back, with already_finished set (not written).
 record::RunSummary optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options);
-
-// One trial at a given omega (the default one when empty), logged like an optimisation trial;
-// returns its summary (also written as summary.json; no optimisation block).
-record::RunSummary rollout_task(const scenario::TrialRunner& runner, const std::optional<Eigen::VectorXd>& omega,
-                                const std::string& out_dir, std::ostream* progress, bool overwrite = false);
 
 }  // namespace wbtune::optim

@@ -22,6 +22,7 @@
 // Reading is strict: a missing required field or a value of the wrong type is an Error naming
 // the file and the dotted field. The fields older summaries lack have their fallbacks in
 // from_json and nowhere else.
+#include "wbtune/record/camera_settings.hpp"
 #include "wbtune/record/trial_record.hpp"
 
 #include <nlohmann/json.hpp>
@@ -47,16 +48,6 @@ struct TrialOutcome {
 
 // The outcome entry of trials.jsonl record `t`.
 TrialOutcome outcome_of(const TrialRecord& t);
-
-// The snapshot camera a scenario gave (report.camera); the keys it did not give come from the
-// view that frames the robot (report/camera_view.hpp), so any of them may be absent.
-struct CameraSettings {
-  std::optional<std::array<double, 3>> lookat;
-  std::optional<double> distance;  // > 0
-  std::optional<double> azimuth;   // degrees
-  std::optional<double> elevation; // degrees
-  bool complete() const { return lookat && distance && azimuth && elevation; }
-};
 
 nlohmann::json to_json(const CameraSettings& camera);
 // `where` names the source, `path` the field ("camera") for messages.

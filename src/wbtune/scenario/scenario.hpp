@@ -7,12 +7,12 @@
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/model/robot_model.hpp"
 #include "wbtune/optimizers/optimizer_identity.hpp"
+#include "wbtune/record/camera_settings.hpp"
 #include "wbtune/scenario/disturbance.hpp"
 #include "wbtune/scenario/task_spec.hpp"
 #include "wbtune/trajectory/optimisable_trajectory.hpp"
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -54,7 +54,7 @@ struct TerminationSpec {
 
 struct ReportSpec {
   std::vector<double> snapshot_times;
-  nlohmann::json camera = nlohmann::json::object();
+  record::CameraSettings camera;  // the keys report.camera gives
   std::vector<int> surrogate_dims;  // omega components on the surrogate plot's axes
 };
 

@@ -10,6 +10,9 @@
 #include "wbtune/model/robot_description.hpp"
 #include "wbtune/trajectory/waypoint_timing.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -262,15 +265,15 @@ void read_cost(const io::YamlMap& cost, cost::CostOptions& options) {
   cost.reject_unknown_keys();
 }
 
-nlohmann::json read_camera(const io::YamlMap& camera) {
-  nlohmann::json out = nlohmann::json::object();
+record::CameraSettings read_camera(const io::YamlMap& camera) {
+  record::CameraSettings out;
   if (camera.has("lookat")) {
     const Eigen::VectorXd lookat = camera.vector("lookat", 3);
-    out["lookat"] = std::vector<double>(lookat.data(), lookat.data() + 3);
+    out.lookat = std::array<double, 3>{lookat(0), lookat(1), lookat(2)};
   }
-  if (camera.has("distance")) out["distance"] = camera.positive("distance");
-  if (camera.has("azimuth")) out["azimuth"] = camera.number("azimuth");
-  if (camera.has("elevation")) out["elevation"] = camera.number("elevation");
+  if (camera.has("distance")) out.distance = camera.positive("distance");
+  if (camera.has("azimuth")) out.azimuth = camera.number("azimuth");
+  if (camera.has("elevation")) out.elevation = camera.number("elevation");
   camera.reject_unknown_keys();
   return out;
 }
