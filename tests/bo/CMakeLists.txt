@@ -15,5 +15,6 @@ wbtune_add_test(test_bo
     test_no_collapse.cpp
     test_batch_proposal.cpp
     test_trust_region.cpp
+    test_settings.cpp
   DEPS wbtune_bo
   TIMEOUT 120)

@@ -25,6 +25,8 @@ wbtune_add_module(bo
     trust_region.cpp
     stopping_criteria.cpp
     settings.cpp
+    settings_check.cpp
+    settings_json.cpp
     bayesian_optimizer.cpp
     batch_proposal.cpp
   DEPS wbtune_common Eigen3::Eigen ${WBTUNE_BO_NLOPT} nlohmann_json::nlohmann_json)

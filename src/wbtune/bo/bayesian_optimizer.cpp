@@ -352,6 +352,70 @@ nlohmann::json BayesianOptimizer::to_json() const {
   return j;
 }
 
+namespace {
+
+// from_json's steps. Each reads its part of the state in the order the checks have always
+// run, so a state with several faults is refused with the same message.
+
+Eigen::MatrixXd design_from_json(const nlohmann::json& design, int d) {
+  Eigen::MatrixXd rows(static_cast<Eigen::Index>(design.size()), d);
+  for (std::size_t i = 0; i < design.size(); ++i)
+    rows.row(static_cast<Eigen::Index>(i)) = vector_from_json(design[i], d, "design row").transpose();
+  return rows;
+}
+
+struct SavedSamples {
+  std::vector<Observation> observations;
+  std::vector<double> ys;
+  std::vector<bool> failed;
+  std::size_t believed = 0;
+  Eigen::MatrixXd unit;  // the samples' x in the unit cube, one row each
+};
+
+SavedSamples samples_from_json(const nlohmann::json& samples, const SearchSpace& space) {
+  const int d = space.dimension();
+  SavedSamples out;
+  const auto& xs = samples.at("x");
+  out.ys = samples.at("y").get<std::vector<double>>();
+  const std::size_t n = out.ys.size();
+  if (xs.size() != n) throw Error("bo state: samples.x and samples.y differ in length");
+  // States saved before failure flags existed have none: no trial was flagged.
+  out.failed = samples.contains("failed") ? samples.at("failed").get<std::vector<bool>>() : std::vector<bool>(n, false);
+  if (out.failed.size() != n) throw Error("bo state: samples.failed and samples.y differ in length");
+  out.believed = samples.value("believed", std::size_t{0});  // older states hold no lies
+  if (out.believed > n) throw Error("bo state: samples.believed exceeds the number of samples");
+  out.unit.resize(static_cast<Eigen::Index>(n), d);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::VectorXd x = vector_from_json(xs[i], d, "samples.x row");
+    space.check_point(x, "saved sample x");
+    if (!std::isfinite(out.ys[i])) throw Error("bo state: a saved sample y is not finite");
+    out.observations.push_back({x, out.ys[i], out.failed[i]});
+    out.unit.row(static_cast<Eigen::Index>(i)) = space.to_unit(x).transpose();
+  }
+  return out;
+}
+
+// The GP with the saved hyperparameters and no samples yet.
+GaussianProcess gp_from_json(const nlohmann::json& h, const Settings& settings, int d) {
+  const Kernel kernel(settings.kernel, vector_from_json(h.at("length_scales"), -1, "length_scales"),
+                      h.at("signal_variance").get<double>());
+  return GaussianProcess(d, kernel, h.at("noise_variance").get<double>(), 0.0, settings.jitter);
+}
+
+BoSuggestion suggestion_from_json(const nlohmann::json& l, int d) {
+  BoSuggestion s;
+  s.x = vector_from_json(l.at("x"), d, "last_bo.x");
+  s.confidence = l.at("confidence").get<double>();
+  s.mean = l.at("mean").get<double>();
+  s.variance = l.at("variance").get<double>();
+  s.acquisition = l.at("acquisition").get<double>();
+  s.kappa = l.at("kappa").get<double>();
+  s.iteration = l.at("iteration").get<int>();
+  return s;
+}
+
+}  // namespace
+
 BayesianOptimizer BayesianOptimizer::from_json(const nlohmann::json& state) {
   try {
     if (!state.is_object() || state.value("format", "") != "wbtune.bo.optimizer")
@@ -364,55 +428,22 @@ BayesianOptimizer BayesianOptimizer::from_json(const nlohmann::json& state) {
     if (!state.at("default_point").is_null()) default_point = vector_from_json(state.at("default_point"), d, "default_point");
     BayesianOptimizer bo(space, settings, default_point);
 
-    const auto& design = state.at("design");
-    bo.design_.resize(static_cast<Eigen::Index>(design.size()), d);
-    for (std::size_t i = 0; i < design.size(); ++i)
-      bo.design_.row(static_cast<Eigen::Index>(i)) = vector_from_json(design[i], d, "design row").transpose();
+    bo.design_ = design_from_json(state.at("design"), d);
     bo.random_.set_state(state.at("random_state").get<std::string>());
-
-    const auto& xs = state.at("samples").at("x");
-    const auto ys = state.at("samples").at("y").get<std::vector<double>>();
-    if (xs.size() != ys.size()) throw Error("bo state: samples.x and samples.y differ in length");
-    // States saved before failure flags existed have none: no trial was flagged.
-    const std::vector<bool> failed = state.at("samples").contains("failed")
-                                         ? state.at("samples").at("failed").get<std::vector<bool>>()
-                                         : std::vector<bool>(ys.size(), false);
-    if (failed.size() != ys.size()) throw Error("bo state: samples.failed and samples.y differ in length");
-    bo.believed_ = state.at("samples").value("believed", std::size_t{0});  // older states hold no lies
-    if (bo.believed_ > ys.size()) throw Error("bo state: samples.believed exceeds the number of samples");
-    Eigen::MatrixXd unit(static_cast<Eigen::Index>(ys.size()), d);
-    for (std::size_t i = 0; i < ys.size(); ++i) {
-      const Eigen::VectorXd x = vector_from_json(xs[i], d, "samples.x row");
-      space.check_point(x, "saved sample x");
-      if (!std::isfinite(ys[i])) throw Error("bo state: a saved sample y is not finite");
-      bo.observations_.push_back({x, ys[i], failed[i]});
-      bo.ys_.push_back(ys[i]);
-      bo.failed_.push_back(failed[i]);
-      unit.row(static_cast<Eigen::Index>(i)) = space.to_unit(x).transpose();
-    }
-    const auto& h = state.at("hyperparameters");
-    const Kernel kernel(settings.kernel, vector_from_json(h.at("length_scales"), -1, "length_scales"),
-                        h.at("signal_variance").get<double>());
-    bo.gp_ = GaussianProcess(d, kernel, h.at("noise_variance").get<double>(), 0.0, settings.jitter);
+    SavedSamples samples = samples_from_json(state.at("samples"), space);
+    bo.observations_ = std::move(samples.observations);
+    bo.ys_ = std::move(samples.ys);
+    bo.failed_ = std::move(samples.failed);
+    bo.believed_ = samples.believed;
+    bo.gp_ = gp_from_json(state.at("hyperparameters"), settings, d);
     // Same transform and same row-by-row factorisation as the original's history.
     bo.output_ = OutputTransform();
-    bo.gp_.set_samples(unit, bo.gp_targets());
+    bo.gp_.set_samples(samples.unit, bo.gp_targets());
     bo.update_output_transform();
     bo.update_learned_mean();
     bo.samples_at_last_fit_ = state.at("samples_at_last_fit").get<long>();
     if (!state.at("pending").is_null()) bo.pending_ = vector_from_json(state.at("pending"), d, "pending");
-    if (!state.at("last_bo").is_null()) {
-      const auto& l = state.at("last_bo");
-      BoSuggestion s;
-      s.x = vector_from_json(l.at("x"), d, "last_bo.x");
-      s.confidence = l.at("confidence").get<double>();
-      s.mean = l.at("mean").get<double>();
-      s.variance = l.at("variance").get<double>();
-      s.acquisition = l.at("acquisition").get<double>();
-      s.kappa = l.at("kappa").get<double>();
-      s.iteration = l.at("iteration").get<int>();
-      bo.last_bo_ = s;
-    }
+    if (!state.at("last_bo").is_null()) bo.last_bo_ = suggestion_from_json(state.at("last_bo"), d);
     return bo;
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("bo state: malformed JSON (") + e.what() + ")");

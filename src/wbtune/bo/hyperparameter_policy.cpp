@@ -160,13 +160,12 @@ double negative_log_likelihood(unsigned count, const double* x, double* grad, vo
   return -objective;
 }
 
-}  // namespace
+// fit_maximum_likelihood's steps.
 
-FittedHyperparameters fit_maximum_likelihood(const Kernel& start_kernel, double start_noise_variance,
-                                             const Eigen::MatrixXd& unit_inputs, const Eigen::VectorXd& residual,
-                                             double base_jitter, const LikelihoodFitSettings& settings, Random& random,
-                                             bool profile_mean) {
-  check_settings(settings);
+// The problem at the start: the current log hyperparameters in `full`, the prior, the noise rule.
+FitProblem start_problem(const Kernel& start_kernel, double start_noise_variance, const Eigen::MatrixXd& unit_inputs,
+                         const Eigen::VectorXd& residual, double base_jitter, const LikelihoodFitSettings& settings,
+                         bool profile_mean) {
   const int m = static_cast<int>(start_kernel.length_scales().size());
   FitProblem problem;
   problem.model = {start_kernel.type(), m, base_jitter, profile_mean};
@@ -178,46 +177,73 @@ FittedHyperparameters fit_maximum_likelihood(const Kernel& start_kernel, double 
   problem.full.resize(m + 2);
   problem.full.head(m + 1) = start_kernel.log_parameters();
   problem.full[m + 1] = std::log(std::max(start_noise_variance, 1e-300));
+  return problem;
+}
 
-  std::vector<double> lower, upper;
+struct LogBounds {
+  std::vector<double> lower, upper;  // per free parameter
+};
+
+// Marks the free parameters (length scales, signal variance, the noise if learned) in
+// problem.free_index and returns their log bounds.
+LogBounds free_parameters(FitProblem& problem, const LikelihoodFitSettings& settings) {
+  const int m = problem.model.length_scale_count;
+  LogBounds bounds;
   for (int i = 0; i < m; ++i) {
     problem.free_index.push_back(i);
-    lower.push_back(std::log(settings.min_length_scale));
-    upper.push_back(std::log(settings.max_length_scale));
+    bounds.lower.push_back(std::log(settings.min_length_scale));
+    bounds.upper.push_back(std::log(settings.max_length_scale));
   }
   problem.free_index.push_back(m);
-  lower.push_back(std::log(settings.min_signal_variance));
-  upper.push_back(std::log(settings.max_signal_variance));
+  bounds.lower.push_back(std::log(settings.min_signal_variance));
+  bounds.upper.push_back(std::log(settings.max_signal_variance));
   if (settings.learn_noise) {
     problem.free_index.push_back(m + 1);
-    lower.push_back(std::log(settings.min_noise_variance));
-    upper.push_back(std::log(settings.max_noise_variance));
+    bounds.lower.push_back(std::log(settings.min_noise_variance));
+    bounds.upper.push_back(std::log(settings.max_noise_variance));
   }
-  const auto count = static_cast<unsigned>(problem.free_index.size());
+  return bounds;
+}
 
-  for (int start = 0; start < settings.starts; ++start) {
-    std::vector<double> x(count);
-    for (unsigned i = 0; i < count; ++i) {
-      // Start 0 warm-starts from the current hyperparameters (moved into the box if needed).
-      x[i] = start == 0 ? std::clamp(problem.full[problem.free_index[i]], lower[i], upper[i])
-                        : random.uniform(lower[i], upper[i]);
-    }
-    if (start == 0)  // `full` must hold the fixed entries only; reset free ones from x
-      for (unsigned i = 0; i < count; ++i) problem.full[problem.free_index[i]] = x[i];
-    nlopt::opt optimizer(nlopt::LD_LBFGS, count);
-    optimizer.set_lower_bounds(lower);
-    optimizer.set_upper_bounds(upper);
-    optimizer.set_min_objective(negative_log_likelihood, &problem);
-    optimizer.set_maxeval(settings.max_evaluations);
-    optimizer.set_ftol_rel(1e-10);
-    optimizer.set_xtol_rel(1e-7);
-    double value = 0.0;
-    try {
-      optimizer.optimize(x, value);
-    } catch (const std::exception&) {
-      // Round-off or line-search failures still leave the best point seen in `problem.best`.
-    }
+// One L-BFGS run; the best points it meets are remembered in `problem`.
+void run_start(FitProblem& problem, const LogBounds& bounds, const LikelihoodFitSettings& settings, Random& random,
+               int start) {
+  const auto count = static_cast<unsigned>(problem.free_index.size());
+  std::vector<double> x(count);
+  for (unsigned i = 0; i < count; ++i) {
+    // Start 0 warm-starts from the current hyperparameters (moved into the box if needed).
+    x[i] = start == 0 ? std::clamp(problem.full[problem.free_index[i]], bounds.lower[i], bounds.upper[i])
+                      : random.uniform(bounds.lower[i], bounds.upper[i]);
   }
+  if (start == 0)  // `full` must hold the fixed entries only; reset free ones from x
+    for (unsigned i = 0; i < count; ++i) problem.full[problem.free_index[i]] = x[i];
+  nlopt::opt optimizer(nlopt::LD_LBFGS, count);
+  optimizer.set_lower_bounds(bounds.lower);
+  optimizer.set_upper_bounds(bounds.upper);
+  optimizer.set_min_objective(negative_log_likelihood, &problem);
+  optimizer.set_maxeval(settings.max_evaluations);
+  optimizer.set_ftol_rel(1e-10);
+  optimizer.set_xtol_rel(1e-7);
+  double value = 0.0;
+  try {
+    optimizer.optimize(x, value);
+  } catch (const std::exception&) {
+    // Round-off or line-search failures still leave the best point seen in `problem.best`.
+  }
+}
+
+}  // namespace
+
+FittedHyperparameters fit_maximum_likelihood(const Kernel& start_kernel, double start_noise_variance,
+                                             const Eigen::MatrixXd& unit_inputs, const Eigen::VectorXd& residual,
+                                             double base_jitter, const LikelihoodFitSettings& settings, Random& random,
+                                             bool profile_mean) {
+  check_settings(settings);
+  const int m = static_cast<int>(start_kernel.length_scales().size());
+  FitProblem problem =
+      start_problem(start_kernel, start_noise_variance, unit_inputs, residual, base_jitter, settings, profile_mean);
+  const LogBounds bounds = free_parameters(problem, settings);
+  for (int start = 0; start < settings.starts; ++start) run_start(problem, bounds, settings, random, start);
   if (problem.best.size() == 0) throw Error("bo: maximum-likelihood fit found no hyperparameters with a finite likelihood");
   // A noise-dominated fit is used only when every point tried was one.
   const bool use_kept = problem.best_kept.size() != 0;

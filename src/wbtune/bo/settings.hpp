@@ -18,6 +18,7 @@
 //                       nor lands within half the caller's resolution of one on every axis.
 // Settings convert to and from JSON; reading accepts a partial object on top of a preset
 // (key "preset": "paper" | "default") and rejects unknown keys.
+// Presets and enum names: settings.cpp; check_settings: settings_check.cpp; JSON: settings_json.cpp.
 #include "wbtune/bo/acquisition.hpp"
 #include "wbtune/bo/acquisition_search.hpp"
 #include "wbtune/bo/failure_imputation.hpp"
@@ -125,10 +126,16 @@ Settings preset_settings(const std::string& name);
 // Throws wbtune::Error naming the field for any inconsistent value.
 void check_settings(const Settings& settings, int dimension);
 
+// Enum names (as in the JSON); from_string throws wbtune::Error "bo settings: <field> '<name>'
+// is unknown; expected ..." for any other name.
 std::string to_string(MeanType type);
 std::string to_string(AcquisitionSearch search);
 std::string to_string(RecommendationType type);
 std::string to_string(BatchLie lie);
+MeanType mean_type_from_string(const std::string& name);
+AcquisitionSearch acquisition_search_from_string(const std::string& name);
+RecommendationType recommendation_type_from_string(const std::string& name);
+BatchLie batch_lie_from_string(const std::string& name);
 
 nlohmann::json settings_to_json(const Settings& settings);
 // Fields not present keep the value from `j["preset"]` if given, else from `base`.

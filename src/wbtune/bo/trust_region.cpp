@@ -76,14 +76,4 @@ UnitBox trust_region_box(const Eigen::VectorXd& centre, const Eigen::VectorXd& l
   return box;
 }
 
-nlohmann::json to_json(const TrustRegionSettings& s) {
-  return {{"enabled", s.enabled},
-          {"initial_length", s.initial_length},
-          {"min_length", s.min_length},
-          {"max_length", s.max_length},
-          {"success_tolerance", s.success_tolerance},
-          {"failure_tolerance", s.failure_tolerance},
-          {"improvement", s.improvement}};
-}
-
 }  // namespace wbtune::bo

@@ -49,6 +49,7 @@ struct UnitBox {
 // the unit cube.
 UnitBox trust_region_box(const Eigen::VectorXd& centre, const Eigen::VectorXd& length_scales, double length);
 
+// Written from the field list settings_from_json reads (settings_json.cpp).
 nlohmann::json to_json(const TrustRegionSettings& settings);
 
 }  // namespace wbtune::bo
