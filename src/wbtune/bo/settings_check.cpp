@@ -1,6 +1,5 @@
-// check_settings(Settings): every field in range and the fields consistent with each other
-// (the sub-structs are checked by their own modules). Messages name the field as settings_to_json
-// writes it.
+// check_settings(Settings): every field in range and the fields consistent with each other;
+// the sub-structs are checked by their own modules. Each refusal names the field.
 #include "wbtune/bo/settings.hpp"
 
 #include "wbtune/common/error.hpp"
