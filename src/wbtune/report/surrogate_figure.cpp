@@ -44,13 +44,8 @@ std::string panel(double key_x, const std::string& title, const std::string& col
   return s.str();
 }
 
-}  // namespace
-
-Figure write_surrogate_figure(const FigureContext& context, const Summary& summary, const SurrogateGrid& grid) {
-  const auto [dx, dy] = grid.dims;
-  const std::string x_name = grid.names[0].empty() ? omega_name(summary, dx) : grid.names[0];
-  const std::string y_name = grid.names[1].empty() ? omega_name(summary, dy) : grid.names[1];
-
+// surrogate_grid.dat: one "x y mean [std]" line per grid point, scan by scan.
+void write_grid_data(const FigureContext& context, const SurrogateGrid& grid) {
   std::ostringstream data;
   for (std::size_t j = 0; j < grid.y.size(); ++j) {
     for (std::size_t i = 0; i < grid.x.size(); ++i) {
@@ -61,7 +56,12 @@ Figure write_surrogate_figure(const FigureContext& context, const Summary& summa
     data << '\n';  // gnuplot: a blank line ends one scan of the grid
   }
   write_text_file(context.work_dir / "surrogate_grid.dat", data.str());
+}
 
+// The samples, optimum and nominal parameters projected on the grid's two dimensions; returns
+// whether the nominal parameters have both dimensions (and so were written).
+bool write_marker_data(const FigureContext& context, const Summary& summary, const SurrogateGrid& grid) {
+  const auto [dx, dy] = grid.dims;
   const auto project = [&](const std::vector<double>& omega) {
     return gnuplot_number(omega[static_cast<std::size_t>(dx)]) + ' ' + gnuplot_number(omega[static_cast<std::size_t>(dy)]) + '\n';
   };
@@ -71,20 +71,36 @@ Figure write_surrogate_figure(const FigureContext& context, const Summary& summa
   if (!grid.optimum.empty()) write_text_file(context.work_dir / "surrogate_optimum.dat", project(grid.optimum));
   const bool has_nominal = summary.nominal.omega.size() > static_cast<std::size_t>(std::max(dx, dy));
   if (has_nominal) write_text_file(context.work_dir / "surrogate_nominal.dat", project(summary.nominal.omega));
+  return has_nominal;
+}
 
+// "name = value unit, ..." for the components held fixed by the slice; empty for a 2-D space.
+std::string slice_description(const Summary& summary, const SurrogateGrid& grid) {
   std::string slice_text;
   for (const auto& [index, value] : grid.slice_fixed) {
     slice_text += (slice_text.empty() ? "" : ", ") + omega_name(summary, index) + " = " + gnuplot_number(value);
     const std::string unit = omega_unit(summary, index);
     if (!unit.empty()) slice_text += " " + unit;
   }
+  return slice_text;
+}
+
+std::string figure_title(const std::string& x_name, const std::string& y_name, const std::string& slice_text,
+                         const SurrogateGrid& grid) {
   std::string title = "Surrogate of the cost over (" + x_name + ", " + y_name + ")";
   // Beyond two fixed variables the values do not fit on the figure's title line (12 variables:
   // ten values); the caption gives them in full.
   if (!slice_text.empty())
     title += grid.slice_fixed.size() <= 2 ? ": slice through the optimum at " + slice_text
                                           : ": slice through the optimum (the other values under the figure)";
+  return title;
+}
 
+// surrogate.gp: the contour tables, the map settings, then one panel (mean) or two (mean, std).
+std::string surrogate_script(const FigureContext& context, const Summary& summary, const SurrogateGrid& grid,
+                             const std::string& x_name, const std::string& y_name, const std::string& title,
+                             bool has_nominal) {
+  const auto [dx, dy] = grid.dims;
   const bool two_panels = !grid.std.empty();
   std::ostringstream script;
   script << "# Surrogate figure; re-run with: gnuplot surrogate.gp\n"
@@ -116,19 +132,40 @@ Figure write_surrogate_figure(const FigureContext& context, const Summary& summa
                     has_nominal, "surrogate std of the cost");
     script << "unset multiplot\n";
   }
+  return script.str();
+}
+
+std::string surrogate_caption(const SurrogateGrid& grid, const std::string& x_name, const std::string& y_name,
+                              const std::string& slice_text) {
+  const bool two_panels = !grid.std.empty();
+  return "Gaussian-process surrogate of the cost over (" + x_name + ", " + y_name +
+         "): mean" + std::string(two_panels ? " (left) and standard deviation (right)" : "") +
+         ", with the sampled parameters (green dots, " + std::to_string(grid.samples.size()) +
+         " samples), the optimum (blue dot) and the nominal parameters (black cross)." +
+         (slice_text.empty() ? "" : " The parameter space has more than two dimensions: this is the slice "
+                                    "through the optimum at " + slice_text + ".");
+}
+
+}  // namespace
+
+Figure write_surrogate_figure(const FigureContext& context, const Summary& summary, const SurrogateGrid& grid) {
+  const auto [dx, dy] = grid.dims;
+  const std::string x_name = grid.names[0].empty() ? omega_name(summary, dx) : grid.names[0];
+  const std::string y_name = grid.names[1].empty() ? omega_name(summary, dy) : grid.names[1];
+
+  write_grid_data(context, grid);
+  const bool has_nominal = write_marker_data(context, summary, grid);
+  const std::string slice_text = slice_description(summary, grid);
+  const std::string title = figure_title(x_name, y_name, slice_text, grid);
+
   const auto script_file = context.work_dir / "surrogate.gp";
-  write_text_file(script_file, script.str());
+  write_text_file(script_file, surrogate_script(context, summary, grid, x_name, y_name, title, has_nominal));
   run_gnuplot(context.gnuplot, script_file, context.dir / "surrogate.png");
 
   Figure figure;
   figure.file = "surrogate.png";
   figure.title = "Surrogate model";
-  figure.caption = "Gaussian-process surrogate of the cost over (" + x_name + ", " + y_name +
-                   "): mean" + std::string(two_panels ? " (left) and standard deviation (right)" : "") +
-                   ", with the sampled parameters (green dots, " + std::to_string(grid.samples.size()) +
-                   " samples), the optimum (blue dot) and the nominal parameters (black cross)." +
-                   (slice_text.empty() ? "" : " The parameter space has more than two dimensions: this is the slice "
-                                              "through the optimum at " + slice_text + ".");
+  figure.caption = surrogate_caption(grid, x_name, y_name, slice_text);
   return figure;
 }
 
