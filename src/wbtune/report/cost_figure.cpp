@@ -11,49 +11,62 @@
 
 namespace wbtune::report {
 
-Figure write_cost_figure(const FigureContext& context, const Summary& summary, const TrialLog& log) {
-  // Plot the normalised cost when every trial has it (the optimiser's objective), else j_T.
-  const bool normalised = std::all_of(log.trials.begin(), log.trials.end(),
-                                      [](const TrialRecord& r) { return r.cost.j_T_normalised.has_value(); });
-  const auto cost_of = [&](const TrialRecord& r) { return normalised ? r.cost.j_T_normalised : r.cost.j_T; };
+namespace {
 
-  std::ostringstream success, failure, fallen, best, optimum;
-  double best_so_far = std::numeric_limits<double>::infinity();
+// The plotted trials split by outcome, as gnuplot "trial cost" lines, with what the script and
+// the caption need to know about them.
+struct CostSeries {
+  std::string success, failure, fallen, best, optimum;
   int plotted = 0, successes = 0, failures = 0, falls = 0;
   bool positive = true;
-  double low = std::numeric_limits<double>::infinity(), high = -low;
+  double low = std::numeric_limits<double>::infinity(), high = -std::numeric_limits<double>::infinity();
+};
+
+CostSeries collect_costs(const Summary& summary, const TrialLog& log, bool normalised) {
+  const auto cost_of = [&](const TrialRecord& r) { return normalised ? r.cost.j_T_normalised : r.cost.j_T; };
+  CostSeries series;
+  std::ostringstream success, failure, fallen, best, optimum;
+  double best_so_far = std::numeric_limits<double>::infinity();
   for (const TrialRecord& r : log.trials) {
     const std::optional<double> cost = cost_of(r);
     if (!cost) continue;  // a trial that produced no cost (e.g. rejected before the rollout)
-    ++plotted;
+    ++series.plotted;
     const std::string point = std::to_string(r.trial) + ' ' + gnuplot_number(*cost) + '\n';
     if (r.success) {
       success << point;
-      ++successes;
+      ++series.successes;
     } else if (r.fell) {
       fallen << point;
-      ++falls;
+      ++series.falls;
     } else {
       failure << point;
-      ++failures;
+      ++series.failures;
     }
     if (r.trial == summary.optimized.trial) optimum << point;
     best_so_far = std::min(best_so_far, *cost);
     best << r.trial << ' ' << gnuplot_number(best_so_far) << '\n';
-    positive = positive && *cost > 0.0;
-    low = std::min(low, *cost);
-    high = std::max(high, *cost);
+    series.positive = series.positive && *cost > 0.0;
+    series.low = std::min(series.low, *cost);
+    series.high = std::max(series.high, *cost);
   }
-  if (plotted == 0) throw Error("trials.jsonl has no trial with a cost: no cost figure");
-  write_text_file(context.work_dir / "cost_success.dat", success.str());
-  write_text_file(context.work_dir / "cost_failure.dat", failure.str());
-  write_text_file(context.work_dir / "cost_fallen.dat", fallen.str());
-  write_text_file(context.work_dir / "cost_best.dat", best.str());
-  write_text_file(context.work_dir / "cost_optimum.dat", optimum.str());
+  series.success = success.str();
+  series.failure = failure.str();
+  series.fallen = fallen.str();
+  series.best = best.str();
+  series.optimum = optimum.str();
+  return series;
+}
 
-  const std::string cost_name = normalised ? "normalised cost j_T" : "cost j_T";
-  // Costs spanning decades (a fall next to a good trial) are unreadable on a linear axis.
-  const bool log_scale = positive && high > 50.0 * low;
+void write_cost_data(const FigureContext& context, const CostSeries& series) {
+  write_text_file(context.work_dir / "cost_success.dat", series.success);
+  write_text_file(context.work_dir / "cost_failure.dat", series.failure);
+  write_text_file(context.work_dir / "cost_fallen.dat", series.fallen);
+  write_text_file(context.work_dir / "cost_best.dat", series.best);
+  write_text_file(context.work_dir / "cost_optimum.dat", series.optimum);
+}
+
+std::string cost_script(const FigureContext& context, const Summary& summary, const TrialLog& log,
+                        const CostSeries& series, const std::string& cost_name, bool log_scale) {
   std::ostringstream s;
   s << "# Cost figure; re-run with: gnuplot cost.gp\n"
     << "set terminal pngcairo size " << context.width << "," << context.height << " noenhanced font 'Sans,13'\n"
@@ -66,26 +79,42 @@ Figure write_cost_figure(const FigureContext& context, const Summary& summary, c
   if (log_scale) s << "set logscale y\n";
   std::vector<std::string> plots;
   plots.push_back("'cost_best.dat' using 1:2 with steps lw 2 lc rgb '#555555' title 'best so far'");
-  if (successes)
+  if (series.successes)
     plots.push_back("'cost_success.dat' using 1:2 with points pt 7 ps 1.6 lc rgb '#1a9641' title 'success'");
-  if (failures)
+  if (series.failures)
     plots.push_back("'cost_failure.dat' using 1:2 with points pt 6 ps 1.6 lw 2 lc rgb '#d7301f' title 'goal not reached'");
-  if (falls) plots.push_back("'cost_fallen.dat' using 1:2 with points pt 2 ps 1.8 lw 2 lc rgb '#7b3294' title 'fell'");
-  if (!optimum.str().empty())
+  if (series.falls) plots.push_back("'cost_fallen.dat' using 1:2 with points pt 2 ps 1.8 lw 2 lc rgb '#7b3294' title 'fell'");
+  if (!series.optimum.empty())
     plots.push_back("'cost_optimum.dat' using 1:2 with points pt 6 ps 3.2 lw 2 lc rgb '#1f4ed8' title 'optimised'");
   s << "plot ";
   for (std::size_t k = 0; k < plots.size(); ++k) s << (k ? ", \\\n     " : "") << plots[k];
   s << "\n";
+  return s.str();
+}
+
+}  // namespace
+
+Figure write_cost_figure(const FigureContext& context, const Summary& summary, const TrialLog& log) {
+  // Plot the normalised cost when every trial has it (the optimiser's objective), else j_T.
+  const bool normalised = std::all_of(log.trials.begin(), log.trials.end(),
+                                      [](const TrialRecord& r) { return r.cost.j_T_normalised.has_value(); });
+  const CostSeries series = collect_costs(summary, log, normalised);
+  if (series.plotted == 0) throw Error("trials.jsonl has no trial with a cost: no cost figure");
+  write_cost_data(context, series);
+
+  const std::string cost_name = normalised ? "normalised cost j_T" : "cost j_T";
+  // Costs spanning decades (a fall next to a good trial) are unreadable on a linear axis.
+  const bool log_scale = series.positive && series.high > 50.0 * series.low;
   const auto script_file = context.work_dir / "cost.gp";
-  write_text_file(script_file, s.str());
+  write_text_file(script_file, cost_script(context, summary, log, series, cost_name, log_scale));
   run_gnuplot(context.gnuplot, script_file, context.dir / "cost.png");
 
   Figure figure;
   figure.file = "cost.png";
   figure.title = "Cost per trial";
-  figure.caption = "The " + cost_name + " of each of the " + std::to_string(plotted) +
+  figure.caption = "The " + cost_name + " of each of the " + std::to_string(series.plotted) +
                    " trials in order: green dots reached the goal, red circles did not" +
-                   std::string(falls ? ", purple crosses fell" : "") +
+                   std::string(series.falls ? ", purple crosses fell" : "") +
                    "; the grey line is the best cost so far and the blue ring marks the optimised trial " +
                    std::to_string(summary.optimized.trial) + (log_scale ? " (logarithmic cost axis)." : ".");
   return figure;
