@@ -42,33 +42,33 @@ double range(const CsvTable& table, std::string_view column) {
   return *high - *low;
 }
 
-}  // namespace
-
-Figure write_trajectory_figure(const FigureContext& context, const Summary& summary, const CsvTable& nominal,
-                               const CsvTable& optimized) {
-  for (const CsvTable* table : {&nominal, &optimized})
-    if (table->rows.empty()) throw Error(table->file.string() + ": no data rows");
-  write_trial_data(context.work_dir / "trajectory_nominal.dat", nominal);
-  write_trial_data(context.work_dir / "trajectory_optimized.dat", optimized);
-
-  // The optimised coordinates are those whose reference moves (a waypoint the optimiser shapes);
-  // a coordinate held still carries no information.
+// The optimised coordinates are those whose reference moves (a waypoint the optimiser shapes);
+// a coordinate held still carries no information.
+std::vector<int> shown_coordinates(const CsvTable& nominal, const CsvTable& optimized) {
   std::vector<int> shown;
   for (int k = 0; k < 3; ++k)
     if (std::max(range(nominal, columns::kReference[static_cast<std::size_t>(k)]),
                  range(optimized, columns::kReference[static_cast<std::size_t>(k)])) > 1e-3)
       shown.push_back(k);
   if (shown.empty()) shown = {0, 1, 2};
+  return shown;
+}
 
+// summary.json's goal, else the optimised reference's final point.
+std::array<double, 3> goal_point(const Summary& summary, const CsvTable& optimized) {
   std::array<double, 3> goal{};
-  const bool goal_given = summary.goal.has_value();
-  if (goal_given) {
+  if (summary.goal.has_value()) {
     goal = *summary.goal;
   } else {
     const auto& last = optimized.rows.back();
     for (std::size_t k = 0; k < 3; ++k) goal[k] = last[optimized.column(columns::kReference[k])];
   }
+  return goal;
+}
 
+// trajectory.gp: one panel per shown coordinate, then the goal error.
+std::string trajectory_script(const FigureContext& context, const Summary& summary, const std::vector<int>& shown,
+                              const std::array<double, 3>& goal) {
   const int panels = static_cast<int>(shown.size()) + 1;
   std::ostringstream s;
   s << "# Trajectory figure; re-run with: gnuplot trajectory.gp\n"
@@ -101,8 +101,22 @@ Figure write_trajectory_figure(const FigureContext& context, const Summary& summ
     << "plot 'trajectory_nominal.dat' using 1:8 with lines lw 2 lc rgb '#2166ac' title 'nominal', \\\n"
     << "     'trajectory_optimized.dat' using 1:8 with lines lw 2 lc rgb '#d6604d' title 'optimised'\n"
     << "unset multiplot\n";
+  return s.str();
+}
+
+}  // namespace
+
+Figure write_trajectory_figure(const FigureContext& context, const Summary& summary, const CsvTable& nominal,
+                               const CsvTable& optimized) {
+  for (const CsvTable* table : {&nominal, &optimized})
+    if (table->rows.empty()) throw Error(table->file.string() + ": no data rows");
+  write_trial_data(context.work_dir / "trajectory_nominal.dat", nominal);
+  write_trial_data(context.work_dir / "trajectory_optimized.dat", optimized);
+
+  const std::vector<int> shown = shown_coordinates(nominal, optimized);
+  const std::array<double, 3> goal = goal_point(summary, optimized);
   const auto script_file = context.work_dir / "trajectory.gp";
-  write_text_file(script_file, s.str());
+  write_text_file(script_file, trajectory_script(context, summary, shown, goal));
   run_gnuplot(context.gnuplot, script_file, context.dir / "trajectory.png");
 
   std::string coordinates;
@@ -114,7 +128,7 @@ Figure write_trajectory_figure(const FigureContext& context, const Summary& summ
                    " of the optimised task point against time, for the nominal trial " +
                    std::to_string(summary.nominal.trial) + " (blue) and the optimised trial " +
                    std::to_string(summary.optimized.trial) + " (red); dotted green: the goal (" +
-                   (goal_given ? "from summary.json" : "the optimised reference's final point") +
+                   (summary.goal.has_value() ? "from summary.json" : "the optimised reference's final point") +
                    "). Bottom: distance to the goal.";
   return figure;
 }
