@@ -87,65 +87,83 @@ void write_movie_and_report(const OptimizeArgs& args) {
   }
 }
 
+void add_optimize_options(CLI::App& app, OptimizeArgs& args) {
+  app.add_option("scenario", args.scenario, "Scenario YAML file")->required();
+  app.add_option("--out", args.out, "Output directory (trials.jsonl, CSV logs, figures, report.html)")->required();
+  app.add_option("--preset", args.preset,
+                 "BO preset: " + wbtune::joined(wbtune::optimizers::preset_names()) + " (overrides the scenario)")
+      ->check(CLI::IsMember(wbtune::optimizers::preset_names()));
+  app.add_option("--optimizer", args.optimizer,
+                 "Optimiser (overrides the scenario), one of:" + wbtune::optimizers::optimizer_names_help())
+      ->check(CLI::IsMember(wbtune::optimizers::optimizer_names()));
+  app.add_option("--max-trials", args.max_trials, "Maximum optimisation trials after the nominal one")
+      ->check(wbtune::cli::whole_number(1, 100000));
+  app.add_option("--parallel", args.parallel,
+                 "Trials at a time, each in its own worker process (under mpirun: on the MPI ranks); the optimiser "
+                 "proposes batches of up to N points (BO: constant liar; CMA-ES: its generation; NLopt: one at a time)")
+      ->check(wbtune::cli::whole_number(1, 100000));
+  app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")
+      ->check(wbtune::cli::whole_number(0, std::numeric_limits<long long>::max()));
+  app.add_flag("--no-report", args.no_report, "Do not write the figures and report.html");
+  app.add_flag("--no-movie", args.no_movie, "Do not render nominal_vs_optimised.mp4 (needs ffmpeg)");
+  app.add_flag("--resume", args.resume,
+               "Continue the interrupted run in --out from its trials.jsonl (same scenario, optimizer, preset, seed)");
+  app.add_flag("--overwrite", args.overwrite,
+               "Clear the previous run in --out first (a non-empty --out is refused otherwise)")
+      ->excludes("--resume");
+}
+
+// Under mpirun every rank runs this command: rank 0 optimises, the others run its trials.
+// Null when not started by mpirun.
+std::unique_ptr<wbtune::parallel::MpiWorld> join_mpi(const OptimizeArgs& args) {
+  std::unique_ptr<wbtune::parallel::MpiWorld> world = wbtune::parallel::join_mpi_job(
+      "the whole optimisation", "local worker processes (--parallel " + std::to_string(args.parallel) + ")", &std::cout);
+  if (world && args.parallel < 2)
+    throw wbtune::Error("optimize: mpirun started " + std::to_string(world->size()) +
+                        " ranks, but --parallel is 1, so all but one would idle: give --parallel " +
+                        std::to_string(world->size()) + " (trials per batch), or run without mpirun");
+  return world;
+}
+
+// The command line's overrides; what it leaves unset the scenario decides.
+wbtune::optim::TaskOptimizationOptions task_options(const OptimizeArgs& args, wbtune::parallel::MpiWorld* world) {
+  wbtune::optim::TaskOptimizationOptions options;
+  options.parallel = args.parallel;
+  options.mpi = world;
+  options.out_dir = args.out;
+  if (!args.preset.empty()) options.preset = args.preset;
+  if (!args.optimizer.empty()) options.optimizer = args.optimizer;
+  if (args.max_trials > 0) options.max_trials = args.max_trials;
+  if (args.seed >= 0) options.seed = static_cast<std::uint64_t>(args.seed);
+  options.progress = &std::cout;
+  options.resume = args.resume;
+  options.overwrite = args.overwrite;
+  return options;
+}
+
+void run_optimize(const OptimizeArgs& args) {
+  const wbtune::scenario::TrialRunner runner(wbtune::scenario::load_scenario(args.scenario));
+  const std::unique_ptr<wbtune::parallel::MpiWorld> world = join_mpi(args);
+  if (world && world->rank() != 0) {
+    world->serve([&runner](const nlohmann::json& item) { return wbtune::optim::run_trial_item(runner, item); });
+    return;
+  }
+  const wbtune::optim::TaskOptimizationOptions options = task_options(args, world.get());
+  catch_stop_signals();
+  const wbtune::record::RunSummary summary = wbtune::optim::optimize_task(runner, options);
+  const bool already_finished = summary.already_finished;  // its movie and report are there
+  print_outcome(summary);
+  if (summary.optimisation->interrupted) wbtune::cli::exit_status() = wbtune::cli::kExitInterrupted;
+  if (!already_finished) write_movie_and_report(args);
+  std::cout << "optimize: results in " << args.out << "\n";
+}
+
 const wbtune::cli::RegisterCommand optimize_command{{
     "", "optimize", "Optimise a scenario's trajectory waypoints until the task succeeds (paper Algorithm 1)",
     [](CLI::App& app) {
       static OptimizeArgs args;
-      app.add_option("scenario", args.scenario, "Scenario YAML file")->required();
-      app.add_option("--out", args.out, "Output directory (trials.jsonl, CSV logs, figures, report.html)")->required();
-      app.add_option("--preset", args.preset,
-                     "BO preset: " + wbtune::joined(wbtune::optimizers::preset_names()) + " (overrides the scenario)")
-          ->check(CLI::IsMember(wbtune::optimizers::preset_names()));
-      app.add_option("--optimizer", args.optimizer,
-                     "Optimiser (overrides the scenario), one of:" + wbtune::optimizers::optimizer_names_help())
-          ->check(CLI::IsMember(wbtune::optimizers::optimizer_names()));
-      app.add_option("--max-trials", args.max_trials, "Maximum optimisation trials after the nominal one")
-          ->check(wbtune::cli::whole_number(1, 100000));
-      app.add_option("--parallel", args.parallel,
-                     "Trials at a time, each in its own worker process (under mpirun: on the MPI ranks); the optimiser "
-                     "proposes batches of up to N points (BO: constant liar; CMA-ES: its generation; NLopt: one at a time)")
-          ->check(wbtune::cli::whole_number(1, 100000));
-      app.add_option("--seed", args.seed, "Random seed (overrides the scenario)")
-          ->check(wbtune::cli::whole_number(0, std::numeric_limits<long long>::max()));
-      app.add_flag("--no-report", args.no_report, "Do not write the figures and report.html");
-      app.add_flag("--no-movie", args.no_movie, "Do not render nominal_vs_optimised.mp4 (needs ffmpeg)");
-      app.add_flag("--resume", args.resume,
-                   "Continue the interrupted run in --out from its trials.jsonl (same scenario, optimizer, preset, seed)");
-      app.add_flag("--overwrite", args.overwrite,
-                   "Clear the previous run in --out first (a non-empty --out is refused otherwise)")
-          ->excludes("--resume");
-      app.callback([] {
-        const wbtune::scenario::TrialRunner runner(wbtune::scenario::load_scenario(args.scenario));
-        // Under mpirun every rank runs this command: rank 0 optimises, the others run its trials.
-        const std::unique_ptr<wbtune::parallel::MpiWorld> world = wbtune::parallel::join_mpi_job(
-            "the whole optimisation", "local worker processes (--parallel " + std::to_string(args.parallel) + ")", &std::cout);
-        if (world && args.parallel < 2)
-          throw wbtune::Error("optimize: mpirun started " + std::to_string(world->size()) +
-                              " ranks, but --parallel is 1, so all but one would idle: give --parallel " +
-                              std::to_string(world->size()) + " (trials per batch), or run without mpirun");
-        if (world && world->rank() != 0) {
-          world->serve([&runner](const nlohmann::json& item) { return wbtune::optim::run_trial_item(runner, item); });
-          return;
-        }
-        wbtune::optim::TaskOptimizationOptions options;
-        options.parallel = args.parallel;
-        options.mpi = world.get();
-        options.out_dir = args.out;
-        if (!args.preset.empty()) options.preset = args.preset;
-        if (!args.optimizer.empty()) options.optimizer = args.optimizer;
-        if (args.max_trials > 0) options.max_trials = args.max_trials;
-        if (args.seed >= 0) options.seed = static_cast<std::uint64_t>(args.seed);
-        options.progress = &std::cout;
-        options.resume = args.resume;
-        options.overwrite = args.overwrite;
-        catch_stop_signals();
-        const wbtune::record::RunSummary summary = wbtune::optim::optimize_task(runner, options);
-        const bool already_finished = summary.already_finished;  // its movie and report are there
-        print_outcome(summary);
-        if (summary.optimisation->interrupted) wbtune::cli::exit_status() = wbtune::cli::kExitInterrupted;
-        if (!already_finished) write_movie_and_report(args);
-        std::cout << "optimize: results in " << args.out << "\n";
-      });
+      add_optimize_options(app, args);
+      app.callback([] { run_optimize(args); });
     }}};
 
 }  // namespace
