@@ -76,32 +76,31 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
-}  // namespace
+using BoClass = py::class_<bo::BayesianOptimizer>;
 
-void bind_bo(py::module_& m) {
-  py::class_<bo::BayesianOptimizer>(m, "BayesianOptimizer",
-                                    "Ask/tell Bayesian optimisation (minimisation) of any function over a box:\n"
-                                    "  bo = wbtune.BayesianOptimizer(lower, upper, preset='default', seed=1)\n"
-                                    "  while not bo.should_stop and bo.evaluation_count < 30:\n"
-                                    "      x = bo.ask(); bo.tell(x, f(x))\n"
-                                    "  bo.recommendation()")
-      .def(py::init(&make_bo), py::arg("lower"), py::arg("upper"), py::arg("preset") = "default",
-           py::arg("settings") = py::none(), py::arg("default_point") = py::none(), py::arg("seed") = py::none(),
-           "lower, upper: bounds (real units). preset: 'paper' or 'default'. settings: a partial dict of bo settings\n"
-           "on top of the preset (the keys of .settings). default_point: evaluated first when given.")
+// The constructor, the search space and the settings.
+void bind_construction(BoClass& c) {
+  c.def(py::init(&make_bo), py::arg("lower"), py::arg("upper"), py::arg("preset") = "default",
+        py::arg("settings") = py::none(), py::arg("default_point") = py::none(), py::arg("seed") = py::none(),
+        "lower, upper: bounds (real units). preset: 'paper' or 'default'. settings: a partial dict of bo settings\n"
+        "on top of the preset (the keys of .settings). default_point: evaluated first when given.")
       .def_property_readonly("dimension", &bo::BayesianOptimizer::dimension)
       .def_property_readonly("lower", [](const bo::BayesianOptimizer& b) { return to_numpy(b.space().lower()); })
       .def_property_readonly("upper", [](const bo::BayesianOptimizer& b) { return to_numpy(b.space().upper()); })
-      .def_property_readonly("settings", [](const bo::BayesianOptimizer& b) { return to_python(bo::settings_to_json(b.settings())); })
-      .def("ask", [](bo::BayesianOptimizer& b) {
-             Eigen::VectorXd x;
-             {
-               py::gil_scoped_release release;
-               x = b.suggest();
-             }
-             return to_numpy(x);
-           },
-           "The next point to evaluate (the same until the next tell).")
+      .def_property_readonly("settings", [](const bo::BayesianOptimizer& b) { return to_python(bo::settings_to_json(b.settings())); });
+}
+
+// The ask/tell loop and when to stop it.
+void bind_ask_tell(BoClass& c) {
+  c.def("ask", [](bo::BayesianOptimizer& b) {
+          Eigen::VectorXd x;
+          {
+            py::gil_scoped_release release;
+            x = b.suggest();
+          }
+          return to_numpy(x);
+        },
+        "The next point to evaluate (the same until the next tell).")
       .def("tell", [](bo::BayesianOptimizer& b, const py::object& x, const py::object& y) {
              const Eigen::VectorXd point = to_vector(x, "x", b.dimension());
              const double value = to_number(y, "y");
@@ -117,12 +116,16 @@ void bind_bo(py::module_& m) {
       .def_property_readonly("evaluation_count", [](const bo::BayesianOptimizer& b) { return b.evaluation_count(); })
       .def_property_readonly("should_stop", &bo::BayesianOptimizer::should_stop)
       .def_property_readonly("stop_reason", &bo::BayesianOptimizer::stop_reason)
-      .def_property_readonly("confidence", &bo::BayesianOptimizer::confidence, "Of the last BO suggestion, percent.")
-      .def("best", [](const bo::BayesianOptimizer& b) {
-             const bo::Observation o = b.best();
-             return py::make_tuple(to_numpy(o.x), o.y);
-           },
-           "(x, y) of the lowest observed cost.")
+      .def_property_readonly("confidence", &bo::BayesianOptimizer::confidence, "Of the last BO suggestion, percent.");
+}
+
+// What the optimiser has learnt: the best point, the recommendation, the data, the surrogate.
+void bind_results(BoClass& c) {
+  c.def("best", [](const bo::BayesianOptimizer& b) {
+          const bo::Observation o = b.best();
+          return py::make_tuple(to_numpy(o.x), o.y);
+        },
+        "(x, y) of the lowest observed cost.")
       .def("recommendation", [](const bo::BayesianOptimizer& b) { return to_numpy(b.recommendation()); })
       .def("observations", [](const bo::BayesianOptimizer& b) {
              Eigen::MatrixXd xs(static_cast<Eigen::Index>(b.observations().size()), b.dimension());
@@ -143,9 +146,13 @@ void bind_bo(py::module_& m) {
              }
              return py::make_tuple(to_numpy(mean), to_numpy(variance));
            },
-           py::arg("points"), "(mean, variance) of the surrogate at points (rows, real units).")
-      .def("to_json", [](const bo::BayesianOptimizer& b) { return b.to_json().dump(); },
-           "The full state as a JSON string; from_json restores an optimiser that asks exactly the same.")
+           py::arg("points"), "(mean, variance) of the surrogate at points (rows, real units).");
+}
+
+// The full state as JSON, in memory or in a file.
+void bind_state(BoClass& c) {
+  c.def("to_json", [](const bo::BayesianOptimizer& b) { return b.to_json().dump(); },
+        "The full state as a JSON string; from_json restores an optimiser that asks exactly the same.")
       .def_static("from_json", &from_state, py::arg("state"))
       .def("save", [](const bo::BayesianOptimizer& b, const py::object& path) {
              const std::string file = to_path(path, "path");
@@ -157,6 +164,21 @@ void bind_bo(py::module_& m) {
            py::arg("path"))
       .def_static("load", [](const py::object& path) { return from_state(py::str(read_text(to_path(path, "path")))); },
                   py::arg("path"));
+}
+
+}  // namespace
+
+void bind_bo(py::module_& m) {
+  BoClass c(m, "BayesianOptimizer",
+            "Ask/tell Bayesian optimisation (minimisation) of any function over a box:\n"
+            "  bo = wbtune.BayesianOptimizer(lower, upper, preset='default', seed=1)\n"
+            "  while not bo.should_stop and bo.evaluation_count < 30:\n"
+            "      x = bo.ask(); bo.tell(x, f(x))\n"
+            "  bo.recommendation()");
+  bind_construction(c);
+  bind_ask_tell(c);
+  bind_results(c);
+  bind_state(c);
 }
 
 }  // namespace wbtune::python
