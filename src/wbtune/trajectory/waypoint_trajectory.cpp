@@ -67,31 +67,34 @@ void validate_points(const Eigen::VectorXd& times, const Eigen::MatrixXd& points
   }
 }
 
-}  // namespace
-
-WaypointTrajectory::WaypointTrajectory(Eigen::VectorXd times, Eigen::MatrixXd points,
-                                       std::vector<std::string> coordinate_names)
-    : times_(std::move(times)), points_(std::move(points)), coordinate_names_(std::move(coordinate_names)) {
-  validate_waypoint_times(times_);
-  if (coordinate_names_.empty()) {
-    for (Eigen::Index c = 0; c < points_.cols(); ++c) {
-      std::string name = "c";  // appended, not "c" + ..., which trips GCC 12's -Wrestrict false positive
-      name += std::to_string(c);
-      coordinate_names_.push_back(std::move(name));
-    }
+// "c0", "c1", ... for a trajectory given no coordinate names.
+std::vector<std::string> default_coordinate_names(Eigen::Index columns) {
+  std::vector<std::string> names;
+  for (Eigen::Index c = 0; c < columns; ++c) {
+    std::string name = "c";  // appended, not "c" + ..., which trips GCC 12's -Wrestrict false positive
+    name += std::to_string(c);
+    names.push_back(std::move(name));
   }
-  validate_points(times_, points_, coordinate_names_);
+  return names;
+}
 
-  const int n = waypoint_count();
-  const int d = dimension();
-  // Velocities and accelerations at every waypoint; the end ones stay zero.
-  Eigen::MatrixXd velocity = Eigen::MatrixXd::Zero(n, d);
-  Eigen::MatrixXd acceleration = Eigen::MatrixXd::Zero(n, d);
+// Velocities and accelerations at every waypoint (one row each); the end ones stay zero.
+struct WaypointDerivatives {
+  Eigen::MatrixXd velocity;
+  Eigen::MatrixXd acceleration;
+};
+
+// Solves for the interior waypoints' velocities and accelerations that make jerk and snap
+// continuous there (see the header).
+WaypointDerivatives waypoint_derivatives(const Eigen::VectorXd& times, const Eigen::MatrixXd& points) {
+  const int n = static_cast<int>(times.size());
+  const int d = static_cast<int>(points.cols());
+  WaypointDerivatives result{Eigen::MatrixXd::Zero(n, d), Eigen::MatrixXd::Zero(n, d)};
 
   const int interior = n - 2;
   if (interior > 0) {
     std::vector<Eigen::Matrix<double, 4, 6>> maps;
-    for (int k = 0; k + 1 < n; ++k) maps.push_back(jerk_snap_map(times_(k + 1) - times_(k)));
+    for (int k = 0; k + 1 < n; ++k) maps.push_back(jerk_snap_map(times(k + 1) - times(k)));
     // Unknowns: v_j at 2 (j - 1), a_j at 2 (j - 1) + 1 for interior waypoints j = 1..n-2.
     Eigen::MatrixXd system = Eigen::MatrixXd::Zero(2 * interior, 2 * interior);
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(2 * interior, d);
@@ -105,7 +108,7 @@ WaypointTrajectory::WaypointTrajectory(Eigen::VectorXd times, Eigen::MatrixXd po
         // end velocities and accelerations are zero, the rest are unknowns.
         auto add = [&](int waypoint, int slot, double factor) {
           if (slot == 0) {
-            rhs.row(row) -= factor * points_.row(waypoint);
+            rhs.row(row) -= factor * points.row(waypoint);
           } else if (waypoint >= 1 && waypoint <= interior) {
             system(row, 2 * (waypoint - 1) + (slot - 1)) += factor;
           }
@@ -119,22 +122,43 @@ WaypointTrajectory::WaypointTrajectory(Eigen::VectorXd times, Eigen::MatrixXd po
     }
     const Eigen::MatrixXd solution = system.partialPivLu().solve(rhs);
     for (int j = 1; j <= interior; ++j) {
-      velocity.row(j) = solution.row(2 * (j - 1));
-      acceleration.row(j) = solution.row(2 * (j - 1) + 1);
+      result.velocity.row(j) = solution.row(2 * (j - 1));
+      result.acceleration.row(j) = solution.row(2 * (j - 1) + 1);
     }
   }
+  return result;
+}
 
-  coefficients_.reserve(static_cast<std::size_t>(n - 1));
+// Each segment's quintic Hermite polynomial (rows: powers of tau, columns: coordinates).
+std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> segment_coefficients(const Eigen::VectorXd& times,
+                                                                           const Eigen::MatrixXd& points,
+                                                                           const WaypointDerivatives& at) {
+  const int n = static_cast<int>(times.size());
+  const int d = static_cast<int>(points.cols());
+  std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> coefficients;
+  coefficients.reserve(static_cast<std::size_t>(n - 1));
   for (int k = 0; k + 1 < n; ++k) {
-    const double h = times_(k + 1) - times_(k);
+    const double h = times(k + 1) - times(k);
     Eigen::Matrix<double, 6, Eigen::Dynamic> segment(6, d);
     for (int c = 0; c < d; ++c) {
-      const auto coeffs = quintic_hermite(points_(k, c), velocity(k, c), acceleration(k, c),
-                                          points_(k + 1, c), velocity(k + 1, c), acceleration(k + 1, c), h);
+      const auto coeffs = quintic_hermite(points(k, c), at.velocity(k, c), at.acceleration(k, c),
+                                          points(k + 1, c), at.velocity(k + 1, c), at.acceleration(k + 1, c), h);
       for (int j = 0; j < 6; ++j) segment(j, c) = coeffs[static_cast<std::size_t>(j)];
     }
-    coefficients_.push_back(std::move(segment));
+    coefficients.push_back(std::move(segment));
   }
+  return coefficients;
+}
+
+}  // namespace
+
+WaypointTrajectory::WaypointTrajectory(Eigen::VectorXd times, Eigen::MatrixXd points,
+                                       std::vector<std::string> coordinate_names)
+    : times_(std::move(times)), points_(std::move(points)), coordinate_names_(std::move(coordinate_names)) {
+  validate_waypoint_times(times_);
+  if (coordinate_names_.empty()) coordinate_names_ = default_coordinate_names(points_.cols());
+  validate_points(times_, points_, coordinate_names_);
+  coefficients_ = segment_coefficients(times_, points_, waypoint_derivatives(times_, points_));
 }
 
 void WaypointTrajectory::evaluate(double t, int derivatives, TrajectorySample& out) const {
