@@ -96,28 +96,30 @@ optimizers::OptimizerChoice read_optimizer_choice(const io::YamlMap& map) {
   return choice;
 }
 
-OptimisationSpec read_optimisation(const io::YamlMap& map) {
-  OptimisationSpec spec;
-  spec.task = map.text("task");
-  if (map.has("insert_waypoints")) {
-    map.limit_entries("insert_waypoints", limits::kMaxInsertedWaypoints, "each one adds optimisation variables");
-    const Eigen::VectorXd times = map.vector("insert_waypoints");
-    spec.insert_times.assign(times.data(), times.data() + times.size());
-  }
+// One entry of `variables`: a waypoint's coordinates and/or its time.
+VariableSelection read_variable(const io::YamlMap& variable) {
+  VariableSelection selection;
+  selection.waypoint = variable.integer("waypoint");
+  if (selection.waypoint < 0) variable.fail("waypoint", "must be >= 0");
+  if (variable.has("coordinates")) selection.coordinates = variable.texts("coordinates");
+  for (const auto& c : selection.coordinates)
+    if (c != "x" && c != "y" && c != "z") variable.fail("coordinates", "unknown coordinate '" + c + "' (expected x, y or z)");
+  selection.time = variable.boolean_or("time", false);
+  if (selection.coordinates.empty() && !selection.time) variable.fail("", "selects nothing: give coordinates or time: true");
+  variable.reject_unknown_keys();
+  return selection;
+}
+
+std::vector<VariableSelection> read_variables(const io::YamlMap& map) {
   map.limit_entries("variables", limits::kMaxVariables, "the search space grows exponentially with each variable");
-  for (const io::YamlMap& variable : map.maps("variables")) {
-    VariableSelection selection;
-    selection.waypoint = variable.integer("waypoint");
-    if (selection.waypoint < 0) variable.fail("waypoint", "must be >= 0");
-    if (variable.has("coordinates")) selection.coordinates = variable.texts("coordinates");
-    for (const auto& c : selection.coordinates)
-      if (c != "x" && c != "y" && c != "z") variable.fail("coordinates", "unknown coordinate '" + c + "' (expected x, y or z)");
-    selection.time = variable.boolean_or("time", false);
-    if (selection.coordinates.empty() && !selection.time) variable.fail("", "selects nothing: give coordinates or time: true");
-    variable.reject_unknown_keys();
-    spec.variables.push_back(selection);
-  }
-  if (spec.variables.empty()) map.fail("variables", "must select at least one variable");
+  std::vector<VariableSelection> variables;
+  for (const io::YamlMap& variable : map.maps("variables")) variables.push_back(read_variable(variable));
+  if (variables.empty()) map.fail("variables", "must select at least one variable");
+  return variables;
+}
+
+// `bounds`: the rule and its settings (time margins for min_max, half widths for box).
+void read_bounds(const io::YamlMap& map, OptimisationSpec& spec) {
   const io::YamlMap bounds = map.map("bounds");
   const std::string rule = bounds.choice("rule", {"min_max", "box"});
   if (rule == "min_max") {
@@ -132,13 +134,28 @@ OptimisationSpec read_optimisation(const io::YamlMap& map) {
     check_lengths(bounds, "half_widths", spec.half_widths);
   }
   bounds.reject_unknown_keys();
-  if (auto grid = map.map_if("grid")) {
-    spec.grid.position = grid->positive_or("position", spec.grid.position);
-    spec.grid.joint = grid->positive_or("joint", spec.grid.joint);
-    spec.grid.time_steps = grid->integer_or("time_steps", spec.grid.time_steps);
-    if (spec.grid.time_steps < 2) grid->fail("time_steps", "must be >= 2");
-    grid->reject_unknown_keys();
+}
+
+// `grid`: each setting overrides the default in `grid`.
+void read_grid(const io::YamlMap& map, trajectory::GridResolution& grid) {
+  grid.position = map.positive_or("position", grid.position);
+  grid.joint = map.positive_or("joint", grid.joint);
+  grid.time_steps = map.integer_or("time_steps", grid.time_steps);
+  if (grid.time_steps < 2) map.fail("time_steps", "must be >= 2");
+  map.reject_unknown_keys();
+}
+
+OptimisationSpec read_optimisation(const io::YamlMap& map) {
+  OptimisationSpec spec;
+  spec.task = map.text("task");
+  if (map.has("insert_waypoints")) {
+    map.limit_entries("insert_waypoints", limits::kMaxInsertedWaypoints, "each one adds optimisation variables");
+    const Eigen::VectorXd times = map.vector("insert_waypoints");
+    spec.insert_times.assign(times.data(), times.data() + times.size());
   }
+  spec.variables = read_variables(map);
+  read_bounds(map, spec);
+  if (auto grid = map.map_if("grid")) read_grid(*grid, spec.grid);
   spec.max_trials = map.integer_or("max_trials", spec.max_trials);
   if (spec.max_trials > limits::kMaxTrials)
     map.fail("max_trials", std::to_string(spec.max_trials) + " is more than the limit of " + std::to_string(limits::kMaxTrials) +
