@@ -21,3 +21,14 @@ void expect_error_mentioning(Call&& call, std::initializer_list<std::string> fra
   }
   ADD_FAILURE() << "expected wbtune::Error";
 }
+
+// The message of the wbtune::Error that `call` throws ("" when it throws none), for matchers.
+template <typename Call>
+std::string error_of(Call&& call) {
+  try {
+    call();
+  } catch (const wbtune::Error& error) {
+    return error.what();
+  }
+  return "";
+}

@@ -1,5 +1,6 @@
 // Reading the results files: typed fields with clear errors, CSV rows, trials.jsonl lines.
 #include "results_fixture.hpp"
+#include "../common/expect_error.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/report/csv_table.hpp"
 #include "wbtune/report/gnuplot.hpp"
@@ -21,15 +22,6 @@ namespace fs = std::filesystem;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 fs::path write_file(const std::string& name, const std::string& text) {
   const fs::path file = fs::temp_directory_path() / name;

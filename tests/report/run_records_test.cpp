@@ -3,6 +3,7 @@
 // missing or mistyped field is an error naming the file and the field; the fallbacks of older
 // files.
 #include "wbtune/common/error.hpp"
+#include "../common/expect_error.hpp"
 #include "wbtune/record/json_fields.hpp"
 #include "wbtune/record/run_info.hpp"
 #include "wbtune/record/run_summary.hpp"
@@ -22,15 +23,6 @@ namespace fs = std::filesystem;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::string text_of(const fs::path& file) {
   std::ifstream in(file);

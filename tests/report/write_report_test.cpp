@@ -1,5 +1,6 @@
 // End-to-end: a synthetic results directory in, figures and report.html out.
 #include "png_check.hpp"
+#include "../common/expect_error.hpp"
 #include "results_fixture.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/record/run_summary.hpp"
@@ -37,16 +38,6 @@ std::string read_text(const fs::path& file) {
   return s.str();
 }
 
-// Message of the wbtune::Error that `f` throws ("" when it throws none).
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(WriteReport, WritesEveryFigureAsAValidNonBlankPngOfTheExpectedSize) {
   const fs::path dir = make_results_dir("all_figures");

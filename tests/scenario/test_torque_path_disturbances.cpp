@@ -5,6 +5,7 @@
 // Also: a disturbance type written only in this test reaches the torque path, with no
 // simulator edit.
 #include "../common/expect_error.hpp"
+#include "../common/motor_torques.hpp"
 #include "../simulation/icub_setups.hpp"
 #include "wbtune/scenario/disturbances/actuator_fault.hpp"
 #include "wbtune/scenario/disturbances/push.hpp"
@@ -53,16 +54,8 @@ struct Rig {
     const std::map<std::string, Eigen::Vector3d> no_tasks;
     EXPECT_EQ(d.start(TrialStart{*sim, sim->time(), no_tasks}).get(), nullptr);
   }
-  int robot_index(const std::string& joint) const {
-    const auto& names = robot.actuated_joint_names();
-    return static_cast<int>(std::find(names.begin(), names.end(), joint) - names.begin());
-  }
-  // The torque the scene's motor on `joint` applies (ctrl times gain times gear).
-  double applied(const std::string& joint) const {
-    const mjModel* m = sim->scene_model();
-    const int a = mj_name2id(m, mjOBJ_ACTUATOR, joint.c_str());
-    return sim->scene_data()->ctrl[a] * m->actuator_gainprm[a * mjNGAIN] * m->actuator_gear[6 * a];
-  }
+  int robot_index(const std::string& joint) const { return actuated_index(robot, joint); }
+  double applied(const std::string& joint) const { return applied_motor_torque(sim->scene_model(), sim->scene_data(), joint); }
 };
 
 // A fixed iCub holding its posture in the obstacle scene.

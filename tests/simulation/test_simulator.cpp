@@ -4,6 +4,7 @@
 // tests/scenario), a controller behind the ControlLaw interface, and clean ends of a trial
 // (fall, MuJoCo warning).
 #include "closed_loop_setup.hpp"
+#include "../common/motor_torques.hpp"
 #include "wbtune/common/error.hpp"
 
 #include <cmath>
@@ -120,16 +121,8 @@ struct HoldingRobot {
     sim = std::make_unique<Simulator>(model_path("scene_obstacle.xml"), law);
     sim->reset("home");
   }
-  int robot_index(const std::string& joint) const {
-    const auto& names = robot.actuated_joint_names();
-    return static_cast<int>(std::find(names.begin(), names.end(), joint) - names.begin());
-  }
-  // The torque the scene's motor on `joint` applies (ctrl times gain times gear).
-  double applied(const std::string& joint) const {
-    const mjModel* m = sim->scene_model();
-    const int a = mj_name2id(m, mjOBJ_ACTUATOR, joint.c_str());
-    return sim->scene_data()->ctrl[a] * m->actuator_gainprm[a * mjNGAIN] * m->actuator_gear[6 * a];
-  }
+  int robot_index(const std::string& joint) const { return actuated_index(robot, joint); }
+  double applied(const std::string& joint) const { return applied_motor_torque(sim->scene_model(), sim->scene_data(), joint); }
 };
 
 // A disturbance the simulator has never heard of, written outside it: one motor delivers

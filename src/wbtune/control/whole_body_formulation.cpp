@@ -1,3 +1,6 @@
+// One concept in one file (over 500 lines): the controller's weighted QP for one control step,
+// written row block by row block (dynamics, contacts, tasks, limits) in the layout the header
+// describes; the blocks share one variable layout and are checked together (tests/control).
 #include "wbtune/control/whole_body_formulation.hpp"
 
 #include "wbtune/common/error.hpp"

@@ -1,11 +1,15 @@
 // Goldfarb-Idnani dual active-set method for the strictly convex dense QP of qp_problem.hpp.
 //
-// Why hand-written: for a QP of the controller's size (70 variables, 38 equalities, 100
-// inequalities, ~30 active, cold start) Debian's quadprog takes about 1.6 ms and ALGLIB's dense
-// IPM about 3.2 ms per solve on the development machine, while an Eigen KKT solve of that size
-// takes about 60 us. The controller solves one QP per control step (100 Hz - 1 kHz) inside a
+// Why hand-written: for a QP of the size of the controller's earlier formulation (70 variables,
+// 38 equalities, 100 inequalities, ~30 active, cold start) Debian's quadprog took about 1.6 ms
+// and ALGLIB's dense IPM about 3.2 ms per solve on the development machine, while an Eigen KKT
+// solve of that size took about 60 us (today's standing iCub QP is smaller, 50 variables and 6
+// equalities with about 1 active side: `bench qp` times it, qp/random_qp.hpp). The controller solves one QP per control step (100 Hz - 1 kHz) inside a
 // simulation that must run many times faster than real time, and consecutive QPs differ
 // little, so a warm-started dense active-set method is the right tool.
+//
+// One concept in one file (over 500 lines): the method's state (the factorisation of the active
+// set) and its steps (add, drop, the warm start) share private invariants and are read together.
 //
 // Method (Goldfarb & Idnani 1983). Every constraint is turned into one-sided form n'x >= b
 // with multiplier u >= 0 and stationarity  H x + g = sum u_i n_i. With H = L L' and the
