@@ -23,6 +23,14 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco 2.2.2 REQUIRED)
 find_package(NLopt REQUIRED)
+# find_package(NLopt) may resolve to the C library's config (NLopt::nlopt) instead of the C++
+# build's (NLopt::nlopt_cxx); <nlopt.hpp> (bo/) is a header-only wrapper of the C API (optimizers/),
+# so either works.
+if(TARGET NLopt::nlopt_cxx)
+  set(WBTUNE_NLOPT NLopt::nlopt_cxx)
+else()
+  set(WBTUNE_NLOPT NLopt::nlopt)
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)

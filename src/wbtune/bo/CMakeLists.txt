@@ -1,11 +1,4 @@
 # Bayesian optimisation engine: knows nothing of robots, only of a bounded box and a cost.
-# find_package(NLopt) may resolve to the C library's config (NLopt::nlopt) instead of the
-# C++ build's (NLopt::nlopt_cxx); <nlopt.hpp> is a header-only wrapper, so either works.
-if(TARGET NLopt::nlopt_cxx)
-  set(WBTUNE_BO_NLOPT NLopt::nlopt_cxx)
-else()
-  set(WBTUNE_BO_NLOPT NLopt::nlopt)
-endif()
 wbtune_add_module(bo
   SOURCES
     search_space.cpp
@@ -29,4 +22,4 @@ wbtune_add_module(bo
     settings_json.cpp
     bayesian_optimizer.cpp
     batch_proposal.cpp
-  DEPS wbtune_common Eigen3::Eigen ${WBTUNE_BO_NLOPT} nlohmann_json::nlohmann_json)
+  DEPS wbtune_common Eigen3::Eigen ${WBTUNE_NLOPT} nlohmann_json::nlohmann_json)
