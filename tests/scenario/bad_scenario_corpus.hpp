@@ -87,6 +87,8 @@ inline const std::vector<BadCase>& bad_scenario_corpus() {
               "    a8: &a8 [*a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7]\n",
               {"bo", "too large"}},
       BadCase{"bo_key_is_a_list", "data_driven: {factor: 4}", "data_driven: {[factor]: 4}", {"a key must be a name", "a list"}},
+      // Found by the fuzzer: a settings key of bytes that are not UTF-8 is an unknown setting, not a crash.
+      BadCase{"bo_key_not_utf8", "data_driven: {factor: 4}", "data_driven: {fact\xff\xfe: 4}", {"optimisation.bo", "data_driven"}},
       BadCase{"bo_nan_as_text", "data_driven: {factor: 4}", "data_driven: {factor: nan}", {"bo", "factor", "wrong type"}},
       BadCase{"bo_integer_out_of_range", "data_driven: {factor: 4}", "likelihood: {starts: 1e300}", {"likelihood.starts", "whole number", "1e+300"}},
       BadCase{"bo_integer_with_fraction", "data_driven: {factor: 4}", "likelihood: {starts: 4.5}", {"likelihood.starts", "whole number", "4.5"}},

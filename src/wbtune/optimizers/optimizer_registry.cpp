@@ -68,11 +68,14 @@ std::string preset_of(const OptimizerKind& kind, const std::string& fixed, const
   return asked ? *asked : kind.presets.front();
 }
 
+// Settings as JSON text; bytes that are not UTF-8 become replacement characters (never an exception).
+std::string json_text(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+
 // The kind's own block of a choice's settings ("{}" when it has none there).
 std::string settings_block(const OptimizerKind& kind, const std::string& settings) {
   const nlohmann::json blocks = nlohmann::json::parse(settings);
   if (kind.settings_key.empty() || !blocks.contains(kind.settings_key)) return "{}";
-  return blocks.at(kind.settings_key).dump();
+  return json_text(blocks.at(kind.settings_key));
 }
 
 void check_block(const OptimizerKind& kind, const std::string& block, const std::string& preset) {
@@ -137,8 +140,8 @@ OptimizerChoice with_settings_patch(OptimizerChoice choice, const std::string& k
   nlohmann::json& block = blocks[entry->settings_key];
   if (block.is_null()) block = nlohmann::json::object();
   block.merge_patch(nlohmann::json::parse(patch));
-  choice.settings = blocks.dump();
-  check_block(*entry, block.dump(), entry->presets.empty() ? std::string() : entry->presets.front());
+  choice.settings = json_text(blocks);
+  check_block(*entry, json_text(block), entry->presets.empty() ? std::string() : entry->presets.front());
   return choice;
 }
 

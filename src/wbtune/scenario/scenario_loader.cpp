@@ -89,7 +89,9 @@ optimizers::OptimizerChoice read_optimizer_choice(const io::YamlMap& map) {
     int budget = kMaxBoNodes;
     blocks[kind.settings_key] = to_json(map, kind.settings_key, map.map(kind.settings_key).node(), budget);
   }
-  choice.settings = blocks.dump();
+  // Text that is not UTF-8 (a YAML key of raw bytes) is kept as replacement characters, so the
+  // registry names the setting it does not know instead of the JSON library throwing.
+  choice.settings = blocks.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   try {
     (void)optimizers::identify_optimizer(choice);
   } catch (const optimizers::OptimizerChoiceError& e) {
