@@ -1,5 +1,6 @@
 #include "wbtune/optim/rollout_task.hpp"
 
+#include "wbtune/common/wall_clock.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/optim/results_folder.hpp"
 #include "wbtune/optim/run_output.hpp"
@@ -12,17 +13,9 @@ namespace wbtune::optim {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-}  // namespace
-
 record::RunSummary rollout_task(const scenario::TrialRunner& runner, const std::optional<Eigen::VectorXd>& omega,
                                 const std::string& out_dir, std::ostream* progress, bool overwrite) {
-  const auto wall_start = Clock::now();
+  const auto wall_start = WallClock::now();
   const scenario::Scenario& s = runner.scenario();
   const ResultsFolder folder({out_dir, "--out", false, overwrite, input_files(s)});
   TrialRecordLog log(out_dir);

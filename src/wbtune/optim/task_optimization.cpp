@@ -1,5 +1,6 @@
 #include "wbtune/optim/task_optimization.hpp"
 
+#include "wbtune/common/wall_clock.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/stop_request.hpp"
 #include "wbtune/optim/results_folder.hpp"
@@ -20,9 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+using Clock = WallClock;
 
 // A run with --parallel N > 1 proposes other points than a sequential one, so N is part of it
 // (absent for N = 1, as in runs made before --parallel).

@@ -1,5 +1,6 @@
 #include "wbtune/optim/trial_loop.hpp"
 
+#include "wbtune/common/wall_clock.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/stop_request.hpp"
 #include "wbtune/common/text.hpp"
@@ -19,12 +20,10 @@ namespace wbtune::optim {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = WallClock;
 using optimizers::Optimizer;
 using optimizers::Suggestion;
 using record::TrialRecord;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 Eigen::Map<const Eigen::VectorXd> as_vector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
