@@ -99,22 +99,22 @@ void run(bool json, const std::string& overrides) {
       throw wbtune::Error("--bo-overrides is not JSON: " + overrides + " (" + e.what() + ")");
     }
   }
-  nlohmann::json figures;
+  wbtune::record::BenchFigures figures;
   Settings paper = wbtune::bo::paper_settings();
   paper.stopping.max_iterations = 0;
   // The big grid first, so the peak-RSS growth is the grid search's own.
   const double rss_before = peak_rss_mb();
-  figures["iter_ms_grid160000_n30"] = iteration_ms(paper, 4, 30, 7);
-  figures["peak_mb_grid160000"] = peak_rss_mb() - rss_before;
-  figures["iter_ms_grid400_n10"] = iteration_ms(paper, 2, 10, 51);
+  figures.set("iter_ms_grid160000_n30", iteration_ms(paper, 4, 30, 7));
+  figures.set("peak_mb_grid160000", peak_rss_mb() - rss_before);
+  figures.set("iter_ms_grid400_n10", iteration_ms(paper, 2, 10, 51));
   Settings continuous = preset;
-  figures["iter_ms_cont_d20_n100"] = iteration_ms(continuous, 20, 100, 5);
+  figures.set("iter_ms_cont_d20_n100", iteration_ms(continuous, 20, 100, 5));
   const RegretResult branin = regret_protocol(preset, wbtune::bo::branin(), 10, 10, 40);
-  figures["branin_median_regret"] = branin.median_regret;
-  figures["branin_median_ms_per_iter"] = branin.median_ms_per_iteration;
+  figures.set("branin_median_regret", branin.median_regret);
+  figures.set("branin_median_ms_per_iter", branin.median_ms_per_iteration);
   const RegretResult hartmann6 = regret_protocol(preset, wbtune::bo::hartmann6(), 10, 10, 40);
-  figures["hartmann6_median_regret"] = hartmann6.median_regret;
-  figures["hartmann6_median_ms_per_iter"] = hartmann6.median_ms_per_iteration;
+  figures.set("hartmann6_median_regret", hartmann6.median_regret);
+  figures.set("hartmann6_median_ms_per_iter", hartmann6.median_ms_per_iteration);
   wbtune::cli::print_bench_result(figures, json);
 }
 

@@ -64,27 +64,27 @@ RunFigures run_scenario(const std::string& file, double period) {
   return f;
 }
 
-void add_figures(nlohmann::json& figures, const RunFigures& f, const std::string& k) {
+void add_figures(wbtune::record::BenchFigures& figures, const RunFigures& f, const std::string& k) {
   using wbtune::cli::quantile;
   const double steps = static_cast<double>(f.control_us.size());
-  figures["control_step_us_median_" + k] = quantile(f.control_us, 0.5);
-  figures["control_step_us_p99_" + k] = quantile(f.control_us, 0.99);
-  figures["control_step_cpu_us_median_" + k] = quantile(f.cpu_us, 0.5);
-  figures["qp_us_median_" + k] = quantile(f.qp_us, 0.5);
-  figures["model_us_median_" + k] = quantile(f.model_us, 0.5);
-  figures["build_us_median_" + k] = quantile(f.build_us, 0.5);
-  figures["qp_iterations_median_" + k] = quantile(f.iterations, 0.5);
-  figures["qp_iterations_p99_" + k] = quantile(f.iterations, 0.99);
-  figures["qp_direct_warm_start_fraction_" + k] = f.direct_warm_starts / steps;
-  if (!f.physics_us.empty()) figures["mj_step_us_" + k] = quantile(f.physics_us, 0.5);
-  figures["task_rms_error_mm_" + k] = 1e3 * f.task_rms;
-  figures["rollout_sim_s_" + k] = f.sim_time;
-  figures["rollout_wall_s_" + k] = f.wall_time;
-  figures["rollout_realtime_factor_" + k] = f.sim_time / f.wall_time;
-  figures["fallback_steps_" + k] = f.fallbacks;
-  figures["status_" + k] = f.status;
-  figures["scenario_" + k] = f.name;
-  if (!f.formulation.empty()) figures["formulation_" + k] = f.formulation;
+  figures.set("control_step_us_median_" + k, quantile(f.control_us, 0.5));
+  figures.set("control_step_us_p99_" + k, quantile(f.control_us, 0.99));
+  figures.set("control_step_cpu_us_median_" + k, quantile(f.cpu_us, 0.5));
+  figures.set("qp_us_median_" + k, quantile(f.qp_us, 0.5));
+  figures.set("model_us_median_" + k, quantile(f.model_us, 0.5));
+  figures.set("build_us_median_" + k, quantile(f.build_us, 0.5));
+  figures.set("qp_iterations_median_" + k, quantile(f.iterations, 0.5));
+  figures.set("qp_iterations_p99_" + k, quantile(f.iterations, 0.99));
+  figures.set("qp_direct_warm_start_fraction_" + k, f.direct_warm_starts / steps);
+  if (!f.physics_us.empty()) figures.set("mj_step_us_" + k, quantile(f.physics_us, 0.5));
+  figures.set("task_rms_error_mm_" + k, 1e3 * f.task_rms);
+  figures.set("rollout_sim_s_" + k, f.sim_time);
+  figures.set("rollout_wall_s_" + k, f.wall_time);
+  figures.set("rollout_realtime_factor_" + k, f.sim_time / f.wall_time);
+  figures.set("fallback_steps_" + k, f.fallbacks);
+  figures.set("status_" + k, f.status);
+  figures.set("scenario_" + k, f.name);
+  if (!f.formulation.empty()) figures.set("formulation_" + k, f.formulation);
 }
 
 void run(const std::vector<std::string>& files, double period, bool json) {
@@ -97,14 +97,14 @@ void run(const std::vector<std::string>& files, double period, bool json) {
     floating.push_back(f.floating);
   }
   const std::vector<std::string> suffixes = wbtune::cli::bench_suffixes(names, floating);
-  nlohmann::json figures = nlohmann::json::object();
+  wbtune::record::BenchFigures figures;
   int fallbacks = 0;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     add_figures(figures, runs[i], suffixes[i]);
     fallbacks += runs[i].fallbacks;
   }
-  figures["fallback_steps"] = fallbacks;
-  if (period > 0.0) figures["control_period_s"] = period;
+  figures.set("fallback_steps", fallbacks);
+  if (period > 0.0) figures.set("control_period_s", period);
   wbtune::cli::print_bench_result(figures, json);
 }
 

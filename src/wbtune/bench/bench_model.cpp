@@ -170,22 +170,22 @@ void run(int steps, const std::vector<std::string>& files, bool json) {
     floating.push_back(runs.back().floating);
   }
   const std::vector<std::string> suffixes = wbtune::cli::bench_suffixes(names, floating);
-  nlohmann::json figures = nlohmann::json::object();
+  wbtune::record::BenchFigures figures;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const ScenarioFigures& f = runs[i];
     const std::string& k = suffixes[i];
     if (!json)
       std::cout << "bench model: " << f.name << ": " << steps << " steps, mean contacts " << f.physics.mean_contacts
                 << ", root height at the end " << f.physics.final_root_height << " m (checksum " << f.checksum << ")\n";
-    figures["mj_step_us_" + k] = f.physics.median_us;
-    figures["model_update_us_" + k] = f.update_us;
-    figures["ratio_update_to_step_" + k] = f.update_us / f.physics.median_us;
-    figures["update_call_only_us_" + k] = f.update_only_us;
-    figures["mean_contacts_" + k] = f.physics.mean_contacts;
-    figures["final_root_height_" + k] = f.physics.final_root_height;
-    figures["scenario_" + k] = f.name;
+    figures.set("mj_step_us_" + k, f.physics.median_us);
+    figures.set("model_update_us_" + k, f.update_us);
+    figures.set("ratio_update_to_step_" + k, f.update_us / f.physics.median_us);
+    figures.set("update_call_only_us_" + k, f.update_only_us);
+    figures.set("mean_contacts_" + k, f.physics.mean_contacts);
+    figures.set("final_root_height_" + k, f.physics.final_root_height);
+    figures.set("scenario_" + k, f.name);
   }
-  figures["steps"] = steps;
+  figures.set("steps", steps);
   wbtune::cli::print_bench_result(figures, json);
 }
 

@@ -65,9 +65,9 @@ RunFigures optimise_once(const wbtune::scenario::TrialRunner& runner, int parall
   return figures;
 }
 
-nlohmann::json median_or_null(const std::vector<double>& samples) {
+std::optional<double> median_or_null(const std::vector<double>& samples) {
   for (double x : samples)
-    if (!(x >= 0.0)) return nullptr;  // a run without a success: no time to compare
+    if (!(x >= 0.0)) return std::nullopt;  // a run without a success: no time to compare
   return wbtune::cli::quantile(samples, 0.5);
 }
 
@@ -97,18 +97,19 @@ void run(const std::string& scenario_file, int parallel, int repeats, const std:
   }
   std::error_code ignored;
   fs::remove_all(scratch, ignored);
-  const nlohmann::json figures = {{"scenario", scenario_file},
-                                  {"parallel", parallel},
-                                  {"repeats", repeats},
-                                  {"sequential_first_success_s", median_or_null(seq_first)},
-                                  {"parallel_first_success_s", median_or_null(par_first)},
-                                  {"first_success_ratio", median_or_null(ratio)},
-                                  {"sequential_wall_s", wbtune::cli::quantile(seq_wall, 0.5)},
-                                  {"parallel_wall_s", wbtune::cli::quantile(par_wall, 0.5)},
-                                  {"sequential_trials_to_success", median_or_null(seq_trials)},
-                                  {"parallel_trials_to_success", median_or_null(par_trials)},
-                                  {"worker_overhead_fraction", wbtune::cli::quantile(fraction, 0.5)},
-                                  {"worker_overhead_per_trial_s", wbtune::cli::quantile(per_trial, 0.5)}};
+  wbtune::record::BenchFigures figures;
+  figures.set("scenario", scenario_file);
+  figures.set("parallel", parallel);
+  figures.set("repeats", repeats);
+  figures.set("sequential_first_success_s", median_or_null(seq_first));
+  figures.set("parallel_first_success_s", median_or_null(par_first));
+  figures.set("first_success_ratio", median_or_null(ratio));
+  figures.set("sequential_wall_s", wbtune::cli::quantile(seq_wall, 0.5));
+  figures.set("parallel_wall_s", wbtune::cli::quantile(par_wall, 0.5));
+  figures.set("sequential_trials_to_success", median_or_null(seq_trials));
+  figures.set("parallel_trials_to_success", median_or_null(par_trials));
+  figures.set("worker_overhead_fraction", wbtune::cli::quantile(fraction, 0.5));
+  figures.set("worker_overhead_per_trial_s", wbtune::cli::quantile(per_trial, 0.5));
   wbtune::cli::print_bench_result(figures, json);
 }
 

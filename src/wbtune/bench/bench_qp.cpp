@@ -150,50 +150,50 @@ double fraction(int count, std::size_t of) { return static_cast<double>(count) /
 
 // The figures of the timed shape: which controller QP it stands for, and the dimensions of
 // the first problem drawn (its two-sided rows are drawn with the shape's fraction).
-void add_shape_figures(nlohmann::json& figures, const ControllerQpShape& shape, const QpProblem& p) {
+void add_shape_figures(wbtune::record::BenchFigures& figures, const ControllerQpShape& shape, const QpProblem& p) {
   int two_sided = 0;
   for (Eigen::Index i = 0; i < p.C.rows(); ++i) two_sided += std::isfinite(p.c_lower[i]) && std::isfinite(p.c_upper[i]);
-  figures["qp_shape"] = shape.key;
-  figures["qp_shape_description"] = shape.description;
-  figures["qp_shape_scenario"] = shape.scenario;
-  figures["qp_variables"] = p.variables();
-  figures["qp_equalities"] = p.A_eq.rows();
-  figures["qp_inequality_rows"] = p.C.rows();
-  figures["qp_two_sided_rows"] = two_sided;
-  figures["qp_bounded_variables"] = shape.spec.bounded_variables;
-  figures["qp_active_spec"] = shape.spec.active;
-  figures["qp_condition"] = shape.spec.condition;
-  figures["qp_condition_controller"] = shape.measured_condition;
+  figures.set("qp_shape", shape.key);
+  figures.set("qp_shape_description", shape.description);
+  figures.set("qp_shape_scenario", shape.scenario);
+  figures.set("qp_variables", p.variables());
+  figures.set("qp_equalities", p.A_eq.rows());
+  figures.set("qp_inequality_rows", p.C.rows());
+  figures.set("qp_two_sided_rows", two_sided);
+  figures.set("qp_bounded_variables", shape.spec.bounded_variables);
+  figures.set("qp_active_spec", shape.spec.active);
+  figures.set("qp_condition", shape.spec.condition);
+  figures.set("qp_condition_controller", shape.measured_condition);
 }
 
-nlohmann::json figures_of(const ControllerQpShape& shape, const QpProblem& p, const SolveTimes& cold,
+wbtune::record::BenchFigures figures_of(const ControllerQpShape& shape, const QpProblem& p, const SolveTimes& cold,
                           const SolveTimes& warm, const KktFloor& kkt, const SolveTimes& structured_cold,
                           const SolveTimes& structured_warm) {
   using wbtune::cli::quantile;
-  nlohmann::json figures;
+  wbtune::record::BenchFigures figures;
   add_shape_figures(figures, shape, p);
-  figures["qp_active_mean"] = cold.active_mean;
-  figures["qp_cold_us_median"] = quantile(cold.us, 0.5);
-  figures["qp_cold_us_p90"] = quantile(cold.us, 0.9);
-  figures["qp_cold_iterations_median"] = quantile(cold.iterations, 0.5);
-  figures["qp_cold_iterations_p90"] = quantile(cold.iterations, 0.9);
-  figures["qp_warm_us_median"] = quantile(warm.us, 0.5);
-  figures["qp_warm_us_p90"] = quantile(warm.us, 0.9);
-  figures["qp_warm_iterations_median"] = quantile(warm.iterations, 0.5);
-  figures["qp_warm_iterations_p90"] = quantile(warm.iterations, 0.9);
-  figures["qp_warm_direct_fraction"] = fraction(warm.direct, warm.us.size());
-  figures["structured_shape"] = structured_qp_description();
-  figures["structured_feasible"] = structured_cold.us.size();
-  figures["structured_cold_us_median"] = quantile(structured_cold.us, 0.5);
-  figures["structured_cold_iterations_median"] = quantile(structured_cold.iterations, 0.5);
-  figures["structured_warm_us_median"] = quantile(structured_warm.us, 0.5);
-  figures["structured_warm_iterations_median"] = quantile(structured_warm.iterations, 0.5);
-  figures["structured_warm_direct_fraction"] = fraction(structured_warm.direct, structured_warm.us.size());
-  figures["kkt_size"] = kkt.size;
-  figures["kkt_solve_us_median"] = quantile(kkt.us, 0.5);
-  figures["kkt_relative_residual"] = kkt.residual;
-  figures["cold_over_kkt"] = quantile(cold.us, 0.5) / quantile(kkt.us, 0.5);
-  figures["warm_over_kkt"] = quantile(warm.us, 0.5) / quantile(kkt.us, 0.5);
+  figures.set("qp_active_mean", cold.active_mean);
+  figures.set("qp_cold_us_median", quantile(cold.us, 0.5));
+  figures.set("qp_cold_us_p90", quantile(cold.us, 0.9));
+  figures.set("qp_cold_iterations_median", quantile(cold.iterations, 0.5));
+  figures.set("qp_cold_iterations_p90", quantile(cold.iterations, 0.9));
+  figures.set("qp_warm_us_median", quantile(warm.us, 0.5));
+  figures.set("qp_warm_us_p90", quantile(warm.us, 0.9));
+  figures.set("qp_warm_iterations_median", quantile(warm.iterations, 0.5));
+  figures.set("qp_warm_iterations_p90", quantile(warm.iterations, 0.9));
+  figures.set("qp_warm_direct_fraction", fraction(warm.direct, warm.us.size()));
+  figures.set("structured_shape", structured_qp_description());
+  figures.set("structured_feasible", structured_cold.us.size());
+  figures.set("structured_cold_us_median", quantile(structured_cold.us, 0.5));
+  figures.set("structured_cold_iterations_median", quantile(structured_cold.iterations, 0.5));
+  figures.set("structured_warm_us_median", quantile(structured_warm.us, 0.5));
+  figures.set("structured_warm_iterations_median", quantile(structured_warm.iterations, 0.5));
+  figures.set("structured_warm_direct_fraction", fraction(structured_warm.direct, structured_warm.us.size()));
+  figures.set("kkt_size", kkt.size);
+  figures.set("kkt_solve_us_median", quantile(kkt.us, 0.5));
+  figures.set("kkt_relative_residual", kkt.residual);
+  figures.set("cold_over_kkt", quantile(cold.us, 0.5) / quantile(kkt.us, 0.5));
+  figures.set("warm_over_kkt", quantile(warm.us, 0.5) / quantile(kkt.us, 0.5));
   return figures;
 }
 

@@ -70,7 +70,7 @@ void run(const Args& args) {
   std::cout << "sample-efficiency: " << summary["instances_valid"] << " of " << summary["instances_generated"]
             << " instances valid, " << summary["wall_s"].get<double>() << " s; results in " << args.out << std::endl;
   if (summary.contains("figure_error")) std::cerr << "sample-efficiency: no figure: " << summary["figure_error"].get<std::string>() << "\n";
-  if (args.json) wbtune::cli::print_bench_result(summary, true);
+  if (args.json) wbtune::cli::print_bench_json_line(summary.dump());
 }
 
 const wbtune::cli::RegisterCommand reg{

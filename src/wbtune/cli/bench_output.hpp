@@ -1,7 +1,7 @@
 #pragma once
 // Benchmarks print human-readable lines, and with --json one JSON object as the very last
-// line so scripts can read the figures with `tail -n 1`.
-#include <nlohmann/json.hpp>
+// line so scripts can read the figures with `tail -n 1` (record/bench_figures.hpp).
+#include "wbtune/record/bench_figures.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -12,14 +12,13 @@
 
 namespace wbtune::cli {
 
-inline void print_bench_result(const nlohmann::json& figures, bool json) {
-  if (json) {
-    std::cout << figures.dump() << std::endl;
-    return;
-  }
-  for (const auto& [key, value] : figures.items()) std::cout << "  " << key << " = " << value << "\n";
-  std::cout.flush();
+inline void print_bench_result(const record::BenchFigures& figures, bool json) {
+  if (json) std::cout << figures.json_line() << std::endl;
+  else std::cout << figures.text() << std::flush;
 }
+// A benchmark whose figures are a results file of their own (bench sample-efficiency's summary)
+// prints that file's JSON, on one line.
+inline void print_bench_json_line(const std::string& json_object) { std::cout << json_object << std::endl; }
 
 // Median and other quantiles of timing samples (copied, since nth_element reorders).
 inline double quantile(std::vector<double> samples, double q) {

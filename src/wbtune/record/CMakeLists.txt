@@ -5,5 +5,5 @@
 # (it needs only wbtune_common, wbtune_io and nlohmann-json), so the writer and every reader
 # share it.
 wbtune_add_module(record
-  SOURCES json_fields.cpp trial_record.cpp run_summary.cpp surrogate_record.cpp run_info.cpp
+  SOURCES json_fields.cpp trial_record.cpp run_summary.cpp surrogate_record.cpp run_info.cpp bench_figures.cpp
   DEPS wbtune_common wbtune_io nlohmann_json::nlohmann_json)
