@@ -53,25 +53,19 @@ bool is_error(nlopt_result result) {
 
 }  // namespace
 
-std::optional<NloptAlgorithm> nlopt_algorithm_from_name(const std::string& name) {
-  if (name == "bobyqa") return NloptAlgorithm::bobyqa;
-  if (name == "sbplx") return NloptAlgorithm::sbplx;
-  if (name == "neldermead") return NloptAlgorithm::nelder_mead;
-  if (name == "crs2") return NloptAlgorithm::crs2;
-  if (name == "direct-l") return NloptAlgorithm::direct_l;
-  return std::nullopt;
+// One table for both directions (common/text.hpp).
+const EnumNames<NloptAlgorithm>& algorithm_names() {
+  static const EnumNames<NloptAlgorithm> names{{NloptAlgorithm::bobyqa, "bobyqa"},
+                                               {NloptAlgorithm::sbplx, "sbplx"},
+                                               {NloptAlgorithm::nelder_mead, "neldermead"},
+                                               {NloptAlgorithm::crs2, "crs2"},
+                                               {NloptAlgorithm::direct_l, "direct-l"}};
+  return names;
 }
 
-std::string nlopt_algorithm_name(NloptAlgorithm algorithm) {
-  switch (algorithm) {
-    case NloptAlgorithm::bobyqa: return "bobyqa";
-    case NloptAlgorithm::sbplx: return "sbplx";
-    case NloptAlgorithm::nelder_mead: return "neldermead";
-    case NloptAlgorithm::crs2: return "crs2";
-    case NloptAlgorithm::direct_l: return "direct-l";
-  }
-  return "nlopt";
-}
+std::optional<NloptAlgorithm> nlopt_algorithm_from_name(const std::string& name) { return algorithm_names().value(name); }
+
+std::string nlopt_algorithm_name(NloptAlgorithm algorithm) { return algorithm_names().name(algorithm); }
 
 NloptOptimizer::NloptOptimizer(NloptAlgorithm algorithm, Eigen::VectorXd lower, Eigen::VectorXd upper,
                                std::optional<Eigen::VectorXd> start, std::uint64_t seed, NloptSettings settings)
