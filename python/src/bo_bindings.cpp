@@ -6,6 +6,8 @@
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
+#include "wbtune/record/bo_settings_json.hpp"
+#include "wbtune/record/bo_state_json.hpp"
 
 #include <algorithm>
 
@@ -29,7 +31,7 @@ bo::BayesianOptimizer make_bo(const py::object& lower_value, const py::object& u
   if (!settings.is_none()) {
     if (!py::isinstance<py::dict>(settings)) throw py::type_error("settings: expected a dict of bo settings (partial)");
     try {
-      s = bo::settings_from_json(to_json(settings, "settings"), s);
+      s = record::bo_settings_from_json(to_json(settings, "settings"), s);
     } catch (const Error& e) {
       throw Error(std::string("settings: ") + e.what());
     }
@@ -48,7 +50,7 @@ bo::BayesianOptimizer make_bo(const py::object& lower_value, const py::object& u
   }
 }
 
-bo::BayesianOptimizer from_state(const py::object& state) {
+bo::BayesianOptimizer restore(const py::object& state) {
   nlohmann::json j;
   if (py::isinstance<py::str>(state)) {
     try {
@@ -62,7 +64,7 @@ bo::BayesianOptimizer from_state(const py::object& state) {
     throw py::type_error("state: expected a JSON str or a dict (from to_json)");
   }
   try {
-    return bo::BayesianOptimizer::from_json(j);
+    return bo::BayesianOptimizer::from_state(record::bo_state_from_json(j));
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("state: not a BayesianOptimizer state (") + e.what() + ")");
   }
@@ -87,7 +89,7 @@ void bind_construction(BoClass& c) {
       .def_property_readonly("dimension", &bo::BayesianOptimizer::dimension)
       .def_property_readonly("lower", [](const bo::BayesianOptimizer& b) { return to_numpy(b.space().lower()); })
       .def_property_readonly("upper", [](const bo::BayesianOptimizer& b) { return to_numpy(b.space().upper()); })
-      .def_property_readonly("settings", [](const bo::BayesianOptimizer& b) { return to_python(bo::settings_to_json(b.settings())); });
+      .def_property_readonly("settings", [](const bo::BayesianOptimizer& b) { return to_python(record::to_json(b.settings())); });
 }
 
 // The ask/tell loop and when to stop it.
@@ -151,18 +153,18 @@ void bind_results(BoClass& c) {
 
 // The full state as JSON, in memory or in a file.
 void bind_state(BoClass& c) {
-  c.def("to_json", [](const bo::BayesianOptimizer& b) { return b.to_json().dump(); },
+  c.def("to_json", [](const bo::BayesianOptimizer& b) { return record::to_json(b.state()).dump(); },
         "The full state as a JSON string; from_json restores an optimiser that asks exactly the same.")
-      .def_static("from_json", &from_state, py::arg("state"))
+      .def_static("from_json", &restore, py::arg("state"))
       .def("save", [](const bo::BayesianOptimizer& b, const py::object& path) {
              const std::string file = to_path(path, "path");
              std::ofstream out(file);
              if (!out) throw Error(file + ": cannot write the optimiser state");
-             out << b.to_json().dump(1) << "\n";
+             out << record::to_json(b.state()).dump(1) << "\n";
              if (!out) throw Error(file + ": write failed");
            },
            py::arg("path"))
-      .def_static("load", [](const py::object& path) { return from_state(py::str(read_text(to_path(path, "path")))); },
+      .def_static("load", [](const py::object& path) { return restore(py::str(read_text(to_path(path, "path")))); },
                   py::arg("path"));
 }
 

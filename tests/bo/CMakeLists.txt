@@ -16,5 +16,5 @@ wbtune_add_test(test_bo
     test_batch_proposal.cpp
     test_trust_region.cpp
     test_settings.cpp
-  DEPS wbtune_bo
+  DEPS wbtune_bo wbtune_record
   TIMEOUT 120)

@@ -1,6 +1,8 @@
 // Inputs a user can get wrong raise wbtune::Error with a message, never NaN or clamping.
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/record/bo_settings_json.hpp"
+#include "wbtune/record/bo_state_json.hpp"
 
 #include "../common/expect_error.hpp"
 
@@ -10,6 +12,7 @@
 
 using namespace wbtune::bo;
 using wbtune::Error;
+using wbtune::record::bo_settings_from_json;
 
 TEST(BadInput, SearchSpaceBounds) {
   EXPECT_THROW(SearchSpace(Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(1.0, 1.0)), Error);  // lower == upper
@@ -58,12 +61,12 @@ TEST(BadInput, Settings) {
   s = default_settings();
   s.likelihood.length_scale_prior_sigma = -1.0;
   expect_error_mentioning([&] { BayesianOptimizer(space, s); }, {"length_scale_prior_sigma", "-1"});
-  EXPECT_THROW(settings_from_json(nlohmann::json::parse(R"({"output_warping": "box_cox"})")), Error);
-  EXPECT_THROW(settings_from_json(nlohmann::json::parse(R"({"mean": "median"})")), Error);
+  EXPECT_THROW(bo_settings_from_json(nlohmann::json::parse(R"({"output_warping": "box_cox"})")), Error);
+  EXPECT_THROW(bo_settings_from_json(nlohmann::json::parse(R"({"mean": "median"})")), Error);
   EXPECT_THROW(Grid({}), Error);
   EXPECT_THROW(Grid({5, 0}), Error);
-  EXPECT_THROW(settings_from_json(nlohmann::json::parse(R"({"kernel": "cubic"})")), Error);
-  EXPECT_THROW(settings_from_json(nlohmann::json::parse(R"({"grid_step": 20})")), Error);  // typo: unknown key
-  EXPECT_THROW(settings_from_json(nlohmann::json::parse(R"({"seed": "x"})")), Error);
-  EXPECT_THROW(BayesianOptimizer::from_json(nlohmann::json::parse(R"({"format": "other"})")), Error);
+  EXPECT_THROW(bo_settings_from_json(nlohmann::json::parse(R"({"kernel": "cubic"})")), Error);
+  EXPECT_THROW(bo_settings_from_json(nlohmann::json::parse(R"({"grid_step": 20})")), Error);  // typo: unknown key
+  EXPECT_THROW(bo_settings_from_json(nlohmann::json::parse(R"({"seed": "x"})")), Error);
+  EXPECT_THROW(wbtune::record::bo_state_from_json(nlohmann::json::parse(R"({"format": "other"})")), Error);
 }

@@ -30,8 +30,7 @@ BayesianOptimizer observed_branin(Settings settings, int samples) {
 
 TEST(BatchProposal, FirstPointIsTheSuggestionAndTheOptimiserIsUnchanged) {
   BayesianOptimizer bo = observed_branin(default_settings(), 8);
-  const nlohmann::json before = bo.to_json();
-  BayesianOptimizer twin = BayesianOptimizer::from_json(before);
+  BayesianOptimizer twin = BayesianOptimizer::from_state(bo.state());
   const std::vector<BatchPoint> batch = propose_batch(bo, 4);
   ASSERT_EQ(batch.size(), 4u);
   EXPECT_EQ(batch[0].x, twin.suggest());

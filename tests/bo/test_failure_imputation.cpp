@@ -4,6 +4,7 @@
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/bo/failure_imputation.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/record/bo_state_json.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,7 +74,8 @@ TEST(FailureImputation, FailureFlagsSurviveSaveAndRestore) {
     const Eigen::VectorXd x = bo.suggest();
     bo.observe(x, x[1] > 0.5 ? 10.0 : x.squaredNorm(), x[1] > 0.5);
   }
-  BayesianOptimizer restored = BayesianOptimizer::from_json(bo.to_json());
+  // Through the saved form (JSON), as a file would hold it.
+  BayesianOptimizer restored = BayesianOptimizer::from_state(wbtune::record::bo_state_from_json(wbtune::record::to_json(bo.state())));
   for (std::size_t i = 0; i < bo.observations().size(); ++i)
     EXPECT_EQ(restored.observations()[i].failed, bo.observations()[i].failed);
   EXPECT_EQ(restored.suggest(), bo.suggest());

@@ -9,6 +9,7 @@
 #include "wbtune/bo/hyperparameter_policy.hpp"
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/record/bo_settings_json.hpp"
 
 #include <gtest/gtest.h>
 
@@ -230,7 +231,7 @@ TEST(NoCollapse, ResolutionMustHaveOnePositiveEntryPerDimension) {
   EXPECT_THROW(check_settings(s, 2), wbtune::Error);
   s.resolution = {0.1, 0.2};
   EXPECT_NO_THROW(check_settings(s, 2));
-  EXPECT_EQ(settings_from_json(settings_to_json(s)).resolution, s.resolution);
+  EXPECT_EQ(wbtune::record::bo_settings_from_json(wbtune::record::to_json(s)).resolution, s.resolution);
   s.repeat_resolution = -1.0;
   EXPECT_THROW(check_settings(s, 2), wbtune::Error);
 }

@@ -1,7 +1,8 @@
-// Settings <-> JSON and the enums' names: every preset survives the round trip, every enum
-// value's name reads back as that value, and refusals keep their wording.
+// Settings <-> JSON (record/bo_settings_json.hpp) and the enums' names: every preset survives
+// the round trip, every enum value's name reads back as that value, and refusals keep their wording.
 #include "wbtune/bo/settings.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/record/bo_settings_json.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,8 @@
 #include <string>
 
 using namespace wbtune::bo;
+using wbtune::record::bo_settings_from_json;
+using wbtune::record::to_json;
 
 namespace {
 
@@ -30,7 +33,7 @@ void expect_names_round_trip(std::initializer_list<E> all, E (*from_string)(cons
 
 std::string refusal(const nlohmann::json& j) {
   try {
-    settings_from_json(j);
+    bo_settings_from_json(j);
   } catch (const wbtune::Error& e) {
     return e.what();
   }
@@ -41,18 +44,18 @@ std::string refusal(const nlohmann::json& j) {
 
 TEST(Settings, EveryPresetRoundTripsThroughJson) {
   for (const std::string& name : preset_names()) {
-    const nlohmann::json j = settings_to_json(preset_settings(name));
+    const nlohmann::json j = to_json(preset_settings(name));
     EXPECT_EQ(j.at("preset"), name);
-    EXPECT_EQ(settings_to_json(settings_from_json(j)), j) << name;
-    EXPECT_EQ(settings_to_json(settings_from_json(nlohmann::json::parse(j.dump()))).dump(), j.dump()) << name;
+    EXPECT_EQ(to_json(bo_settings_from_json(j)), j) << name;
+    EXPECT_EQ(to_json(bo_settings_from_json(nlohmann::json::parse(j.dump()))).dump(), j.dump()) << name;
     // Read over the other preset, too: every field is written, so the base does not show.
     for (const std::string& base : preset_names())
-      EXPECT_EQ(settings_to_json(settings_from_json(j, preset_settings(base))), j) << name << " over " << base;
+      EXPECT_EQ(to_json(bo_settings_from_json(j, preset_settings(base))), j) << name << " over " << base;
   }
 }
 
 TEST(Settings, JsonTypesAreKept) {
-  const nlohmann::json j = settings_to_json(default_settings());
+  const nlohmann::json j = to_json(default_settings());
   EXPECT_TRUE(j.at("seed").is_number_unsigned());
   EXPECT_TRUE(j.at("initial_points").is_number_integer());
   EXPECT_TRUE(j.at("jitter").is_number_float());
@@ -92,12 +95,12 @@ TEST(Settings, EnumNamesRoundTrip) {
 
 TEST(Settings, EveryEnumFieldReadsEveryName) {
   // Each enum field of the JSON, set to each name its to_string gives, reads back unchanged.
-  const nlohmann::json base = settings_to_json(default_settings());
+  const nlohmann::json base = to_json(default_settings());
   const auto check = [&](const nlohmann::json::json_pointer& at, const std::vector<std::string>& names) {
     for (const std::string& name : names) {
       nlohmann::json j = base;
       j[at] = name;
-      EXPECT_EQ(settings_to_json(settings_from_json(j)), j) << at.to_string() << " = " << name;
+      EXPECT_EQ(to_json(bo_settings_from_json(j)), j) << at.to_string() << " = " << name;
     }
   };
   check(nlohmann::json::json_pointer("/mean"), {"zero", "constant", "data_mean", "learned"});
@@ -144,5 +147,5 @@ TEST(Settings, RefusalsKeepTheirWording) {
   EXPECT_EQ(refusal({{"kernel", "cubic"}, {"ard", "x"}}),
             "bo: kernel 'cubic' is unknown; expected squared_exponential or matern52");
   // A whole number written as a float is fine.
-  EXPECT_EQ(settings_from_json({{"initial_points", 7.0}}).initial_points, 7);
+  EXPECT_EQ(bo_settings_from_json({{"initial_points", 7.0}}).initial_points, 7);
 }

@@ -5,6 +5,8 @@
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/bo/trust_region.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/record/bo_settings_json.hpp"
+#include "wbtune/record/bo_state_json.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +15,7 @@
 #include <vector>
 
 using namespace wbtune::bo;
+namespace record = wbtune::record;
 
 TEST(TrustRegion, LengthScheduleMatchesHandReplay) {
   TrustRegionSettings s;
@@ -150,7 +153,8 @@ TEST(TrustRegion, ABatchsLiesLeaveTheRegionAsTheTrialsSetIt) {
   EXPECT_LT((with_lie->upper - before->upper).cwiseAbs().maxCoeff(), 1e-12) << "a lie moved or shrank the region";
   EXPECT_THROW(believer.observe(x, 0.0), wbtune::Error);  // trials come before lies
   // The same lie round-trips through the saved state.
-  EXPECT_NEAR((BayesianOptimizer::from_json(believer.to_json()).trust_region()->upper - with_lie->upper).norm(), 0.0, 1e-12);
+  const BayesianOptimizer restored = BayesianOptimizer::from_state(record::bo_state_from_json(record::to_json(believer.state())));
+  EXPECT_NEAR((restored.trust_region()->upper - with_lie->upper).norm(), 0.0, 1e-12);
 
   BayesianOptimizer real = bo;
   real.observe(x, worst);
@@ -164,11 +168,11 @@ TEST(TrustRegion, SettingsRoundTripAndRefuseAGrid) {
   Settings s = default_settings();
   s.trust_region.enabled = true;
   s.trust_region.failure_tolerance = 7;
-  const Settings back = settings_from_json(settings_to_json(s));
+  const Settings back = record::bo_settings_from_json(record::to_json(s));
   EXPECT_TRUE(back.trust_region.enabled);
   EXPECT_EQ(back.trust_region.failure_tolerance, 7);
-  EXPECT_THROW(check_settings(settings_from_json({{"preset", "paper"}, {"trust_region", {{"enabled", true}}}}), 2), wbtune::Error);
-  EXPECT_THROW(check_settings(settings_from_json({{"trust_region", {{"min_length", 0.0}}}}), 2), wbtune::Error);
+  EXPECT_THROW(check_settings(record::bo_settings_from_json({{"preset", "paper"}, {"trust_region", {{"enabled", true}}}}), 2), wbtune::Error);
+  EXPECT_THROW(check_settings(record::bo_settings_from_json({{"trust_region", {{"min_length", 0.0}}}}), 2), wbtune::Error);
   EXPECT_NO_THROW(check_settings(back, 2));
-  EXPECT_THROW(settings_from_json({{"trust_region", {{"lenght", 0.5}}}}), wbtune::Error);
+  EXPECT_THROW(record::bo_settings_from_json({{"trust_region", {{"lenght", 0.5}}}}), wbtune::Error);
 }

@@ -8,6 +8,9 @@
 #include "wbtune/cli/bench_output.hpp"
 #include "wbtune/cli/command_registry.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/record/bo_settings_json.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -94,7 +97,7 @@ void run(bool json, const std::string& overrides) {
   Settings preset = wbtune::bo::default_settings();
   if (!overrides.empty()) {
     try {
-      preset = wbtune::bo::settings_from_json(nlohmann::json::parse(overrides), preset);
+      preset = wbtune::record::bo_settings_from_json(nlohmann::json::parse(overrides), preset);
     } catch (const nlohmann::json::exception& e) {
       throw wbtune::Error("--bo-overrides is not JSON: " + overrides + " (" + e.what() + ")");
     }

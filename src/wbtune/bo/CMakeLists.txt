@@ -1,4 +1,5 @@
-# Bayesian optimisation engine: knows nothing of robots, only of a bounded box and a cost.
+# Bayesian optimisation engine: knows nothing of robots, only of a bounded box and a cost, and
+# nothing of files: its settings and saved state are plain structs, their JSON forms in record/.
 wbtune_add_module(bo
   SOURCES
     search_space.cpp
@@ -19,7 +20,6 @@ wbtune_add_module(bo
     stopping_criteria.cpp
     settings.cpp
     settings_check.cpp
-    settings_json.cpp
     bayesian_optimizer.cpp
     batch_proposal.cpp
-  DEPS wbtune_common Eigen3::Eigen ${WBTUNE_NLOPT} nlohmann_json::nlohmann_json)
+  DEPS wbtune_common Eigen3::Eigen ${WBTUNE_NLOPT})

@@ -23,16 +23,12 @@ std::vector<int> grid_steps(const Settings& s, int dimension) {
   return std::vector<int>(static_cast<std::size_t>(dimension), s.grid_steps_per_dimension);
 }
 
-nlohmann::json vector_to_json(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
-
-Eigen::VectorXd vector_from_json(const nlohmann::json& j, Eigen::Index size, const std::string& field) {
-  const auto values = j.get<std::vector<double>>();
-  if (size >= 0 && static_cast<Eigen::Index>(values.size()) != size) {
-    std::ostringstream msg;
-    msg << "bo state: " << field << " has " << values.size() << " entries; expected " << size;
-    throw Error(msg.str());
-  }
-  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+// from_state's check of a saved vector's size, naming the field.
+void check_size(const Eigen::VectorXd& v, Eigen::Index size, const std::string& field) {
+  if (v.size() == size) return;
+  std::ostringstream msg;
+  msg << "bo state: " << field << " has " << v.size() << " entries; expected " << size;
+  throw Error(msg.str());
 }
 
 Settings checked(Settings settings, int dimension) {
@@ -320,134 +316,87 @@ void BayesianOptimizer::predict(const Eigen::MatrixXd& points, Eigen::VectorXd& 
   }
 }
 
-nlohmann::json BayesianOptimizer::to_json() const {
-  nlohmann::json j;
-  j["format"] = "wbtune.bo.optimizer";
-  j["version"] = 1;
-  j["settings"] = settings_to_json(settings_);
-  j["lower"] = vector_to_json(space_.lower());
-  j["upper"] = vector_to_json(space_.upper());
-  j["default_point"] = default_point_ ? vector_to_json(*default_point_) : nlohmann::json(nullptr);
-  nlohmann::json design = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < design_.rows(); ++i) design.push_back(vector_to_json(design_.row(i).transpose()));
-  j["design"] = design;
-  nlohmann::json xs = nlohmann::json::array();
-  for (const auto& o : observations_) xs.push_back(vector_to_json(o.x));
-  j["samples"] = {{"x", xs}, {"y", ys_}, {"failed", failed_}, {"believed", believed_}};
-  j["hyperparameters"] = {{"length_scales", vector_to_json(gp_.kernel().length_scales())},
-                          {"signal_variance", gp_.kernel().signal_variance()},
-                          {"noise_variance", gp_.noise_variance()},
-                          {"jitter", gp_.jitter()}};  // informative; rebuilt deterministically
-  j["samples_at_last_fit"] = samples_at_last_fit_;
-  j["random_state"] = random_.state();
-  j["pending"] = pending_ ? vector_to_json(*pending_) : nlohmann::json(nullptr);
-  if (last_bo_) {
-    j["last_bo"] = {{"x", vector_to_json(last_bo_->x)},     {"confidence", last_bo_->confidence},
-                    {"mean", last_bo_->mean},               {"variance", last_bo_->variance},
-                    {"acquisition", last_bo_->acquisition}, {"kappa", last_bo_->kappa},
-                    {"iteration", last_bo_->iteration}};
-  } else {
-    j["last_bo"] = nullptr;
-  }
-  return j;
+BoState BayesianOptimizer::state() const {
+  BoState s;
+  s.settings = settings_;
+  s.lower = space_.lower();
+  s.upper = space_.upper();
+  s.default_point = default_point_;
+  for (Eigen::Index i = 0; i < design_.rows(); ++i) s.design.push_back(design_.row(i).transpose());
+  s.samples = observations_;
+  s.believed = believed_;
+  s.hyperparameters = {gp_.kernel().length_scales(), gp_.kernel().signal_variance(), gp_.noise_variance(), gp_.jitter()};
+  s.samples_at_last_fit = samples_at_last_fit_;
+  s.random_state = random_.state();
+  s.pending = pending_;
+  s.last_bo = last_bo_;
+  return s;
 }
 
 namespace {
 
-// from_json's steps. Each reads its part of the state in the order the checks have always
-// run, so a state with several faults is refused with the same message.
+// from_state's steps, in the order the checks have always run, so that a state with several
+// faults is refused with the same message.
 
-Eigen::MatrixXd design_from_json(const nlohmann::json& design, int d) {
+Eigen::MatrixXd design_from_state(const std::vector<Eigen::VectorXd>& design, int d) {
   Eigen::MatrixXd rows(static_cast<Eigen::Index>(design.size()), d);
-  for (std::size_t i = 0; i < design.size(); ++i)
-    rows.row(static_cast<Eigen::Index>(i)) = vector_from_json(design[i], d, "design row").transpose();
+  for (std::size_t i = 0; i < design.size(); ++i) {
+    check_size(design[i], d, "design row");
+    rows.row(static_cast<Eigen::Index>(i)) = design[i].transpose();
+  }
   return rows;
 }
 
-struct SavedSamples {
-  std::vector<Observation> observations;
-  std::vector<double> ys;
-  std::vector<bool> failed;
-  std::size_t believed = 0;
-  Eigen::MatrixXd unit;  // the samples' x in the unit cube, one row each
-};
-
-SavedSamples samples_from_json(const nlohmann::json& samples, const SearchSpace& space) {
+// The samples' x in the unit cube, one row each, after checking every sample.
+Eigen::MatrixXd checked_samples(const BoState& state, const SearchSpace& space) {
+  if (state.believed > state.samples.size()) throw Error("bo state: samples.believed exceeds the number of samples");
   const int d = space.dimension();
-  SavedSamples out;
-  const auto& xs = samples.at("x");
-  out.ys = samples.at("y").get<std::vector<double>>();
-  const std::size_t n = out.ys.size();
-  if (xs.size() != n) throw Error("bo state: samples.x and samples.y differ in length");
-  // States saved before failure flags existed have none: no trial was flagged.
-  out.failed = samples.contains("failed") ? samples.at("failed").get<std::vector<bool>>() : std::vector<bool>(n, false);
-  if (out.failed.size() != n) throw Error("bo state: samples.failed and samples.y differ in length");
-  out.believed = samples.value("believed", std::size_t{0});  // older states hold no lies
-  if (out.believed > n) throw Error("bo state: samples.believed exceeds the number of samples");
-  out.unit.resize(static_cast<Eigen::Index>(n), d);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::VectorXd x = vector_from_json(xs[i], d, "samples.x row");
-    space.check_point(x, "saved sample x");
-    if (!std::isfinite(out.ys[i])) throw Error("bo state: a saved sample y is not finite");
-    out.observations.push_back({x, out.ys[i], out.failed[i]});
-    out.unit.row(static_cast<Eigen::Index>(i)) = space.to_unit(x).transpose();
+  Eigen::MatrixXd unit(static_cast<Eigen::Index>(state.samples.size()), d);
+  for (std::size_t i = 0; i < state.samples.size(); ++i) {
+    const Observation& o = state.samples[i];
+    check_size(o.x, d, "samples.x row");
+    space.check_point(o.x, "saved sample x");
+    if (!std::isfinite(o.y)) throw Error("bo state: a saved sample y is not finite");
+    unit.row(static_cast<Eigen::Index>(i)) = space.to_unit(o.x).transpose();
   }
-  return out;
+  return unit;
 }
 
 // The GP with the saved hyperparameters and no samples yet.
-GaussianProcess gp_from_json(const nlohmann::json& h, const Settings& settings, int d) {
-  const Kernel kernel(settings.kernel, vector_from_json(h.at("length_scales"), -1, "length_scales"),
-                      h.at("signal_variance").get<double>());
-  return GaussianProcess(d, kernel, h.at("noise_variance").get<double>(), 0.0, settings.jitter);
-}
-
-BoSuggestion suggestion_from_json(const nlohmann::json& l, int d) {
-  BoSuggestion s;
-  s.x = vector_from_json(l.at("x"), d, "last_bo.x");
-  s.confidence = l.at("confidence").get<double>();
-  s.mean = l.at("mean").get<double>();
-  s.variance = l.at("variance").get<double>();
-  s.acquisition = l.at("acquisition").get<double>();
-  s.kappa = l.at("kappa").get<double>();
-  s.iteration = l.at("iteration").get<int>();
-  return s;
+GaussianProcess gp_from_state(const BoHyperparameters& h, const Settings& settings, int d) {
+  const Kernel kernel(settings.kernel, h.length_scales, h.signal_variance);
+  return GaussianProcess(d, kernel, h.noise_variance, 0.0, settings.jitter);
 }
 
 }  // namespace
 
-BayesianOptimizer BayesianOptimizer::from_json(const nlohmann::json& state) {
-  try {
-    if (!state.is_object() || state.value("format", "") != "wbtune.bo.optimizer")
-      throw Error("bo state: not a wbtune.bo.optimizer JSON object");
-    if (state.at("version").get<int>() != 1) throw Error("bo state: unsupported version (expected 1)");
-    const Settings settings = settings_from_json(state.at("settings"));
-    SearchSpace space(vector_from_json(state.at("lower"), -1, "lower"), vector_from_json(state.at("upper"), -1, "upper"));
-    const int d = space.dimension();
-    std::optional<Eigen::VectorXd> default_point;
-    if (!state.at("default_point").is_null()) default_point = vector_from_json(state.at("default_point"), d, "default_point");
-    BayesianOptimizer bo(space, settings, default_point);
+BayesianOptimizer BayesianOptimizer::from_state(const BoState& state) {
+  const SearchSpace space(state.lower, state.upper);
+  const int d = space.dimension();
+  if (state.default_point) check_size(*state.default_point, d, "default_point");
+  BayesianOptimizer bo(space, state.settings, state.default_point);
 
-    bo.design_ = design_from_json(state.at("design"), d);
-    bo.random_.set_state(state.at("random_state").get<std::string>());
-    SavedSamples samples = samples_from_json(state.at("samples"), space);
-    bo.observations_ = std::move(samples.observations);
-    bo.ys_ = std::move(samples.ys);
-    bo.failed_ = std::move(samples.failed);
-    bo.believed_ = samples.believed;
-    bo.gp_ = gp_from_json(state.at("hyperparameters"), settings, d);
-    // Same transform and same row-by-row factorisation as the original's history.
-    bo.output_ = OutputTransform();
-    bo.gp_.set_samples(samples.unit, bo.gp_targets());
-    bo.update_output_transform();
-    bo.update_learned_mean();
-    bo.samples_at_last_fit_ = state.at("samples_at_last_fit").get<long>();
-    if (!state.at("pending").is_null()) bo.pending_ = vector_from_json(state.at("pending"), d, "pending");
-    if (!state.at("last_bo").is_null()) bo.last_bo_ = suggestion_from_json(state.at("last_bo"), d);
-    return bo;
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(std::string("bo state: malformed JSON (") + e.what() + ")");
+  bo.design_ = design_from_state(state.design, d);
+  bo.random_.set_state(state.random_state);
+  const Eigen::MatrixXd unit = checked_samples(state, space);
+  bo.observations_ = state.samples;
+  for (const Observation& o : state.samples) {
+    bo.ys_.push_back(o.y);
+    bo.failed_.push_back(o.failed);
   }
+  bo.believed_ = state.believed;
+  bo.gp_ = gp_from_state(state.hyperparameters, bo.settings_, d);
+  // Same transform and same row-by-row factorisation as the original's history.
+  bo.output_ = OutputTransform();
+  bo.gp_.set_samples(unit, bo.gp_targets());
+  bo.update_output_transform();
+  bo.update_learned_mean();
+  bo.samples_at_last_fit_ = state.samples_at_last_fit;
+  if (state.pending) check_size(*state.pending, d, "pending");
+  bo.pending_ = state.pending;
+  if (state.last_bo) check_size(state.last_bo->x, d, "last_bo.x");
+  bo.last_bo_ = state.last_bo;
+  return bo;
 }
 
 }  // namespace wbtune::bo

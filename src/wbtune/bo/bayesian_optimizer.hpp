@@ -5,43 +5,25 @@
 //   while (!bo.should_stop()) { x = bo.suggest(); bo.observe(x, cost(x)); }
 //   result = bo.recommendation();
 // suggest() is idempotent until the next observe(). The full state (settings, samples,
-// hyperparameters, random-number state, counters) saves to JSON, and a restored optimiser
-// produces exactly the suggestions the original would have produced.
+// hyperparameters, random-number state, counters; optimizer_state.hpp) is taken by state(),
+// and an optimiser restored by from_state() produces exactly the suggestions the original
+// would have produced.
 #include "wbtune/bo/acquisition_search.hpp"
 #include "wbtune/bo/gaussian_process.hpp"
 #include "wbtune/bo/grid.hpp"
+#include "wbtune/bo/optimizer_state.hpp"
 #include "wbtune/bo/output_transform.hpp"
 #include "wbtune/bo/random.hpp"
 #include "wbtune/bo/search_space.hpp"
 #include "wbtune/bo/settings.hpp"
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace wbtune::bo {
-
-struct Observation {
-  Eigen::VectorXd x;  // real units
-  double y;
-  bool failed = false;  // the caller's flag: the trial ended abnormally (settings.failures)
-};
-
-// What the last BO step (not a design point) decided.
-struct BoSuggestion {
-  Eigen::VectorXd x;          // real units
-  double confidence = 0.0;    // percent, (1 - variance / prior variance) x 100
-  // Posterior at x in the caller's output units. With output warping these are the GP mean
-  // mapped back (the posterior median) and the delta-method variance.
-  double mean = 0.0;
-  double variance = 0.0;      // latent (noise-free)
-  double acquisition = 0.0;   // in GP units
-  double kappa = 0.0;
-  int iteration = 0;          // the i used in the kappa schedule
-};
 
 class BayesianOptimizer {
  public:
@@ -84,8 +66,12 @@ class BayesianOptimizer {
   // the real samples only; none when the region is off or nothing was observed.
   std::optional<UnitBox> trust_region() const;
 
-  nlohmann::json to_json() const;
-  static BayesianOptimizer from_json(const nlohmann::json& state);
+  // Everything needed to continue exactly from here (its JSON form: record/bo_state_json.hpp).
+  BoState state() const;
+  // The optimiser `state` describes. Throws wbtune::Error "bo state: <field> ..." for a vector
+  // of the wrong size, a sample outside the box or not finite, more lies than samples, and what
+  // the constructor (settings, box, default point), the random-number state or the GP refuse.
+  static BayesianOptimizer from_state(const BoState& state);
 
  private:
   int initial_count() const;

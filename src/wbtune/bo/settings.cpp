@@ -1,5 +1,5 @@
 // The presets (and the measurements behind the default one) and the names of the settings'
-// own enums. Validation: settings_check.cpp; JSON: settings_json.cpp.
+// own enums. Validation: settings_check.cpp; JSON: record/bo_settings_json.cpp.
 #include "wbtune/bo/settings.hpp"
 
 #include "wbtune/common/error.hpp"

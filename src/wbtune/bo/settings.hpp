@@ -16,9 +16,8 @@
 //                       is kept below the signal and a tenth of the observed spread, and a
 //                       suggestion never repeats an observed point (no collapse into noise),
 //                       nor lands within half the caller's resolution of one on every axis.
-// Settings convert to and from JSON; reading accepts a partial object on top of a preset
-// (key "preset": "paper" | "default") and rejects unknown keys.
-// Presets and enum names: settings.cpp; check_settings: settings_check.cpp; JSON: settings_json.cpp.
+// Presets and enum names: settings.cpp; check_settings: settings_check.cpp. The JSON form (a
+// partial object on top of a preset, unknown keys rejected): record/bo_settings_json.hpp.
 #include "wbtune/bo/acquisition.hpp"
 #include "wbtune/bo/acquisition_search.hpp"
 #include "wbtune/bo/failure_imputation.hpp"
@@ -28,8 +27,6 @@
 #include "wbtune/bo/output_transform.hpp"
 #include "wbtune/bo/stopping_criteria.hpp"
 #include "wbtune/bo/trust_region.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <string>
@@ -126,7 +123,7 @@ Settings preset_settings(const std::string& name);
 // Throws wbtune::Error naming the field for any inconsistent value.
 void check_settings(const Settings& settings, int dimension);
 
-// Enum names (as in the JSON); from_string throws wbtune::Error "bo settings: <field> '<name>'
+// Enum names (as in the JSON form); from_string throws wbtune::Error "bo settings: <field> '<name>'
 // is unknown; expected ..." for any other name.
 std::string to_string(MeanType type);
 std::string to_string(AcquisitionSearch search);
@@ -136,9 +133,5 @@ MeanType mean_type_from_string(const std::string& name);
 AcquisitionSearch acquisition_search_from_string(const std::string& name);
 RecommendationType recommendation_type_from_string(const std::string& name);
 BatchLie batch_lie_from_string(const std::string& name);
-
-nlohmann::json settings_to_json(const Settings& settings);
-// Fields not present keep the value from `j["preset"]` if given, else from `base`.
-Settings settings_from_json(const nlohmann::json& j, const Settings& base = default_settings());
 
 }  // namespace wbtune::bo

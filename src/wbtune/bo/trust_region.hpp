@@ -10,7 +10,6 @@
 // The state is a pure function of the costs observed after the initial design, so it is
 // replayed from them and never saved.
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include <vector>
 
@@ -48,8 +47,5 @@ struct UnitBox {
 // length scales with the same volume as the cube of edge `length` (TuRBO's weighting), cut to
 // the unit cube.
 UnitBox trust_region_box(const Eigen::VectorXd& centre, const Eigen::VectorXd& length_scales, double length);
-
-// Written from the field list settings_from_json reads (settings_json.cpp).
-nlohmann::json to_json(const TrustRegionSettings& settings);
 
 }  // namespace wbtune::bo

@@ -3,4 +3,4 @@
 # whose loader checks an optimiser choice through the registry.
 wbtune_add_module(optimizers
   SOURCES optimizer_registry.cpp bo_optimizer.cpp random_search.cpp cmaes.cpp nlopt_optimizer.cpp
-  DEPS wbtune_bo wbtune_common ${WBTUNE_NLOPT} Threads::Threads nlohmann_json::nlohmann_json)
+  DEPS wbtune_bo wbtune_record wbtune_common ${WBTUNE_NLOPT} Threads::Threads nlohmann_json::nlohmann_json)

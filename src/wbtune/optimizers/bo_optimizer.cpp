@@ -4,6 +4,7 @@
 #include "wbtune/bo/bayesian_optimizer.hpp"
 #include "wbtune/bo/grid.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/record/bo_settings_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -47,7 +48,7 @@ class BoOptimizer final : public Optimizer {
 };
 
 bo::Settings settings_of(const std::string& settings, const std::string& preset) {
-  return bo::settings_from_json(nlohmann::json::parse(settings), bo::preset_settings(preset));
+  return record::bo_settings_from_json(nlohmann::json::parse(settings), bo::preset_settings(preset));
 }
 
 // The paper's grid: a resolution per variable kind (3 cm, t_n / n_g), both bounds included, when

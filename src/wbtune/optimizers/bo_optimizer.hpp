@@ -9,7 +9,7 @@
 
 namespace wbtune::optimizers {
 
-// Throws Error for a settings block bo::settings_from_json refuses (naming the setting), and,
+// Throws Error for a settings block record::bo_settings_from_json refuses (naming the setting), and,
 // for the paper's grid search, a grid beyond its budget (about 8 variables).
 std::unique_ptr<Optimizer> make_bo_optimizer(const OptimizerRequest& request);
 // What make_bo_optimizer refuses about the request's problem (the paper grid's budget), checked

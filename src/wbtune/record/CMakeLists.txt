@@ -1,9 +1,11 @@
 # The JSON form of what a run writes and every reader reads back, one typed record per file:
 # trials.jsonl (trial_record.hpp), summary.json (run_summary.hpp), surrogate.json
 # (surrogate_record.hpp), run.json (run_info.hpp); typed field access with file/line/field
-# errors and the one JSON file writer (json_fields.hpp). Below optim/, evaluation/ and report/
-# (it needs only wbtune_common, wbtune_io and nlohmann-json), so the writer and every reader
-# share it.
+# errors and the one JSON file writer (json_fields.hpp). Also the JSON forms of the BO engine's
+# settings and saved state (bo_settings_json.hpp, bo_state_json.hpp), so that bo/ knows no JSON.
+# Above bo/ and below optimizers/, optim/, evaluation/ and report/ (it needs only wbtune_common,
+# wbtune_io, wbtune_bo and nlohmann-json), so the writer and every reader share it.
 wbtune_add_module(record
   SOURCES json_fields.cpp trial_record.cpp run_summary.cpp surrogate_record.cpp run_info.cpp
-  DEPS wbtune_common wbtune_io nlohmann_json::nlohmann_json)
+          bo_settings_json.cpp bo_state_json.cpp
+  DEPS wbtune_common wbtune_io wbtune_bo nlohmann_json::nlohmann_json)

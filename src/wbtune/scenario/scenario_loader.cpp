@@ -64,7 +64,7 @@ nlohmann::json to_json(const io::YamlMap& map, const std::string& key, const YAM
   try {
     std::size_t used = 0;
     const double value = std::stod(text, &used);
-    // Only finite numbers are numbers ("nan", "inf" stay text for settings_from_json to reject);
+    // Only finite numbers are numbers ("nan", "inf" stay text for record::bo_settings_from_json to reject);
     // whole numbers without a point or exponent become integers when they fit exactly.
     if (used == text.size() && std::isfinite(value)) {
       if (text.find_first_of(".eE") == std::string::npos && std::abs(value) < 9.0e15) return static_cast<long long>(value);

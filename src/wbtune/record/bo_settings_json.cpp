@@ -1,9 +1,9 @@
-// Settings <-> JSON. One field list per struct (visit_*) is walked by both directions: the
+// bo::Settings <-> JSON. One field list per struct (visit_*) is walked by both directions: the
 // Writer puts each field under its key, the Reader takes it from there if present and refuses
 // keys no field names, so the two cannot drift apart. The lists are in the order the reader
 // has always read them: with several errors in one object, the first one in this order is
 // reported (an unknown key only after every field of its object).
-#include "wbtune/bo/settings.hpp"
+#include "wbtune/record/bo_settings_json.hpp"
 
 #include "wbtune/common/error.hpp"
 
@@ -14,8 +14,10 @@
 #include <type_traits>
 #include <utility>
 
-namespace wbtune::bo {
+namespace wbtune::record {
 namespace {
+
+using namespace wbtune::bo;  // the field lists name bo's structs and enum readers throughout
 
 // Reads the keys of one JSON object into fields, rejecting keys no field asked for.
 class Reader {
@@ -95,7 +97,7 @@ class Writer {
   }
   template <class E, class FromString>
   void enumeration(const char* key, const E& value, FromString /*only the Reader parses*/) {
-    j_[key] = to_string(value);
+    j_[key] = bo::to_string(value);
   }
   template <class Fields>
   void section(const char* key, Fields fields) {
@@ -207,7 +209,7 @@ void visit_settings(V& v, S& s) {
 
 }  // namespace
 
-nlohmann::json settings_to_json(const Settings& s) {
+nlohmann::json to_json(const bo::Settings& s) {
   nlohmann::json j;
   j["preset"] = s.preset;
   Writer writer(j);
@@ -215,12 +217,12 @@ nlohmann::json settings_to_json(const Settings& s) {
   return j;
 }
 
-Settings settings_from_json(const nlohmann::json& j, const Settings& base) {
+bo::Settings bo_settings_from_json(const nlohmann::json& j, const bo::Settings& base) {
   if (!j.is_object()) throw Error("bo settings: expected a JSON object");
-  Settings s = base;
+  bo::Settings s = base;
   if (j.contains("preset")) {
     if (!j.at("preset").is_string()) throw Error("bo settings: preset must be a string");
-    s = preset_settings(j.at("preset").get<std::string>());
+    s = bo::preset_settings(j.at("preset").get<std::string>());
   }
   Reader reader(j, "settings");
   reader.ignore("preset");
@@ -228,11 +230,11 @@ Settings settings_from_json(const nlohmann::json& j, const Settings& base) {
   return s;
 }
 
-nlohmann::json to_json(const TrustRegionSettings& t) {
+nlohmann::json to_json(const bo::TrustRegionSettings& t) {
   nlohmann::json j = nlohmann::json::object();
   Writer writer(j);
   visit_trust_region(writer, t);
   return j;
 }
 
-}  // namespace wbtune::bo
+}  // namespace wbtune::record
