@@ -1,8 +1,9 @@
 # The JSON form of what a run writes and every reader reads back, one typed record per file:
 # trials.jsonl (trial_record.hpp), summary.json (run_summary.hpp), surrogate.json
-# (surrogate_record.hpp), run.json (run_info.hpp), a benchmark's --json line (bench_figures.hpp); typed field access with file/line/field
-# errors and the one JSON file writer (json_fields.hpp). Also the JSON forms of the BO engine's
-# settings and saved state (bo_settings_json.hpp, bo_state_json.hpp), so that bo/ knows no JSON.
+# (surrogate_record.hpp), run.json (run_info.hpp), a benchmark's --json line
+# (bench_figures.hpp); typed field access with file/line/field errors and the one JSON file
+# writer (json_fields.hpp). Also the JSON forms of the BO engine's settings and saved state
+# (bo_settings_json.hpp, bo_state_json.hpp), so that bo/ knows no JSON.
 # Above bo/ and below optimizers/, optim/, evaluation/ and report/ (it needs only wbtune_common,
 # wbtune_io, wbtune_bo and nlohmann-json), so the writer and every reader share it.
 wbtune_add_module(record
