@@ -7,13 +7,13 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
 #include "wbtune/common/trial_log_columns.hpp"
+#include "wbtune/io/scratch_folder.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/optim/rollout_task.hpp"
 #include "wbtune/report/csv_table.hpp"
 #include "wbtune/report/results_reader.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 
-#include <cstdlib>
 #include <filesystem>
 #include <string_view>
 
@@ -22,26 +22,6 @@ namespace wbtune::python {
 namespace fs = std::filesystem;
 
 namespace {
-
-// A folder of its own under the system temp folder, removed with this object.
-class TemporaryDir {
- public:
-  TemporaryDir() {
-    std::string pattern = (fs::temp_directory_path() / "wbtune-rollout-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw Error("cannot create a temporary folder under " + fs::temp_directory_path().string());
-    path_ = pattern;
-  }
-  ~TemporaryDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TemporaryDir(const TemporaryDir&) = delete;
-  TemporaryDir& operator=(const TemporaryDir&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 // The columns of trial_0000.csv whose names start with `prefix`, as an N x k array, and their names.
 std::pair<py::array_t<double>, py::list> columns_with_prefix(const report::CsvTable& table, std::string_view prefix) {
@@ -135,9 +115,9 @@ Eigen::VectorXd PyScenario::checked_omega(const py::handle& value) const {
 py::object PyScenario::rollout(const py::object& omega_value, const py::object& out_value) const {
   const Eigen::VectorXd omega = omega_value.is_none() ? runner->default_omega() : checked_omega(omega_value);
   const std::string out = out_value.is_none() ? "" : to_path(out_value, "out");
-  std::optional<TemporaryDir> scratch;
-  if (out.empty()) scratch.emplace();
-  const std::string dir = out.empty() ? scratch->path() : out;
+  std::optional<io::ScratchFolder> scratch;  // without `out`: a folder of its own, removed after
+  if (out.empty()) scratch.emplace("wbtune-rollout-");
+  const std::string dir = out.empty() ? scratch->path().string() : out;
   record::TrialRecord trial;
   report::CsvTable table;
   {

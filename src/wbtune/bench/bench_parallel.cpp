@@ -13,11 +13,10 @@
 #include "wbtune/cli/command_registry.hpp"
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/io/scratch_folder.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
-
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -74,12 +73,12 @@ nlohmann::json median_or_null(const std::vector<double>& samples) {
 void run(const std::string& scenario_file, int parallel, int repeats, const std::string& preset, bool json) {
   if (parallel < 2) throw wbtune::Error("bench parallel: --parallel must be >= 2, got " + std::to_string(parallel));
   const wbtune::scenario::TrialRunner runner(wbtune::scenario::load_scenario(scenario_file));
-  const fs::path scratch = fs::temp_directory_path() / ("wbtune-bench-parallel-" + std::to_string(getpid()));
+  const wbtune::io::ScratchFolder scratch("wbtune-bench-parallel-");
   std::vector<double> seq_first, par_first, seq_wall, par_wall, fraction, per_trial, ratio;
   std::vector<double> seq_trials, par_trials;
   for (int r = 0; r < repeats; ++r) {
-    const RunFigures seq = optimise_once(runner, 1, preset, scratch / "sequential");
-    const RunFigures par = optimise_once(runner, parallel, preset, scratch / "parallel");
+    const RunFigures seq = optimise_once(runner, 1, preset, scratch.path() / "sequential");
+    const RunFigures par = optimise_once(runner, parallel, preset, scratch.path() / "parallel");
     std::cout << std::fixed << std::setprecision(3) << "repeat " << r + 1 << ": sequential first success after "
               << seq.first_success_s << " s (trial " << (seq.trials_to_success ? std::to_string(*seq.trials_to_success) : "-")
               << "), whole run " << seq.wall_s << " s; --parallel " << parallel << ": " << par.first_success_s << " s (trial "
@@ -95,8 +94,6 @@ void run(const std::string& scenario_file, int parallel, int repeats, const std:
     seq_trials.push_back(seq.trials_to_success ? *seq.trials_to_success : -1.0);
     par_trials.push_back(par.trials_to_success ? *par.trials_to_success : -1.0);
   }
-  std::error_code ignored;
-  fs::remove_all(scratch, ignored);
   const nlohmann::json figures = {{"scenario", scenario_file},
                                   {"parallel", parallel},
                                   {"repeats", repeats},

@@ -1,15 +1,13 @@
 #include "wbtune/model/robot_model.hpp"
 
 #include "wbtune/common/text.hpp"
+#include "wbtune/io/scratch_folder.hpp"
 #include "wbtune/model/name_suggestions.hpp"
 #include "wbtune/model/robot_description.hpp"
 #include "wbtune/model/urdf_import.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -62,18 +60,8 @@ mjModel* load_mujoco_model(const std::string& file) {
 // The MJCF goes through a private temporary folder (MuJoCo 2.2.2 loads models from files), removed
 // at once; its mesh paths are absolute, so nothing else is needed there.
 mjModel* load_urdf(const RobotDescription& description) {
-  namespace fs = std::filesystem;
-  static std::atomic<unsigned> counter{0};
-  const fs::path folder = fs::temp_directory_path() /
-                          ("wbtune-urdf-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  struct RemoveFolder {
-    fs::path path;
-    ~RemoveFolder() {
-      std::error_code ignored;
-      fs::remove_all(path, ignored);
-    }
-  } cleanup{folder};
-  return load_mujoco_model(write_urdf_as_mjcf(description, folder.string()));
+  const io::ScratchFolder folder("wbtune-urdf-");
+  return load_mujoco_model(write_urdf_as_mjcf(description, folder.path().string()));
 }
 
 // Joint torque bounds of an actuator, in joint units (see robot_model.hpp).

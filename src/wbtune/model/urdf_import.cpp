@@ -1,5 +1,6 @@
 #include "wbtune/model/urdf_import.hpp"
 
+#include "wbtune/io/scratch_folder.hpp"
 #include "wbtune/model/name_suggestions.hpp"
 
 #include <mujoco/mujoco.h>
@@ -171,27 +172,11 @@ void prepare_for_mujoco(XMLElement* robot, const Source& source) {
       }
 }
 
-// A scratch folder removed when the import ends, whatever happens.
-struct ScratchDir {
-  fs::path path;
-  ScratchDir() {
-    std::string pattern = (fs::temp_directory_path() / "wbtune_urdf_XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw Error("cannot create a scratch folder under " + fs::temp_directory_path().string());
-    path = pattern;
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-};
-
 // MuJoCo's MJCF of the prepared URDF copy.
 std::string mujoco_mjcf(XMLDocument& prepared, const Source& source) {
-  const ScratchDir scratch;
-  const std::string urdf_copy = (scratch.path / "robot.urdf").string();
-  const std::string mjcf = (scratch.path / "robot.xml").string();
+  const io::ScratchFolder scratch("wbtune_urdf_");  // removed when the import ends, whatever happens
+  const std::string urdf_copy = (scratch.path() / "robot.urdf").string();
+  const std::string mjcf = (scratch.path() / "robot.xml").string();
   if (prepared.SaveFile(urdf_copy.c_str()) != tinyxml2::XML_SUCCESS)
     throw Error("cannot write the URDF copy '" + urdf_copy + "' for " + source.where());
   std::array<char, 1024> message{};
