@@ -1,18 +1,17 @@
-// Sweeps beyond one process: results handed on in item order whatever the order of completion
-// (in_item_order, start_child / poll_child), the MPI launcher's environment, and, when MPI is
-// built in, MpiWorld under `mpirun -np 2` (a crashing item fails alone, results in item order)
+// Sweeps beyond one process (in_item_order and start_child / poll_child are tests/parallel's):
+// the MPI launcher's environment, and, when MPI is built in, MpiWorld under `mpirun -np 2`
+// (a crashing item fails alone with the pool's error text, results in item order)
 // and a small sample-efficiency sweep under `mpirun -np 2` compared field by field with the
 // same sweep on the process pool (--jobs 2): the same instances.jsonl, runs.jsonl and
 // summary.json apart from wall-clock fields.
 #include "wbtune/parallel/mpi_pool.hpp"
-#include "wbtune/parallel/process_pool.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -79,31 +78,6 @@ std::string first_difference(const nlohmann::json& a, const nlohmann::json& b, c
   return a == b ? "" : path + ": " + a.dump() + " vs " + b.dump();
 }
 
-TEST(InItemOrder, HandsResultsOnInIndexOrder) {
-  std::vector<int> seen;
-  const JobDone ordered = in_item_order([&](int index, const nlohmann::json& r) {
-    EXPECT_EQ(r.at("i").get<int>(), index);
-    seen.push_back(index);
-  });
-  for (int i : {2, 0, 3, 1, 5, 4}) ordered(i, {{"i", i}});
-  EXPECT_EQ(seen, (std::vector<int>{0, 1, 2, 3, 4, 5}));
-}
-
-TEST(ChildJob, PollsWithoutBlockingAndReportsACrash) {
-  const fs::path dir = temp_dir("child");
-  const ChildJob slow = start_child([](int i) { usleep(200'000); return nlohmann::json{{"i", i}}; }, 4, dir, "slow");
-  EXPECT_FALSE(poll_child(slow).has_value());
-  EXPECT_EQ(wait_child(slow), (nlohmann::json{{"i", 4}}));
-  const ChildJob crash = start_child([](int) -> nlohmann::json { raise(SIGSEGV); return {}; }, 1, dir, "crash");
-  const nlohmann::json r = wait_child(crash);
-  ASSERT_TRUE(r.contains("error")) << r.dump();
-  // SIGSEGV (11), or SIGABRT (6) under AddressSanitizer, whose handler reports the fault and
-  // aborts: either way the crash is reported as the job's error, naming the job.
-  const std::string error = r["error"].get<std::string>();
-  EXPECT_THAT(error, ::testing::HasSubstr("crash job 1"));
-  EXPECT_THAT(error, ::testing::AnyOf(::testing::HasSubstr("signal 11"), ::testing::HasSubstr("signal 6")));
-}
-
 TEST(MpiLauncher, ReadsTheLaunchersEnvironment) {
   unsetenv("WBTUNE_MPI");
   unsetenv("PMI_SIZE");
@@ -138,7 +112,10 @@ TEST(MpiWorld, SpreadsItemsOverRanksInItemOrderAndACrashFailsOneItem) {
     const nlohmann::json& r = lines[static_cast<std::size_t>(i)].at("result");
     if (i == 4) {
       ASSERT_TRUE(r.contains("error")) << r.dump();
-      EXPECT_NE(r["error"].get<std::string>().find("killed by signal 9"), std::string::npos) << r.dump();
+      // On rank 1 the error names the rank; rank 0 runs its items in children of its own.
+      const std::string crashed = "the worker process of probe job 4 killed by signal 9 (Killed)";
+      EXPECT_THAT(r["error"].get<std::string>(), ::testing::AnyOf(crashed, ::testing::AllOf(::testing::StartsWith("MPI rank 1 on "),
+                                                                                        ::testing::EndsWith(": " + crashed))));
       continue;
     }
     EXPECT_EQ(r.at("square").get<int>(), i * i) << r.dump();

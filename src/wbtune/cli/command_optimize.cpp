@@ -145,7 +145,7 @@ void run_optimize(const OptimizeArgs& args) {
   const wbtune::scenario::TrialRunner runner(wbtune::scenario::load_scenario(args.scenario));
   const std::unique_ptr<wbtune::parallel::MpiWorld> world = join_mpi(args);
   if (world && world->rank() != 0) {
-    world->serve([&runner](const nlohmann::json& item) { return wbtune::optim::run_trial_item(runner, item); });
+    world->serve([&runner](const std::string& item) { return wbtune::optim::run_trial_item_text(runner, item); });
     return;
   }
   const wbtune::optim::TaskOptimizationOptions options = task_options(args, world.get());

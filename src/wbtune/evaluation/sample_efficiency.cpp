@@ -204,9 +204,25 @@ nlohmann::json compute_item(const Sweep& sweep, const SampleEfficiencyOptions& o
   throw Error("unknown work item kind '" + kind + "'");
 }
 
+// A result as JSON: the job's value, or {"error": ...} when it failed.
+using JsonDone = std::function<void(int index, const nlohmann::json& result)>;
+
+// The pool moves texts (parallel/): the JSON results of compute_item, dumped in the worker.
+JobDone json_done(JsonDone on_done) {
+  return [on_done = std::move(on_done)](int index, const parallel::JobResult& result) {
+    on_done(index, result.ok() ? nlohmann::json::parse(result.value) : nlohmann::json{{"error", result.error}});
+  };
+}
+
+std::vector<std::string> texts(const std::vector<nlohmann::json>& items) {
+  std::vector<std::string> out;
+  for (const nlohmann::json& item : items) out.push_back(item.dump());
+  return out;
+}
+
 // Computes items (in worker processes or on MPI ranks) and hands the results to on_done in
 // item order.
-using Spread = std::function<void(const std::string& name, const std::vector<nlohmann::json>& items, const JobDone& on_done)>;
+using Spread = std::function<void(const std::string& name, const std::vector<nlohmann::json>& items, const JsonDone& on_done)>;
 
 // 1. Checks: the nominal trial must fail, some grid point must succeed. Returns one per instance.
 std::vector<InstanceCheck> run_checks(const Sweep& sweep, const SampleEfficiencyOptions& options, const Spread& spread) {
@@ -376,9 +392,9 @@ std::unique_ptr<MpiWorld> start_mpi(const SampleEfficiencyOptions& options) {
   } catch (const std::exception& e) {
     setup_error = std::string("cannot set up the sweep: ") + e.what();  // every item this rank gets fails with this
   }
-  world->serve([&](const nlohmann::json& item) {
+  world->serve([&](const std::string& item) {
     if (!sweep) throw Error(setup_error);
-    return compute_item(*sweep, options, item);
+    return compute_item(*sweep, options, nlohmann::json::parse(item)).dump();
   });
   world.reset();  // MPI_Finalize
   std::exit(0);
@@ -409,14 +425,17 @@ nlohmann::json run_sample_efficiency(const SampleEfficiencyOptions& options) {
     if (options.progress)
       *options.progress << "MPI: " << world->size() << " ranks; each runs one item at a time"
                         << (options.jobs > 1 ? " (--jobs applies to a sweep without MPI)" : "") << std::endl;
-    spread = [&](const std::string& name, const std::vector<nlohmann::json>& items, const JobDone& on_done) {
-      world->run_items(name, items, [&](const nlohmann::json& item) { return compute_item(sweep, options, item); }, on_done);
+    spread = [&](const std::string& name, const std::vector<nlohmann::json>& items, const JsonDone& on_done) {
+      world->run_items(
+          name, texts(items), [&](const std::string& item) { return compute_item(sweep, options, nlohmann::json::parse(item)).dump(); },
+          json_done(on_done));
     };
   } else {
-    spread = [&](const std::string& name, const std::vector<nlohmann::json>& items, const JobDone& on_done) {
+    spread = [&](const std::string& name, const std::vector<nlohmann::json>& items, const JsonDone& on_done) {
       run_in_processes(
           static_cast<int>(items.size()), options.jobs, scratch, name,
-          [&](int k) { return compute_item(sweep, options, items[static_cast<std::size_t>(k)]); }, in_item_order(on_done));
+          [&](int k) { return compute_item(sweep, options, items[static_cast<std::size_t>(k)]).dump(); },
+          in_item_order(json_done(on_done)));
     };
   }
 

@@ -4,6 +4,7 @@
 #include "wbtune/common/stop_request.hpp"
 #include "wbtune/common/text.hpp"
 #include "wbtune/io/checked_file.hpp"
+#include "wbtune/io/scratch_folder.hpp"
 #include "wbtune/optim/trial_score.hpp"
 #include "wbtune/parallel/mpi_pool.hpp"
 #include "wbtune/parallel/process_pool.hpp"
@@ -13,9 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cmath>
 #include <ctime>
-#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -47,88 +46,23 @@ void remove_logs(const std::string& dir, int index) {
 }
 
 // The CSV logs a rank sent back, written into the results folder (rank 0 writes every file).
-void write_inline_logs(const std::string& dir, int index, const nlohmann::json& result) {
-  for (const auto& [key, suffix] : {std::pair<const char*, const char*>{"csv", ".csv"}, {"qpos_csv", "_qpos.csv"}}) {
+void write_inline_logs(const std::string& dir, int index, const InlineLogs& logs) {
+  const auto write = [&](const char* suffix, const std::string& text) {
     io::CheckedFile out(trial_stem(dir, index) + suffix, io::CheckedFile::Mode::Truncate);
-    out.stream() << result.at(key).get<std::string>();
+    out.stream() << text;
     out.close();
-  }
+  };
+  write(".csv", logs.csv);
+  write("_qpos.csv", logs.qpos_csv);
 }
 
-nlohmann::json trial_item(const BatchSetup& setup, int index, const Eigen::VectorXd& omega, bool inline_logs) {
-  return {{"trial", index},
-          {"omega", std::vector<double>(omega.data(), omega.data() + omega.size())},
-          {"dir", setup.out_dir},
-          {"inline_logs", inline_logs}};
+TrialItem trial_item(const BatchSetup& setup, int index, const Eigen::VectorXd& omega, bool inline_logs) {
+  return {index, std::vector<double>(omega.data(), omega.data() + omega.size()), setup.out_dir, inline_logs};
 }
 
-// A trial's outcome crosses from worker to caller as JSON. nlohmann writes doubles so that they
-// read back bit for bit; JSON has no NaN or infinity, so those travel as text.
-nlohmann::json number_json(double x) {
-  if (std::isfinite(x)) return x;
-  return std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf";
-}
-
-double number_from(const nlohmann::json& j) {
-  if (j.is_number()) return j.get<double>();
-  const std::string text = j.get<std::string>();
-  if (text == "nan") return std::numeric_limits<double>::quiet_NaN();
-  if (text == "inf") return std::numeric_limits<double>::infinity();
-  if (text == "-inf") return -std::numeric_limits<double>::infinity();
-  throw Error("a trial outcome from a worker holds the number '" + text + "'");
-}
-
-nlohmann::json outcome_json(const scenario::TrialOutcome& o) {
-  const cost::CostSums& c = o.sums;
-  nlohmann::json omega = nlohmann::json::array(), goal = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < o.omega.size(); ++i) omega.push_back(number_json(o.omega(i)));
-  for (int i = 0; i < 3; ++i) goal.push_back(number_json(o.goal(i)));
-  return {{"omega", omega},
-          {"sums", {c.steps, number_json(c.duration), number_json(c.tracking), number_json(c.goal), number_json(c.energy),
-                    number_json(c.tracking_dt), number_json(c.goal_dt), number_json(c.energy_dt), number_json(c.max_energy),
-                    number_json(c.min_goal_error_sq)}},
-          {"success", o.success},
-          {"goal_error", number_json(o.goal_error)},
-          {"goal", goal},
-          {"fell", o.fell},
-          {"failure", o.failure},
-          {"sim_time", number_json(o.sim_time)},
-          {"wall_time", number_json(o.wall_time)},
-          {"degraded_steps", o.degraded_steps}};
-}
-
-scenario::TrialOutcome outcome_from(const nlohmann::json& j) {
-  scenario::TrialOutcome o;
-  const nlohmann::json& omega = j.at("omega");
-  o.omega.resize(static_cast<Eigen::Index>(omega.size()));
-  for (std::size_t i = 0; i < omega.size(); ++i) o.omega(static_cast<Eigen::Index>(i)) = number_from(omega[i]);
-  const nlohmann::json& c = j.at("sums");
-  o.sums = {c.at(0).get<int>(),      number_from(c.at(1)), number_from(c.at(2)), number_from(c.at(3)),
-            number_from(c.at(4)),    number_from(c.at(5)), number_from(c.at(6)), number_from(c.at(7)),
-            number_from(c.at(8)),    number_from(c.at(9))};
-  o.success = j.at("success").get<bool>();
-  o.goal_error = number_from(j.at("goal_error"));
-  for (int i = 0; i < 3; ++i) o.goal(i) = number_from(j.at("goal").at(static_cast<std::size_t>(i)));
-  o.fell = j.at("fell").get<bool>();
-  o.failure = j.at("failure").get<std::string>();
-  o.sim_time = number_from(j.at("sim_time"));
-  o.wall_time = number_from(j.at("wall_time"));
-  o.degraded_steps = j.at("degraded_steps").get<int>();
-  return o;
-}
-
-// The outcome in a worker's result; an Error naming the trial when it is unreadable.
-scenario::TrialOutcome outcome_in(const nlohmann::json& result, int index) {
-  try {
-    return outcome_from(result.at("outcome"));
-  } catch (const nlohmann::json::exception& e) {
-    throw Error("the worker of trial " + std::to_string(index) + " sent an unreadable outcome (" + e.what() + ")");
-  }
-}
-
-std::string worker_error(const nlohmann::json& result) {
-  if (result.is_object() && result.contains("error") && result["error"].is_string()) return result["error"].get<std::string>();
-  return "";
+// What the worker of trial `index` sent back; an Error naming the trial when it is unreadable.
+TrialItemResult result_of(const parallel::JobResult& result, int index) {
+  return trial_item_result_from_text(result.value, "the result of trial " + std::to_string(index) + " from its worker");
 }
 
 // One batch over local worker processes: each trial in a child of its own, results handed on
@@ -138,14 +72,8 @@ class LocalBatch {
   LocalBatch(const BatchSetup& setup, int first_index, const std::vector<Eigen::VectorXd>& omegas,
              const std::function<void(int, scenario::TrialOutcome&)>& on_finished)
       : setup_(setup), first_(first_index), omegas_(omegas), on_finished_(on_finished),
-        scratch_(fs::temp_directory_path() / ("wbtune-workers-" + std::to_string(getpid()))) {
-    fs::create_directories(scratch_);
-  }
-  ~LocalBatch() {
-    stop_workers();
-    std::error_code ignored;
-    fs::remove_all(scratch_, ignored);
-  }
+        scratch_("wbtune-workers-" + std::to_string(getpid()) + "-") {}
+  ~LocalBatch() { stop_workers(); }  // before scratch_ goes
 
   BatchOutcome run() {
     for (int k = 0; k < static_cast<int>(omegas_.size()); ++k) start(k);
@@ -169,18 +97,18 @@ class LocalBatch {
   };
 
   void start(int k, int attempt = 1) {
-    const nlohmann::json item = trial_item(setup_, first_ + k, omegas_[static_cast<std::size_t>(k)], false);
+    const TrialItem item = trial_item(setup_, first_ + k, omegas_[static_cast<std::size_t>(k)], false);
     const scenario::TrialRunner& runner = *setup_.runner;
     const auto& fault = setup_.inject_fault;
-    const parallel::Job job = [&runner, &fault, item](int) { return run_trial_item(runner, item, fault); };
-    running_[k] = {parallel::start_child(job, first_ + k, scratch_, "trial"), Clock::now(), attempt};
+    const parallel::Job job = [&runner, &fault, item](int) { return to_text(run_trial_item(runner, item, fault)); };
+    running_[k] = {parallel::start_child(job, first_ + k, scratch_.path(), "trial"), Clock::now(), attempt};
   }
 
   // Takes in every worker that ended; false when none did.
   bool poll_all() {
     bool any = false;
     for (auto it = running_.begin(); it != running_.end() && !outcome_.interrupted;) {
-      std::optional<nlohmann::json> result = parallel::poll_child(it->second.child);
+      std::optional<parallel::JobResult> result = parallel::poll_child(it->second.child);
       if (!result) {
         ++it;
         continue;
@@ -194,9 +122,9 @@ class LocalBatch {
     return any;
   }
 
-  void take(int k, const Worker& worker, const nlohmann::json& result) {
+  void take(int k, const Worker& worker, const parallel::JobResult& result) {
     const int index = first_ + k;
-    if (const std::string error = worker_error(result); !error.empty()) {
+    if (const std::string& error = result.error; !result.ok()) {
       if (worker.attempt == 1) {
         std::fprintf(stderr, "optimize: trial %d: %s; starting it again in a new worker\n", index, error.c_str());
         start(k, 2);
@@ -210,11 +138,12 @@ class LocalBatch {
       for (auto it = held_.upper_bound(k); it != held_.end();) it = held_.erase(it);
       return;
     }
-    if (result.value("interrupted", false)) {
+    TrialItemResult trial = result_of(result, index);
+    if (trial.interrupted) {
       stop("interrupted during trial " + std::to_string(index) + " (continue with --resume)", true);
       return;
     }
-    held_[k] = {outcome_in(result, index), seconds_between(worker.started, Clock::now())};
+    held_[k] = {std::move(trial.outcome), seconds_between(worker.started, Clock::now())};
     hand_on();
   }
 
@@ -250,7 +179,7 @@ class LocalBatch {
   const int first_;
   const std::vector<Eigen::VectorXd>& omegas_;
   const std::function<void(int, scenario::TrialOutcome&)>& on_finished_;
-  const fs::path scratch_;
+  const io::ScratchFolder scratch_;  // the workers' result files
   std::map<int, Worker> running_;
   std::map<int, std::pair<scenario::TrialOutcome, double>> held_;  // finished, waiting for an earlier trial
   BatchOutcome outcome_;
@@ -260,30 +189,34 @@ class LocalBatch {
 // logs sent back inline. The batch is finished before a stop request is honoured.
 BatchOutcome run_on_ranks(const BatchSetup& setup, int first_index, const std::vector<Eigen::VectorXd>& omegas,
                           const std::function<void(int, scenario::TrialOutcome&)>& on_finished) {
-  std::vector<nlohmann::json> items;
-  for (std::size_t k = 0; k < omegas.size(); ++k) items.push_back(trial_item(setup, first_index + static_cast<int>(k), omegas[k], true));
+  std::vector<std::string> items;
+  for (std::size_t k = 0; k < omegas.size(); ++k)
+    items.push_back(to_text(trial_item(setup, first_index + static_cast<int>(k), omegas[k], true)));
   BatchOutcome outcome;
   const scenario::TrialRunner& runner = *setup.runner;
   const auto started = Clock::now();
   double longest_rollout = 0.0;
-  setup.mpi->run_items("trial", items, [&runner](const nlohmann::json& item) { return run_trial_item(runner, item); },
-                       [&](int k, const nlohmann::json& result) {
+  setup.mpi->run_items("trial", items, [&runner](const std::string& item) { return run_trial_item_text(runner, item); },
+                       [&](int k, const parallel::JobResult& result) {
                          if (!outcome.stopped.empty()) return;
                          const int index = first_index + k;
-                         if (const std::string error = worker_error(result); !error.empty()) {
-                           outcome.stopped = "trial " + std::to_string(index) + " could not be run: " + error +
+                         if (!result.ok()) {
+                           outcome.stopped = "trial " + std::to_string(index) + " could not be run: " + result.error +
                                              "; the trials before it are kept (continue with --resume)";
                            return;
                          }
-                         if (result.value("interrupted", false)) {
+                         TrialItemResult trial = result_of(result, index);
+                         if (trial.interrupted) {
                            outcome.stopped = "interrupted during trial " + std::to_string(index) + " (continue with --resume)";
                            outcome.interrupted = true;
                            return;
                          }
-                         scenario::TrialOutcome trial = outcome_in(result, index);
-                         write_inline_logs(setup.out_dir, index, result);
-                         longest_rollout = std::max(longest_rollout, trial.wall_time);
-                         on_finished(k, trial);
+                         if (!trial.logs)
+                           throw Error("the result of trial " + std::to_string(index) +
+                                       " from its worker has no CSV logs, which its item asked for inline");
+                         write_inline_logs(setup.out_dir, index, *trial.logs);
+                         longest_rollout = std::max(longest_rollout, trial.outcome.wall_time);
+                         on_finished(k, trial.outcome);
                          ++outcome.finished;
                        });
   // The items ran side by side: the batch's wall time beyond its longest rollout, for each.
@@ -323,32 +256,28 @@ record::TrialRecord run_trial(const scenario::TrialRunner& runner, const Eigen::
   return score_into_record(runner, index, outcome, normaliser);
 }
 
-nlohmann::json run_trial_item(const scenario::TrialRunner& runner, const nlohmann::json& item,
-                              const std::function<scenario::FaultInjection(int trial)>& inject_fault) {
-  const int index = item.at("trial").get<int>();
-  const std::vector<double> values = item.at("omega").get<std::vector<double>>();
-  const Eigen::VectorXd omega = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
-  const bool inline_logs = item.at("inline_logs").get<bool>();
+TrialItemResult run_trial_item(const scenario::TrialRunner& runner, const TrialItem& item,
+                               const std::function<scenario::FaultInjection(int trial)>& inject_fault) {
+  const Eigen::VectorXd omega = Eigen::Map<const Eigen::VectorXd>(item.omega.data(), static_cast<Eigen::Index>(item.omega.size()));
   // A rank writes its logs in a folder of its own and sends them back.
-  const std::string dir = inline_logs ? (fs::temp_directory_path() / ("wbtune-rank-trial-" + std::to_string(getpid()))).string()
-                                      : item.at("dir").get<std::string>();
-  if (inline_logs) fs::create_directories(dir);
-  const scenario::FaultInjection fault = inject_fault ? inject_fault(index) : scenario::FaultInjection{};
-  nlohmann::json result;
+  std::optional<io::ScratchFolder> scratch;
+  if (item.inline_logs) scratch.emplace("wbtune-rank-trial-" + std::to_string(getpid()) + "-");
+  const std::string dir = scratch ? scratch->path().string() : item.dir;
+  const scenario::FaultInjection fault = inject_fault ? inject_fault(item.trial) : scenario::FaultInjection{};
+  TrialItemResult result;
   try {
-    result["outcome"] = outcome_json(run_trial_logs(runner, omega, index, dir, fault));
+    result.outcome = run_trial_logs(runner, omega, item.trial, dir, fault);
   } catch (const Interrupted&) {
-    result = {{"interrupted", true}};
+    result.interrupted = true;
+    return result;
   }
-  if (inline_logs) {
-    if (result.contains("outcome")) {
-      result["csv"] = read_whole(trial_stem(dir, index) + ".csv");
-      result["qpos_csv"] = read_whole(trial_stem(dir, index) + "_qpos.csv");
-    }
-    std::error_code ignored;
-    fs::remove_all(dir, ignored);
-  }
+  if (scratch)
+    result.logs = InlineLogs{read_whole(trial_stem(dir, item.trial) + ".csv"), read_whole(trial_stem(dir, item.trial) + "_qpos.csv")};
   return result;
+}
+
+std::string run_trial_item_text(const scenario::TrialRunner& runner, const std::string& item) {
+  return to_text(run_trial_item(runner, trial_item_from_text(item, "a trial item")));
 }
 
 BatchOutcome run_batch(const BatchSetup& setup, int first_index, const std::vector<Eigen::VectorXd>& omegas,

@@ -3,9 +3,9 @@
 // process of its own: forked children of this process (parallel/process_pool.hpp), or, under
 // `mpirun` with MPI built in, the ranks of the MPI job (parallel/mpi_pool.hpp).
 //
-// A worker runs one trial from a description (a JSON "trial item": index, omega, where its CSV
-// logs go) and returns its outcome (scenario::TrialOutcome, bit for bit), so that the same job
-// runs in a local child and on a remote rank; the caller scores the outcomes in trial order,
+// A worker runs one trial from a description (a TrialItem, trial_item.hpp: index, omega, where
+// its CSV logs go) and returns its outcome (a TrialItemResult: scenario::TrialOutcome, bit for
+// bit), so that the same job runs in a local child and on a remote rank; the caller scores the outcomes in trial order,
 // exactly as one process running them one after the other would (the nominal trial, scored
 // first, sets the cost scalings of every later one, even of those that ran beside it). A local child writes the
 // CSV logs straight into the results folder; a rank, whose file system may be another host's,
@@ -22,12 +22,12 @@
 //     (Under MPI a rank whose item failed is not retried: the batch stops at once.)
 // A worker dies with its parent (even by kill -9), so no orphan writes into the folder.
 #include "wbtune/cost/cost_normaliser.hpp"
+#include "wbtune/optim/trial_item.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/scenario/fault_injection.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include <functional>
 #include <string>
@@ -78,10 +78,14 @@ struct BatchOutcome {
 BatchOutcome run_batch(const BatchSetup& setup, int first_index, const std::vector<Eigen::VectorXd>& omegas,
                        const std::function<void(int k, scenario::TrialOutcome& outcome)>& on_finished);
 
-// The worker's job: one trial item to its result ({"outcome": ...}, with "csv" and "qpos_csv"
-// when the item asks for its logs inline, or {"interrupted": true}). For the ranks of an MPI
-// job other than 0, which serve items until rank 0 is done (MpiWorld::serve).
-nlohmann::json run_trial_item(const scenario::TrialRunner& runner, const nlohmann::json& item,
-                              const std::function<scenario::FaultInjection(int trial)>& inject_fault = {});
+// The worker's job: one trial item to its result (the outcome, with the text of the CSV logs
+// when the item asks for them inline, written then in a scratch folder of the worker's own;
+// or interrupted). inject_fault, when given, is asked for the trial's fault.
+TrialItemResult run_trial_item(const scenario::TrialRunner& runner, const TrialItem& item,
+                               const std::function<scenario::FaultInjection(int trial)>& inject_fault = {});
+// The same on the texts that travel (trial_item.hpp), e.g. for the ranks of an MPI job other
+// than 0, which serve items until rank 0 is done (MpiWorld::serve). Throws Error when `item`
+// is unreadable.
+std::string run_trial_item_text(const scenario::TrialRunner& runner, const std::string& item);
 
 }  // namespace wbtune::optim

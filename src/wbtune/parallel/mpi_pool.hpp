@@ -1,27 +1,31 @@
 #pragma once
 // Work items spread over the ranks of an MPI job (`mpirun -np K wbtune ...`, one host or many).
 // Every rank runs the same program with the same options, so each can compute any item from a
-// description (a JSON value) alone. Rank 0 hands out item descriptions one at a time to the
-// ranks that are free (itself included), collects each result (a JSON string over MPI) and
-// hands it to on_done in item order 0, 1, 2, ..., not completion order, so the files rank 0
-// writes are the same as with the process pool (process_pool.hpp). Ranks other than 0 write
-// no files; they serve items until rank 0 ends the job.
+// description alone. Descriptions and results are opaque texts (the caller's own serialised
+// records, any bytes), as with the process pool. Rank 0 hands out item descriptions one at a
+// time to the ranks that are free (itself included), collects each result over MPI and hands
+// it to on_done in item order 0, 1, 2, ..., not completion order, so the files rank 0 writes
+// are the same as with the process pool (process_pool.hpp). Ranks other than 0 write no
+// files; they serve items until rank 0 ends the job.
 // On every rank an item runs in a forked child process (start_child), so a crash of the
-// simulation kills the child only and the rank reports the item as {"error": "..."}. The death
-// of a rank process itself ends the whole job: Open MPI aborts all ranks (files written so far
-// by rank 0 stay).
+// simulation kills the child only and the rank reports the item as failed: its JobResult's
+// error is the process pool's (process_pool.hpp), on ranks > 0 preceded by "MPI rank R on
+// HOST: "; a result message rank 0 cannot read gives "MPI rank R sent an unreadable result
+// (...)". The death of a rank process itself ends the whole job: Open MPI aborts all ranks
+// (files written so far by rank 0 stay).
 // Built without MPI (WBTUNE_MPI=OFF) MpiWorld's constructor throws wbtune::Error; the launcher
 // detection still works, so a caller can refuse to run a whole sweep on every rank.
 #include "wbtune/parallel/process_pool.hpp"
 
-#include <nlohmann/json.hpp>
-
-#include <filesystem>
 #include <functional>
 #include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
+
+namespace wbtune::io {
+class ScratchFolder;
+}
 
 namespace wbtune::parallel {
 
@@ -45,8 +49,8 @@ class MpiWorld;
 // `work` (e.g. "the whole sweep") and write the same files.
 std::unique_ptr<MpiWorld> join_mpi_job(const std::string& work, const std::string& alone, std::ostream* note);
 
-// Computes the result of one item from its description; runs in a forked child.
-using ItemJob = std::function<nlohmann::json(const nlohmann::json& item)>;
+// Computes the result text of one item from its description text; runs in a forked child.
+using ItemJob = std::function<std::string(const std::string& item)>;
 
 // MPI for the life of this object: MPI_Init on construction, MPI_Finalize on destruction (on
 // rank 0 after telling the other ranks to stop and taking in their last results). At most one
@@ -62,9 +66,10 @@ class MpiWorld {
   int size() const { return size_; }
   const std::string& host() const { return host_; }
 
-  // Rank 0 only: items 0..n-1 over all ranks; results to on_done in item order. A result is
-  // {"error": "..."} when the item threw, its child crashed or the message was unreadable.
-  void run_items(const std::string& name, const std::vector<nlohmann::json>& items, const ItemJob& job, const JobDone& on_done);
+  // Rank 0 only: items 0..n-1 over all ranks; results to on_done in item order. A result has
+  // an error when the item threw, its child crashed or the message was unreadable. Throws
+  // wbtune::Error when `name` holds a newline (it travels on a line of its own).
+  void run_items(const std::string& name, const std::vector<std::string>& items, const ItemJob& job, const JobDone& on_done);
   // Ranks > 0: runs the items rank 0 sends until it says stop.
   void serve(const ItemJob& job);
 
@@ -73,7 +78,7 @@ class MpiWorld {
   int rank_ = 0;
   int size_ = 1;
   std::string host_;
-  std::filesystem::path scratch_;  // per rank, below the system's temporary folder
+  std::unique_ptr<io::ScratchFolder> scratch_;  // per rank, below the system's temporary folder
   std::vector<int> busy_;          // rank 0: the item each rank works on, -1 when free
   bool stopped_ = false;
 };

@@ -1,5 +1,6 @@
 // MpiWorld in a build without MPI (WBTUNE_MPI=OFF): it cannot be started.
 #include "wbtune/common/error.hpp"
+#include "wbtune/io/scratch_folder.hpp"
 #include "wbtune/parallel/mpi_pool.hpp"
 
 namespace wbtune::parallel {
@@ -12,7 +13,7 @@ MpiWorld::MpiWorld() {
 
 MpiWorld::~MpiWorld() = default;
 
-void MpiWorld::run_items(const std::string&, const std::vector<nlohmann::json>&, const ItemJob&, const JobDone&) {}
+void MpiWorld::run_items(const std::string&, const std::vector<std::string>&, const ItemJob&, const JobDone&) {}
 
 void MpiWorld::serve(const ItemJob&) {}
 

@@ -1,6 +1,7 @@
 #include "wbtune/parallel/process_pool.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/parallel/result_text.hpp"
 
 #include <signal.h>
 #include <sys/prctl.h>
@@ -15,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 namespace wbtune::parallel {
 
@@ -23,25 +25,25 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path result_file(const fs::path& dir, const std::string& name, int index) {
-  return dir / (name + "_" + std::to_string(index) + ".json");
+  return dir / (name + "_" + std::to_string(index) + ".result");
 }
 
 // In the child: never returns, never runs the parent's exit handlers or flushes its buffers.
 [[noreturn]] void run_child(const Job& job, int index, const fs::path& file) {
-  nlohmann::json result;
+  JobResult result;
   try {
-    result = job(index);
+    result.value = job(index);
   } catch (const std::exception& e) {
-    result = {{"error", e.what()}};
+    result = {"", *e.what() ? e.what() : "unknown exception"};  // an error is never empty
   } catch (...) {
-    result = {{"error", "unknown exception"}};
+    result = {"", "unknown exception"};
   }
   int code = 0;
   try {
     const fs::path partial = file.string() + ".partial";
     {
-      std::ofstream out(partial, std::ios::trunc);
-      out << result.dump() << "\n";
+      std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+      out << result_text(result);
       out.flush();
       if (!out) code = 3;
     }
@@ -59,16 +61,16 @@ std::string describe_status(int status) {
   return "ended with wait status " + std::to_string(status);
 }
 
-nlohmann::json collect(const fs::path& file, int status, const std::string& name, int index) {
-  std::ifstream in(file);
+JobResult collect(const fs::path& file, int status, const std::string& name, int index) {
+  std::ifstream in(file, std::ios::binary);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && in) {
-    try {
-      return nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      return {{"error", file.string() + ": unreadable result of " + name + " job " + std::to_string(index) + " (" + e.what() + ")"}};
-    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (std::optional<JobResult> result = result_from_text(text.str())) return *result;
+    return {"", file.string() + ": unreadable result of " + name + " job " + std::to_string(index) +
+                    " (it starts with neither 'value' nor 'error')"};
   }
-  return {{"error", "the worker process of " + name + " job " + std::to_string(index) + " " + describe_status(status)}};
+  return {"", "the worker process of " + name + " job " + std::to_string(index) + " " + describe_status(status)};
 }
 
 }  // namespace
@@ -95,33 +97,37 @@ ChildJob start_child(const Job& job, int index, const fs::path& scratch_dir, con
 
 namespace {
 
-nlohmann::json collect_and_remove(const ChildJob& child, int status) {
-  const nlohmann::json result = collect(child.file, status, child.name, child.index);
+JobResult collect_and_remove(const ChildJob& child, int status) {
+  JobResult result = collect(child.file, status, child.name, child.index);
   std::error_code ec;
   fs::remove(child.file, ec);
   return result;
 }
 
+// The error of a waitpid() that failed for `child`.
+JobResult wait_failed(const ChildJob& child) {
+  return {"", std::string("waitpid() failed for the worker process of ") + child.name + " job " + std::to_string(child.index) +
+                  ": " + std::strerror(errno)};
+}
+
 }  // namespace
 
-std::optional<nlohmann::json> poll_child(const ChildJob& child) {
+std::optional<JobResult> poll_child(const ChildJob& child) {
   int status = 0;
   pid_t pid = 0;
   while ((pid = waitpid(child.pid, &status, WNOHANG)) < 0 && errno == EINTR) {
   }
   if (pid == 0) return std::nullopt;
-  if (pid < 0) return nlohmann::json{{"error", std::string("waitpid() failed for the worker process of ") + child.name + " job " +
-                                                   std::to_string(child.index) + ": " + std::strerror(errno)}};
+  if (pid < 0) return wait_failed(child);
   return collect_and_remove(child, status);
 }
 
-nlohmann::json wait_child(const ChildJob& child) {
+JobResult wait_child(const ChildJob& child) {
   int status = 0;
   pid_t pid = 0;
   while ((pid = waitpid(child.pid, &status, 0)) < 0 && errno == EINTR) {
   }
-  if (pid < 0) return {{"error", std::string("waitpid() failed for the worker process of ") + child.name + " job " +
-                                     std::to_string(child.index) + ": " + std::strerror(errno)}};
+  if (pid < 0) return wait_failed(child);
   return collect_and_remove(child, status);
 }
 
@@ -138,13 +144,13 @@ void stop_child(const ChildJob& child) {
 JobDone in_item_order(JobDone on_done) {
   struct State {
     int next = 0;
-    std::map<int, nlohmann::json> held;
+    std::map<int, JobResult> held;
   };
   auto state = std::make_shared<State>();
-  return [state, on_done = std::move(on_done)](int index, const nlohmann::json& result) {
+  return [state, on_done = std::move(on_done)](int index, const JobResult& result) {
     state->held[index] = result;
     for (auto it = state->held.find(state->next); it != state->held.end(); it = state->held.find(state->next)) {
-      const nlohmann::json ready = std::move(it->second);
+      const JobResult ready = std::move(it->second);
       state->held.erase(it);
       on_done(state->next++, ready);
     }
@@ -209,7 +215,7 @@ void run_in_processes(int count, int workers, const fs::path& scratch_dir, const
       const int index = it->second;
       running.erase(it);
       const fs::path file = result_file(scratch_dir, name, index);
-      const nlohmann::json result = collect(file, status, name, index);
+      const JobResult result = collect(file, status, name, index);
       fs::remove(file, ec);
       on_done(index, result);
     }
