@@ -104,7 +104,7 @@ Eigen::VectorXd PyScenario::checked_omega(const py::handle& value) const {
     throw Error("omega: " + std::to_string(omega.size()) + " values; the scenario has " + std::to_string(names.size()) +
                 " optimisation variables (" + joined(names) + ")");
   try {
-    trajectory::OptimisableTrajectory check = runner->default_trajectory();
+    trajectory::OptimizableTrajectory check = runner->default_trajectory();
     check.set_omega(omega);
   } catch (const Error& e) {
     throw Error(std::string("omega: ") + e.what());

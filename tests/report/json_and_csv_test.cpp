@@ -80,7 +80,7 @@ TEST(ResultsReader, HalfWrittenLastTrialLineIsSkippedWithAWarning) {
   testing::FixtureOptions options;
   options.half_written_last_line = true;
   const fs::path dir = testing::make_results_dir("half_line", options);
-  const TrialLog log = read_trials(dir);
+  const TrialHistory log = read_trials(dir);
   ASSERT_EQ(log.trials.size(), 8u);
   for (int i = 0; i < 8; ++i) EXPECT_EQ(log.trials[static_cast<std::size_t>(i)].trial, i);
   ASSERT_EQ(log.warnings.size(), 1u);
@@ -155,7 +155,7 @@ TEST(ResultsReader, RecommendationIsReadBesideTheBestObservedAndShownAsSuch) {
   EXPECT_FALSE(read.optimisation->recommended->success);
   EXPECT_EQ(read.optimisation->recommended->goal_error_m, 0.162);
   EXPECT_EQ(read.optimized.trial, 7);
-  const std::string html = render_html(read, TrialLog{}, {}, {});
+  const std::string html = render_html(read, TrialHistory{}, {}, {});
   EXPECT_THAT(html, HasSubstr("<tr><th>optimised (best observed)</th><td class=num>7</td><td><span class=ok>yes"));
   EXPECT_THAT(html, HasSubstr("<tr><th>optimiser&#39;s recommendation</th><td class=num>8</td><td><span class=bad>no</span></td>"
                               "<td class=num>162.0 mm"));
@@ -168,7 +168,7 @@ TEST(ResultsReader, RecommendationIsReadBesideTheBestObservedAndShownAsSuch) {
     const Summary s = read_summary(dir);
     ASSERT_TRUE(s.optimisation.has_value());
     EXPECT_FALSE(s.optimisation->recommended.has_value()) << (null ? "null" : "absent");
-    EXPECT_THAT(render_html(s, TrialLog{}, {}, {}), ::testing::Not(HasSubstr("recommendation"))) << (null ? "null" : "absent");
+    EXPECT_THAT(render_html(s, TrialHistory{}, {}, {}), ::testing::Not(HasSubstr("recommendation"))) << (null ? "null" : "absent");
   }
 
   with["recommended"]["omega"] = {0.25};

@@ -138,7 +138,7 @@ void write_summary(const fs::path& dir, int n) {
   s.rollout_wall_s = 2.41;
   s.rollout_realtime_factor = 30.0;
   s.wall_s = 20.1;
-  record::OptimisationEnd& end = s.optimisation.emplace();
+  record::OptimizationEnd& end = s.optimisation.emplace();
   end.seed = 1;
   end.recommended = s.optimized;
   end.stop_reason = "confidence 99.2 % reached the target";

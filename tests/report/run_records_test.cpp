@@ -73,7 +73,7 @@ RunSummary optimisation_summary() {
   s.trials_to_success = 4;
   s.confidence = 99.5;
   s.converged = true;
-  OptimisationEnd& end = s.optimisation.emplace();
+  OptimizationEnd& end = s.optimisation.emplace();
   end.seed = 18446744073709551615ull;  // any 64-bit seed
   end.recommended = s.optimized;
   end.stop_reason = "confidence reached";

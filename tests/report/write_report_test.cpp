@@ -83,7 +83,7 @@ TEST(WriteReport, HtmlLinksEveryFigureListsEveryTrialAndShowsTheOutcome) {
   // Self-contained: no external stylesheet, script or font.
   EXPECT_THAT(html, ::testing::Not(HasSubstr("http")));
   EXPECT_THAT(html, ::testing::Not(HasSubstr("<script")));
-  const TrialLog log = read_trials(dir);
+  const TrialHistory log = read_trials(dir);
   ASSERT_EQ(log.trials.size(), 8u);
   for (const TrialRecord& r : log.trials) EXPECT_THAT(html, HasSubstr("id=\"trial-" + std::to_string(r.trial) + "\""));
   // Failure reasons are listed, escaped.
@@ -224,7 +224,7 @@ TEST(WriteReport, TrajectoryFigureShowsTheMovingCoordinateAndTheGoal) {
 TEST(WriteReport, CostFigureBestSoFarIsTheRunningMinimum) {
   const fs::path dir = make_results_dir("cost_content", {.surrogate = false, .qpos = false, .trial_csv = false});
   write_report(dir, {.snapshots = false});
-  const TrialLog log = read_trials(dir);
+  const TrialHistory log = read_trials(dir);
   std::ifstream best(dir / "report_files" / "cost_best.dat");
   double running = 1e300;
   for (const TrialRecord& r : log.trials) {

@@ -57,7 +57,7 @@ std::string outcome_text(const wbtune::record::TrialOutcome& t) {
 
 // One line: why the run stopped, the nominal trial, the best observed, the recommendation.
 void print_outcome(const wbtune::record::RunSummary& summary) {
-  const wbtune::record::OptimisationEnd& end = summary.optimisation.value();
+  const wbtune::record::OptimizationEnd& end = summary.optimisation.value();
   std::cout << "optimize: " << (summary.already_finished ? "the run had finished: " : "") << end.stop_reason << "; nominal "
             << (summary.nominal.success ? "succeeded" : "failed") << ", best observed " << outcome_text(summary.optimized);
   if (end.recommended && end.recommended->trial != summary.optimized.trial)

@@ -33,7 +33,7 @@ const wbtune::cli::RegisterCommand rollout_command{{
             throw wbtune::Error("--omega " + args.omega + ": " + std::to_string(omega->size()) + " values; the scenario has " +
                                 std::to_string(names.size()) + " optimisation variables (" + wbtune::joined(names) + ")");
           try {
-            wbtune::trajectory::OptimisableTrajectory check = runner.default_trajectory();
+            wbtune::trajectory::OptimizableTrajectory check = runner.default_trajectory();
             check.set_omega(*omega);
           } catch (const wbtune::Error& e) {
             throw wbtune::Error("--omega " + args.omega + ": " + e.what());

@@ -132,7 +132,7 @@ ProblemInstance actuator_instance(const scenario::Scenario& base, int index, bo:
 ProblemInstance course_instance(const scenario::Scenario& base, int index, bo::Random& random, const FamilyRanges& r) {
   ProblemInstance instance = blank_instance(base, index, Family::course);
   const auto plates = instance.scenario.disturbances.of_type<scenario::ObstacleSpec>();
-  const scenario::OptimisationSpec& o = base.optimisation;
+  const scenario::OptimizationSpec& o = base.optimisation;
   const bool layout = o.insert_times.size() == 3 && o.variables.size() == 3 &&
                       std::all_of(o.variables.begin(), o.variables.end(), [](const scenario::VariableSelection& v) {
                         return v.time && v.coordinates == std::vector<std::string>{"x", "y", "z"};

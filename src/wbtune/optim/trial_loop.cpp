@@ -290,7 +290,7 @@ void TrialLoop::outcome_summary(record::RunSummary& summary) const {
   summary.sim_s = sim_seconds_;
   summary.rollout_wall_s = rollout_seconds_;
   summary.rollout_realtime_factor = rollout_seconds_ > 0 ? sim_seconds_ / rollout_seconds_ : 0.0;
-  record::OptimisationEnd& end = summary.optimisation.emplace();
+  record::OptimizationEnd& end = summary.optimisation.emplace();
   if (recommended_) end.recommended = record::outcome_of(trials_[*recommended_]);
   end.stop_reason = stop_reason_;
   end.interrupted = interrupted_;

@@ -70,7 +70,7 @@ ParallelRun parallel_from(const JsonFields& f) {
   return p;
 }
 
-void add_optimisation(nlohmann::json& j, const OptimisationEnd& o) {
+void add_optimisation(nlohmann::json& j, const OptimizationEnd& o) {
   j["seed"] = o.seed;
   j["recommended"] = o.recommended ? outcome_json(*o.recommended) : nlohmann::json(nullptr);
   j["stop_reason"] = o.stop_reason;
@@ -82,9 +82,9 @@ void add_optimisation(nlohmann::json& j, const OptimisationEnd& o) {
 }
 
 // An optimisation's summary has stop_reason and seed; a rollout's has neither.
-std::optional<OptimisationEnd> optimisation_from(const JsonFields& f, std::size_t omega_size) {
+std::optional<OptimizationEnd> optimisation_from(const JsonFields& f, std::size_t omega_size) {
   if (!f.contains("stop_reason") && !f.contains("seed")) return std::nullopt;
-  OptimisationEnd o;
+  OptimizationEnd o;
   o.seed = f.unsigned_integer("seed");
   o.stop_reason = f.string("stop_reason");
   // Fallbacks of older summaries: "recommended" (null or absent: none), "interrupted" and

@@ -64,7 +64,7 @@ struct ParallelRun {
 };
 
 // What only an optimisation records (a rollout has none of it).
-struct OptimisationEnd {
+struct OptimizationEnd {
   std::uint64_t seed = 0;
   // The optimiser's own recommendation (Algorithm 1 line 13), which may be another trial than
   // the best observed; nullopt when the run was interrupted or the nominal trial succeeded.
@@ -98,7 +98,7 @@ struct RunSummary {
   std::optional<double> confidence;  // the optimiser's, percent
   bool converged = false;
   double sim_s = 0.0, rollout_wall_s = 0.0, rollout_realtime_factor = 0.0, wall_s = 0.0;
-  std::optional<OptimisationEnd> optimisation;  // nullopt: a rollout
+  std::optional<OptimizationEnd> optimisation;  // nullopt: a rollout
   bool already_finished = false;  // see the header comment
 
   // Whether the run's optimiser keeps a surrogate (BO: a run with a preset), so that

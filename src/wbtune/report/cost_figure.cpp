@@ -22,7 +22,7 @@ struct CostSeries {
   double low = std::numeric_limits<double>::infinity(), high = -std::numeric_limits<double>::infinity();
 };
 
-CostSeries collect_costs(const Summary& summary, const TrialLog& log, bool normalised) {
+CostSeries collect_costs(const Summary& summary, const TrialHistory& log, bool normalised) {
   const auto cost_of = [&](const TrialRecord& r) { return normalised ? r.cost.j_T_normalised : r.cost.j_T; };
   CostSeries series;
   std::ostringstream success, failure, fallen, best, optimum;
@@ -65,7 +65,7 @@ void write_cost_data(const FigureContext& context, const CostSeries& series) {
   write_text_file(context.work_dir / "cost_optimum.dat", series.optimum);
 }
 
-std::string cost_script(const FigureContext& context, const Summary& summary, const TrialLog& log,
+std::string cost_script(const FigureContext& context, const Summary& summary, const TrialHistory& log,
                         const CostSeries& series, const std::string& cost_name, bool log_scale) {
   std::ostringstream s;
   s << "# Cost figure; re-run with: gnuplot cost.gp\n"
@@ -94,7 +94,7 @@ std::string cost_script(const FigureContext& context, const Summary& summary, co
 
 }  // namespace
 
-Figure write_cost_figure(const FigureContext& context, const Summary& summary, const TrialLog& log) {
+Figure write_cost_figure(const FigureContext& context, const Summary& summary, const TrialHistory& log) {
   // Plot the normalised cost when every trial has it (the optimiser's objective), else j_T.
   const bool normalised = std::all_of(log.trials.begin(), log.trials.end(),
                                       [](const TrialRecord& r) { return r.cost.j_T_normalised.has_value(); });

@@ -5,6 +5,6 @@
 
 namespace wbtune::report {
 
-Figure write_cost_figure(const FigureContext& context, const Summary& summary, const TrialLog& log);
+Figure write_cost_figure(const FigureContext& context, const Summary& summary, const TrialHistory& log);
 
 }  // namespace wbtune::report

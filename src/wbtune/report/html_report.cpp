@@ -71,7 +71,7 @@ std::string html_escape(std::string_view text) { return markup_escape(text); }
 namespace {
 
 // One row per trials.jsonl record.
-void trials_table(std::ostream& h, const Summary& s, const TrialLog& log) {
+void trials_table(std::ostream& h, const Summary& s, const TrialHistory& log) {
   h << "<h2>Trials</h2>\n";
   if (log.trials.empty()) {
     h << "<p>No trials recorded.</p>\n";
@@ -105,7 +105,7 @@ void trials_table(std::ostream& h, const Summary& s, const TrialLog& log) {
 }
 
 // Wall, simulated and BO update times, summed over the trials.
-void timings_list(std::ostream& h, const Summary& s, const TrialLog& log) {
+void timings_list(std::ostream& h, const Summary& s, const TrialHistory& log) {
   h << "<h2>Timings</h2>\n<dl>\n";
   h << "<dt>wall time</dt><dd>" << fixed(s.wall_s, 1) << " s</dd>\n";
   if (s.optimisation && s.optimisation->parallel) {
@@ -158,7 +158,7 @@ void outcome_section(std::ostream& h, const Summary& s) {
 
 }  // namespace
 
-std::string render_html(const Summary& s, const TrialLog& log, const std::vector<Figure>& figures,
+std::string render_html(const Summary& s, const TrialHistory& log, const std::vector<Figure>& figures,
                         const std::vector<std::string>& warnings) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=en>\n<head>\n<meta charset=utf-8>\n<title>wbtune report: "

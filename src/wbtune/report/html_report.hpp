@@ -11,7 +11,7 @@ namespace wbtune::report {
 
 std::string html_escape(std::string_view text);
 
-std::string render_html(const Summary& summary, const TrialLog& log, const std::vector<Figure>& figures,
+std::string render_html(const Summary& summary, const TrialHistory& log, const std::vector<Figure>& figures,
                         const std::vector<std::string>& warnings);
 
 }  // namespace wbtune::report

@@ -30,7 +30,9 @@ struct CameraView {
 using record::TrialCost;
 using record::TrialRecord;
 
-struct TrialLog {
+// trials.jsonl read back, every trial of a run (scenario::TrialLog is another thing: the writer
+// of one trial's CSV logs).
+struct TrialHistory {
   std::vector<TrialRecord> trials;
   std::vector<std::string> warnings;  // e.g. a half-written last line that was skipped
 };

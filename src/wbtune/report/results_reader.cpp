@@ -32,8 +32,8 @@ Summary read_summary(const fs::path& dir) {
   return record::read_run_summary(file);
 }
 
-TrialLog read_trials(const fs::path& dir) {
-  TrialLog log;
+TrialHistory read_trials(const fs::path& dir) {
+  TrialHistory log;
   const fs::path file = dir / "trials.jsonl";
   std::error_code ec;
   if (!fs::exists(file, ec)) {

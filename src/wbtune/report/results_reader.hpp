@@ -15,7 +15,7 @@ Summary read_summary(const std::filesystem::path& dir);
 // DIR/trials.jsonl, read by record::read_trial_log (the reader --resume uses too); empty log
 // with a warning when the file is absent. A last line that does not parse (a run killed while
 // writing) is skipped with a warning; any other bad line throws, naming file, line and field.
-TrialLog read_trials(const std::filesystem::path& dir);
+TrialHistory read_trials(const std::filesystem::path& dir);
 
 // DIR/surrogate.json (record::read_surrogate_record), or nullopt when absent.
 std::optional<SurrogateGrid> read_surrogate(const std::filesystem::path& dir);

@@ -111,7 +111,7 @@ ReportResult write_report(const fs::path& dir_argument, const ReportOptions& opt
 
   ReportResult result;
   const Summary summary = read_summary(dir);
-  TrialLog log = read_trials(dir);
+  TrialHistory log = read_trials(dir);
   result.warnings = log.warnings;
   const std::optional<SurrogateGrid> surrogate = read_surrogate(dir);
 

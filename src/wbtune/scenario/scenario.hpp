@@ -10,7 +10,7 @@
 #include "wbtune/record/camera_settings.hpp"
 #include "wbtune/scenario/disturbance.hpp"
 #include "wbtune/scenario/task_spec.hpp"
-#include "wbtune/trajectory/optimisable_trajectory.hpp"
+#include "wbtune/trajectory/optimizable_trajectory.hpp"
 
 #include <Eigen/Core>
 
@@ -28,7 +28,7 @@ struct VariableSelection {
   bool time = false;
 };
 
-struct OptimisationSpec {
+struct OptimizationSpec {
   std::string task;                          // the position task whose trajectory is tuned
   std::vector<double> insert_times;          // eq. 16: optimisation waypoints at t'
   std::vector<VariableSelection> variables;  // eq. 15
@@ -72,7 +72,7 @@ struct Scenario {
   double friction = 1.0;
   std::optional<double> torque_limit;  // symmetric override, N m (the authors' +-24)
   std::vector<TaskSpec> tasks;
-  OptimisationSpec optimisation;
+  OptimizationSpec optimisation;
   DisturbanceList disturbances;  // in file order (disturbance.hpp, disturbances/)
   TerminationSpec termination;
   cost::CostOptions cost;

@@ -124,15 +124,15 @@ std::vector<VariableSelection> read_variables(const io::YamlMap& map) {
 }
 
 // `bounds`: the rule and its settings (time margins for min_max, half widths for box).
-void read_bounds(const io::YamlMap& map, OptimisationSpec& spec) {
+void read_bounds(const io::YamlMap& map, OptimizationSpec& spec) {
   const io::YamlMap bounds = map.map("bounds");
   const std::string rule = bounds.choice("rule", {"min_max", "box"});
   if (rule == "min_max") {
-    spec.bounds = OptimisationSpec::Bounds::MinMax;
+    spec.bounds = OptimizationSpec::Bounds::MinMax;
     spec.min_max.time_margin_start = bounds.number_or("time_margin_start", 0.0);
     spec.min_max.time_margin_end = bounds.number_or("time_margin_end", 0.0);
   } else {
-    spec.bounds = OptimisationSpec::Bounds::Box;
+    spec.bounds = OptimizationSpec::Bounds::Box;
     spec.half_widths = bounds.vector("half_widths");
     for (Eigen::Index i = 0; i < spec.half_widths.size(); ++i)
       if (!(spec.half_widths(i) > 0)) bounds.fail("half_widths", "every half width must be > 0");
@@ -150,8 +150,8 @@ void read_grid(const io::YamlMap& map, trajectory::GridResolution& grid) {
   map.reject_unknown_keys();
 }
 
-OptimisationSpec read_optimisation(const io::YamlMap& map) {
-  OptimisationSpec spec;
+OptimizationSpec read_optimisation(const io::YamlMap& map) {
+  OptimizationSpec spec;
   spec.task = map.text("task");
   if (map.has("insert_waypoints")) {
     map.limit_entries("insert_waypoints", limits::kMaxInsertedWaypoints, "each one adds optimisation variables");

@@ -30,13 +30,13 @@ auto in_scenario(const Scenario& s, const std::string& section, F&& f) {
   }
 }
 
-trajectory::OptimisableTrajectory make_optimisable(const Scenario& s) {
+trajectory::OptimizableTrajectory make_optimisable(const Scenario& s) {
   return in_scenario(s, "optimisation", [&] {
     const TaskSpec& task = s.task(s.optimisation.task);
-    trajectory::OptimisableTrajectory traj(make_trajectory(*task.trajectory, task.name));
+    trajectory::OptimizableTrajectory traj(make_trajectory(*task.trajectory, task.name));
     for (double t : s.optimisation.insert_times) traj.insert_waypoint(t);
     for (const VariableSelection& v : s.optimisation.variables) traj.select(v.waypoint, v.coordinates, v.time);
-    trajectory::SearchBounds bounds = s.optimisation.bounds == OptimisationSpec::Bounds::MinMax
+    trajectory::SearchBounds bounds = s.optimisation.bounds == OptimizationSpec::Bounds::MinMax
                                           ? traj.min_max_bounds(s.optimisation.min_max)
                                           : traj.box_bounds(s.optimisation.half_widths);
     traj.set_bounds(std::move(bounds));
@@ -214,7 +214,7 @@ TrialOutcome TrialRunner::run_trial(const Eigen::VectorXd& omega, const TrialLog
   const auto wall_start = std::chrono::steady_clock::now();
   TrialOutcome outcome;
   outcome.omega = omega;
-  trajectory::OptimisableTrajectory optimised = default_trajectory_;
+  trajectory::OptimizableTrajectory optimised = default_trajectory_;
   optimised.set_omega(omega);
 
   PreparedTrial trial(scenario_, robot_, scene_, optimised.trajectory());

@@ -17,7 +17,7 @@
 #include "wbtune/scenario/trial_tasks.hpp"
 #include "wbtune/simulation/scene.hpp"
 #include "wbtune/simulation/simulator.hpp"
-#include "wbtune/trajectory/optimisable_trajectory.hpp"
+#include "wbtune/trajectory/optimizable_trajectory.hpp"
 
 #include <Eigen/Core>
 
@@ -36,7 +36,7 @@ class TrialRunner {
   const Scenario& scenario() const { return scenario_; }
   const model::RobotModel& robot() const { return robot_; }
   // The optimised task's trajectory with the optimisation waypoints inserted and omega selected.
-  const trajectory::OptimisableTrajectory& default_trajectory() const { return default_trajectory_; }
+  const trajectory::OptimizableTrajectory& default_trajectory() const { return default_trajectory_; }
   Eigen::VectorXd default_omega() const { return default_trajectory_.omega(); }
   const trajectory::SearchBounds& bounds() const { return default_trajectory_.bounds(); }
   // What an optimiser of `identity` is built for on this scenario: its bounds, grid resolution,
@@ -68,7 +68,7 @@ class TrialRunner {
   Scenario scenario_;
   model::RobotModel robot_;
   simulation::Scene scene_;  // compiled once; each trial simulates a copy
-  trajectory::OptimisableTrajectory default_trajectory_;
+  trajectory::OptimizableTrajectory default_trajectory_;
   std::string formulation_summary_;
 };
 

@@ -4,5 +4,5 @@ wbtune_add_module(trajectory
     waypoint_trajectory.cpp
     waypoint_timing.cpp
     orientation_trajectory.cpp
-    optimisable_trajectory.cpp
+    optimizable_trajectory.cpp
   DEPS wbtune_common Eigen3::Eigen)

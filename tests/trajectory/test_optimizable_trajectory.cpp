@@ -1,4 +1,4 @@
-#include "wbtune/trajectory/optimisable_trajectory.hpp"
+#include "wbtune/trajectory/optimizable_trajectory.hpp"
 
 #include "../common/expect_error.hpp"
 
@@ -9,7 +9,7 @@
 using wbtune::trajectory::CoordinateKind;
 using wbtune::trajectory::GridResolution;
 using wbtune::trajectory::MinMaxBoundsOptions;
-using wbtune::trajectory::OptimisableTrajectory;
+using wbtune::trajectory::OptimizableTrajectory;
 using wbtune::trajectory::VariableKind;
 using wbtune::trajectory::WaypointTrajectory;
 
@@ -23,8 +23,8 @@ WaypointTrajectory obstacle_trajectory() {
 }
 
 // Obstacle scenario with the optimisation waypoint of eq. 19: omega = [z', t'].
-OptimisableTrajectory obstacle_problem() {
-  OptimisableTrajectory problem(obstacle_trajectory());
+OptimizableTrajectory obstacle_problem() {
+  OptimizableTrajectory problem(obstacle_trajectory());
   const int index = problem.insert_waypoint(1.25);
   problem.select(index, {"z"}, true);
   return problem;
@@ -42,7 +42,7 @@ WaypointTrajectory weight_trajectory() {
 
 }  // namespace
 
-TEST(OptimisableTrajectory, ObstacleOptimisationWaypointIsHalfWayUp) {
+TEST(OptimizableTrajectory, ObstacleOptimisationWaypointIsHalfWayUp) {
   const auto problem = obstacle_problem();
   ASSERT_EQ(problem.size(), 2);
   // Our minimum-jerk profile is symmetric, so xi(1.25 s) = 0.125 m exactly; the paper prints
@@ -58,9 +58,9 @@ TEST(OptimisableTrajectory, ObstacleOptimisationWaypointIsHalfWayUp) {
   EXPECT_EQ(problem.trajectory().waypoint_count(), 3);
 }
 
-TEST(OptimisableTrajectory, InsertingAWaypointLeavesTheTrajectoryUnchanged) {
+TEST(OptimizableTrajectory, InsertingAWaypointLeavesTheTrajectoryUnchanged) {
   for (double inserted_at : {0.7, 2.2, 4.1}) {
-    OptimisableTrajectory problem(weight_trajectory());
+    OptimizableTrajectory problem(weight_trajectory());
     problem.insert_waypoint(inserted_at);
     const WaypointTrajectory original = weight_trajectory();
     for (double t = -0.5; t < 7.0; t += 0.0123) {
@@ -73,7 +73,7 @@ TEST(OptimisableTrajectory, InsertingAWaypointLeavesTheTrajectoryUnchanged) {
   }
 }
 
-TEST(OptimisableTrajectory, SetOmegaMovesTheWaypointAndRebuilds) {
+TEST(OptimizableTrajectory, SetOmegaMovesTheWaypointAndRebuilds) {
   auto problem = obstacle_problem();
   problem.set_omega(std::vector<double>{0.2, 1.0});
   EXPECT_NEAR(problem.trajectory().position(1.0)(0), 0.2, 1e-12);
@@ -88,8 +88,8 @@ TEST(OptimisableTrajectory, SetOmegaMovesTheWaypointAndRebuilds) {
   EXPECT_GT(problem.trajectory().position(0.5)(0), obstacle_trajectory().position(0.5)(0));
 }
 
-TEST(OptimisableTrajectory, SelectingAnOriginalWaypointNamesItsCoordinatesAndTime) {
-  OptimisableTrajectory problem(weight_trajectory());
+TEST(OptimizableTrajectory, SelectingAnOriginalWaypointNamesItsCoordinatesAndTime) {
+  OptimizableTrajectory problem(weight_trajectory());
   problem.select(1, {"x", "y", "z"}, true);
   std::vector<std::string> names;
   for (const auto& v : problem.variables()) names.push_back(v.name);
@@ -98,8 +98,8 @@ TEST(OptimisableTrajectory, SelectingAnOriginalWaypointNamesItsCoordinatesAndTim
   EXPECT_LT((problem.omega() - expected).cwiseAbs().maxCoeff(), 1e-15);
 }
 
-TEST(OptimisableTrajectory, SelectedVariablesFollowTheirWaypointAcrossInsertions) {
-  OptimisableTrajectory problem(weight_trajectory());
+TEST(OptimizableTrajectory, SelectedVariablesFollowTheirWaypointAcrossInsertions) {
+  OptimizableTrajectory problem(weight_trajectory());
   problem.select(1, {"z"}, false);
   const int first = problem.insert_waypoint(1.5);   // before waypoint 1: it becomes waypoint 2
   const int second = problem.insert_waypoint(5.0);  // after it
@@ -116,7 +116,7 @@ TEST(OptimisableTrajectory, SelectedVariablesFollowTheirWaypointAcrossInsertions
   EXPECT_EQ(problem.variables()[3].name, "x'2");
 }
 
-TEST(OptimisableTrajectory, MinMaxBoundsOfTheObstacleCase) {
+TEST(OptimizableTrajectory, MinMaxBoundsOfTheObstacleCase) {
   const auto problem = obstacle_problem();
   const auto paper = problem.min_max_bounds();
   EXPECT_EQ(paper.lower, Eigen::Vector2d(0.0, 0.0));
@@ -128,28 +128,28 @@ TEST(OptimisableTrajectory, MinMaxBoundsOfTheObstacleCase) {
   EXPECT_NEAR(code.upper(1), 2.4, 1e-15);
 }
 
-TEST(OptimisableTrajectory, BoxBoundsAroundTheWeightScenarioMiddleWaypoint) {
-  OptimisableTrajectory problem(weight_trajectory());
+TEST(OptimizableTrajectory, BoxBoundsAroundTheWeightScenarioMiddleWaypoint) {
+  OptimizableTrajectory problem(weight_trajectory());
   problem.select(1, {"x", "y", "z"}, true);
   const auto bounds = problem.box_bounds(Eigen::Vector4d(0.05, 0.05, 0.02, 1.0));
   EXPECT_LT((bounds.lower - Eigen::Vector4d(0.15, -0.15, 0.48, 2.0)).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_LT((bounds.upper - Eigen::Vector4d(0.25, -0.05, 0.52, 4.0)).cwiseAbs().maxCoeff(), 1e-15);
 }
 
-TEST(OptimisableTrajectory, GridResolutionPerVariableKind) {
+TEST(OptimizableTrajectory, GridResolutionPerVariableKind) {
   const auto problem = obstacle_problem();
   EXPECT_EQ(problem.grid_resolution(), Eigen::Vector2d(0.03, 2.5 / 20));
   EXPECT_EQ(problem.grid_resolution({.position = 0.02, .joint = 0.1, .time_steps = 10}), Eigen::Vector2d(0.02, 0.25));
   Eigen::MatrixXd joints(2, 2);
   joints << 0.0, 0.3, 0.5, -0.2;
-  OptimisableTrajectory joint_problem(WaypointTrajectory(Eigen::Vector2d(0, 4), joints, {"r_elbow", "r_wrist"}),
+  OptimizableTrajectory joint_problem(WaypointTrajectory(Eigen::Vector2d(0, 4), joints, {"r_elbow", "r_wrist"}),
                                       CoordinateKind::Joint);
   joint_problem.select(joint_problem.insert_waypoint(2.0), {"r_elbow"}, true);
   EXPECT_EQ(joint_problem.variables()[0].kind, VariableKind::Joint);
   EXPECT_EQ(joint_problem.grid_resolution(), Eigen::Vector2d(0.05, 0.2));
 }
 
-TEST(OptimisableTrajectory, GridEndPointsComputedInFloatingPointAreInsideTheBounds) {
+TEST(OptimizableTrajectory, GridEndPointsComputedInFloatingPointAreInsideTheBounds) {
   auto problem = obstacle_problem();
   problem.set_bounds(problem.min_max_bounds({.time_margin_start = 0.25, .time_margin_end = 0.1}));
   const auto& b = problem.bounds();
@@ -159,13 +159,13 @@ TEST(OptimisableTrajectory, GridEndPointsComputedInFloatingPointAreInsideTheBoun
   EXPECT_NO_THROW(problem.set_omega(b.lower));
 }
 
-TEST(OptimisableTrajectoryBadInput, OmegaOfTheWrongSize) {
+TEST(OptimizableTrajectoryBadInput, OmegaOfTheWrongSize) {
   auto problem = obstacle_problem();
   expect_error_mentioning([&] { problem.set_omega(Eigen::Vector3d(0.1, 1.0, 2.0)); },
                           {"3 values", "expected 2"});
 }
 
-TEST(OptimisableTrajectoryBadInput, OmegaOutsideItsBounds) {
+TEST(OptimizableTrajectoryBadInput, OmegaOutsideItsBounds) {
   auto problem = obstacle_problem();
   problem.set_bounds(problem.min_max_bounds({.time_margin_start = 0.25, .time_margin_end = 0.1}));
   expect_error_mentioning([&] { problem.set_omega(Eigen::Vector2d(0.1, 2.45)); },
@@ -175,12 +175,12 @@ TEST(OptimisableTrajectoryBadInput, OmegaOutsideItsBounds) {
   EXPECT_EQ(problem.omega(), Eigen::Vector2d(0.125, 1.25));
 }
 
-TEST(OptimisableTrajectoryBadInput, OmegaWithNaN) {
+TEST(OptimizableTrajectoryBadInput, OmegaWithNaN) {
   auto problem = obstacle_problem();
   expect_error_mentioning([&] { problem.set_omega(Eigen::Vector2d(std::nan(""), 1.0)); }, {"z' is nan"});
 }
 
-TEST(OptimisableTrajectoryBadInput, OmegaMakingTimesNonIncreasing) {
+TEST(OptimizableTrajectoryBadInput, OmegaMakingTimesNonIncreasing) {
   auto problem = obstacle_problem();
   // Inside eq. 17's [0, 2.5] but on top of the goal waypoint's time.
   problem.set_bounds(problem.min_max_bounds());
@@ -192,46 +192,46 @@ TEST(OptimisableTrajectoryBadInput, OmegaMakingTimesNonIncreasing) {
   EXPECT_NEAR(problem.trajectory().position(1.25)(0), 0.125, 1e-15);
 }
 
-TEST(OptimisableTrajectoryBadInput, InsertingOutsideOrOnAWaypointTime) {
-  OptimisableTrajectory problem(weight_trajectory());
+TEST(OptimizableTrajectoryBadInput, InsertingOutsideOrOnAWaypointTime) {
+  OptimizableTrajectory problem(weight_trajectory());
   expect_error_mentioning([&] { problem.insert_waypoint(6.3); }, {"t' = 6.3 s", "strictly between", "(0 s, 6.3 s)"});
   expect_error_mentioning([&] { problem.insert_waypoint(-1.0); }, {"t' = -1 s"});
   expect_error_mentioning([&] { problem.insert_waypoint(3.0); }, {"equals the time of waypoint 1"});
   EXPECT_EQ(problem.trajectory().waypoint_count(), 3);
 }
 
-TEST(OptimisableTrajectoryBadInput, SelectingAnUnknownCoordinateOrWaypoint) {
-  OptimisableTrajectory problem(weight_trajectory());
+TEST(OptimizableTrajectoryBadInput, SelectingAnUnknownCoordinateOrWaypoint) {
+  OptimizableTrajectory problem(weight_trajectory());
   expect_error_mentioning([&] { problem.select(1, {"q"}, false); }, {"no coordinate \"q\"", "available: x, y, z"});
   expect_error_mentioning([&] { problem.select(3, {"x"}, false); }, {"waypoint 3 does not exist", "3 waypoints"});
   EXPECT_EQ(problem.size(), 0);
 }
 
-TEST(OptimisableTrajectoryBadInput, SelectingAVariableTwice) {
-  OptimisableTrajectory problem(weight_trajectory());
+TEST(OptimizableTrajectoryBadInput, SelectingAVariableTwice) {
+  OptimizableTrajectory problem(weight_trajectory());
   problem.select(1, {"x"}, true);
   expect_error_mentioning([&] { problem.select(1, {"y", "x"}, false); }, {"x_1 is selected twice"});
   expect_error_mentioning([&] { problem.select(1, {}, true); }, {"t_1 is selected twice"});
   EXPECT_EQ(problem.size(), 2);
 }
 
-TEST(OptimisableTrajectoryBadInput, EmptyMinMaxInterval) {
+TEST(OptimizableTrajectoryBadInput, EmptyMinMaxInterval) {
   // x is 0.2 at every waypoint: eq. 17 would give the empty interval [0.2, 0.2].
   Eigen::MatrixXd points(2, 2);
   points << 0.2, 0.0, 0.2, 0.25;
-  OptimisableTrajectory problem(WaypointTrajectory(Eigen::Vector2d(0, 2.5), points, {"x", "z"}));
+  OptimizableTrajectory problem(WaypointTrajectory(Eigen::Vector2d(0, 2.5), points, {"x", "z"}));
   problem.select(problem.insert_waypoint(1.0), {"x"}, false);
   expect_error_mentioning([&] { (void)problem.min_max_bounds(); }, {"x'", "empty interval [0.2, 0.2]"});
 }
 
-TEST(OptimisableTrajectoryBadInput, BoundsThatExcludeTheCurrentOmega) {
+TEST(OptimizableTrajectoryBadInput, BoundsThatExcludeTheCurrentOmega) {
   auto problem = obstacle_problem();
   wbtune::trajectory::SearchBounds bounds{Eigen::Vector2d(0.0, 1.5), Eigen::Vector2d(0.25, 2.4)};
   expect_error_mentioning([&] { problem.set_bounds(bounds); }, {"current omega", "t' = 1.25 s", "[1.5, 2.4]"});
   EXPECT_EQ(problem.bounds().lower.size(), 0);
 }
 
-TEST(OptimisableTrajectoryBadInput, NonPositiveBoxHalfWidth) {
+TEST(OptimizableTrajectoryBadInput, NonPositiveBoxHalfWidth) {
   auto problem = obstacle_problem();
   expect_error_mentioning([&] { (void)problem.box_bounds(Eigen::Vector2d(0.05, 0.0)); },
                           {"half-width of t' is 0"});

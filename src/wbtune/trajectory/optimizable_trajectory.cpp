@@ -1,4 +1,4 @@
-#include "wbtune/trajectory/optimisable_trajectory.hpp"
+#include "wbtune/trajectory/optimizable_trajectory.hpp"
 
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
@@ -33,7 +33,7 @@ std::string unit_of(VariableKind kind) {
 
 }  // namespace
 
-OptimisableTrajectory::OptimisableTrajectory(WaypointTrajectory trajectory, CoordinateKind kind)
+OptimizableTrajectory::OptimizableTrajectory(WaypointTrajectory trajectory, CoordinateKind kind)
     : trajectory_(std::move(trajectory)), kind_(kind) {
   for (int i = 0; i < trajectory_.waypoint_count(); ++i) {
     std::string label = "_";  // appended, not "_" + ..., which trips GCC 12's -Wrestrict false positive
@@ -42,7 +42,7 @@ OptimisableTrajectory::OptimisableTrajectory(WaypointTrajectory trajectory, Coor
   }
 }
 
-int OptimisableTrajectory::insert_waypoint(double time) {
+int OptimizableTrajectory::insert_waypoint(double time) {
   const Eigen::VectorXd& times = trajectory_.times();
   if (!std::isfinite(time) || !(time > trajectory_.start_time()) || !(time < trajectory_.end_time())) {
     throw Error("optimisation waypoint: time t' = " + number_text(time) +
@@ -73,7 +73,7 @@ int OptimisableTrajectory::insert_waypoint(double time) {
   return index;
 }
 
-void OptimisableTrajectory::select(int waypoint, const std::vector<std::string>& coordinates, bool include_time) {
+void OptimizableTrajectory::select(int waypoint, const std::vector<std::string>& coordinates, bool include_time) {
   if (bounds_.lower.size() > 0) {
     throw Error("optimisation variables: bounds are already set; select every variable before setting bounds");
   }
@@ -86,7 +86,7 @@ void OptimisableTrajectory::select(int waypoint, const std::vector<std::string>&
                 " (no coordinates and no time)");
   }
   const auto& names = trajectory_.coordinate_names();
-  std::vector<OptimisationVariable> added;
+  std::vector<OptimizationVariable> added;
   for (const std::string& coordinate : coordinates) {
     const auto found = std::find(names.begin(), names.end(), coordinate);
     if (found == names.end()) {
@@ -103,10 +103,10 @@ void OptimisableTrajectory::select(int waypoint, const std::vector<std::string>&
     added.push_back({"t" + waypoint_labels_[static_cast<std::size_t>(waypoint)], VariableKind::Time, waypoint, -1});
   }
   for (const auto& variable : added) {
-    const bool duplicate = std::any_of(variables_.begin(), variables_.end(), [&](const OptimisationVariable& v) {
+    const bool duplicate = std::any_of(variables_.begin(), variables_.end(), [&](const OptimizationVariable& v) {
       return v.waypoint == variable.waypoint && v.coordinate == variable.coordinate;
     });
-    const auto repeats = std::count_if(added.begin(), added.end(), [&](const OptimisationVariable& v) {
+    const auto repeats = std::count_if(added.begin(), added.end(), [&](const OptimizationVariable& v) {
       return v.waypoint == variable.waypoint && v.coordinate == variable.coordinate;
     });
     if (duplicate || repeats > 1) {
@@ -116,7 +116,7 @@ void OptimisableTrajectory::select(int waypoint, const std::vector<std::string>&
   variables_.insert(variables_.end(), added.begin(), added.end());
 }
 
-Eigen::VectorXd OptimisableTrajectory::omega() const {
+Eigen::VectorXd OptimizableTrajectory::omega() const {
   Eigen::VectorXd omega(size());
   for (int k = 0; k < size(); ++k) {
     const auto& v = variables_[static_cast<std::size_t>(k)];
@@ -125,7 +125,7 @@ Eigen::VectorXd OptimisableTrajectory::omega() const {
   return omega;
 }
 
-void OptimisableTrajectory::check_omega(const Eigen::VectorXd& omega, const char* what) const {
+void OptimizableTrajectory::check_omega(const Eigen::VectorXd& omega, const char* what) const {
   if (omega.size() != size()) {
     throw Error(std::string(what) + ": has " + std::to_string(omega.size()) + " values, expected " +
                 std::to_string(size()) + " (one per optimisation variable)");
@@ -145,7 +145,7 @@ void OptimisableTrajectory::check_omega(const Eigen::VectorXd& omega, const char
   }
 }
 
-void OptimisableTrajectory::set_omega(const Eigen::VectorXd& omega) {
+void OptimizableTrajectory::set_omega(const Eigen::VectorXd& omega) {
   check_omega(omega, "omega");
   Eigen::VectorXd times = trajectory_.times();
   Eigen::MatrixXd points = trajectory_.points();
@@ -165,11 +165,11 @@ void OptimisableTrajectory::set_omega(const Eigen::VectorXd& omega) {
   trajectory_ = WaypointTrajectory(times, points, trajectory_.coordinate_names());
 }
 
-void OptimisableTrajectory::set_omega(const std::vector<double>& omega) {
+void OptimizableTrajectory::set_omega(const std::vector<double>& omega) {
   set_omega(Eigen::Map<const Eigen::VectorXd>(omega.data(), static_cast<Eigen::Index>(omega.size())));
 }
 
-SearchBounds OptimisableTrajectory::min_max_bounds(const MinMaxBoundsOptions& options) const {
+SearchBounds OptimizableTrajectory::min_max_bounds(const MinMaxBoundsOptions& options) const {
   if (!std::isfinite(options.time_margin_start) || !std::isfinite(options.time_margin_end) ||
       options.time_margin_start < 0.0 || options.time_margin_end < 0.0) {
     throw Error("search bounds: time margins (" + number_text(options.time_margin_start) + ", " +
@@ -196,7 +196,7 @@ SearchBounds OptimisableTrajectory::min_max_bounds(const MinMaxBoundsOptions& op
   return bounds;
 }
 
-SearchBounds OptimisableTrajectory::box_bounds(const Eigen::VectorXd& half_widths) const {
+SearchBounds OptimizableTrajectory::box_bounds(const Eigen::VectorXd& half_widths) const {
   if (half_widths.size() != size()) {
     throw Error("search bounds: " + std::to_string(half_widths.size()) + " half-widths, expected " +
                 std::to_string(size()) + " (one per optimisation variable)");
@@ -211,7 +211,7 @@ SearchBounds OptimisableTrajectory::box_bounds(const Eigen::VectorXd& half_width
   return {centre - half_widths, centre + half_widths};
 }
 
-void OptimisableTrajectory::set_bounds(SearchBounds bounds) {
+void OptimizableTrajectory::set_bounds(SearchBounds bounds) {
   if (bounds.lower.size() != size() || bounds.upper.size() != size()) {
     throw Error("search bounds: sizes " + std::to_string(bounds.lower.size()) + " and " +
                 std::to_string(bounds.upper.size()) + ", expected " + std::to_string(size()) +
@@ -234,7 +234,7 @@ void OptimisableTrajectory::set_bounds(SearchBounds bounds) {
   }
 }
 
-Eigen::VectorXd OptimisableTrajectory::grid_resolution(const GridResolution& resolution) const {
+Eigen::VectorXd OptimizableTrajectory::grid_resolution(const GridResolution& resolution) const {
   if (!std::isfinite(resolution.position) || !(resolution.position > 0.0) || !std::isfinite(resolution.joint) ||
       !(resolution.joint > 0.0) || resolution.time_steps < 1) {
     throw Error("grid resolution: position " + number_text(resolution.position) + " m, joint " +

@@ -13,7 +13,7 @@ enum class VariableKind { Position, Joint, Time };
 // "position", "joint", "time".
 std::string to_string(VariableKind kind);
 
-struct OptimisationVariable {
+struct OptimizationVariable {
   std::string name;  // e.g. "z'" and "t'" for the inserted waypoint, "x_1", "t_1" for waypoint 1
   VariableKind kind = VariableKind::Position;
   int waypoint = 0;     // 0-based index into the trajectory's current waypoints

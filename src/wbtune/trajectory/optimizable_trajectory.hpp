@@ -10,7 +10,7 @@
 //                               reject values outside them;
 //  * grid_resolution            per variable kind (Cartesian 0.03 m, time t_n / n_g).
 // Everything is in real units; normalising to [0, 1] is the optimiser's business.
-#include "wbtune/trajectory/optimisation_variable.hpp"
+#include "wbtune/trajectory/optimization_variable.hpp"
 #include "wbtune/trajectory/search_bounds.hpp"
 #include "wbtune/trajectory/waypoint_trajectory.hpp"
 
@@ -39,9 +39,9 @@ struct GridResolution {
   int time_steps = 20;     // n_g: the time step is t_n / n_g
 };
 
-class OptimisableTrajectory {
+class OptimizableTrajectory {
  public:
-  explicit OptimisableTrajectory(WaypointTrajectory trajectory,
+  explicit OptimizableTrajectory(WaypointTrajectory trajectory,
                                  CoordinateKind kind = CoordinateKind::CartesianPosition);
 
   const WaypointTrajectory& trajectory() const { return trajectory_; }
@@ -56,7 +56,7 @@ class OptimisableTrajectory {
   // include_time, its time. Variables of original waypoint i are named "<coord>_i", "t_i".
   void select(int waypoint, const std::vector<std::string>& coordinates, bool include_time);
 
-  const std::vector<OptimisationVariable>& variables() const { return variables_; }
+  const std::vector<OptimizationVariable>& variables() const { return variables_; }
   int size() const { return static_cast<int>(variables_.size()); }
 
   Eigen::VectorXd omega() const;
@@ -88,7 +88,7 @@ class OptimisableTrajectory {
   CoordinateKind kind_;
   std::vector<std::string> waypoint_labels_;  // name suffix per waypoint: "_0", "'", ...
   int insertions_ = 0;
-  std::vector<OptimisationVariable> variables_;
+  std::vector<OptimizationVariable> variables_;
   SearchBounds bounds_;
 };
 
