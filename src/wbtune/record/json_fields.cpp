@@ -20,6 +20,14 @@ nlohmann::json read_json_file(const std::filesystem::path& file) {
   }
 }
 
+nlohmann::json parse_json_text(const std::string& text, const std::string& where) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(where + ": not JSON (" + e.what() + ")");
+  }
+}
+
 void write_json_file(const std::filesystem::path& file, const nlohmann::json& j) {
   io::write_file_atomically(file.string(), j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }

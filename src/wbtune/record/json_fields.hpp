@@ -20,6 +20,10 @@ namespace wbtune::record {
 // Parses a whole JSON file; a syntax error names the file, line and column.
 nlohmann::json read_json_file(const std::filesystem::path& file);
 
+// Parses `text`, one JSON value (a line of a .jsonl file, a work item sent to a worker); a
+// syntax error is an Error "WHERE: not JSON (...)".
+nlohmann::json parse_json_text(const std::string& text, const std::string& where);
+
 // Writes `j` as a results file is written (two-space indent, keys sorted, a newline at the end;
 // text that is not UTF-8, a scenario's name, with replacement characters rather than an
 // exception), replacing FILE at once (io/atomic_file.hpp). The one writer of summary.json,

@@ -1,0 +1,207 @@
+#include "wbtune/record/benchmark_summary.hpp"
+
+#include "wbtune/common/error.hpp"
+#include "wbtune/record/json_fields.hpp"
+
+namespace wbtune::record {
+
+namespace {
+
+nlohmann::json nullable(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); }
+
+void require_key(const JsonFields& f, std::string_view key) {
+  if (!f.contains(key)) throw Error(f.where() + ": missing field '" + f.field_name(key) + "'");
+}
+
+std::optional<double> required_nullable(const JsonFields& f, std::string_view key) {
+  require_key(f, key);
+  return f.optional_number(key);
+}
+
+// The file names summary.json lists; the figure's is null when it could not be drawn.
+nlohmann::json files_json(const BenchmarkSummary& s) {
+  return {{"instances", "instances.jsonl"},
+          {"runs", "runs.jsonl"},
+          {"csv", "summary.csv"},
+          {"markdown", "summary.md"},
+          {"figure", s.figure_error.empty() ? nlohmann::json("success_rate.png") : nlohmann::json(nullptr)}};
+}
+
+nlohmann::json dropped_json(const std::vector<DroppedInstance>& dropped) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const DroppedInstance& d : dropped)
+    j.push_back({{"instance", d.instance}, {"reason", d.reason}, {"parameters", to_json(d.parameters)}});
+  return j;
+}
+
+std::vector<DroppedInstance> dropped_from(const JsonFields& f) {
+  const nlohmann::json& list = f.json().at("instances_dropped");
+  if (!list.is_array()) throw Error(f.where() + ": field 'instances_dropped' must be an array, got " + list.dump());
+  std::vector<DroppedInstance> dropped;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const JsonFields d(list[k], f.where(), "instances_dropped[" + std::to_string(k) + "]");
+    dropped.push_back({d.integer("instance"), d.string("reason"), instance_parameters_from(d, "parameters")});
+  }
+  return dropped;
+}
+
+nlohmann::json results_json(const BenchmarkSummary& s) {
+  if (s.results.size() != s.optimizers.size())
+    throw Error("benchmark summary: " + std::to_string(s.results.size()) + " results for " + std::to_string(s.optimizers.size()) +
+                " optimisers");
+  nlohmann::json results = nlohmann::json::object();
+  for (std::size_t k = 0; k < s.results.size(); ++k) {
+    if (s.results[k].optimizer != s.optimizers[k])
+      throw Error("benchmark summary: result " + std::to_string(k) + " is of '" + s.results[k].optimizer + "', expected '" +
+                  s.optimizers[k] + "'");
+    results[s.optimizers[k]] = to_json(s.results[k]);
+  }
+  return results;
+}
+
+std::vector<OptimizerStatistics> results_from(const JsonFields& f, const std::vector<std::string>& optimizers) {
+  const JsonFields results = f.object("results");
+  if (results.json().size() != optimizers.size())
+    throw Error(f.where() + ": field 'results' has " + std::to_string(results.json().size()) + " entries, expected one per "
+                "optimizers entry (" + std::to_string(optimizers.size()) + ")");
+  std::vector<OptimizerStatistics> stats;
+  for (const std::string& name : optimizers)
+    stats.push_back(optimizer_statistics_from_json(results.object(name).json(), name, f.where(), results.field_name(name)));
+  return stats;
+}
+
+std::map<std::string, std::string> rules_from(const JsonFields& f) {
+  const JsonFields rules = f.object("rules");
+  std::map<std::string, std::string> out;
+  for (const auto& item : rules.json().items()) out[item.key()] = rules.string(item.key());
+  return out;
+}
+
+// bo_overrides: null, or the object merged into BO's settings.
+std::string overrides_from(const JsonFields& f) {
+  require_key(f, "bo_overrides");
+  if (!f.has("bo_overrides")) return "";
+  return f.object("bo_overrides").json().dump();
+}
+
+// files.figure is null exactly when figure_error says why.
+std::string figure_error_from(const JsonFields& f) {
+  const JsonFields files = f.object("files");
+  for (const char* key : {"instances", "runs", "csv", "markdown"}) (void)files.string(key);
+  require_key(files, "figure");
+  const std::string error = f.optional_string("figure_error").value_or("");
+  if (files.has("figure") == !error.empty())
+    throw Error(f.where() + ": field 'files.figure' must be null exactly when field 'figure_error' is given");
+  if (!error.empty()) return error;
+  (void)files.string("figure");
+  return "";
+}
+
+}  // namespace
+
+nlohmann::json to_json(const OptimizerStatistics& s) {
+  return {{"runs", s.runs},
+          {"errors", s.errors},
+          {"successes", s.successes},
+          {"success_rate", s.runs ? nlohmann::json(s.success_rate) : nlohmann::json(nullptr)},  // no runs: no rate
+          {"median_trials_to_success", nullable(s.median_trials_to_success)},
+          {"q25_trials_to_success", nullable(s.q25_trials_to_success)},
+          {"q75_trials_to_success", nullable(s.q75_trials_to_success)},
+          {"median_trials_to_success_among_successes", nullable(s.median_trials_among_successes)},
+          {"success_rate_after_trials", s.success_rate_after},
+          {"median_best_cost_after_trials", s.median_best_cost_after},
+          {"wall_s_total", s.wall_s_total},
+          {"wall_s_median_per_run", s.wall_s_median},
+          {"optimisation_trials_run", s.trials_total}};
+}
+
+OptimizerStatistics optimizer_statistics_from_json(const nlohmann::json& j, const std::string& optimizer,
+                                                   const std::string& where, const std::string& path) {
+  const JsonFields f(j, where, path);
+  OptimizerStatistics s;
+  s.optimizer = optimizer;
+  s.runs = f.integer("runs");
+  s.errors = f.integer("errors");
+  s.successes = f.integer("successes");
+  const std::optional<double> rate = required_nullable(f, "success_rate");
+  if (rate.has_value() != (s.runs > 0))
+    throw Error(where + ": field '" + f.field_name("success_rate") + "' must be null exactly when runs is 0");
+  s.success_rate = rate.value_or(0.0);
+  s.median_trials_to_success = required_nullable(f, "median_trials_to_success");
+  s.q25_trials_to_success = required_nullable(f, "q25_trials_to_success");
+  s.q75_trials_to_success = required_nullable(f, "q75_trials_to_success");
+  s.median_trials_among_successes = required_nullable(f, "median_trials_to_success_among_successes");
+  s.success_rate_after = f.numbers("success_rate_after_trials");
+  s.median_best_cost_after = f.numbers("median_best_cost_after_trials");
+  s.wall_s_total = f.number("wall_s_total");
+  s.wall_s_median = f.number("wall_s_median_per_run");
+  s.trials_total = f.number("optimisation_trials_run");
+  return s;
+}
+
+nlohmann::json to_json(const BenchmarkSummary& s) {
+  nlohmann::json j;
+  j["family"] = s.family;
+  j["scenario_file"] = s.scenario_file;
+  j["seed"] = s.seed;
+  j["instance_range"] = s.held_out ? "held_out" : "tuning";
+  j["budget"] = s.budget;
+  j["full_budget"] = s.full_budget;
+  j["batch"] = s.batch;
+  j["jobs"] = s.jobs;
+  j["check_levels"] = s.check_levels;
+  j["failure_cost"] = s.failure_cost;
+  j["bo_overrides"] = s.bo_overrides.empty() ? nlohmann::json(nullptr) : parse_json_text(s.bo_overrides, "bo_overrides");
+  j["checks_reused_from"] = s.checks_reused_from.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.checks_reused_from);
+  j["instances_generated"] = s.instances_generated;
+  j["instances_valid"] = s.instances_valid;
+  j["instances_dropped"] = dropped_json(s.instances_dropped);
+  j["optimizers"] = s.optimizers;
+  j["results"] = results_json(s);
+  j["rules"] = s.rules;
+  j["files"] = files_json(s);
+  if (!s.figure_error.empty()) j["figure_error"] = s.figure_error;
+  j["wall_s"] = s.wall_s;
+  return j;
+}
+
+BenchmarkSummary benchmark_summary_from_json(const nlohmann::json& j, const std::string& where) {
+  const JsonFields f(j, where);
+  BenchmarkSummary s;
+  s.family = f.string("family");
+  s.scenario_file = f.string("scenario_file");
+  s.seed = f.unsigned_integer("seed");
+  const std::string range = f.string("instance_range");
+  if (range != "tuning" && range != "held_out")
+    throw Error(where + ": field 'instance_range' must be \"tuning\" or \"held_out\", got \"" + range + "\"");
+  s.held_out = range == "held_out";
+  s.budget = f.integer("budget");
+  s.full_budget = f.boolean("full_budget");
+  s.batch = f.integer("batch");
+  s.jobs = f.integer("jobs");
+  s.check_levels = f.integer("check_levels");
+  s.failure_cost = f.number("failure_cost");
+  s.bo_overrides = overrides_from(f);
+  require_key(f, "checks_reused_from");
+  s.checks_reused_from = f.optional_string("checks_reused_from").value_or("");
+  s.instances_generated = f.integer("instances_generated");
+  s.instances_valid = f.integer("instances_valid");
+  require_key(f, "instances_dropped");
+  s.instances_dropped = dropped_from(f);
+  s.optimizers = f.strings("optimizers");
+  s.results = results_from(f, s.optimizers);
+  s.rules = rules_from(f);
+  s.figure_error = figure_error_from(f);
+  s.wall_s = f.number("wall_s");
+  return s;
+}
+
+void write_benchmark_summary(const std::filesystem::path& file, const BenchmarkSummary& summary) {
+  write_json_file(file, to_json(summary));
+}
+
+BenchmarkSummary read_benchmark_summary(const std::filesystem::path& file) {
+  return benchmark_summary_from_json(read_json_file(file), file.string());
+}
+
+}  // namespace wbtune::record
