@@ -32,8 +32,8 @@ TEST(ProblemFamily, ObstacleInstancesAreDeterministicAndWithinTheRanges) {
     EXPECT_LE(plate.offset.z(), 0.16);
     EXPECT_GE(plate.time, 0.8);
     EXPECT_LE(plate.time, 1.2);
-    EXPECT_DOUBLE_EQ(a[k].parameters.at("plate_height_m").get<double>(), plate.offset.z());
-    EXPECT_DOUBLE_EQ(a[k].parameters.at("plate_time_s").get<double>(), plate.time);
+    EXPECT_DOUBLE_EQ(a[k].parameters.number("plate_height_m"), plate.offset.z());
+    EXPECT_DOUBLE_EQ(a[k].parameters.number("plate_time_s"), plate.time);
     // Everything else is the base scenario's.
     EXPECT_EQ(plate.offset.x(), obstacle.disturbances.of_type<scenario::ObstacleSpec>()[0]->offset.x());
     EXPECT_EQ(plate.body, obstacle.disturbances.of_type<scenario::ObstacleSpec>()[0]->body);
@@ -60,7 +60,7 @@ TEST(ProblemFamily, EarlyObstacleInstancesPutThePlateSoonerAndHigher) {
     EXPECT_LE(plate.offset.z(), 0.16);
     EXPECT_GE(plate.time, 0.5);
     EXPECT_LE(plate.time, 0.7);
-    EXPECT_DOUBLE_EQ(instance.parameters.at("plate_time_s").get<double>(), plate.time);
+    EXPECT_DOUBLE_EQ(instance.parameters.number("plate_time_s"), plate.time);
     times.insert(plate.time);
   }
   EXPECT_LT(*times.begin(), 0.55);
@@ -87,7 +87,7 @@ TEST(ProblemFamily, WeightInstancesMoveTheTargetAndSetTheMass) {
     const double mass = instance.scenario.disturbances.of_type<scenario::PayloadSpec>().at(0)->mass;
     EXPECT_GE(mass, 0.8);
     EXPECT_LE(mass, 1.5);
-    EXPECT_DOUBLE_EQ(instance.parameters.at("payload_mass_kg").get<double>(), mass);
+    EXPECT_DOUBLE_EQ(instance.parameters.number("payload_mass_kg"), mass);
     const Eigen::MatrixXd& points = task(instance.scenario).trajectory->points;
     ASSERT_EQ(points.rows(), base_points.rows());
     // Only the last waypoint moved, by at most 3 cm per axis, as the parameters say.
@@ -95,7 +95,7 @@ TEST(ProblemFamily, WeightInstancesMoveTheTargetAndSetTheMass) {
     const Eigen::RowVector3d moved = points.bottomRows(1) - base_points.bottomRows(1);
     EXPECT_LE(moved.cwiseAbs().maxCoeff(), 0.03 + 1e-15);
     EXPECT_GT(moved.cwiseAbs().maxCoeff(), 0.0);
-    const std::vector<double> offset = instance.parameters.at("target_offset_m").get<std::vector<double>>();
+    const std::vector<double> offset = instance.parameters.numbers("target_offset_m");
     for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(moved(axis), offset[static_cast<std::size_t>(axis)], 1e-15);
   }
 }
@@ -171,8 +171,8 @@ TEST(ProblemFamily, CourseInstancesMoveBothPlatesAndCarryTheWeaveAsTheirWitness)
   for (const ProblemInstance& instance : instances) {
     const auto plates = instance.scenario.disturbances.of_type<scenario::ObstacleSpec>();
     ASSERT_EQ(plates.size(), 2u);
-    const double low = instance.parameters.at("low_plate_height_m").get<double>();
-    const double high = instance.parameters.at("high_plate_height_m").get<double>();
+    const double low = instance.parameters.number("low_plate_height_m");
+    const double high = instance.parameters.number("high_plate_height_m");
     EXPECT_EQ(plates[0]->offset.z(), low);
     EXPECT_EQ(plates[1]->offset.z(), high);
     EXPECT_GE(low, r.low_plate_height_min);

@@ -96,7 +96,7 @@ TEST(RunStatistics, RunJsonRoundTrips) {
   r.end_reason = "first success";
   r.seed = 9;
   const nlohmann::json j = to_json(r);
-  EXPECT_EQ(to_json(run_from_json(j)), j);
+  EXPECT_EQ(to_json(record::benchmark_run_from_json(j, "runs.jsonl line 1")), j);
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ TEST(InstanceCheck, KeepsAnInstanceWhenAGridPointSucceedsAndThatPointReallySucce
   // A corner of the box: every coordinate on a bound.
   for (Eigen::Index i = 0; i < check.success_omega->size(); ++i)
     EXPECT_TRUE((*check.success_omega)(i) == runner.bounds().lower(i) || (*check.success_omega)(i) == runner.bounds().upper(i));
-  EXPECT_EQ(to_json(check_from_json(to_json(check))), to_json(check));
+  EXPECT_EQ(to_json(record::instance_check_from_json(to_json(check), "check")), to_json(check));
 }
 
 TEST(BenchmarkRun, CountsTrialsLikeOptimizeAndIsReproducible) {
@@ -103,7 +103,8 @@ TEST(SampleEfficiency, TinyBenchmarkWritesEveryFileWithTheRightKeys) {
   options.seed = 3;
   options.check_levels = 2;
   options.out_dir = out.string();
-  const nlohmann::json summary = run_sample_efficiency(options);
+  const record::BenchmarkSummary typed = run_sample_efficiency(options);
+  const nlohmann::json summary = record::to_json(typed);
 
   // instances.jsonl: one line per generated instance with its parameters and verdict.
   const std::vector<nlohmann::json> instances = read_lines(out / "instances.jsonl");
@@ -149,6 +150,8 @@ TEST(SampleEfficiency, TinyBenchmarkWritesEveryFileWithTheRightKeys) {
   }
   std::ifstream written(out / "summary.json");
   EXPECT_EQ(nlohmann::json::parse(written), summary);
+  EXPECT_EQ(record::to_json(record::read_benchmark_summary(out / "summary.json")), summary);
+  EXPECT_EQ(typed.instances_valid, valid);
 
   // summary.csv: a header and one row per optimiser; summary.md: a table row per optimiser.
   std::ifstream csv(out / "summary.csv");
@@ -191,6 +194,16 @@ TEST(SampleEfficiency, RejectsBadOptions) {
   options.optimizers = {"bo"};
   options.jobs = 0;
   expect_error_mentioning([&] { run_sample_efficiency(options); }, {"--jobs", "0"});
+  // The BO overrides are JSON text of one object, refused before anything is written.
+  options.jobs = 1;
+  options.bo_overrides = "{failures: none}";
+  expect_error_mentioning([&] { run_sample_efficiency(options); }, {"--bo-overrides is not JSON", "{failures: none}"});
+  options.bo_overrides = "[1, 2]";
+  expect_error_mentioning([&] { run_sample_efficiency(options); }, {"--bo-overrides must be a JSON object", "[1,2]"});
+  EXPECT_FALSE(fs::exists(options.out_dir));
+  options.bo_overrides = R"({"failures": "sometimes"})";
+  expect_error_mentioning([&] { run_sample_efficiency(options); }, {"--bo-overrides: ", "failures 'sometimes'"});
+  options.bo_overrides.clear();
   // The paper's grid cannot hold 12 variables: refused before any instance is checked.
   options.jobs = 1;
   options.family = Family::course;

@@ -74,7 +74,13 @@ TEST(InstanceLine, ReadsAndWritesTheLinesOfInstancesJsonlByteForByte) {
   EXPECT_EQ(line.check.nominal_failure, "fallen: root tilted 0.500256034321 rad past 0.5");
   EXPECT_EQ(line.parameters, weight_parameters());
   ASSERT_TRUE(line.check_key.has_value());
-  EXPECT_EQ(line.check_key->rfind(R"({"fnv1a":"741d62778cefb4a2","levels":2,)", 0), 0u);
+  EXPECT_EQ(line.check_key->fnv1a, "741d62778cefb4a2");
+  EXPECT_EQ(line.check_key->levels, 2);
+  EXPECT_EQ(line.check_key->scenario_file, "/s/heavy_weight.yaml");
+  EXPECT_EQ(line.check_key->parameters, weight_parameters());
+  const CheckKey key{"/s/heavy_weight.yaml", "741d62778cefb4a2", weight_parameters(), 2};
+  EXPECT_EQ(*line.check_key, key);
+  EXPECT_EQ(check_key_from_text(to_text(key), "key"), key);
 }
 
 TEST(InstanceCheck, RoundTripsAsTheResultOfACheckItem) {
@@ -110,6 +116,8 @@ TEST(InstanceLine, ABadFieldIsAnErrorNamingTheLineAndTheField) {
   expect_error_mentioning([&] { instance_line_from_text(with(kInstanceLine, R"("payload_mass_kg":1.3950204507961095,)", R"("payload_mass_kg":"1.3950204507961095",)"), where); },
                           {where, "'parameters.payload_mass_kg'", "a number"});
   expect_error_mentioning([&] { instance_line_from_text(kInstanceLine.substr(0, 40), where); }, {where, "not JSON"});
+  expect_error_mentioning([&] { instance_line_from_text(with(kInstanceLine, R"(\"levels\":2,)", ""), where); },
+                          {where, "field 'check_key'", "missing field 'levels'"});
 }
 
 TrialRecord trial(int index, double objective, bool success) {

@@ -7,6 +7,7 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/evaluation/benchmark_run.hpp"
 #include "wbtune/evaluation/sample_efficiency.hpp"
+#include "wbtune/record/benchmark_summary.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -56,21 +57,15 @@ void run(const Args& args) {
   options.held_out = args.held_out;
   if (args.failure_cost > 0.0) options.failure_cost = args.failure_cost;
   options.reuse_checks = args.reuse_checks;
-  if (!args.bo_overrides.empty()) {
-    try {
-      options.bo_overrides = nlohmann::json::parse(args.bo_overrides);
-    } catch (const nlohmann::json::exception& e) {
-      throw wbtune::Error("--bo-overrides is not JSON: " + args.bo_overrides + " (" + e.what() + ")");
-    }
-  }
+  options.bo_overrides = args.bo_overrides;  // JSON text, checked by run_sample_efficiency
   options.progress = &std::cout;
-  const nlohmann::json summary = wbtune::evaluation::run_sample_efficiency(options);
+  const wbtune::record::BenchmarkSummary summary = wbtune::evaluation::run_sample_efficiency(options);
   std::ifstream table(std::filesystem::path(args.out) / "summary.md");
   std::cout << table.rdbuf() << "\n";
-  std::cout << "sample-efficiency: " << summary["instances_valid"] << " of " << summary["instances_generated"]
-            << " instances valid, " << summary["wall_s"].get<double>() << " s; results in " << args.out << std::endl;
-  if (summary.contains("figure_error")) std::cerr << "sample-efficiency: no figure: " << summary["figure_error"].get<std::string>() << "\n";
-  if (args.json) wbtune::cli::print_bench_result(summary, true);
+  std::cout << "sample-efficiency: " << summary.instances_valid << " of " << summary.instances_generated
+            << " instances valid, " << summary.wall_s << " s; results in " << args.out << std::endl;
+  if (!summary.figure_error.empty()) std::cerr << "sample-efficiency: no figure: " << summary.figure_error << "\n";
+  if (args.json) wbtune::cli::print_bench_result(wbtune::record::to_json(summary), true);
 }
 
 const wbtune::cli::RegisterCommand reg{

@@ -119,41 +119,6 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
   return run;
 }
 
-nlohmann::json to_json(const BenchmarkRun& run) {
-  nlohmann::json trials = nlohmann::json::array();
-  for (const record::TrialRecord& t : run.trials) trials.push_back(record::to_json(t));
-  nlohmann::json j = {{"instance", run.instance},
-                      {"optimizer", run.optimizer},
-                      {"seed", run.seed},
-                      {"budget", run.budget},
-                      {"trials_to_success", run.trials_to_success ? nlohmann::json(*run.trials_to_success) : nlohmann::json(nullptr)},
-                      {"success", run.trials_to_success.has_value()},
-                      {"end_reason", run.end_reason},
-                      {"wall_s", run.wall_s},
-                      {"rollout_wall_s", run.rollout_wall_s},
-                      {"trials", trials}};
-  if (!run.error.empty()) j["error"] = run.error;
-  return j;
-}
-
-BenchmarkRun run_from_json(const nlohmann::json& j) {
-  BenchmarkRun run;
-  run.instance = j.at("instance").get<int>();
-  run.optimizer = j.at("optimizer").get<std::string>();
-  run.seed = j.at("seed").get<std::uint64_t>();
-  run.budget = j.at("budget").get<int>();
-  if (!j.at("trials_to_success").is_null()) run.trials_to_success = j.at("trials_to_success").get<int>();
-  run.end_reason = j.at("end_reason").get<std::string>();
-  run.wall_s = j.at("wall_s").get<double>();
-  run.rollout_wall_s = j.at("rollout_wall_s").get<double>();
-  const nlohmann::json& trials = j.at("trials");
-  for (std::size_t k = 0; k < trials.size(); ++k)
-    run.trials.push_back(record::from_json(trials.at(k), "benchmark run of " + run.optimizer + " on instance " +
-                                                             std::to_string(run.instance) + ", trials[" + std::to_string(k) + "]"));
-  run.error = j.value("error", "");
-  return run;
-}
-
 std::vector<double> best_objective_after(const BenchmarkRun& run) {
   std::vector<double> best(static_cast<std::size_t>(run.budget) + 1, std::numeric_limits<double>::quiet_NaN());
   double so_far = std::numeric_limits<double>::infinity();

@@ -8,9 +8,7 @@
 // of restarts). BO's own stopping rules (99 % confidence, iteration cap) are switched off, so
 // BO is never stopped before the budget without a success.
 #include "wbtune/evaluation/problem_family.hpp"
-#include "wbtune/record/trial_record.hpp"
-
-#include <nlohmann/json.hpp>
+#include "wbtune/record/benchmark_run_record.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -33,18 +31,8 @@ void check_benchmark_optimizer(const std::string& name);
 // the scenario's bounds (the paper preset's grid beyond about 8 variables).
 void check_optimizer_fits(const scenario::TrialRunner& runner, const std::string& optimizer);
 
-struct BenchmarkRun {
-  int instance = 0;
-  std::string optimizer;
-  std::uint64_t seed = 0;
-  int budget = 0;
-  std::vector<record::TrialRecord> trials;  // trial 0 (nominal) first, as trials.jsonl records
-  std::optional<int> trials_to_success;
-  std::string end_reason;
-  double wall_s = 0.0;
-  double rollout_wall_s = 0.0;
-  std::string error;  // set when the run could not be carried out (then the rest is partial)
-};
+// One run's record; its JSON form, the runs.jsonl line, is record/benchmark_run_record.hpp's.
+using record::BenchmarkRun;
 
 // Runs the simulations; throws wbtune::Error for a bad optimiser name, budget or batch.
 // batch > 1: the optimiser proposes its trials as `optimize --parallel batch` would (the
@@ -53,11 +41,6 @@ struct BenchmarkRun {
 // parallel), and a run that succeeds finishes its batch, as a parallel run would.
 BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& optimizer, int budget, std::uint64_t seed,
                            bool full_budget = false, int batch = 1);
-
-// One runs.jsonl line; each trial in the form of a trials.jsonl record (record/trial_record.hpp),
-// read back strictly (an Error names the run, the trial and the field).
-nlohmann::json to_json(const BenchmarkRun& run);
-BenchmarkRun run_from_json(const nlohmann::json& j);
 
 // Lowest objective among trials 0..k for k = 0..budget; a run that ended earlier keeps its
 // last value (the best it had found when it stopped).

@@ -12,8 +12,6 @@ namespace wbtune::evaluation {
 
 namespace {
 
-std::vector<double> to_std(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
-
 // Grid point `flat` (lexicographic, the last variable fastest) of levels^n points over the box.
 Eigen::VectorXd grid_point(long flat, int levels, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
   Eigen::VectorXd x(lower.size());
@@ -86,37 +84,6 @@ InstanceCheck check_instance(const ProblemInstance& instance, int levels) {
   }
   check.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return check;
-}
-
-nlohmann::json to_json(const InstanceCheck& c) {
-  return {{"instance", c.instance},
-          {"valid", c.valid},
-          {"reason", c.reason},
-          {"nominal_success", c.nominal_success},
-          {"nominal_goal_error_m", c.nominal_goal_error},
-          {"nominal_failure", c.nominal_failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.nominal_failure)},
-          {"grid_points", c.grid_points},
-          {"trials", c.trials},
-          {"success_omega", c.success_omega ? nlohmann::json(to_std(*c.success_omega)) : nlohmann::json(nullptr)},
-          {"wall_s", c.wall_s}};
-}
-
-InstanceCheck check_from_json(const nlohmann::json& j) {
-  InstanceCheck c;
-  c.instance = j.at("instance").get<int>();
-  c.valid = j.at("valid").get<bool>();
-  c.reason = j.at("reason").get<std::string>();
-  c.nominal_success = j.at("nominal_success").get<bool>();
-  c.nominal_goal_error = j.at("nominal_goal_error_m").get<double>();
-  c.nominal_failure = j.at("nominal_failure").is_null() ? "" : j.at("nominal_failure").get<std::string>();
-  c.grid_points = j.at("grid_points").get<int>();
-  c.trials = j.at("trials").get<int>();
-  if (!j.at("success_omega").is_null()) {
-    const std::vector<double> omega = j.at("success_omega").get<std::vector<double>>();
-    c.success_omega = Eigen::Map<const Eigen::VectorXd>(omega.data(), static_cast<Eigen::Index>(omega.size()));
-  }
-  c.wall_s = j.at("wall_s").get<double>();
-  return c;
 }
 
 }  // namespace wbtune::evaluation

@@ -39,7 +39,7 @@ ProblemInstance plate_instance(const scenario::Scenario& base, int index, Family
   scenario::ObstacleSpec& plate = *instance.scenario.disturbances.of_type<scenario::ObstacleSpec>().front();
   plate.offset.z() = random.uniform(ranges.height_min, ranges.height_max);
   plate.time = random.uniform(ranges.time_min, ranges.time_max);
-  instance.parameters = {{"plate_height_m", plate.offset.z()}, {"plate_time_s", plate.time}};
+  instance.parameters.values = {{"plate_height_m", plate.offset.z()}, {"plate_time_s", plate.time}};
   return instance;
 }
 
@@ -71,9 +71,9 @@ ProblemInstance weight_instance(const scenario::Scenario& base, int index, bo::R
   Eigen::MatrixXd& points = edited.trajectory->points;
   points.row(points.rows() - 1) += offset.transpose();
   const Eigen::Vector3d target = points.row(points.rows() - 1).transpose();
-  instance.parameters = {{"payload_mass_kg", payload.mass},
-                         {"target_offset_m", {offset.x(), offset.y(), offset.z()}},
-                         {"target_m", {target.x(), target.y(), target.z()}}};
+  instance.parameters.values = {{"payload_mass_kg", payload.mass},
+                                {"target_offset_m", std::vector<double>{offset.x(), offset.y(), offset.z()}},
+                                {"target_m", std::vector<double>{target.x(), target.y(), target.z()}}};
   return instance;
 }
 
@@ -103,7 +103,7 @@ ProblemInstance push_instance(const scenario::Scenario& base, int index, bo::Ran
   push.force *= force / push.force.norm();
   push.time = random.uniform(r.push_time_min, r.push_time_max);
   push.duration = std::max(push.duration, base.termination.time_limit - push.time);  // to the end, as shipped
-  instance.parameters = {{"push_force_n", force}, {"push_time_s", push.time}};
+  instance.parameters.values = {{"push_force_n", force}, {"push_time_s", push.time}};
   return instance;
 }
 
@@ -113,7 +113,7 @@ ProblemInstance model_error_instance(const scenario::Scenario& base, int index, 
   if (error.bodies.empty()) throw Error(base.file + ": the model_error family scales body masses; the model error names no body");
   error.mass_scale = random.uniform(r.mass_scale_min, r.mass_scale_max);
   error.inertia_scale = error.mass_scale;
-  instance.parameters = {{"mass_scale", error.mass_scale}};
+  instance.parameters.values = {{"mass_scale", error.mass_scale}};
   return instance;
 }
 
@@ -121,7 +121,7 @@ ProblemInstance actuator_instance(const scenario::Scenario& base, int index, bo:
   ProblemInstance instance = blank_instance(base, index, Family::actuator);
   scenario::ActuatorFaultSpec& fault = only_disturbance<scenario::ActuatorFaultSpec>(instance, "actuator", "actuator");
   fault.torque_scale = random.uniform(r.torque_scale_min, r.torque_scale_max);
-  instance.parameters = {{"torque_scale", fault.torque_scale}};
+  instance.parameters.values = {{"torque_scale", fault.torque_scale}};
   return instance;
 }
 
@@ -144,7 +144,7 @@ ProblemInstance course_instance(const scenario::Scenario& base, int index, bo::R
   scenario::ObstacleSpec& high = *plates[1];
   low.offset.z() = random.uniform(r.low_plate_height_min, r.low_plate_height_max);
   high.offset.z() = random.uniform(r.high_plate_height_min, r.high_plate_height_max);
-  instance.parameters = {{"low_plate_height_m", low.offset.z()}, {"high_plate_height_m", high.offset.z()}};
+  instance.parameters.values = {{"low_plate_height_m", low.offset.z()}, {"high_plate_height_m", high.offset.z()}};
   const double between = 0.5 * (low.offset.z() + high.offset.z()) + 0.01;
   const std::vector<double>& t = o.insert_times;
   Eigen::VectorXd weave(12);

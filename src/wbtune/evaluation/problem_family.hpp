@@ -20,16 +20,18 @@
 // grid levels the instance check uses and how an instance is drawn.
 // Instance k draws its parameters from its own stream (seed, k), so it is the same whatever
 // the number of instances asked for.
+#include "wbtune/record/instance_parameters.hpp"
 #include "wbtune/scenario/scenario.hpp"
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace wbtune::evaluation {
+
+using record::InstanceParameters;
 
 enum class Family { obstacle, obstacle_early, weight, push, model_error, actuator, course };
 
@@ -65,7 +67,7 @@ struct FamilyRanges {
 struct ProblemInstance {
   int index = 0;
   Family family = Family::obstacle;
-  nlohmann::json parameters;  // what was drawn, with units in the key names
+  InstanceParameters parameters;  // what was drawn, with units in the names
   scenario::Scenario scenario;
   // Omegas (real units) drawn from the instance's geometry, not by any optimiser, that the
   // family expects to succeed; when there are any, the instance check tries these instead of

@@ -13,8 +13,6 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-nlohmann::json optional_number(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); }
-
 std::optional<double> finite_or_none(double x) {
   if (std::isinf(x)) return std::nullopt;
   return x;
@@ -75,22 +73,6 @@ OptimizerStatistics summarise_runs(const std::string& optimizer, const std::vect
   }
   s.wall_s_median = censored_quantile(walls, 0.5);
   return s;
-}
-
-nlohmann::json to_json(const OptimizerStatistics& s) {
-  return {{"runs", s.runs},
-          {"errors", s.errors},
-          {"successes", s.successes},
-          {"success_rate", s.runs ? nlohmann::json(s.success_rate) : nlohmann::json(nullptr)},  // no runs: no rate
-          {"median_trials_to_success", optional_number(s.median_trials_to_success)},
-          {"q25_trials_to_success", optional_number(s.q25_trials_to_success)},
-          {"q75_trials_to_success", optional_number(s.q75_trials_to_success)},
-          {"median_trials_to_success_among_successes", optional_number(s.median_trials_among_successes)},
-          {"success_rate_after_trials", s.success_rate_after},
-          {"median_best_cost_after_trials", s.median_best_cost_after},
-          {"wall_s_total", s.wall_s_total},
-          {"wall_s_median_per_run", s.wall_s_median},
-          {"optimisation_trials_run", s.trials_total}};
 }
 
 }  // namespace wbtune::evaluation

@@ -5,8 +5,7 @@
 // a quantile that falls on such runs is "> budget" (reported as null in JSON). Quantiles
 // interpolate linearly between order statistics (the usual type-7 definition).
 #include "wbtune/evaluation/benchmark_run.hpp"
-
-#include <nlohmann/json.hpp>
+#include "wbtune/record/benchmark_summary.hpp"
 
 #include <optional>
 #include <string>
@@ -18,26 +17,12 @@ namespace wbtune::evaluation {
 // between infinite values. Throws wbtune::Error for no values.
 double censored_quantile(std::vector<double> values, double q);
 
-struct OptimizerStatistics {
-  std::string optimizer;
-  int runs = 0;           // instances it ran on without an error
-  int errors = 0;         // runs that could not be carried out (excluded from the rest)
-  int successes = 0;
-  double success_rate = 0.0;
-  std::optional<double> median_trials_to_success;  // nullopt: more than the budget
-  std::optional<double> q25_trials_to_success, q75_trials_to_success;
-  std::optional<double> median_trials_among_successes;
-  std::vector<double> success_rate_after;     // k = 0..budget: fraction of runs with a success within k trials
-  std::vector<double> median_best_cost_after; // k = 0..budget: median over runs of the lowest objective in trials 0..k
-  double wall_s_total = 0.0;                  // sum over its runs (runs in parallel overlap)
-  double wall_s_median = 0.0;                 // per run
-  double trials_total = 0.0;                  // optimisation trials run (nominal ones excluded)
-};
+// The statistics of one optimiser; their JSON form, results.NAME of summary.json, is
+// record/benchmark_summary.hpp's.
+using record::OptimizerStatistics;
 
 // runs: this optimiser's runs (any order), all with the same budget. Without any run (no valid
-// instance) the rates are 0 and the quantiles empty; to_json then gives success_rate null.
+// instance) the rates are 0 and the quantiles empty; its JSON form then has success_rate null.
 OptimizerStatistics summarise_runs(const std::string& optimizer, const std::vector<BenchmarkRun>& runs, int budget);
-
-nlohmann::json to_json(const OptimizerStatistics& s);
 
 }  // namespace wbtune::evaluation

@@ -25,8 +25,7 @@
 // found in an earlier run's instances.jsonl (reuse_checks) with the same three is taken
 // from there instead of being simulated again.
 #include "wbtune/evaluation/problem_family.hpp"
-
-#include <nlohmann/json.hpp>
+#include "wbtune/record/benchmark_summary.hpp"
 
 #include <cstdint>
 #include <iosfwd>
@@ -49,7 +48,7 @@ struct SampleEfficiencyOptions {
   int batch = 1;                         // points proposed at a time (as optimize --parallel N), 1..budget
   int check_levels = 0;                  // grid levels of the instance check; 0: check_levels(family)
   bool held_out = false;                 // instances from the held-out range (see above)
-  nlohmann::json bo_overrides;           // merged into the scenario's bo block (every BO run); null: none
+  std::string bo_overrides;              // JSON text of an object merged into the scenario's bo block (every BO run); empty: none
   std::optional<double> failure_cost;   // replaces the scenario's termination.failure_cost
   std::string reuse_checks;              // an earlier instances.jsonl; empty: run every check
   std::string gnuplot = "gnuplot";
@@ -63,10 +62,11 @@ std::uint64_t instance_stream_seed(std::uint64_t seed, bool held_out);
 // default preset's design points) with the tuning run of the same index.
 std::uint64_t run_seed(std::uint64_t seed, bool held_out, int instance);
 
-// Returns the summary (also written as summary.json). Throws wbtune::Error for bad options, an
+// Returns the summary (also written as summary.json, record/benchmark_summary.hpp). Throws
+// wbtune::Error for bad options (bo_overrides that is not JSON text of an object), an
 // unwritable output folder, or an MPI launcher with K > 1 ranks when MPI is not built in;
 // failed runs are results (errors are counted per optimiser). options.jobs is ignored on MPI
 // ranks (each runs one item at a time).
-nlohmann::json run_sample_efficiency(const SampleEfficiencyOptions& options);
+record::BenchmarkSummary run_sample_efficiency(const SampleEfficiencyOptions& options);
 
 }  // namespace wbtune::evaluation

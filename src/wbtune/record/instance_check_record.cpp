@@ -61,10 +61,24 @@ InstanceCheck instance_check_from_text(const std::string& text, const std::strin
   return instance_check_from_json(parse_json_text(text, where), where);
 }
 
+std::string to_text(const CheckKey& key) {
+  return nlohmann::json{{"scenario_file", key.scenario_file},
+                        {"fnv1a", key.fnv1a},
+                        {"parameters", to_json(key.parameters)},
+                        {"levels", key.levels}}
+      .dump();
+}
+
+CheckKey check_key_from_text(const std::string& text, const std::string& where) {
+  const nlohmann::json j = parse_json_text(text, where);
+  const JsonFields f(j, where);
+  return {f.string("scenario_file"), f.string("fnv1a"), instance_parameters_from(f, "parameters"), f.integer("levels")};
+}
+
 nlohmann::json to_json(const InstanceLine& line) {
   nlohmann::json j = to_json(line.check);
   j["parameters"] = to_json(line.parameters);
-  if (line.check_key) j["check_key"] = *line.check_key;
+  if (line.check_key) j["check_key"] = to_text(*line.check_key);
   return j;
 }
 
@@ -73,7 +87,8 @@ InstanceLine instance_line_from_json(const nlohmann::json& j, const std::string&
   InstanceLine line;
   line.check = check_from(f);
   line.parameters = instance_parameters_from(f, "parameters");
-  line.check_key = f.optional_string("check_key");
+  if (const std::optional<std::string> key = f.optional_string("check_key"))
+    line.check_key = check_key_from_text(*key, where + ": field 'check_key'");
   return line;
 }
 

@@ -8,8 +8,8 @@
 // nominal_goal_error_m, nominal_failure (null: the nominal rollout ended normally),
 // grid_points, trials, success_omega (null: none succeeded), wall_s.
 // An instances.jsonl line is that object with two more keys: parameters (what the instance
-// drew, instance_parameters.hpp) and check_key (the text that identifies the check for reuse,
-// evaluation/check_cache.hpp).
+// drew, instance_parameters.hpp) and check_key (the text of a CheckKey, which identifies the
+// check for reuse, evaluation/check_cache.hpp).
 // Reading is strict: a missing field or a value of the wrong type is an Error naming the source
 // (file and line, or the work item) and the field. The one fallback: a line written before
 // check keys were recorded has none (nullopt).
@@ -43,11 +43,26 @@ InstanceCheck instance_check_from_json(const nlohmann::json& j, const std::strin
 std::string to_text(const InstanceCheck& check);
 InstanceCheck instance_check_from_text(const std::string& text, const std::string& where);
 
+// What a check depends on, so that a later run may reuse it (evaluation/check_cache.hpp).
+// Written as the text of the JSON object {fnv1a, levels, parameters, scenario_file} (keys
+// sorted), the check_key string of an instances.jsonl line.
+struct CheckKey {
+  std::string scenario_file;
+  std::string fnv1a;  // of the scenario file's bytes, lower-case hex
+  InstanceParameters parameters;
+  int levels = 0;     // grid levels of the check (0: the family's witnesses)
+
+  bool operator==(const CheckKey&) const = default;
+};
+
+std::string to_text(const CheckKey& key);
+CheckKey check_key_from_text(const std::string& text, const std::string& where);
+
 // One line of instances.jsonl.
 struct InstanceLine {
   InstanceCheck check;
   InstanceParameters parameters;
-  std::optional<std::string> check_key;  // nullopt: a line written before keys were recorded
+  std::optional<CheckKey> check_key;  // nullopt: a line written before keys were recorded
 };
 
 nlohmann::json to_json(const InstanceLine& line);

@@ -1,0 +1,96 @@
+#include "wbtune/evaluation/sweep_summary.hpp"
+
+#include "wbtune/common/error.hpp"
+#include "wbtune/evaluation/run_statistics.hpp"
+#include "wbtune/evaluation/summary_files.hpp"
+
+#include <filesystem>
+
+namespace wbtune::evaluation {
+
+namespace {
+
+std::string batch_rule(int batch) {
+  if (batch <= 1) return "one point at a time";
+  return "the optimisers propose " + std::to_string(batch) + " points at a time, as optimize --parallel " +
+         std::to_string(batch) +
+         " would (the nominal trial with what is proposed beside it, then batches; CMA-ES within a generation, "
+         "NLopt one at a time), each batch observed once all of it ran; a success ends the run at the end of its batch";
+}
+
+std::string check_rule(int levels) {
+  if (levels <= 0)
+    return "an instance is kept if its nominal trial fails and one of the family's witness omegas (drawn from its geometry, "
+           "by no optimiser) succeeds";
+  return "an instance is kept if its nominal trial fails and a point of a " + std::to_string(levels) +
+         "-level grid over the bounds succeeds";
+}
+
+// What was run, as summary.json states it.
+record::BenchmarkSummary summary_header(const Sweep& sweep, const SampleEfficiencyOptions& options) {
+  record::BenchmarkSummary s;
+  s.family = family_name(options.family);
+  s.scenario_file = sweep.base.file;
+  s.seed = options.seed;
+  s.held_out = options.held_out;
+  s.budget = options.budget;
+  s.full_budget = options.full_budget;
+  s.batch = options.batch;
+  s.jobs = options.jobs;
+  s.check_levels = sweep.levels;
+  s.failure_cost = sweep.base.termination.failure_cost;
+  s.bo_overrides = options.bo_overrides;
+  s.checks_reused_from = options.reuse_checks;
+  s.instances_generated = options.instances;
+  s.optimizers = options.optimizers;
+  s.rules = summary_rules(options, sweep.levels);
+  return s;
+}
+
+}  // namespace
+
+std::map<std::string, std::string> summary_rules(const SampleEfficiencyOptions& options, int levels) {
+  return {
+      {"trials",
+       "trial 0 is the nominal trial (as in wbtune optimize); trials_to_success is the index of the first successful "
+       "optimisation trial, 1..budget"},
+      {"median",
+       "runs without a success within the budget count as more than the budget (+infinity): the median and quartiles are "
+       "over all runs and are null when they fall on such runs"},
+      {"stop",
+       std::string(options.full_budget ? "a run uses its whole budget" : "a run ends at its first success") +
+           "; BO's confidence and iteration stops are disabled; CMA-ES or NLopt end a run early only when they cannot "
+           "propose another point"},
+      {"batch", batch_rule(options.batch)},
+      {"check", check_rule(levels)},
+      {"seeds", "every optimiser runs with seed + instance index on an instance (held_out: seed + 2^63 + instance index)"},
+      {"instance_range",
+       "tuning: instances drawn from the seed (used while choosing the default preset's rules); held_out: drawn from "
+       "seed + 2^63, measured only at the end"},
+      {"best_cost", "lowest objective (normalised j_T, failure cost for falls) among trials 0..k; a run that ended keeps its last value"}};
+}
+
+record::BenchmarkSummary write_summaries(const Sweep& sweep, const SampleEfficiencyOptions& options, int valid,
+                                         const std::vector<record::DroppedInstance>& dropped,
+                                         const std::map<std::string, std::vector<BenchmarkRun>>& runs) {
+  const std::filesystem::path out(options.out_dir);
+  record::BenchmarkSummary summary = summary_header(sweep, options);
+  summary.instances_valid = valid;
+  summary.instances_dropped = dropped;
+  for (const std::string& optimizer : options.optimizers) {
+    const auto found = runs.find(optimizer);
+    summary.results.push_back(summarise_runs(optimizer, found == runs.end() ? std::vector<BenchmarkRun>{} : found->second, options.budget));
+  }
+  const SummaryTitle title{summary.family + (options.held_out ? " (held-out instances)" : ""), valid,
+                           static_cast<int>(dropped.size()), options.budget};
+  write_summary_csv(out / "summary.csv", summary.results);
+  write_summary_markdown(out / "summary.md", title, summary.results);
+  try {
+    write_success_rate_figure(out, title, summary.results, options.gnuplot);
+  } catch (const Error& e) {
+    summary.figure_error = e.what();  // the figures are a view of summary.json; their absence is not fatal
+  }
+  return summary;
+}
+
+}  // namespace wbtune::evaluation
