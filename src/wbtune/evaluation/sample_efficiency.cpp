@@ -9,10 +9,10 @@
 #include "wbtune/evaluation/sweep_summary.hpp"
 #include "wbtune/evaluation/sweep_workers.hpp"
 #include "wbtune/evaluation/work_items.hpp"
+#include "wbtune/io/line_log.hpp"
 #include "wbtune/record/benchmark_summary.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <map>
 #include <memory>
@@ -24,29 +24,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Appends one line per call and flushes it, so a killed benchmark keeps what finished.
-class LineLog {
- public:
-  explicit LineLog(const fs::path& file) : file_(file), out_(file, std::ios::trunc) {
-    if (!out_) throw Error(file_.string() + ": cannot write");
-  }
-  void append(const std::string& line) {
-    out_ << line << "\n";
-    out_.flush();
-    if (!out_) throw Error(file_.string() + ": write failed");
-  }
-
- private:
-  fs::path file_;
-  std::ofstream out_;
-};
-
 // 1. Checks: the nominal trial must fail, some grid point must succeed. Returns one per instance.
 std::vector<InstanceCheck> run_checks(const Sweep& sweep, const SampleEfficiencyOptions& options, const Spread& spread) {
   const std::vector<ProblemInstance>& instances = sweep.instances;
   std::vector<InstanceCheck> checks(instances.size());
   const std::map<std::string, InstanceCheck> earlier = earlier_checks(options.reuse_checks);
-  LineLog log(fs::path(options.out_dir) / "instances.jsonl");
+  io::LineLog log((fs::path(options.out_dir) / "instances.jsonl").string());
   const std::string fingerprint = file_fingerprint(sweep.base.file);
   auto key_of = [&](int i) { return check_key(sweep.base.file, fingerprint, instances[static_cast<std::size_t>(i)].parameters, sweep.levels); };
   auto keep = [&](int i, InstanceCheck check, const std::string& how) {
@@ -95,7 +78,7 @@ std::map<std::string, std::vector<BenchmarkRun>> run_runs(const Sweep& sweep, co
       texts.push_back(record::to_text(items.back()));
     }
   std::map<std::string, std::vector<BenchmarkRun>> runs;
-  LineLog log(fs::path(options.out_dir) / "runs.jsonl");
+  io::LineLog log((fs::path(options.out_dir) / "runs.jsonl").string());
   spread("run", texts, [&](int j, const parallel::JobResult& result) {
     const SweepItem& item = items[static_cast<std::size_t>(j)];
     const BenchmarkRun run = run_result(item, options.budget, result);

@@ -2,6 +2,8 @@
 
 #include "wbtune/common/error.hpp"
 
+#include <optional>
+
 namespace wbtune::evaluation {
 
 namespace {
@@ -21,6 +23,20 @@ const ProblemInstance& instance_of(const Sweep& sweep, const SweepItem& item) {
     throw Error("instance " + std::to_string(i) + " differs from the one rank 0 generated (" + parameters_text(instance.parameters) +
                 " here, " + parameters_text(item.parameters) + " there): is the scenario file the same on every host?");
   return instance;
+}
+
+// The record a job sent back, or why there is none: the job's own error, or what the reader
+// refused in its text.
+template <class Record, class Reader>
+std::optional<Record> read_result(const parallel::JobResult& result, Reader read, std::string& error) {
+  error = result.error;
+  if (!error.empty()) return std::nullopt;
+  try {
+    return read(result.value, kResult);
+  } catch (const Error& e) {
+    error = e.what();
+    return std::nullopt;
+  }
 }
 
 }  // namespace
@@ -49,28 +65,16 @@ std::string compute_item(const Sweep& sweep, const SampleEfficiencyOptions& opti
 }
 
 InstanceCheck check_result(const parallel::JobResult& result) {
-  std::string error = result.error;
-  if (error.empty()) {
-    try {
-      return record::instance_check_from_text(result.value, kResult);
-    } catch (const Error& e) {
-      error = e.what();
-    }
-  }
+  std::string error;
+  if (auto check = read_result<InstanceCheck>(result, record::instance_check_from_text, error)) return *check;
   InstanceCheck check;
   check.reason = "dropped: the check could not run (" + error + ")";
   return check;
 }
 
 BenchmarkRun run_result(const SweepItem& item, int budget, const parallel::JobResult& result) {
-  std::string error = result.error;
-  if (error.empty()) {
-    try {
-      return record::benchmark_run_from_text(result.value, kResult);
-    } catch (const Error& e) {
-      error = e.what();
-    }
-  }
+  std::string error;
+  if (auto run = read_result<BenchmarkRun>(result, record::benchmark_run_from_text, error)) return *run;
   // The job a child process runs may throw anything; the result still says which run it was.
   BenchmarkRun run;
   run.instance = item.instance;

@@ -29,14 +29,10 @@ std::array<int, 2> surrogate_dims(const scenario::TrialRunner& runner, int dim) 
 }  // namespace
 
 TrialRecordLog::TrialRecordLog(const std::string& dir, const std::vector<std::string>& kept_lines)
-    : out_((fs::path(dir) / "trials.jsonl").string(), io::CheckedFile::Mode::Truncate) {
-  for (const std::string& line : kept_lines) out_.stream() << line << "\n";
-  out_.flush();
-}
+    : out_((fs::path(dir) / "trials.jsonl").string(), kept_lines) {}
 
 void TrialRecordLog::append(const record::TrialRecord& trial) {
-  out_.stream() << to_json(trial).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-  out_.flush();
+  out_.append(to_json(trial).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 void print_progress(std::ostream* out, const record::TrialRecord& t, const std::vector<std::string>& names) {

@@ -4,7 +4,7 @@
 // trial, the scenario's part of summary.json, and the surrogate of surrogate.json
 // (record/run_summary.hpp, record/surrogate_record.hpp); also which trial is the best observed
 // and which files a run reads (a results folder must not be placed where they live).
-#include "wbtune/io/checked_file.hpp"
+#include "wbtune/io/line_log.hpp"
 #include "wbtune/optimizers/optimizer.hpp"
 #include "wbtune/record/run_summary.hpp"
 #include "wbtune/record/surrogate_record.hpp"
@@ -31,7 +31,7 @@ class TrialRecordLog {
   void close() { out_.close(); }
 
  private:
-  io::CheckedFile out_;
+  io::LineLog out_;
 };
 
 // The console line of a finished trial (nothing when `out` is null).
