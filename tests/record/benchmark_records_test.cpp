@@ -220,6 +220,16 @@ OptimizerStatistics statistics(const std::string& name, int runs) {
   s.wall_s_total = 4.5;
   s.wall_s_median = 2.25;
   s.trials_total = 5.0;
+  if (runs) {
+    s.success_rate_interval = {0.1, 0.9};
+    s.average_running_time = 6.0;
+    s.average_running_time_interval = {2.0, std::nullopt};  // an infinite upper bound
+    s.median_trials_to_success_interval = {1.5, std::nullopt};
+    s.failed_before_first_success = {2, 1, 0};
+    s.failed_over_run = {3, 1, 1};
+  }
+  s.bootstrap_resamples = 2000;
+  s.bootstrap_seed = 18446744073709551557ull;  // beyond 2^63
   return s;
 }
 
@@ -272,6 +282,13 @@ TEST(BenchmarkSummary, RoundTripsThroughSummaryJson) {
   EXPECT_EQ(back.results[0].optimizer, "random");  // in the order of optimizers, not of the JSON keys
   EXPECT_EQ(back.results[1].runs, 0);
   EXPECT_TRUE(to_json(back).at("results").at("bo").at("success_rate").is_null());  // no runs: no rate
+  EXPECT_EQ(back.results[0].failed_over_run, (FailedTrialCounts{3, 1, 1}));
+  EXPECT_EQ(back.results[0].bootstrap_seed, 18446744073709551557ull);
+  EXPECT_FALSE(back.results[0].average_running_time_interval.high.has_value());
+  const nlohmann::json random = to_json(back).at("results").at("random");
+  EXPECT_TRUE(random.at("average_running_time_interval_95").at("high").is_null());
+  EXPECT_DOUBLE_EQ(random.at("failed_trials").at("over_run").at("falls").at("mean_per_run").get<double>(), 1.5);  // 3 over 2 runs
+  EXPECT_TRUE(to_json(back).at("results").at("bo").at("failed_trials").at("over_run").at("falls").at("mean_per_run").is_null());
   EXPECT_EQ(back.instances_dropped.at(0).parameters, weight_parameters());
   EXPECT_EQ(back.figure_error, "");
   // No overrides, no reused checks, and a figure that could not be drawn.
@@ -298,6 +315,20 @@ TEST(BenchmarkSummary, ABadFieldIsAnErrorNamingTheFileAndTheField) {
   expect_error_mentioning(
       [&] { benchmark_summary_from_json(broken([](nlohmann::json& j) { j["results"]["random"]["runs"] = "2"; }), "/o/summary.json"); },
       {"/o/summary.json", "'results.random.runs'", "an integer"});
+  expect_error_mentioning(
+      [&] {
+        benchmark_summary_from_json(
+            broken([](nlohmann::json& j) { j["results"]["random"]["failed_trials"]["over_run"].erase("qp_failures"); }),
+            "/o/summary.json");
+      },
+      {"/o/summary.json", "missing field 'results.random.failed_trials.over_run.qp_failures'"});
+  expect_error_mentioning(
+      [&] {
+        benchmark_summary_from_json(
+            broken([](nlohmann::json& j) { j["results"]["random"]["average_running_time_interval_95"].erase("low"); }),
+            "/o/summary.json");
+      },
+      {"/o/summary.json", "missing field 'results.random.average_running_time_interval_95.low'"});
   expect_error_mentioning(
       [&] { benchmark_summary_from_json(broken([](nlohmann::json& j) { j["results"].erase("bo"); }), "/o/summary.json"); },
       {"/o/summary.json", "'results'", "1 entries"});

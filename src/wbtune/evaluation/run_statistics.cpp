@@ -1,6 +1,7 @@
 #include "wbtune/evaluation/run_statistics.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/evaluation/benchmark_statistics.hpp"
 #include "wbtune/common/text.hpp"
 
 #include <algorithm>
@@ -18,6 +19,25 @@ std::optional<double> finite_or_none(double x) {
   return x;
 }
 
+record::ConfidenceInterval finite_or_none(const Interval& i) { return {finite_or_none(i.low), finite_or_none(i.high)}; }
+
+void add_to(FailedTrials& total, const FailedTrials& run) {
+  total.falls += run.falls;
+  total.qp_failures += run.qp_failures;
+  total.other_failures += run.other_failures;
+}
+
+// The Wilson interval, aRT and the bootstrap intervals, from the trials to success of s's runs.
+void add_intervals(OptimizerStatistics& s, const std::vector<double>& to_success, int budget, std::uint64_t seed,
+                   int resamples) {
+  const Interval rate = wilson_interval(s.successes, s.runs);
+  s.success_rate_interval = {rate.low, rate.high};
+  s.average_running_time = finite_or_none(average_running_time(to_success, budget));
+  const BootstrapIntervals b = bootstrap_intervals(to_success, budget, resamples, seed);
+  s.average_running_time_interval = finite_or_none(b.average_running_time);
+  s.median_trials_to_success_interval = finite_or_none(b.median_trials_to_success);
+}
+
 }  // namespace
 
 double censored_quantile(std::vector<double> values, double q) {
@@ -32,9 +52,12 @@ double censored_quantile(std::vector<double> values, double q) {
   return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
-OptimizerStatistics summarise_runs(const std::string& optimizer, const std::vector<BenchmarkRun>& runs, int budget) {
+OptimizerStatistics summarise_runs(const std::string& optimizer, const std::vector<BenchmarkRun>& runs, int budget,
+                                   std::uint64_t seed, int resamples) {
   OptimizerStatistics s;
   s.optimizer = optimizer;
+  s.bootstrap_resamples = resamples;
+  s.bootstrap_seed = seed;
   std::vector<double> to_success, among_successes, walls;
   std::vector<std::vector<double>> best_after(static_cast<std::size_t>(budget) + 1);
   for (const BenchmarkRun& run : runs) {
@@ -56,6 +79,9 @@ OptimizerStatistics summarise_runs(const std::string& optimizer, const std::vect
     } else {
       to_success.push_back(kInfinity);
     }
+    const RunFailedTrials failed = count_failed_trials(run.trials, run.trials_to_success);
+    add_to(s.failed_before_first_success, failed.before_first_success);
+    add_to(s.failed_over_run, failed.over_run);
     const std::vector<double> best = best_objective_after(run);
     for (std::size_t k = 0; k < best.size(); ++k) best_after[k].push_back(best[k]);
   }
@@ -72,6 +98,7 @@ OptimizerStatistics summarise_runs(const std::string& optimizer, const std::vect
     s.median_best_cost_after.push_back(censored_quantile(best_after[k], 0.5));
   }
   s.wall_s_median = censored_quantile(walls, 0.5);
+  add_intervals(s, to_success, budget, seed, resamples);
   return s;
 }
 

@@ -20,13 +20,57 @@ std::string number(const std::optional<double>& x, const char* none) {
 
 std::string number(double x) { return number(std::optional<double>(x), ""); }
 
+std::string mean_per_run(int total, int runs) { return number(static_cast<double>(total) / runs); }
+
+// The CSV fields after the existing ones (empty: +infinity, beyond the budget); s.runs > 0.
+std::string new_csv_fields(const OptimizerStatistics& s) {
+  std::ostringstream out;
+  out << number(s.success_rate_interval.low, "") << ',' << number(s.success_rate_interval.high, "") << ','
+      << number(s.average_running_time, "") << ',' << number(s.average_running_time_interval.low, "") << ','
+      << number(s.average_running_time_interval.high, "") << ',' << number(s.median_trials_to_success_interval.low, "")
+      << ',' << number(s.median_trials_to_success_interval.high, "");
+  for (const record::FailedTrialCounts& c : {s.failed_before_first_success, s.failed_over_run})
+    for (const int total : {c.falls, c.qp_failures, c.other_failures}) out << ',' << mean_per_run(total, s.runs) << ',' << total;
+  return out.str();
+}
+
+// "x [low, high]" with "> budget" for an infinite value or bound.
+std::string with_interval(const std::optional<double>& x, const record::ConfidenceInterval& i, const std::string& beyond) {
+  return number(x, beyond.c_str()) + " [" + number(i.low, beyond.c_str()) + ", " + number(i.high, beyond.c_str()) + "]";
+}
+
+std::string failed_cell(int total, int runs) { return mean_per_run(total, runs) + " (" + std::to_string(total) + ")"; }
+
+// The failed trials per run, a second table of summary.md.
+void write_failed_trials_table(std::ostringstream& out, const std::vector<OptimizerStatistics>& stats) {
+  out << "\nFailed optimisation trials per run (trial 0 excluded), mean over the runs (total): falls, QP failures "
+         "(the controller softened its QP) and other failures, before the first success and over the whole run.\n\n"
+      << "| optimiser | falls before success | QP failures before success | other failures before success "
+         "| falls | QP failures | other failures |\n"
+      << "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const OptimizerStatistics& s : stats) {
+    if (s.runs == 0) {
+      out << "| " << s.optimizer << " | - | - | - | - | - | - |\n";
+      continue;
+    }
+    out << "| " << s.optimizer;
+    for (const record::FailedTrialCounts& c : {s.failed_before_first_success, s.failed_over_run})
+      for (const int total : {c.falls, c.qp_failures, c.other_failures}) out << " | " << failed_cell(total, s.runs);
+    out << " |\n";
+  }
+}
+
 }  // namespace
 
 void write_summary_csv(const std::filesystem::path& file, const std::vector<OptimizerStatistics>& stats) {
   std::ostringstream out;
   out << "optimizer,runs,errors,successes,success_rate,median_trials_to_success,q25_trials_to_success,"
          "q75_trials_to_success,median_trials_to_success_among_successes,median_best_cost_at_budget,"
-         "wall_s_total,wall_s_median_per_run\n";
+         "wall_s_total,wall_s_median_per_run,success_rate_low,success_rate_high,average_running_time,"
+         "average_running_time_low,average_running_time_high,median_trials_to_success_low,median_trials_to_success_high,"
+         "falls_per_run_before_success,falls_before_success,qp_failures_per_run_before_success,qp_failures_before_success,"
+         "other_failures_per_run_before_success,other_failures_before_success,falls_per_run,falls,qp_failures_per_run,"
+         "qp_failures,other_failures_per_run,other_failures\n";
   // An empty field is a quantile beyond the budget (more than half, or a quarter, of the runs failed).
   // An optimiser without runs (no valid instance) has only its name and counts.
   for (const OptimizerStatistics& s : stats) {
@@ -35,9 +79,9 @@ void write_summary_csv(const std::filesystem::path& file, const std::vector<Opti
       out << number(s.success_rate) << ',' << number(s.median_trials_to_success, "") << ','
           << number(s.q25_trials_to_success, "") << ',' << number(s.q75_trials_to_success, "") << ','
           << number(s.median_trials_among_successes, "") << ',' << number(s.median_best_cost_after.back()) << ','
-          << number(s.wall_s_total) << ',' << number(s.wall_s_median);
+          << number(s.wall_s_total) << ',' << number(s.wall_s_median) << ',' << new_csv_fields(s);
     else
-      out << ",,,,,,,";
+      out << ",,,,,,," << std::string(19, ',');
     out << '\n';
   }
   report::write_text_file(file, out.str());
@@ -57,13 +101,13 @@ void write_summary_markdown(const std::filesystem::path& file, const SummaryTitl
       << title.budget << "`).\n\n"
       << "| optimiser | success rate | median trials to success | quartiles (25 %, 75 %) | median among successes "
          "| median best cost after "
-      << title.budget << " | wall s (sum of runs) |\n"
-      << "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+      << title.budget << " | wall s (sum of runs) | success rate 95 % (Wilson) | aRT [95 %] | median 95 % |\n"
+      << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   const std::string beyond = "> " + std::to_string(title.budget);
   for (const OptimizerStatistics& s : stats) {
     if (s.runs == 0) {
       out << "| " << s.optimizer << " | no runs" << (s.errors ? " (" + std::to_string(s.errors) + " failed to run)" : "")
-          << " | - | - | - | - | - |\n";
+          << " | - | - | - | - | - | - | - | - |\n";
       continue;
     }
     out << "| " << s.optimizer << " | " << s.successes << "/" << s.runs << " (" << number(100.0 * s.success_rate) << " %)"
@@ -71,8 +115,17 @@ void write_summary_markdown(const std::filesystem::path& file, const SummaryTitl
         << number(s.q25_trials_to_success, beyond.c_str()) << ", " << number(s.q75_trials_to_success, beyond.c_str())
         << " | " << number(s.median_trials_among_successes, "-") << " | "
         << (s.median_best_cost_after.empty() ? "-" : number(s.median_best_cost_after.back())) << " | "
-        << number(s.wall_s_total) << (s.errors ? " (" + std::to_string(s.errors) + " runs failed to run)" : "") << " |\n";
+        << number(s.wall_s_total) << (s.errors ? " (" + std::to_string(s.errors) + " runs failed to run)" : "") << " | "
+        << number(100.0 * s.success_rate_interval.low.value_or(0.0)) << "–"
+        << number(100.0 * s.success_rate_interval.high.value_or(1.0)) << " % | "
+        << with_interval(s.average_running_time, s.average_running_time_interval, "∞") << " | "
+        << number(s.median_trials_to_success_interval.low, beyond.c_str()) << ", "
+        << number(s.median_trials_to_success_interval.high, beyond.c_str()) << " |\n";
   }
+  out << "\naRT: average running time (COCO), the optimisation trials of all runs, each counted up to its first success "
+         "or as its whole budget, divided by the successful runs (∞: none succeeded). Intervals: 95 %, Wilson for the "
+         "success rate, percentile bootstrap over the runs for aRT and the median.\n";
+  write_failed_trials_table(out, stats);
   report::write_text_file(file, out.str());
 }
 

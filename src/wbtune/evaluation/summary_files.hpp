@@ -1,6 +1,9 @@
 #pragma once
 // The sample-efficiency summary as a table (CSV and Markdown) and as a figure (success rate
-// vs trials per optimiser, drawn by gnuplot).
+// vs trials per optimiser, drawn by gnuplot). The tables end with the intervals, aRT and the
+// failed trials per run (benchmark_statistics.hpp): CSV columns after the earlier ones (an
+// empty field: beyond the budget), Markdown columns of the first table and a second table of
+// failed trials. Write failures throw wbtune::Error naming the file.
 #include "wbtune/evaluation/run_statistics.hpp"
 
 #include <filesystem>

@@ -1,6 +1,7 @@
 #include "wbtune/evaluation/sweep_summary.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/evaluation/benchmark_statistics.hpp"
 #include "wbtune/evaluation/run_statistics.hpp"
 #include "wbtune/evaluation/summary_files.hpp"
 
@@ -67,7 +68,20 @@ std::map<std::string, std::string> summary_rules(const SampleEfficiencyOptions& 
       {"instance_range",
        "tuning: instances drawn from the seed (used while choosing the default preset's rules); held_out: drawn from "
        "seed + 2^63, measured only at the end"},
-      {"best_cost", "lowest objective (normalised j_T, failure cost for falls) among trials 0..k; a run that ended keeps its last value"}};
+      {"best_cost", "lowest objective (normalised j_T, failure cost for falls) among trials 0..k; a run that ended keeps its last value"},
+      {"average_running_time",
+       "aRT (COCO): the optimisation trials of all runs, each counted up to its first success or, without one, as its whole "
+       "budget, divided by the number of successful runs; null (infinite) when no run succeeded"},
+      {"intervals",
+       "95 %: the success rate's Wilson score interval; aRT's and the median's percentile bootstrap interval (2.5 % and "
+       "97.5 % quantiles over bootstrap.resamples resamples of the runs with replacement, drawn from bootstrap.seed, a hash "
+       "of the sweep seed and the optimiser's name); a resample without a success has an infinite aRT, and an infinite "
+       "bound is null"},
+      {"failed_trials",
+       "optimisation trials (trial 0 excluded) that fell, that failed the QP (failure qp_failure: the controller softened "
+       "its QP) or failed otherwise (non-finite state, MuJoCo warning, controller error, too short); before_first_success "
+       "counts trials 1..trials_to_success - 1 (all of a run without a success), over_run all of the run's; total over the "
+       "runs and mean per run"}};
 }
 
 record::BenchmarkSummary write_summaries(const Sweep& sweep, const SampleEfficiencyOptions& options, int valid,
@@ -79,7 +93,8 @@ record::BenchmarkSummary write_summaries(const Sweep& sweep, const SampleEfficie
   summary.instances_dropped = dropped;
   for (const std::string& optimizer : options.optimizers) {
     const auto found = runs.find(optimizer);
-    summary.results.push_back(summarise_runs(optimizer, found == runs.end() ? std::vector<BenchmarkRun>{} : found->second, options.budget));
+    summary.results.push_back(summarise_runs(optimizer, found == runs.end() ? std::vector<BenchmarkRun>{} : found->second,
+                                             options.budget, bootstrap_seed(options.seed, optimizer)));
   }
   const SummaryTitle title{summary.family + (options.held_out ? " (held-out instances)" : ""), valid,
                            static_cast<int>(dropped.size()), options.budget};

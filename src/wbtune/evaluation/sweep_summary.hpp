@@ -16,7 +16,8 @@
 namespace wbtune::evaluation {
 
 // The rules summary.json states, by name: trials, median, stop, batch, check, seeds,
-// instance_range, best_cost. levels: the grid levels of the checks (0: witnesses).
+// instance_range, best_cost, average_running_time, intervals, failed_trials. levels: the grid
+// levels of the checks (0: witnesses).
 std::map<std::string, std::string> summary_rules(const SampleEfficiencyOptions& options, int levels);
 
 // Writes summary.csv, summary.md and the figure into options.out_dir and returns the summary

@@ -18,6 +18,35 @@ std::optional<double> required_nullable(const JsonFields& f, std::string_view ke
   return f.optional_number(key);
 }
 
+nlohmann::json interval_json(const ConfidenceInterval& i) { return {{"low", nullable(i.low)}, {"high", nullable(i.high)}}; }
+
+ConfidenceInterval interval_from(const JsonFields& f, std::string_view key) {
+  const JsonFields i = f.object(key);
+  return {required_nullable(i, "low"), required_nullable(i, "high")};
+}
+
+nlohmann::json count_json(int total, int runs) {
+  return {{"total", total}, {"mean_per_run", runs ? nlohmann::json(static_cast<double>(total) / runs) : nlohmann::json(nullptr)}};
+}
+
+nlohmann::json failed_json(const FailedTrialCounts& c, int runs) {
+  return {{"falls", count_json(c.falls, runs)},
+          {"qp_failures", count_json(c.qp_failures, runs)},
+          {"other_failures", count_json(c.other_failures, runs)}};
+}
+
+// The totals; mean_per_run is derived from them, but must be there.
+FailedTrialCounts failed_from(const JsonFields& f, std::string_view key) {
+  const JsonFields c = f.object(key);
+  const auto total = [&](std::string_view kind) {
+    const JsonFields k = c.object(kind);
+    require_key(k, "mean_per_run");
+    (void)k.optional_number("mean_per_run");
+    return k.integer("total");
+  };
+  return {total("falls"), total("qp_failures"), total("other_failures")};
+}
+
 // The file names summary.json lists; the figure's is null when it could not be drawn.
 nlohmann::json files_json(const BenchmarkSummary& s) {
   return {{"instances", "instances.jsonl"},
@@ -112,7 +141,15 @@ nlohmann::json to_json(const OptimizerStatistics& s) {
           {"median_best_cost_after_trials", s.median_best_cost_after},
           {"wall_s_total", s.wall_s_total},
           {"wall_s_median_per_run", s.wall_s_median},
-          {"optimisation_trials_run", s.trials_total}};
+          {"optimisation_trials_run", s.trials_total},
+          {"success_rate_interval_95", interval_json(s.success_rate_interval)},
+          {"average_running_time", nullable(s.average_running_time)},
+          {"average_running_time_interval_95", interval_json(s.average_running_time_interval)},
+          {"median_trials_to_success_interval_95", interval_json(s.median_trials_to_success_interval)},
+          {"bootstrap", {{"resamples", s.bootstrap_resamples}, {"seed", s.bootstrap_seed}}},
+          {"failed_trials",
+           {{"before_first_success", failed_json(s.failed_before_first_success, s.runs)},
+            {"over_run", failed_json(s.failed_over_run, s.runs)}}}};
 }
 
 OptimizerStatistics optimizer_statistics_from_json(const nlohmann::json& j, const std::string& optimizer,
@@ -136,6 +173,16 @@ OptimizerStatistics optimizer_statistics_from_json(const nlohmann::json& j, cons
   s.wall_s_total = f.number("wall_s_total");
   s.wall_s_median = f.number("wall_s_median_per_run");
   s.trials_total = f.number("optimisation_trials_run");
+  s.success_rate_interval = interval_from(f, "success_rate_interval_95");
+  s.average_running_time = required_nullable(f, "average_running_time");
+  s.average_running_time_interval = interval_from(f, "average_running_time_interval_95");
+  s.median_trials_to_success_interval = interval_from(f, "median_trials_to_success_interval_95");
+  const JsonFields bootstrap = f.object("bootstrap");
+  s.bootstrap_resamples = bootstrap.integer("resamples");
+  s.bootstrap_seed = bootstrap.unsigned_integer("seed");
+  const JsonFields failed = f.object("failed_trials");
+  s.failed_before_first_success = failed_from(failed, "before_first_success");
+  s.failed_over_run = failed_from(failed, "over_run");
   return s;
 }
 

@@ -13,7 +13,11 @@
 //   results {NAME: {runs, errors, successes, success_rate, median_trials_to_success,
 //   q25_trials_to_success, q75_trials_to_success, median_trials_to_success_among_successes,
 //   success_rate_after_trials, median_best_cost_after_trials, wall_s_total,
-//   wall_s_median_per_run, optimisation_trials_run}}, rules {NAME: text}, files {instances,
+//   wall_s_median_per_run, optimisation_trials_run, success_rate_interval_95 {low, high},
+//   average_running_time, average_running_time_interval_95 {low, high},
+//   median_trials_to_success_interval_95 {low, high}, bootstrap {resamples, seed},
+//   failed_trials {before_first_success, over_run: {falls, qp_failures, other_failures:
+//   {total, mean_per_run}}}}}, rules {NAME: text}, files {instances,
 //   runs, csv, markdown, figure (null when the figure could not be drawn)}, figure_error (only
 //   then), wall_s.
 // Reading is strict: a missing field or a value of the wrong type is an Error naming the file
@@ -31,6 +35,21 @@
 
 namespace wbtune::record {
 
+// A 95 % interval. A bound that is nullopt is +infinity (the resamples without a success) or,
+// for an optimiser without runs, unknown; null in JSON.
+struct ConfidenceInterval {
+  std::optional<double> low, high;
+};
+
+// Optimisation trials (the nominal trial 0 excluded) that failed, by kind
+// (evaluation/benchmark_statistics.hpp: trial_failure).
+struct FailedTrialCounts {
+  int falls = 0;
+  int qp_failures = 0;
+  int other_failures = 0;
+  bool operator==(const FailedTrialCounts&) const = default;
+};
+
 // Sample-efficiency statistics of one optimiser over the benchmark's valid instances.
 struct OptimizerStatistics {
   std::string optimizer;
@@ -46,6 +65,14 @@ struct OptimizerStatistics {
   double wall_s_total = 0.0;                  // sum over its runs (runs in parallel overlap)
   double wall_s_median = 0.0;                 // per run
   double trials_total = 0.0;                  // optimisation trials run (nominal ones excluded)
+  ConfidenceInterval success_rate_interval;   // Wilson score
+  std::optional<double> average_running_time;  // aRT; nullopt: no success (+infinity) or no runs
+  ConfidenceInterval average_running_time_interval;      // percentile bootstrap over runs
+  ConfidenceInterval median_trials_to_success_interval;  // the same resamples
+  int bootstrap_resamples = 0;
+  std::uint64_t bootstrap_seed = 0;
+  FailedTrialCounts failed_before_first_success;  // totals over its runs; JSON adds the mean per run
+  FailedTrialCounts failed_over_run;
 };
 
 // results.NAME of summary.json (the name is the key, not in the object).

@@ -1,0 +1,113 @@
+#include "wbtune/evaluation/benchmark_statistics.hpp"
+
+#include "wbtune/bo/random.hpp"
+#include "wbtune/common/error.hpp"
+#include "wbtune/evaluation/run_statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wbtune::evaluation {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+void check_trials(const std::vector<double>& trials_to_success, int budget) {
+  if (budget < 1) throw Error("benchmark statistics: budget " + std::to_string(budget) + " is below 1");
+  for (const double t : trials_to_success)
+    if (!std::isinf(t) && !(t >= 1.0 && t <= budget))
+      throw Error("benchmark statistics: trials to success " + std::to_string(t) + " is outside 1.." + std::to_string(budget));
+}
+
+// aRT without the checks (the bootstrap calls it once per resample).
+double art(const std::vector<double>& trials_to_success, int budget) {
+  double used = 0.0;
+  int successes = 0;
+  for (const double t : trials_to_success) {
+    if (std::isinf(t)) {
+      used += budget;
+    } else {
+      used += t;
+      ++successes;
+    }
+  }
+  return successes ? used / successes : kInfinity;
+}
+
+Interval percentile_interval(const std::vector<double>& values) {
+  return {censored_quantile(values, 0.025), censored_quantile(values, 0.975)};
+}
+
+void add(FailedTrials& counts, TrialFailure kind) {
+  if (kind == TrialFailure::Fall) ++counts.falls;
+  if (kind == TrialFailure::QpFailure) ++counts.qp_failures;
+  if (kind == TrialFailure::Other) ++counts.other_failures;
+}
+
+}  // namespace
+
+Interval wilson_interval(int successes, int runs, double z) {
+  if (runs < 1 || successes < 0 || successes > runs)
+    throw Error("Wilson interval: " + std::to_string(successes) + " successes of " + std::to_string(runs) + " runs");
+  const double n = runs;
+  const double p = successes / n;
+  const double z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+double average_running_time(const std::vector<double>& trials_to_success, int budget) {
+  check_trials(trials_to_success, budget);
+  return art(trials_to_success, budget);
+}
+
+BootstrapIntervals bootstrap_intervals(const std::vector<double>& trials_to_success, int budget, int resamples,
+                                       std::uint64_t seed) {
+  check_trials(trials_to_success, budget);
+  if (trials_to_success.empty()) throw Error("bootstrap: no runs to resample");
+  if (resamples < 1) throw Error("bootstrap: " + std::to_string(resamples) + " resamples, expected at least 1");
+  bo::Random random(seed);
+  const std::size_t n = trials_to_success.size();
+  std::vector<double> sample(n), arts, medians;
+  arts.reserve(static_cast<std::size_t>(resamples));
+  medians.reserve(static_cast<std::size_t>(resamples));
+  for (int r = 0; r < resamples; ++r) {
+    for (double& x : sample) x = trials_to_success[random.below(n)];
+    arts.push_back(art(sample, budget));
+    medians.push_back(censored_quantile(sample, 0.5));
+  }
+  return {percentile_interval(arts), percentile_interval(medians)};
+}
+
+std::uint64_t bootstrap_seed(std::uint64_t sweep_seed, const std::string& optimizer) {
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis
+  for (const unsigned char c : optimizer) h = (h ^ c) * 1099511628211ull;
+  // splitmix64's finaliser, so that nearby sweep seeds give unrelated streams
+  std::uint64_t x = h ^ (sweep_seed + 0x9e3779b97f4a7c15ull);
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+TrialFailure trial_failure(const record::TrialRecord& trial) {
+  if (trial.fell) return TrialFailure::Fall;
+  if (!trial.failure) return TrialFailure::None;
+  if (trial.failure->find("qp_failure:") != std::string::npos) return TrialFailure::QpFailure;
+  return TrialFailure::Other;
+}
+
+RunFailedTrials count_failed_trials(const std::vector<record::TrialRecord>& trials, std::optional<int> trials_to_success) {
+  RunFailedTrials counts;
+  for (const record::TrialRecord& t : trials) {
+    if (t.trial < 1) continue;  // trial 0 is the nominal one, not the optimiser's
+    const TrialFailure kind = trial_failure(t);
+    add(counts.over_run, kind);
+    if (!trials_to_success || t.trial < *trials_to_success) add(counts.before_first_success, kind);
+  }
+  return counts;
+}
+
+}  // namespace wbtune::evaluation

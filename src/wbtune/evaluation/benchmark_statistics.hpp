@@ -1,0 +1,71 @@
+#pragma once
+// The statistics that tell optimisers apart in the sample-efficiency benchmark, as pure
+// functions over plain vectors (no simulation, no files), so they are tested on hand-made runs:
+//   - a 95 % Wilson score interval of a success rate;
+//   - aRT, COCO's average running time: the optimisation trials of all runs, each counted until
+//     its first success or, without one, its whole budget, divided by the number of successful
+//     runs (+infinity without any);
+//   - percentile bootstrap intervals of aRT and of the censored median (run_statistics.hpp),
+//     resampling runs with replacement from a fixed seed (bo::Random), so they are reproducible;
+//   - failed trials of a run by kind (fall, QP failure, other), before its first success and
+//     over the whole run, nominal trial 0 excluded.
+// Trials to success are 1-based (1..budget) and +infinity for a run without a success.
+// Errors: wbtune::Error for a success count outside [0, runs], a budget or a resample count
+// below 1, or a trial to success outside 1..budget.
+#include "wbtune/record/benchmark_summary.hpp"
+#include "wbtune/record/trial_record.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wbtune::evaluation {
+
+// The standard normal quantile of 0.975: two-sided 95 % intervals.
+inline constexpr double kZ95 = 1.959963984540054;
+
+struct Interval {
+  double low = 0.0;
+  double high = 0.0;  // +infinity: beyond every budget (a resample without a success)
+};
+
+// Wilson score interval of successes/runs; runs >= 1.
+Interval wilson_interval(int successes, int runs, double z = kZ95);
+
+// aRT of runs whose trials to success are given (+infinity: none within the budget).
+double average_running_time(const std::vector<double>& trials_to_success, int budget);
+
+struct BootstrapIntervals {
+  Interval average_running_time;
+  Interval median_trials_to_success;
+};
+
+// Percentile bootstrap (2.5 % and 97.5 % type-7 quantiles of the resampled statistics) of aRT
+// and of the censored median, from `resamples` resamples of the runs drawn with bo::Random(seed).
+// At least one run.
+BootstrapIntervals bootstrap_intervals(const std::vector<double>& trials_to_success, int budget, int resamples,
+                                       std::uint64_t seed);
+
+// A stable seed for an optimiser's resampling: FNV-1a of the name, mixed with the sweep's seed.
+std::uint64_t bootstrap_seed(std::uint64_t sweep_seed, const std::string& optimizer);
+
+enum class TrialFailure { None, Fall, QpFailure, Other };
+
+// A fall when the trial fell; a QP failure when its failure text names one ("qp_failure:", the
+// controller had to soften its QP); any other failure text is Other; no failure text is None
+// (an unsuccessful trial that ran to its time limit did not fail).
+TrialFailure trial_failure(const record::TrialRecord& trial);
+
+// Counts of failed trials by kind: falls, qp_failures, other_failures.
+using FailedTrials = record::FailedTrialCounts;
+
+struct RunFailedTrials {
+  FailedTrials before_first_success;  // trials 1..trials_to_success - 1 (a run without a success: all)
+  FailedTrials over_run;              // trials 1.. of the run (a batch may go on after its success)
+};
+
+// trials: the run's records (by their trial index; trial 0, the nominal one, is left out).
+RunFailedTrials count_failed_trials(const std::vector<record::TrialRecord>& trials, std::optional<int> trials_to_success);
+
+}  // namespace wbtune::evaluation
