@@ -2,6 +2,7 @@
 
 #include "wbtune/bo/random.hpp"
 #include "wbtune/common/error.hpp"
+#include "wbtune/io/file_hash.hpp"
 #include "wbtune/evaluation/run_statistics.hpp"
 
 #include <algorithm>
@@ -83,8 +84,7 @@ BootstrapIntervals bootstrap_intervals(const std::vector<double>& trials_to_succ
 }
 
 std::uint64_t bootstrap_seed(std::uint64_t sweep_seed, const std::string& optimizer) {
-  std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis
-  for (const unsigned char c : optimizer) h = (h ^ c) * 1099511628211ull;
+  const std::uint64_t h = io::fnv1a(optimizer);
   // splitmix64's finaliser, so that nearby sweep seeds give unrelated streams
   std::uint64_t x = h ^ (sweep_seed + 0x9e3779b97f4a7c15ull);
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;

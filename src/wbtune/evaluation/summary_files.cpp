@@ -1,5 +1,7 @@
 #include "wbtune/evaluation/summary_files.hpp"
 
+#include "wbtune/evaluation/optimizer_comparison.hpp"
+
 #include "wbtune/common/error.hpp"
 #include "wbtune/report/gnuplot.hpp"
 #include "wbtune/report/text_file.hpp"
@@ -88,7 +90,8 @@ void write_summary_csv(const std::filesystem::path& file, const std::vector<Opti
 }
 
 void write_summary_markdown(const std::filesystem::path& file, const SummaryTitle& title,
-                            const std::vector<OptimizerStatistics>& stats) {
+                            const std::vector<OptimizerStatistics>& stats,
+                            const std::vector<record::OptimizerComparison>& comparisons) {
   std::ostringstream out;
   out << "# Sample efficiency: " << title.family << " family, " << title.instances << " instances, budget " << title.budget
       << " trials\n\n";
@@ -126,6 +129,10 @@ void write_summary_markdown(const std::filesystem::path& file, const SummaryTitl
          "or as its whole budget, divided by the successful runs (∞: none succeeded). Intervals: 95 %, Wilson for the "
          "success rate, percentile bootstrap over the runs for aRT and the median.\n";
   write_failed_trials_table(out, stats);
+  if (!comparisons.empty()) {
+    out << "\nPairwise, on the runs both optimisers made (same instance and repeat):\n\n";
+    for (const record::OptimizerComparison& c : comparisons) out << "- " << comparison_sentence(c) << "\n";
+  }
   report::write_text_file(file, out.str());
 }
 

@@ -20,8 +20,10 @@ struct SummaryTitle {
 };
 
 void write_summary_csv(const std::filesystem::path& file, const std::vector<OptimizerStatistics>& stats);
+// comparisons (optimizer_comparison.hpp): one sentence each after the tables.
 void write_summary_markdown(const std::filesystem::path& file, const SummaryTitle& title,
-                            const std::vector<OptimizerStatistics>& stats);
+                            const std::vector<OptimizerStatistics>& stats,
+                            const std::vector<record::OptimizerComparison>& comparisons = {});
 // Writes success_rate.dat, success_rate.gp and success_rate.png into dir; throws wbtune::Error
 // when gnuplot is missing or fails.
 void write_success_rate_figure(const std::filesystem::path& dir, const SummaryTitle& title,

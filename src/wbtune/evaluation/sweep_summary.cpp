@@ -2,6 +2,7 @@
 
 #include "wbtune/common/error.hpp"
 #include "wbtune/evaluation/benchmark_statistics.hpp"
+#include "wbtune/evaluation/optimizer_comparison.hpp"
 #include "wbtune/evaluation/run_statistics.hpp"
 #include "wbtune/evaluation/summary_files.hpp"
 
@@ -84,6 +85,30 @@ std::map<std::string, std::string> summary_rules(const SampleEfficiencyOptions& 
        "runs and mean per run"}};
 }
 
+namespace {
+
+// Every pair of optimisers (in the order they were asked for) that has runs in common.
+std::vector<record::OptimizerComparison> pairwise_comparisons(const SampleEfficiencyOptions& options,
+                                                              const std::map<std::string, std::vector<BenchmarkRun>>& runs) {
+  static const std::vector<BenchmarkRun> none;
+  const auto runs_of = [&](const std::string& name) -> const std::vector<BenchmarkRun>& {
+    const auto found = runs.find(name);
+    return found == runs.end() ? none : found->second;
+  };
+  std::vector<record::OptimizerComparison> comparisons;
+  const std::vector<std::string>& names = options.optimizers;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    for (std::size_t j = i + 1; j < names.size(); ++j) {
+      const PairedRuns pairs = paired_runs(runs_of(names[i]), runs_of(names[j]));
+      if (pairs.a.empty()) continue;
+      comparisons.push_back(compare_optimizers(names[i], names[j], pairs, options.budget, kBootstrapResamples,
+                                               bootstrap_seed(options.seed, names[i] + " vs " + names[j])));
+    }
+  return comparisons;
+}
+
+}  // namespace
+
 record::BenchmarkSummary write_summaries(const Sweep& sweep, const SampleEfficiencyOptions& options, int valid,
                                          const std::vector<record::DroppedInstance>& dropped,
                                          const std::map<std::string, std::vector<BenchmarkRun>>& runs) {
@@ -98,8 +123,9 @@ record::BenchmarkSummary write_summaries(const Sweep& sweep, const SampleEfficie
   }
   const SummaryTitle title{summary.family + (options.held_out ? " (held-out instances)" : ""), valid,
                            static_cast<int>(dropped.size()), options.budget};
+  summary.comparisons = pairwise_comparisons(options, runs);
   write_summary_csv(out / "summary.csv", summary.results);
-  write_summary_markdown(out / "summary.md", title, summary.results);
+  write_summary_markdown(out / "summary.md", title, summary.results, summary.comparisons);
   try {
     write_success_rate_figure(out, title, summary.results, options.gnuplot);
   } catch (const Error& e) {

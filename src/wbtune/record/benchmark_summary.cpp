@@ -74,6 +74,53 @@ std::vector<DroppedInstance> dropped_from(const JsonFields& f) {
   return dropped;
 }
 
+nlohmann::json comparison_json(const OptimizerComparison& c) {
+  return {{"a", c.a},
+          {"b", c.b},
+          {"pairs", c.pairs},
+          {"art_ratio", nullable(c.art_ratio)},
+          {"art_ratio_kind", c.art_ratio_kind},
+          {"art_ratio_interval_95", interval_json(c.art_ratio_interval)},
+          {"undefined_resamples", c.undefined_resamples},
+          {"a_fewer_trials", c.a_fewer},
+          {"b_fewer_trials", c.b_fewer},
+          {"ties", c.ties},
+          {"sign_test_p", c.sign_test_p},
+          {"bootstrap", {{"resamples", c.bootstrap_resamples}, {"seed", c.bootstrap_seed}}}};
+}
+
+OptimizerComparison comparison_from(const JsonFields& f) {
+  OptimizerComparison c;
+  c.a = f.string("a");
+  c.b = f.string("b");
+  c.pairs = f.integer("pairs");
+  c.art_ratio = required_nullable(f, "art_ratio");
+  c.art_ratio_kind = f.string("art_ratio_kind");
+  if (c.art_ratio_kind != "finite" && c.art_ratio_kind != "infinite" && c.art_ratio_kind != "undefined")
+    throw Error(f.where() + ": field '" + f.field_name("art_ratio_kind") + "' must be \"finite\", \"infinite\" or \"undefined\", got \"" +
+                c.art_ratio_kind + "\"");
+  c.art_ratio_interval = interval_from(f, "art_ratio_interval_95");
+  c.undefined_resamples = f.integer("undefined_resamples");
+  c.a_fewer = f.integer("a_fewer_trials");
+  c.b_fewer = f.integer("b_fewer_trials");
+  c.ties = f.integer("ties");
+  c.sign_test_p = f.number("sign_test_p");
+  const JsonFields bootstrap = f.object("bootstrap");
+  c.bootstrap_resamples = bootstrap.integer("resamples");
+  c.bootstrap_seed = bootstrap.unsigned_integer("seed");
+  return c;
+}
+
+std::vector<OptimizerComparison> comparisons_from(const JsonFields& f) {
+  require_key(f, "comparisons");
+  const nlohmann::json& list = f.json().at("comparisons");
+  if (!list.is_array()) throw Error(f.where() + ": field 'comparisons' must be an array, got " + list.dump());
+  std::vector<OptimizerComparison> comparisons;
+  for (std::size_t k = 0; k < list.size(); ++k)
+    comparisons.push_back(comparison_from(JsonFields(list[k], f.where(), "comparisons[" + std::to_string(k) + "]")));
+  return comparisons;
+}
+
 nlohmann::json results_json(const BenchmarkSummary& s) {
   if (s.results.size() != s.optimizers.size())
     throw Error("benchmark summary: " + std::to_string(s.results.size()) + " results for " + std::to_string(s.optimizers.size()) +
@@ -209,6 +256,8 @@ nlohmann::json to_json(const BenchmarkSummary& s) {
   j["files"] = files_json(s);
   if (!s.figure_error.empty()) j["figure_error"] = s.figure_error;
   j["wall_s"] = s.wall_s;
+  j["comparisons"] = nlohmann::json::array();
+  for (const OptimizerComparison& c : s.comparisons) j["comparisons"].push_back(comparison_json(c));
   return j;
 }
 
@@ -240,6 +289,7 @@ BenchmarkSummary benchmark_summary_from_json(const nlohmann::json& j, const std:
   s.rules = rules_from(f);
   s.figure_error = figure_error_from(f);
   s.wall_s = f.number("wall_s");
+  s.comparisons = comparisons_from(f);
   return s;
 }
 

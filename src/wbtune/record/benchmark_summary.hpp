@@ -19,7 +19,10 @@
 //   failed_trials {before_first_success, over_run: {falls, qp_failures, other_failures:
 //   {total, mean_per_run}}}}}, rules {NAME: text}, files {instances,
 //   runs, csv, markdown, figure (null when the figure could not be drawn)}, figure_error (only
-//   then), wall_s.
+//   then), wall_s, comparisons [{a, b, pairs, art_ratio (null unless finite), art_ratio_kind
+//   ("finite", "infinite": only b succeeded, "undefined": neither did),
+//   art_ratio_interval_95 {low, high}, undefined_resamples, a_fewer_trials, b_fewer_trials,
+//   ties, sign_test_p, bootstrap {resamples, seed}}] (every pair of optimisers, in their order).
 // Reading is strict: a missing field or a value of the wrong type is an Error naming the file
 // and the dotted field; results must hold exactly the optimisers named.
 #include "wbtune/record/instance_parameters.hpp"
@@ -80,6 +83,20 @@ nlohmann::json to_json(const OptimizerStatistics& s);
 OptimizerStatistics optimizer_statistics_from_json(const nlohmann::json& j, const std::string& optimizer,
                                                    const std::string& where, const std::string& path);
 
+// A paired comparison of two optimisers on the runs both made (evaluation/optimizer_comparison.hpp).
+struct OptimizerComparison {
+  std::string a, b;
+  int pairs = 0;
+  std::string art_ratio_kind = "undefined";  // "finite", "infinite" (only b succeeded), "undefined" (neither did)
+  std::optional<double> art_ratio;           // aRT(a) / aRT(b) when finite
+  ConfidenceInterval art_ratio_interval;     // paired percentile bootstrap; a bound nullopt: +infinity
+  int undefined_resamples = 0;               // resamples in which neither succeeded (left out)
+  int a_fewer = 0, b_fewer = 0, ties = 0;    // pairs by trials to success
+  double sign_test_p = 1.0;
+  int bootstrap_resamples = 0;
+  std::uint64_t bootstrap_seed = 0;
+};
+
 // An instance the instance check dropped.
 struct DroppedInstance {
   int instance = 0;
@@ -108,6 +125,7 @@ struct BenchmarkSummary {
   std::map<std::string, std::string> rules;  // the rules of the benchmark, in words
   std::string figure_error;  // empty: success_rate.png was drawn
   double wall_s = 0.0;
+  std::vector<OptimizerComparison> comparisons;  // every pair of optimisers, in their order
 };
 
 // Throws Error when bo_overrides is not JSON text or results do not match optimizers.
