@@ -1,5 +1,5 @@
 wbtune_add_test(test_evaluation
-  SOURCES test_problem_family.cpp test_run_statistics.cpp test_sample_efficiency.cpp
+  SOURCES test_problem_family.cpp test_run_statistics.cpp test_sample_efficiency.cpp test_box_reflection.cpp
   DEPS wbtune_evaluation
   TIMEOUT 300)
 

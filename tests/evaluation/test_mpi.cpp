@@ -1,9 +1,9 @@
 // Sweeps beyond one process (in_item_order and start_child / poll_child are tests/parallel's):
 // the MPI launcher's environment, and, when MPI is built in, MpiWorld under `mpirun -np 2`
 // (a crashing item fails alone with the pool's error text, results in item order)
-// and a small sample-efficiency sweep under `mpirun -np 2` compared field by field with the
-// same sweep on the process pool (--jobs 2): the same instances.jsonl, runs.jsonl and
-// summary.json apart from wall-clock fields.
+// and a small sample-efficiency sweep (--repeats 2 --reflect) under `mpirun -np 2` compared
+// field by field with the same sweep on the process pool (--jobs 2): the same instances.jsonl,
+// runs.jsonl and summary.json apart from wall-clock fields.
 #include "wbtune/parallel/mpi_pool.hpp"
 
 #include <gmock/gmock.h>
@@ -124,9 +124,10 @@ TEST(MpiWorld, SpreadsItemsOverRanksInItemOrderAndACrashFailsOneItem) {
   EXPECT_EQ(ranks, (std::set<int>{0, 1})) << "both ranks should have computed items";
 }
 
+// Two repeats with reflections: the items carry the repeat, each rank draws the same reflections.
 const std::string kSweep =
     " bench sample-efficiency --family obstacle --instances 2 --budget 3 --optimizers random,bo-paper --check-levels 2 "
-    "--seed 3 --jobs 2 --out ";
+    "--seed 3 --jobs 2 --repeats 2 --reflect --out ";
 
 TEST(MpiSweep, WritesTheSameFilesAsTheProcessPool) {
   const fs::path pool = temp_dir("pool");
@@ -145,7 +146,13 @@ TEST(MpiSweep, WritesTheSameFilesAsTheProcessPool) {
   const nlohmann::json a = nlohmann::json::parse(read_text(pool / "out" / "summary.json"));
   const nlohmann::json b = nlohmann::json::parse(read_text(mpi / "out" / "summary.json"));
   EXPECT_EQ(first_difference(a, b, "summary.json"), "");
-  EXPECT_EQ(read_lines(mpi / "out" / "runs.jsonl").size(), 4u);
+  const std::vector<nlohmann::json> runs = read_lines(mpi / "out" / "runs.jsonl");
+  ASSERT_EQ(runs.size(), 8u);  // 2 instances x 2 repeats x 2 optimisers
+  for (const nlohmann::json& run : runs) {
+    EXPECT_TRUE(run.contains("repeat")) << run.dump();
+    EXPECT_TRUE(run.contains("reflected_axes")) << run.dump();
+  }
+  EXPECT_EQ(b.at("results").at("random").at("runs").get<int>(), 4);
 }
 
 TEST(MpiSweep, OneRankRunsOnTheProcessPool) {

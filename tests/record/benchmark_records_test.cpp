@@ -318,5 +318,55 @@ TEST(BenchmarkSummary, ABadFieldIsAnErrorNamingTheFileAndTheField) {
   expect_error_mentioning([&] { read_benchmark_summary(scratch_file("absent.json")); }, {"absent.json"});
 }
 
+// --repeats and --reflect: a run's repeat and reflected axes are written only when set, so a
+// sweep with one repeat and no reflection writes its lines as it always did.
+TEST(BenchmarkRun, RepeatAndReflectedAxesRoundTripAndAreAbsentWhenUnset) {
+  const std::string plain = to_text(sample_run());
+  EXPECT_EQ(plain.find("repeat"), std::string::npos) << plain;
+  EXPECT_EQ(plain.find("reflected_axes"), std::string::npos) << plain;
+  const BenchmarkRun plain_back = benchmark_run_from_text(plain, "runs.jsonl line 1");
+  EXPECT_FALSE(plain_back.repeat.has_value());
+  EXPECT_FALSE(plain_back.reflected_axes.has_value());
+
+  BenchmarkRun run = sample_run();
+  run.repeat = 3;
+  run.reflected_axes = std::vector<int>{0, 2};
+  const std::string text = to_text(run);
+  EXPECT_NE(text.find(R"("reflected_axes":[0,2],"repeat":3,"rollout_wall_s":2.25,)"), std::string::npos) << text;
+  const BenchmarkRun back = benchmark_run_from_text(text, "runs.jsonl line 2");
+  EXPECT_EQ(back.repeat, std::optional<int>(3));
+  EXPECT_EQ(back.reflected_axes, std::optional<std::vector<int>>(std::vector<int>{0, 2}));
+  EXPECT_EQ(to_text(back), text);
+  // A reflection that flips nothing is an empty list, not an absent one.
+  run.reflected_axes = std::vector<int>{};
+  EXPECT_EQ(benchmark_run_from_text(to_text(run), "r").reflected_axes, std::optional<std::vector<int>>(std::vector<int>{}));
+
+  run.reflected_axes = std::vector<int>{0, 2};
+  const std::string good = to_text(run);
+  for (const char* bad : {R"("reflected_axes":[2,0])", R"("reflected_axes":[0.5])", R"("reflected_axes":[-1])"})
+    expect_error_mentioning([&] { benchmark_run_from_text(with(good, R"("reflected_axes":[0,2])", bad), "runs.jsonl line 4"); },
+                            {"runs.jsonl line 4", "run of bo on instance 2", "'reflected_axes'", "ascending whole numbers"});
+  expect_error_mentioning([&] { benchmark_run_from_text(with(good, R"("repeat":3)", R"("repeat":-3)"), "runs.jsonl line 5"); },
+                          {"runs.jsonl line 5", "'repeat'", "-3"});
+  expect_error_mentioning([&] { benchmark_run_from_text(with(good, R"("repeat":3)", R"("repeat":"3")"), "runs.jsonl line 6"); },
+                          {"runs.jsonl line 6", "'repeat'"});
+}
+
+TEST(SweepItem, ARunItemCarriesItsRepeatOnlyWhenSet) {
+  SweepItem run;
+  run.kind = SweepItem::Kind::run;
+  run.instance = 0;
+  run.parameters = weight_parameters();
+  run.optimizer = "random";
+  run.seed = 11;
+  EXPECT_EQ(to_text(run).find("repeat"), std::string::npos);
+  EXPECT_EQ(sweep_item_from_text(to_text(run), "item"), run);
+  run.repeat = 4;
+  const std::string text = to_text(run);
+  EXPECT_NE(text.find(R"("repeat":4,"seed":11)"), std::string::npos) << text;
+  EXPECT_EQ(sweep_item_from_text(text, "item"), run);
+  expect_error_mentioning([&] { sweep_item_from_text(with(text, R"("repeat":4)", R"("repeat":true)"), "item"); }, {"item", "'repeat'"});
+}
+
 }  // namespace
 }  // namespace wbtune::record

@@ -21,6 +21,8 @@ struct Args {
   std::string scenario;
   int instances = 10;
   int budget = 30;
+  int repeats = 1;
+  bool reflect = false;
   std::vector<std::string> optimizers = wbtune::evaluation::benchmark_optimizers();  // every one
   int jobs = 1;
   long long seed = 1;
@@ -47,6 +49,8 @@ void run(const Args& args) {
   options.scenario_file = args.scenario;
   options.instances = args.instances;
   options.budget = args.budget;
+  options.repeats = args.repeats;
+  options.reflect = args.reflect;
   options.optimizers = args.optimizers;
   options.jobs = args.jobs;
   options.seed = static_cast<std::uint64_t>(args.seed);
@@ -83,6 +87,13 @@ const wbtune::cli::RegisterCommand reg{
        app.add_option("--budget", args.budget, "Optimisation trials per run after the nominal trial")
            ->check(wbtune::cli::whole_number(1, std::numeric_limits<int>::max()))
            ->capture_default_str();
+       app.add_option("--repeats", args.repeats,
+                      "Runs per instance and optimiser, each with its own seed (repeat 0: seed + instance, as with one)")
+           ->check(wbtune::cli::whole_number(1, wbtune::evaluation::kMaxRepeats))
+           ->capture_default_str();
+       app.add_flag("--reflect", args.reflect,
+                    "Each run flips every variable's axis with probability 1/2 (drawn from its seed, the same for every "
+                    "optimiser) in the box the optimisers see; the trials run, and runs.jsonl keeps, the original omega");
        app.add_option("--optimizers", args.optimizers, "Comma-separated, from: " + joined(wbtune::evaluation::benchmark_optimizers()) +
                                                            " (bo = BO with the default preset)")
            ->delimiter(',')

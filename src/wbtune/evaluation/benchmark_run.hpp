@@ -39,8 +39,13 @@ using record::BenchmarkRun;
 // nominal trial with Optimizer::suggest_alongside, then suggest_batch), each batch observed
 // once all of it ran; the trials run one after the other here (the sweep runs runs in
 // parallel), and a run that succeeds finishes its batch, as a parallel run would.
+// reflect: the axes draw_reflected_axes(seed, variables) gives (box_reflection.hpp) are flipped
+// for the optimiser: it is told the reflected nominal point, its suggestion x runs as the
+// trial omega = reflect(x) and it observes the outcome at x; the trials keep the omega that
+// ran and run.reflected_axes says which axes were flipped. A draw that flips nothing gives the
+// unreflected run.
 BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& optimizer, int budget, std::uint64_t seed,
-                           bool full_budget = false, int batch = 1);
+                           bool full_budget = false, int batch = 1, bool reflect = false);
 
 // Lowest objective among trials 0..k for k = 0..budget; a run that ended earlier keeps its
 // last value (the best it had found when it stopped).

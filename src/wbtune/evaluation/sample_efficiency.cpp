@@ -3,6 +3,7 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/wall_clock.hpp"
 #include "wbtune/evaluation/benchmark_run.hpp"
+#include "wbtune/evaluation/box_reflection.hpp"
 #include "wbtune/evaluation/check_cache.hpp"
 #include "wbtune/evaluation/instance_check.hpp"
 #include "wbtune/evaluation/sweep_setup.hpp"
@@ -57,7 +58,9 @@ std::vector<InstanceCheck> run_checks(const Sweep& sweep, const SampleEfficiency
 }
 
 void print_run(std::ostream& progress, const BenchmarkRun& run) {
-  progress << "run " << std::setw(10) << std::left << run.optimizer << std::right << " instance " << run.instance << ": ";
+  progress << "run " << std::setw(10) << std::left << run.optimizer << std::right << " instance " << run.instance;
+  if (run.repeat) progress << " repeat " << *run.repeat;
+  progress << ": ";
   if (!run.error.empty())
     progress << "ERROR " << run.error;
   else if (run.trials_to_success)
@@ -67,16 +70,19 @@ void print_run(std::ostream& progress, const BenchmarkRun& run) {
   progress << " (" << std::fixed << std::setprecision(1) << run.wall_s << " s)" << std::endl;
 }
 
-// 2. Runs: every optimiser on every valid instance, the same seed for all on one instance.
+// 2. Runs: every optimiser on every valid instance, `repeats` times, the same seed for all on one
+// run (instance, repeat); in run order: instance, repeat, optimiser.
 std::map<std::string, std::vector<BenchmarkRun>> run_runs(const Sweep& sweep, const SampleEfficiencyOptions& options,
                                                           const std::vector<int>& valid, const Spread& spread) {
   std::vector<SweepItem> items;
   std::vector<std::string> texts;
   for (int instance : valid)
-    for (const std::string& optimizer : options.optimizers) {
-      items.push_back(run_item(sweep, instance, optimizer, run_seed(options.seed, options.held_out, instance)));
-      texts.push_back(record::to_text(items.back()));
-    }
+    for (int repeat = 0; repeat < options.repeats; ++repeat)
+      for (const std::string& optimizer : options.optimizers) {
+        items.push_back(run_item(sweep, instance, optimizer, run_seed(options.seed, options.held_out, instance, repeat)));
+        if (options.repeats > 1) items.back().repeat = repeat;  // one run per instance: the lines as they always were
+        texts.push_back(record::to_text(items.back()));
+      }
   std::map<std::string, std::vector<BenchmarkRun>> runs;
   io::LineLog log((fs::path(options.out_dir) / "runs.jsonl").string());
   spread("run", texts, [&](int j, const parallel::JobResult& result) {
@@ -103,8 +109,12 @@ std::uint64_t instance_stream_seed(std::uint64_t seed, bool held_out) {
   return held_out ? seed + (std::uint64_t{1} << 63) : seed;
 }
 
-std::uint64_t run_seed(std::uint64_t seed, bool held_out, int instance) {
-  return instance_stream_seed(seed, held_out) + static_cast<std::uint64_t>(instance);
+std::uint64_t run_seed(std::uint64_t seed, bool held_out, int instance, int repeat) {
+  const std::uint64_t stream = instance_stream_seed(seed, held_out);
+  if (repeat == 0) return stream + static_cast<std::uint64_t>(instance);
+  const std::uint64_t hash = mix64(mix64(mix64(stream) + static_cast<std::uint64_t>(instance)) + static_cast<std::uint64_t>(repeat));
+  constexpr std::uint64_t top = std::uint64_t{1} << 63;
+  return held_out ? hash | top : hash & ~top;  // the range in the top bit, as the instance streams
 }
 
 record::BenchmarkSummary run_sample_efficiency(const SampleEfficiencyOptions& options) {

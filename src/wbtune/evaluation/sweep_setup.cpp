@@ -59,6 +59,8 @@ void check_options(const SampleEfficiencyOptions& o) {
   if (o.batch < 1 || o.batch > o.budget)
     throw Error("--batch must be in [1, --budget " + std::to_string(o.budget) + "], got " + std::to_string(o.batch));
   if (o.jobs < 1) throw Error("--jobs must be >= 1, got " + std::to_string(o.jobs));
+  if (o.repeats < 1 || o.repeats > kMaxRepeats)
+    throw Error("--repeats must be in [1, " + std::to_string(kMaxRepeats) + "], got " + std::to_string(o.repeats));
   if (o.optimizers.empty()) throw Error("--optimizers: no optimiser given");
   std::set<std::string> seen;
   for (const std::string& name : o.optimizers) {

@@ -18,8 +18,8 @@ struct Sweep {
   int levels = 0;  // grid levels of the instance checks (0: the family's witnesses)
 };
 
-// Throws for an option out of range, an unknown or repeated optimiser, bo_overrides that is
-// not JSON text of an object, or no output folder. Touches nothing.
+// Throws for an option out of range (--repeats: 1..kMaxRepeats), an unknown or repeated
+// optimiser, bo_overrides that is not JSON text of an object, or no output folder. Touches nothing.
 void check_options(const SampleEfficiencyOptions& options);
 // Creates options.out_dir (and its parents); throws when it cannot.
 void make_out_dir(const SampleEfficiencyOptions& options);

@@ -61,7 +61,9 @@ std::string compute_item(const Sweep& sweep, const SampleEfficiencyOptions& opti
   const SweepItem item = record::sweep_item_from_text(text, kItem);
   const ProblemInstance& instance = instance_of(sweep, item);
   if (item.kind == SweepItem::Kind::check) return record::to_text(check_instance(instance, sweep.levels));
-  return record::to_text(run_benchmark(instance, item.optimizer, options.budget, item.seed, options.full_budget, options.batch));
+  BenchmarkRun run = run_benchmark(instance, item.optimizer, options.budget, item.seed, options.full_budget, options.batch, options.reflect);
+  run.repeat = item.repeat;
+  return record::to_text(run);
 }
 
 InstanceCheck check_result(const parallel::JobResult& result) {
@@ -80,6 +82,7 @@ BenchmarkRun run_result(const SweepItem& item, int budget, const parallel::JobRe
   run.instance = item.instance;
   run.optimizer = item.optimizer;
   run.seed = item.seed;
+  run.repeat = item.repeat;
   run.budget = budget;
   run.end_reason = "error";
   run.error = error;

@@ -19,7 +19,9 @@ namespace wbtune::evaluation {
 
 using record::SweepItem;
 
-// Instance i's check, and optimiser `optimizer`'s run on it with `seed`.
+// Instance i's check, and optimiser `optimizer`'s run on it with `seed` (the caller sets the
+// item's repeat in a sweep of several). A run item is computed with the options' budget,
+// batch, full_budget and reflect, the same on every process.
 SweepItem check_item(const Sweep& sweep, int i);
 SweepItem run_item(const Sweep& sweep, int i, const std::string& optimizer, std::uint64_t seed);
 
@@ -32,7 +34,8 @@ std::string compute_item(const Sweep& sweep, const SampleEfficiencyOptions& opti
 // reason starts "dropped: the check could not run (".
 InstanceCheck check_result(const parallel::JobResult& result);
 // A run item's result; a failed job (or an unreadable result) gives a run with end_reason
-// "error" and the error, for the optimiser, instance and seed of `item`.
+// "error" and the error, for the optimiser, instance, repeat and seed of `item` (without
+// reflected_axes: the job that would have drawn them did not report).
 BenchmarkRun run_result(const SweepItem& item, int budget, const parallel::JobResult& result);
 
 }  // namespace wbtune::evaluation

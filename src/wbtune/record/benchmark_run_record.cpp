@@ -5,6 +5,21 @@
 
 namespace wbtune::record {
 
+namespace {
+
+// reflected_axes: variable indices, each a whole number >= 0, ascending.
+std::vector<int> axes_from(const JsonFields& f, const std::string& run_where) {
+  std::vector<int> axes;
+  for (double v : f.numbers("reflected_axes")) {
+    if (!(v >= 0.0 && v < 1e9) || v != static_cast<double>(static_cast<int>(v)) || (!axes.empty() && v <= axes.back()))
+      throw Error(run_where + ": field 'reflected_axes' must hold ascending whole numbers >= 0, got " + f.json().at("reflected_axes").dump());
+    axes.push_back(static_cast<int>(v));
+  }
+  return axes;
+}
+
+}  // namespace
+
 nlohmann::json to_json(const BenchmarkRun& run) {
   nlohmann::json trials = nlohmann::json::array();
   for (const TrialRecord& t : run.trials) trials.push_back(to_json(t));
@@ -19,6 +34,8 @@ nlohmann::json to_json(const BenchmarkRun& run) {
                       {"rollout_wall_s", run.rollout_wall_s},
                       {"trials", trials}};
   if (!run.error.empty()) j["error"] = run.error;
+  if (run.repeat) j["repeat"] = *run.repeat;
+  if (run.reflected_axes) j["reflected_axes"] = *run.reflected_axes;
   return j;
 }
 
@@ -42,6 +59,9 @@ BenchmarkRun benchmark_run_from_json(const nlohmann::json& j, const std::string&
   for (std::size_t k = 0; k < trials.size(); ++k)
     run.trials.push_back(from_json(trials[k], run_where + ", trials[" + std::to_string(k) + "]"));
   run.error = f.optional_string("error").value_or("");
+  run.repeat = f.optional_integer("repeat");
+  if (run.repeat && *run.repeat < 0) throw Error(run_where + ": field 'repeat' must be >= 0, got " + std::to_string(*run.repeat));
+  if (f.has("reflected_axes")) run.reflected_axes = axes_from(f, run_where);
   return run;
 }
 

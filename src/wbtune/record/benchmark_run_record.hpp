@@ -6,7 +6,9 @@
 //
 // The JSON form (keys sorted): instance, optimizer, seed, budget, trials_to_success (null:
 // none succeeded), success (whether one did), end_reason, wall_s, rollout_wall_s, trials (each
-// a trials.jsonl record, trial_record.hpp), error (only for a run that could not be carried out).
+// a trials.jsonl record, trial_record.hpp), error (only for a run that could not be carried out),
+// repeat (0..R-1, only in a sweep with --repeats R > 1), reflected_axes (the variables whose
+// axis the optimiser saw flipped, ascending; only with --reflect, then possibly empty).
 // Reading is strict: a missing field or a value of the wrong type is an Error naming the source,
 // the run, the trial and the field; success must agree with trials_to_success.
 #include "wbtune/record/trial_record.hpp"
@@ -31,6 +33,8 @@ struct BenchmarkRun {
   double wall_s = 0.0;
   double rollout_wall_s = 0.0;
   std::string error;  // set when the run could not be carried out (then the rest is partial)
+  std::optional<int> repeat;                       // set in a sweep with more than one repeat
+  std::optional<std::vector<int>> reflected_axes;  // set with --reflect; trials keep the original omega
 };
 
 nlohmann::json to_json(const BenchmarkRun& run);

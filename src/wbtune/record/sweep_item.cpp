@@ -12,6 +12,7 @@ nlohmann::json to_json(const SweepItem& item) {
   if (item.kind == SweepItem::Kind::run) {
     j["optimizer"] = item.optimizer;
     j["seed"] = item.seed;
+    if (item.repeat) j["repeat"] = *item.repeat;
   }
   return j;
 }
@@ -28,6 +29,7 @@ SweepItem sweep_item_from_json(const nlohmann::json& j, const std::string& where
   if (item.kind == SweepItem::Kind::run) {
     item.optimizer = f.string("optimizer");
     item.seed = f.unsigned_integer("seed");
+    item.repeat = f.optional_integer("repeat");
   }
   return item;
 }

@@ -7,13 +7,14 @@
 // (instance_check_record.hpp), of a run item a BenchmarkRun's (benchmark_run_record.hpp).
 //
 // The JSON form (keys sorted): kind ("check" or "run"), instance, parameters; a run item also
-// optimizer and seed.
+// optimizer and seed, and repeat (only in a sweep with more than one repeat).
 // Reading is strict: an Error names the source and the field (an unknown kind names the value).
 #include "wbtune/record/instance_parameters.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace wbtune::record {
@@ -25,6 +26,7 @@ struct SweepItem {
   InstanceParameters parameters;
   std::string optimizer;   // a run item's; empty for a check item
   std::uint64_t seed = 0;  // a run item's; 0 for a check item
+  std::optional<int> repeat;  // a run item's, in a sweep with --repeats > 1
 
   bool operator==(const SweepItem&) const = default;
 };
