@@ -182,8 +182,12 @@ TEST(ReflectedSweep, EveryOptimiserOnOneRunGetsTheSameReflectionAndRunsComeInRun
   ASSERT_GT(summary.instances_valid, 0);
   ASSERT_EQ(runs.size(), static_cast<std::size_t>(summary.instances_valid * 3 * 2));
   const int n = static_cast<int>(scenario::TrialRunner(obstacle_instance().scenario).bounds().lower.size());
+  bool flipped_some = false;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const nlohmann::json& r = runs[k];
+    // CMA-ES refuses to observe a point other than the one it suggested: the optimiser is told
+    // its own (reflected) point, not the omega that ran.
+    ASSERT_FALSE(r.contains("error")) << r.dump();
     const int repeat = r.at("repeat").get<int>();
     EXPECT_EQ(repeat, static_cast<int>(k / 2) % 3);  // instance, then repeat, then optimiser
     EXPECT_EQ(r.at("optimizer"), options.optimizers[k % 2]);
@@ -191,10 +195,12 @@ TEST(ReflectedSweep, EveryOptimiserOnOneRunGetsTheSameReflectionAndRunsComeInRun
     EXPECT_EQ(r.at("seed").get<std::uint64_t>(), seed);
     const std::vector<int> axes = r.at("reflected_axes").get<std::vector<int>>();
     EXPECT_EQ(axes, draw_reflected_axes(seed, n));
+    flipped_some = flipped_some || !axes.empty();
     if (k % 2) {
       EXPECT_EQ(r.at("reflected_axes"), runs[k - 1].at("reflected_axes")) << "run " << k;
     }
   }
+  EXPECT_TRUE(flipped_some) << "no run of the test flips an axis: choose another seed";
   for (const record::OptimizerStatistics& s : summary.results) EXPECT_EQ(s.runs, summary.instances_valid * 3) << s.optimizer;
   fs::remove_all(out.parent_path());
 }
