@@ -76,10 +76,10 @@ std::string number_text(const std::optional<double>& x) {
 PairedRuns paired_runs(const std::vector<BenchmarkRun>& a, const std::vector<BenchmarkRun>& b) {
   std::map<std::pair<int, int>, double> of_b;
   for (const BenchmarkRun& run : b)
-    if (run.error.empty()) of_b[{run.instance, 0}] = trials_of(run);
+    if (run.error.empty()) of_b[{run.instance, run.repeat.value_or(0)}] = trials_of(run);
   std::map<std::pair<int, int>, double> of_a;
   for (const BenchmarkRun& run : a)
-    if (run.error.empty()) of_a[{run.instance, 0}] = trials_of(run);
+    if (run.error.empty()) of_a[{run.instance, run.repeat.value_or(0)}] = trials_of(run);
   PairedRuns pairs;
   for (const auto& [key, trials] : of_a) {
     const auto found = of_b.find(key);

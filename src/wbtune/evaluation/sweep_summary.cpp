@@ -45,6 +45,8 @@ record::BenchmarkSummary summary_header(const Sweep& sweep, const SampleEfficien
   s.checks_reused_from = options.reuse_checks;
   s.instances_generated = options.instances;
   s.optimizers = options.optimizers;
+  s.repeats = options.repeats;
+  s.reflect = options.reflect;
   s.rules = summary_rules(options, sweep.levels);
   return s;
 }
@@ -65,7 +67,18 @@ std::map<std::string, std::string> summary_rules(const SampleEfficiencyOptions& 
            "propose another point"},
       {"batch", batch_rule(options.batch)},
       {"check", check_rule(levels)},
-      {"seeds", "every optimiser runs with seed + instance index on an instance (held_out: seed + 2^63 + instance index)"},
+      {"seeds",
+       "every optimiser runs with the same seed on the same instance and repeat: repeat 0 with seed + instance index "
+       "(held_out: seed + 2^63 + instance index), repeat r > 0 with a splitmix64 hash of (range stream seed, instance, r), "
+       "the range in its top bit"},
+      {"reflect",
+       "with reflect, every run (instance, repeat) flips each variable's axis (omega_i -> lo_i + hi_i - omega_i) with "
+       "probability 1/2, drawn from its seed, the same for every optimiser: the optimiser sees the reflected box, the trial "
+       "runs (and runs.jsonl records) the original omega"},
+      {"comparisons",
+       "for every two optimisers, on the runs both made (same instance and repeat): the aRT ratio with a paired percentile "
+       "bootstrap interval (resamples in which neither succeeded left out) and an exact two-sided sign test on trials to "
+       "success (ties left out)"},
       {"instance_range",
        "tuning: instances drawn from the seed (used while choosing the default preset's rules); held_out: drawn from "
        "seed + 2^63, measured only at the end"},
@@ -121,8 +134,11 @@ record::BenchmarkSummary write_summaries(const Sweep& sweep, const SampleEfficie
     summary.results.push_back(summarise_runs(optimizer, found == runs.end() ? std::vector<BenchmarkRun>{} : found->second,
                                              options.budget, bootstrap_seed(options.seed, optimizer)));
   }
-  const SummaryTitle title{summary.family + (options.held_out ? " (held-out instances)" : ""), valid,
-                           static_cast<int>(dropped.size()), options.budget};
+  std::string family = summary.family + (options.held_out ? " (held-out instances)" : "");
+  if (options.repeats > 1 || options.reflect)
+    family += " (" + (options.repeats > 1 ? std::to_string(options.repeats) + " runs per instance" : std::string()) +
+              (options.repeats > 1 && options.reflect ? ", " : "") + (options.reflect ? "reflected boxes" : "") + ")";
+  const SummaryTitle title{family, valid, static_cast<int>(dropped.size()), options.budget};
   summary.comparisons = pairwise_comparisons(options, runs);
   write_summary_csv(out / "summary.csv", summary.results);
   write_summary_markdown(out / "summary.md", title, summary.results, summary.comparisons);

@@ -256,6 +256,8 @@ nlohmann::json to_json(const BenchmarkSummary& s) {
   j["files"] = files_json(s);
   if (!s.figure_error.empty()) j["figure_error"] = s.figure_error;
   j["wall_s"] = s.wall_s;
+  j["repeats"] = s.repeats;
+  j["reflect"] = s.reflect;
   j["comparisons"] = nlohmann::json::array();
   for (const OptimizerComparison& c : s.comparisons) j["comparisons"].push_back(comparison_json(c));
   return j;
@@ -290,6 +292,8 @@ BenchmarkSummary benchmark_summary_from_json(const nlohmann::json& j, const std:
   s.figure_error = figure_error_from(f);
   s.wall_s = f.number("wall_s");
   s.comparisons = comparisons_from(f);
+  s.repeats = f.integer("repeats");
+  s.reflect = f.boolean("reflect");
   return s;
 }
 

@@ -22,7 +22,8 @@
 //   then), wall_s, comparisons [{a, b, pairs, art_ratio (null unless finite), art_ratio_kind
 //   ("finite", "infinite": only b succeeded, "undefined": neither did),
 //   art_ratio_interval_95 {low, high}, undefined_resamples, a_fewer_trials, b_fewer_trials,
-//   ties, sign_test_p, bootstrap {resamples, seed}}] (every pair of optimisers, in their order).
+//   ties, sign_test_p, bootstrap {resamples, seed}}] (every pair of optimisers, in their order),
+//   repeats, reflect.
 // Reading is strict: a missing field or a value of the wrong type is an Error naming the file
 // and the dotted field; results must hold exactly the optimisers named.
 #include "wbtune/record/instance_parameters.hpp"
@@ -126,6 +127,8 @@ struct BenchmarkSummary {
   std::string figure_error;  // empty: success_rate.png was drawn
   double wall_s = 0.0;
   std::vector<OptimizerComparison> comparisons;  // every pair of optimisers, in their order
+  int repeats = 1;       // runs per instance and optimiser (--repeats)
+  bool reflect = false;  // each run saw a reflected box (--reflect)
 };
 
 // Throws Error when bo_overrides is not JSON text or results do not match optimizers.
