@@ -4,6 +4,7 @@
 // the trials keep the omega that ran; a reflection that flips nothing is the unreflected run;
 // the seeds of repeats are distinct across instances, repeats and ranges; and a tiny sweep with
 // --repeats 2 --reflect gives every optimiser on one (instance, repeat) the same reflection.
+#include "../common/json_lines.hpp"
 #include "../common/expect_error.hpp"
 #include "wbtune/evaluation/benchmark_run.hpp"
 #include "wbtune/evaluation/box_reflection.hpp"
@@ -155,14 +156,6 @@ TEST(ReflectedRun, AReflectionThatFlipsNothingIsTheUnreflectedRun) {
   }
 }
 
-std::vector<nlohmann::json> read_lines(const fs::path& file) {
-  std::ifstream in(file);
-  std::vector<nlohmann::json> lines;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
-  return lines;
-}
-
 TEST(ReflectedSweep, EveryOptimiserOnOneRunGetsTheSameReflectionAndRunsComeInRunOrder) {
   const fs::path out = fs::temp_directory_path() / ("wbtune-reflection-tests-" + std::to_string(getpid())) / "sweep";
   fs::remove_all(out);
@@ -178,7 +171,7 @@ TEST(ReflectedSweep, EveryOptimiserOnOneRunGetsTheSameReflectionAndRunsComeInRun
   options.check_levels = 2;
   options.out_dir = out.string();
   const record::BenchmarkSummary summary = run_sample_efficiency(options);
-  const std::vector<nlohmann::json> runs = read_lines(out / "runs.jsonl");
+  const std::vector<nlohmann::json> runs = read_json_lines(out / "runs.jsonl");
   ASSERT_GT(summary.instances_valid, 0);
   ASSERT_EQ(runs.size(), static_cast<std::size_t>(summary.instances_valid * 3 * 2));
   const int n = static_cast<int>(scenario::TrialRunner(obstacle_instance().scenario).bounds().lower.size());

@@ -4,6 +4,7 @@
 // and a small sample-efficiency sweep (--repeats 2 --reflect) under `mpirun -np 2` compared
 // field by field with the same sweep on the process pool (--jobs 2): the same instances.jsonl,
 // runs.jsonl and summary.json apart from wall-clock fields.
+#include "../common/json_lines.hpp"
 #include "wbtune/parallel/mpi_pool.hpp"
 
 #include <gmock/gmock.h>
@@ -37,14 +38,6 @@ std::string read_text(const fs::path& file) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-[[maybe_unused]] std::vector<nlohmann::json> read_lines(const fs::path& file) {  // used by the MPI tests only
-  std::ifstream in(file);
-  std::vector<nlohmann::json> lines;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
-  return lines;
 }
 
 // Runs `command` through the shell with stdout and stderr in files below `dir`; the exit code.
@@ -104,7 +97,7 @@ std::string mpirun(int ranks) {
 TEST(MpiWorld, SpreadsItemsOverRanksInItemOrderAndACrashFailsOneItem) {
   const fs::path dir = temp_dir("probe");
   ASSERT_EQ(run_shell(mpirun(2) + "'" WBTUNE_TEST_MPI_PROBE "' 9 4", dir), 0) << read_text(dir / "stderr.txt");
-  const std::vector<nlohmann::json> lines = read_lines(dir / "stdout.txt");
+  const std::vector<nlohmann::json> lines = read_json_lines(dir / "stdout.txt");
   ASSERT_EQ(lines.size(), 9u) << read_text(dir / "stdout.txt");
   std::set<int> ranks;
   for (int i = 0; i < 9; ++i) {
@@ -138,15 +131,15 @@ TEST(MpiSweep, WritesTheSameFilesAsTheProcessPool) {
       << read_text(mpi / "stderr.txt");
   EXPECT_NE(read_text(mpi / "stdout.txt").find("MPI: 2 ranks"), std::string::npos) << read_text(mpi / "stdout.txt");
   for (const char* file : {"instances.jsonl", "runs.jsonl"}) {
-    const std::vector<nlohmann::json> a = read_lines(pool / "out" / file);
-    const std::vector<nlohmann::json> b = read_lines(mpi / "out" / file);
+    const std::vector<nlohmann::json> a = read_json_lines(pool / "out" / file);
+    const std::vector<nlohmann::json> b = read_json_lines(mpi / "out" / file);
     EXPECT_FALSE(a.empty()) << file;
     EXPECT_EQ(first_difference(nlohmann::json(a), nlohmann::json(b), file), "");
   }
   const nlohmann::json a = nlohmann::json::parse(read_text(pool / "out" / "summary.json"));
   const nlohmann::json b = nlohmann::json::parse(read_text(mpi / "out" / "summary.json"));
   EXPECT_EQ(first_difference(a, b, "summary.json"), "");
-  const std::vector<nlohmann::json> runs = read_lines(mpi / "out" / "runs.jsonl");
+  const std::vector<nlohmann::json> runs = read_json_lines(mpi / "out" / "runs.jsonl");
   ASSERT_EQ(runs.size(), 8u);  // 2 instances x 2 repeats x 2 optimisers
   for (const nlohmann::json& run : runs) {
     EXPECT_TRUE(run.contains("repeat")) << run.dump();
@@ -172,7 +165,7 @@ const std::string kOptimize = " optimize '" WBTUNE_SOURCE_DIR "/scenarios/obstac
                               "--max-trials 5 --no-report --no-movie --out ";
 
 std::vector<nlohmann::json> trials_without_clock(const fs::path& file) {
-  std::vector<nlohmann::json> lines = read_lines(file);
+  std::vector<nlohmann::json> lines = read_json_lines(file);
   for (nlohmann::json& line : lines) {
     line.erase("rollout_wall_s");
     line.erase("bo_update_s");

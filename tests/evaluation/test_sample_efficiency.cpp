@@ -2,6 +2,7 @@
 // keeps what it must, a run counted like `wbtune optimize` and reproducible for a seed, and a
 // tiny benchmark (2 obstacle instances, budget 4, 2 optimisers, 2 workers) that writes every
 // file with the keys the issue names, consistent with each other.
+#include "../common/json_lines.hpp"
 #include "../common/expect_error.hpp"
 #include "../report/png_check.hpp"
 #include "wbtune/scenario/disturbances/obstacle.hpp"
@@ -30,14 +31,6 @@ fs::path temp_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("wbtune-evaluation-tests-" + std::to_string(getpid())) / name;
   fs::remove_all(dir);
   return dir;
-}
-
-std::vector<nlohmann::json> read_lines(const fs::path& file) {
-  std::ifstream in(file);
-  std::vector<nlohmann::json> lines;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
-  return lines;
 }
 
 ProblemInstance obstacle_instance(int index = 0) {
@@ -107,7 +100,7 @@ TEST(SampleEfficiency, TinyBenchmarkWritesEveryFileWithTheRightKeys) {
   const nlohmann::json summary = record::to_json(typed);
 
   // instances.jsonl: one line per generated instance with its parameters and verdict.
-  const std::vector<nlohmann::json> instances = read_lines(out / "instances.jsonl");
+  const std::vector<nlohmann::json> instances = read_json_lines(out / "instances.jsonl");
   ASSERT_EQ(instances.size(), 2u);
   int valid = 0;
   for (const nlohmann::json& i : instances) {
@@ -118,7 +111,7 @@ TEST(SampleEfficiency, TinyBenchmarkWritesEveryFileWithTheRightKeys) {
   EXPECT_EQ(summary["instances_dropped"].size(), static_cast<std::size_t>(2 - valid));
 
   // runs.jsonl: every optimiser on every valid instance.
-  const std::vector<nlohmann::json> runs = read_lines(out / "runs.jsonl");
+  const std::vector<nlohmann::json> runs = read_json_lines(out / "runs.jsonl");
   ASSERT_EQ(runs.size(), static_cast<std::size_t>(2 * valid));
   std::map<std::string, int> successes;
   for (const nlohmann::json& r : runs) {
