@@ -55,6 +55,24 @@ void check_run_arguments(const std::string& optimizer, int budget, int batch) {
     throw Error("--batch must be in [1, --budget " + std::to_string(budget) + "], got " + std::to_string(batch));
 }
 
+// After the nominal batch: batches of suggestions, each run then observed, until the first
+// success (unless full_budget), the budget, or the optimiser's own stop. Returns why it ended.
+template <class RunTrial, class Observe>
+std::string optimise_after_nominal(optimizers::Optimizer& opt, const BenchmarkRun& run, int budget, int batch, bool full_budget,
+                                   const RunTrial& run_trial, const Observe& observe) {
+  bool stop_now = run.trials_to_success && !full_budget;
+  while (!stop_now && static_cast<int>(run.trials.size()) <= budget) {
+    const int next = static_cast<int>(run.trials.size());
+    const std::vector<optimizers::Suggestion> proposed = batch > 1 ? opt.suggest_batch(std::min(batch, budget - next + 1))
+                                                              : std::vector<optimizers::Suggestion>{{opt.suggest(), std::nullopt}};
+    for (const optimizers::Suggestion& p : proposed) run_trial(static_cast<int>(run.trials.size()), p.omega);
+    for (std::size_t k = static_cast<std::size_t>(next); k < run.trials.size(); ++k) observe(k);
+    stop_now = run.trials_to_success && !full_budget;
+    if (const std::string reason = opt.stop_reason(); !stop_now && !reason.empty()) return "the optimiser stopped: " + reason;
+  }
+  return stop_now ? "first success" : "budget of " + std::to_string(budget) + " trials spent";
+}
+
 }  // namespace
 
 const std::vector<std::string>& benchmark_optimizers() {
@@ -121,21 +139,7 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
     run.end_reason = "the nominal trial succeeded";
   } else {
     for (std::size_t k = 0; k < run.trials.size(); ++k) observe(k);
-    bool stop_now = run.trials_to_success && !full_budget;
-    while (!stop_now && static_cast<int>(run.trials.size()) <= budget) {
-      const int next = static_cast<int>(run.trials.size());
-      const std::vector<optimizers::Suggestion> proposed = batch > 1 ? opt->suggest_batch(std::min(batch, budget - next + 1))
-                                                                : std::vector<optimizers::Suggestion>{{opt->suggest(), std::nullopt}};
-      for (const optimizers::Suggestion& p : proposed) run_trial(static_cast<int>(run.trials.size()), p.omega);
-      for (std::size_t k = static_cast<std::size_t>(next); k < run.trials.size(); ++k) observe(k);
-      stop_now = run.trials_to_success && !full_budget;
-      if (const std::string reason = opt->stop_reason(); !stop_now && !reason.empty()) {
-        run.end_reason = "the optimiser stopped: " + reason;
-        break;
-      }
-    }
-    if (run.end_reason.empty())
-      run.end_reason = stop_now ? "first success" : "budget of " + std::to_string(budget) + " trials spent";
+    run.end_reason = optimise_after_nominal(*opt, run, budget, batch, full_budget, run_trial, observe);
   }
   run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return run;
