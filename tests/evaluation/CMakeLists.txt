@@ -1,5 +1,6 @@
 wbtune_add_test(test_evaluation
   SOURCES test_problem_family.cpp test_run_statistics.cpp test_benchmark_statistics.cpp test_sample_efficiency.cpp
+          test_summary_figures.cpp
   DEPS wbtune_evaluation
   TIMEOUT 300)
 

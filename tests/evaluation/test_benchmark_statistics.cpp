@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -103,6 +104,79 @@ TEST(BenchmarkStatistics, FailedTrialsByKindBeforeTheSuccessAndOverTheRun) {
   EXPECT_EQ(without.before_first_success, (FailedTrials{2, 1, 1}));
   EXPECT_EQ(without.over_run, (FailedTrials{2, 1, 1}));
   EXPECT_EQ(count_failed_trials(trials, 1).before_first_success, (FailedTrials{}));  // success at once
+}
+
+// The point ECDF: the fraction of runs with a success within k trials, k = 0..budget.
+std::vector<double> point_ecdf(const std::vector<double>& runs, int budget) {
+  std::vector<double> rate;
+  for (int k = 0; k <= budget; ++k)
+    rate.push_back(static_cast<double>(std::count_if(runs.begin(), runs.end(), [&](double t) { return t <= k; })) /
+                   static_cast<double>(runs.size()));
+  return rate;
+}
+
+TEST(BenchmarkStatistics, SuccessRateBandIsReproducibleAndHoldsThePointEcdf) {
+  const std::vector<double> runs{2, kInf, 5, kInf, 1, 3, 4, 2, kInf, 6};
+  const std::vector<Interval> a = bootstrap_success_rate_band(runs, 10, 2000, 42);
+  const std::vector<Interval> b = bootstrap_success_rate_band(runs, 10, 2000, 42);
+  const std::vector<double> point = point_ecdf(runs, 10);
+  ASSERT_EQ(a.size(), 11u);
+  ASSERT_EQ(b.size(), 11u);
+  bool wider = false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].low, b[k].low) << k;
+    EXPECT_EQ(a[k].high, b[k].high) << k;
+    EXPECT_LE(a[k].low, point[k]) << k;
+    EXPECT_GE(a[k].high, point[k]) << k;
+    EXPECT_GE(a[k].low, 0.0) << k;
+    EXPECT_LE(a[k].high, 1.0) << k;
+    if (k > 0) {  // every resample's ECDF rises with k, and so do its quantiles
+      EXPECT_GE(a[k].low, a[k - 1].low) << k;
+      EXPECT_GE(a[k].high, a[k - 1].high) << k;
+    }
+    wider = wider || a[k].high - a[k].low > 0.2;
+  }
+  EXPECT_TRUE(wider);                                  // 10 runs: the band is not a line
+  EXPECT_EQ(a[0].low, 0.0);                            // no run succeeds at trial 0
+  EXPECT_EQ(a[0].high, 0.0);
+  // After 10 trials 7 of 10 runs succeeded: Binomial(10, 0.7) / 10 has P(<= 0.4) = 0.047 and P(>= 0.9) = 0.149.
+  EXPECT_LE(a[10].low, 0.5);
+  EXPECT_GE(a[10].high, 0.9);
+  // Another seed draws other resamples.
+  const std::vector<Interval> c = bootstrap_success_rate_band(runs, 10, 2000, 43);
+  bool differs = false;
+  for (std::size_t k = 0; k < a.size(); ++k) differs = differs || c[k].low != a[k].low || c[k].high != a[k].high;
+  EXPECT_TRUE(differs);
+}
+
+TEST(BenchmarkStatistics, SuccessRateBandOfTwoRunsSpansTheirResamples) {
+  // Runs {1, never}, budget 2: after 1 trial a resample holds 0, 1 or 2 copies of the success
+  // (probabilities 1/4, 1/2, 1/4), so the 2.5 % and 97.5 % quantiles of 2000 are 0 and 1.
+  const std::vector<Interval> band = bootstrap_success_rate_band({1, kInf}, 2, 2000, 5);
+  ASSERT_EQ(band.size(), 3u);
+  EXPECT_EQ(band[0].low, 0.0);
+  EXPECT_EQ(band[0].high, 0.0);
+  for (std::size_t k = 1; k < 3; ++k) {
+    EXPECT_EQ(band[k].low, 0.0) << k;
+    EXPECT_EQ(band[k].high, 1.0) << k;
+  }
+}
+
+TEST(BenchmarkStatistics, SuccessRateBandOfEqualRunsIsThePoint) {
+  const std::vector<Interval> band = bootstrap_success_rate_band({3, 3, 3, 3}, 5, 1000, 7);
+  const std::vector<double> point{0, 0, 0, 1, 1, 1};
+  ASSERT_EQ(band.size(), point.size());
+  for (std::size_t k = 0; k < band.size(); ++k) {
+    EXPECT_EQ(band[k].low, point[k]) << k;
+    EXPECT_EQ(band[k].high, point[k]) << k;
+  }
+  for (const Interval& k : bootstrap_success_rate_band({kInf, kInf}, 4, 1000, 7)) {  // no success: 0 throughout
+    EXPECT_EQ(k.low, 0.0);
+    EXPECT_EQ(k.high, 0.0);
+  }
+  expect_error_mentioning([] { bootstrap_success_rate_band({}, 10, 1000, 7); }, {"no runs"});
+  expect_error_mentioning([] { bootstrap_success_rate_band({1}, 10, 0, 7); }, {"0 resamples"});
+  expect_error_mentioning([] { bootstrap_success_rate_band({11}, 10, 1000, 7); }, {"11", "1..10"});
 }
 
 }  // namespace

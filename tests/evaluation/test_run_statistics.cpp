@@ -179,5 +179,28 @@ TEST(RunStatistics, RunJsonRoundTrips) {
   EXPECT_EQ(to_json(record::benchmark_run_from_json(j, "runs.jsonl line 1")), j);
 }
 
+TEST(RunStatistics, TheSuccessRateBandIsTheBootstrapOfTheRuns) {
+  // The runs of SummaryOfFourRuns: successes at 2 and 1, two without one, budget 4.
+  const std::vector<BenchmarkRun> runs{run(0, {1.0, 0.8, 0.3}, 2), run(1, {1.0, 0.2}, 1),
+                                       run(2, {1.0, 0.9, 0.7, 0.6, 0.5}, std::nullopt),
+                                       run(3, {1.0, 1.2, 1.1, 0.95, 0.99}, std::nullopt)};
+  const OptimizerStatistics s = summarise_runs("x", runs, 4, 11, 500);
+  const std::vector<Interval> band = bootstrap_success_rate_band({2, 1, kInf, kInf}, 4, 500, 11);
+  ASSERT_EQ(s.success_rate_after_low.size(), 5u);
+  ASSERT_EQ(s.success_rate_after_high.size(), 5u);
+  for (std::size_t k = 0; k < band.size(); ++k) {
+    EXPECT_EQ(s.success_rate_after_low[k], band[k].low) << k;
+    EXPECT_EQ(s.success_rate_after_high[k], band[k].high) << k;
+    EXPECT_LE(s.success_rate_after_low[k], s.success_rate_after[k]) << k;
+    EXPECT_GE(s.success_rate_after_high[k], s.success_rate_after[k]) << k;
+  }
+  const nlohmann::json j = to_json(s).at("success_rate_after_trials_interval_95");
+  EXPECT_EQ(j.at("low").get<std::vector<double>>(), s.success_rate_after_low);
+  EXPECT_EQ(j.at("high").get<std::vector<double>>(), s.success_rate_after_high);
+  // Without runs there is no band.
+  const OptimizerStatistics none = summarise_runs("x", {}, 4, 11);
+  EXPECT_TRUE(none.success_rate_after_low.empty() && none.success_rate_after_high.empty());
+}
+
 }  // namespace
 }  // namespace wbtune::evaluation

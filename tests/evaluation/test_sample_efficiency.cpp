@@ -171,6 +171,10 @@ TEST(SampleEfficiency, TinyBenchmarkWritesEveryFileWithTheRightKeys) {
   EXPECT_TRUE(png.valid);
   EXPECT_EQ(png.width, 1100u);
   EXPECT_EQ(png.height, 650u);
+  for (const char* figure : {"runtime_ecdf", "failed_trials"}) {  // the other figures, listed in summary.json
+    EXPECT_TRUE(report::testing::read_png_header(out / (std::string(figure) + ".png")).valid) << figure;
+    EXPECT_EQ(summary.at("files").at(std::string(figure) + "_figure"), std::string(figure) + ".png");
+  }
   EXPECT_FALSE(fs::exists(out / ".workers"));
 }
 

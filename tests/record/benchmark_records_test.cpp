@@ -349,5 +349,59 @@ TEST(BenchmarkSummary, ABadFieldIsAnErrorNamingTheFileAndTheField) {
   expect_error_mentioning([&] { read_benchmark_summary(scratch_file("absent.json")); }, {"absent.json"});
 }
 
+TEST(BenchmarkSummary, TheSuccessRateBandAndTheFiguresRoundTrip) {
+  BenchmarkSummary s = sample_summary();
+  s.results[0].success_rate_after_low = {0.0, 0.0, 0.25};
+  s.results[0].success_rate_after_high = {0.0, 0.5, 1.0};
+  const nlohmann::json j = to_json(s);
+  const nlohmann::json& band = j.at("results").at("random").at("success_rate_after_trials_interval_95");
+  EXPECT_EQ(band.at("low"), nlohmann::json({0.0, 0.0, 0.25}));
+  EXPECT_EQ(band.at("high"), nlohmann::json({0.0, 0.5, 1.0}));
+  EXPECT_TRUE(j.at("results").at("bo").at("success_rate_after_trials_interval_95").at("low").empty());  // no runs
+  EXPECT_EQ(j.at("files").at("figure"), "success_rate.png");
+  EXPECT_EQ(j.at("files").at("runtime_ecdf_figure"), "runtime_ecdf.png");
+  EXPECT_EQ(j.at("files").at("failed_trials_figure"), "failed_trials.png");
+  const BenchmarkSummary back = benchmark_summary_from_json(j, "/o/summary.json");
+  EXPECT_EQ(back.results[0].success_rate_after_low, s.results[0].success_rate_after_low);
+  EXPECT_EQ(back.results[0].success_rate_after_high, s.results[0].success_rate_after_high);
+  EXPECT_EQ(to_json(back), j);
+  // The figures could not be drawn: all of them null, and the reader holds them to figure_error.
+  s.figure_error = "gnuplot: not found";
+  const nlohmann::json none = to_json(s);
+  for (const char* key : {"figure", "runtime_ecdf_figure", "failed_trials_figure"}) EXPECT_TRUE(none.at("files").at(key).is_null()) << key;
+  EXPECT_EQ(to_json(benchmark_summary_from_json(none, "/o/summary.json")), none);
+  auto broken = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json b = j;
+    edit(b);
+    return b;
+  };
+  expect_error_mentioning(
+      [&] { benchmark_summary_from_json(broken([](nlohmann::json& b) { b["files"]["runtime_ecdf_figure"] = nullptr; }), "/o/summary.json"); },
+      {"/o/summary.json", "'files.runtime_ecdf_figure'", "'figure_error'"});
+  expect_error_mentioning(
+      [&] { benchmark_summary_from_json(broken([](nlohmann::json& b) { b["files"].erase("failed_trials_figure"); }), "/o/summary.json"); },
+      {"/o/summary.json", "missing field 'files.failed_trials_figure'"});
+  expect_error_mentioning(
+      [&] {
+        benchmark_summary_from_json(
+            broken([](nlohmann::json& b) { b["results"]["random"]["success_rate_after_trials_interval_95"]["high"] = {0.0, 1.0}; }),
+            "/o/summary.json");
+      },
+      {"/o/summary.json", "'results.random.success_rate_after_trials_interval_95.high'", "3 and 2 values"});
+  expect_error_mentioning(
+      [&] {
+        benchmark_summary_from_json(broken([](nlohmann::json& b) { b["results"]["random"].erase("success_rate_after_trials_interval_95"); }),
+                                    "/o/summary.json");
+      },
+      {"/o/summary.json", "missing field 'results.random.success_rate_after_trials_interval_95'"});
+  expect_error_mentioning(
+      [&] {
+        benchmark_summary_from_json(
+            broken([](nlohmann::json& b) { b["results"]["random"]["success_rate_after_trials_interval_95"]["low"][1] = "x"; }),
+            "/o/summary.json");
+      },
+      {"/o/summary.json", "'results.random.success_rate_after_trials_interval_95.low'"});
+}
+
 }  // namespace
 }  // namespace wbtune::record

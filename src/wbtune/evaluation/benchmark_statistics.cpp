@@ -40,6 +40,12 @@ Interval percentile_interval(const std::vector<double>& values) {
   return {censored_quantile(values, 0.025), censored_quantile(values, 0.975)};
 }
 
+void check_bootstrap(const std::vector<double>& trials_to_success, int budget, int resamples) {
+  check_trials(trials_to_success, budget);
+  if (trials_to_success.empty()) throw Error("bootstrap: no runs to resample");
+  if (resamples < 1) throw Error("bootstrap: " + std::to_string(resamples) + " resamples, expected at least 1");
+}
+
 void add(FailedTrials& counts, TrialFailure kind) {
   if (kind == TrialFailure::Fall) ++counts.falls;
   if (kind == TrialFailure::QpFailure) ++counts.qp_failures;
@@ -66,9 +72,7 @@ double average_running_time(const std::vector<double>& trials_to_success, int bu
 
 BootstrapIntervals bootstrap_intervals(const std::vector<double>& trials_to_success, int budget, int resamples,
                                        std::uint64_t seed) {
-  check_trials(trials_to_success, budget);
-  if (trials_to_success.empty()) throw Error("bootstrap: no runs to resample");
-  if (resamples < 1) throw Error("bootstrap: " + std::to_string(resamples) + " resamples, expected at least 1");
+  check_bootstrap(trials_to_success, budget, resamples);
   bo::Random random(seed);
   const std::size_t n = trials_to_success.size();
   std::vector<double> sample(n), arts, medians;
@@ -80,6 +84,32 @@ BootstrapIntervals bootstrap_intervals(const std::vector<double>& trials_to_succ
     medians.push_back(censored_quantile(sample, 0.5));
   }
   return {percentile_interval(arts), percentile_interval(medians)};
+}
+
+std::vector<Interval> bootstrap_success_rate_band(const std::vector<double>& trials_to_success, int budget, int resamples,
+                                                  std::uint64_t seed) {
+  check_bootstrap(trials_to_success, budget, resamples);
+  bo::Random random(seed);
+  const std::size_t n = trials_to_success.size();
+  const auto levels = static_cast<std::size_t>(budget) + 1;
+  std::vector<std::vector<double>> rates(levels);  // rates[k]: one fraction per resample
+  for (std::vector<double>& r : rates) r.reserve(static_cast<std::size_t>(resamples));
+  std::vector<int> first_success(levels);  // resampled runs whose first success is at trial k
+  for (int r = 0; r < resamples; ++r) {
+    std::fill(first_success.begin(), first_success.end(), 0);
+    for (std::size_t i = 0; i < n; ++i) {  // the draws of bootstrap_intervals, in its order
+      const double t = trials_to_success[random.below(n)];
+      if (!std::isinf(t)) ++first_success[static_cast<std::size_t>(std::ceil(t))];  // t <= k  <=>  ceil(t) <= k
+    }
+    int within = 0;
+    for (std::size_t k = 0; k < levels; ++k) {
+      within += first_success[k];
+      rates[k].push_back(static_cast<double>(within) / static_cast<double>(n));
+    }
+  }
+  std::vector<Interval> band;
+  for (const std::vector<double>& r : rates) band.push_back(percentile_interval(r));
+  return band;
 }
 
 std::uint64_t bootstrap_seed(std::uint64_t sweep_seed, const std::string& optimizer) {

@@ -7,6 +7,8 @@
 //     runs (+infinity without any);
 //   - percentile bootstrap intervals of aRT and of the censored median (run_statistics.hpp),
 //     resampling runs with replacement from a fixed seed (bo::Random), so they are reproducible;
+//   - the same bootstrap's band of the runtime ECDF (the fraction of runs that succeeded within
+//     k trials, k = 0..budget);
 //   - failed trials of a run by kind (fall, QP failure, other), before its first success and
 //     over the whole run, nominal trial 0 excluded.
 // Trials to success are 1-based (1..budget) and +infinity for a run without a success.
@@ -46,6 +48,12 @@ struct BootstrapIntervals {
 // At least one run.
 BootstrapIntervals bootstrap_intervals(const std::vector<double>& trials_to_success, int budget, int resamples,
                                        std::uint64_t seed);
+
+// The percentile band (2.5 % and 97.5 % type-7 quantiles) of the fraction of runs with a success
+// within k trials, one interval per k = 0..budget, over the resamples bootstrap_intervals draws
+// for the same seed (the same runs, in the same order). All runs alike: every bound is the point.
+std::vector<Interval> bootstrap_success_rate_band(const std::vector<double>& trials_to_success, int budget, int resamples,
+                                                  std::uint64_t seed);
 
 // A stable seed for an optimiser's resampling: FNV-1a of the name, mixed with the sweep's seed.
 std::uint64_t bootstrap_seed(std::uint64_t sweep_seed, const std::string& optimizer);

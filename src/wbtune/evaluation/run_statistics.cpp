@@ -36,6 +36,10 @@ void add_intervals(OptimizerStatistics& s, const std::vector<double>& to_success
   const BootstrapIntervals b = bootstrap_intervals(to_success, budget, resamples, seed);
   s.average_running_time_interval = finite_or_none(b.average_running_time);
   s.median_trials_to_success_interval = finite_or_none(b.median_trials_to_success);
+  for (const Interval& k : bootstrap_success_rate_band(to_success, budget, resamples, seed)) {
+    s.success_rate_after_low.push_back(k.low);
+    s.success_rate_after_high.push_back(k.high);
+  }
 }
 
 }  // namespace

@@ -4,8 +4,9 @@
 // "more than the budget" (+infinity), so the median and quartiles are taken over ALL runs and
 // a quantile that falls on such runs is "> budget" (reported as null in JSON). Quantiles
 // interpolate linearly between order statistics (the usual type-7 definition). Also the
-// success rate's Wilson interval, aRT and the median with bootstrap intervals, and the failed
-// trials per run (benchmark_statistics.hpp).
+// success rate's Wilson interval, aRT and the median with bootstrap intervals, the bootstrap
+// band of the success rate after k trials, and the failed trials per run
+// (benchmark_statistics.hpp).
 #include "wbtune/evaluation/benchmark_run.hpp"
 #include "wbtune/record/benchmark_summary.hpp"
 

@@ -4,6 +4,7 @@
 #include "wbtune/evaluation/benchmark_statistics.hpp"
 #include "wbtune/evaluation/run_statistics.hpp"
 #include "wbtune/evaluation/summary_files.hpp"
+#include "wbtune/evaluation/summary_figures.hpp"
 
 #include <filesystem>
 
@@ -77,6 +78,9 @@ std::map<std::string, std::string> summary_rules(const SampleEfficiencyOptions& 
        "97.5 % quantiles over bootstrap.resamples resamples of the runs with replacement, drawn from bootstrap.seed, a hash "
        "of the sweep seed and the optimiser's name); a resample without a success has an infinite aRT, and an infinite "
        "bound is null"},
+      {"runtime_ecdf",
+       "success_rate_after_trials_interval_95: per k = 0..budget, the 2.5 % and 97.5 % quantiles of the fraction of runs "
+       "with a success within k trials over the resamples of aRT's interval (runtime_ecdf.png draws it as a band)"},
       {"failed_trials",
        "optimisation trials (trial 0 excluded) that fell, that failed the QP (failure qp_failure: the controller softened "
        "its QP) or failed otherwise (non-finite state, MuJoCo warning, controller error, too short); before_first_success "
@@ -102,6 +106,8 @@ record::BenchmarkSummary write_summaries(const Sweep& sweep, const SampleEfficie
   write_summary_markdown(out / "summary.md", title, summary.results);
   try {
     write_success_rate_figure(out, title, summary.results, options.gnuplot);
+    write_runtime_ecdf_figure(out, title, summary.results, options.gnuplot);
+    write_failed_trials_figure(out, title, summary.results, options.gnuplot);
   } catch (const Error& e) {
     summary.figure_error = e.what();  // the figures are a view of summary.json; their absence is not fatal
   }

@@ -47,13 +47,19 @@ FailedTrialCounts failed_from(const JsonFields& f, std::string_view key) {
   return {total("falls"), total("qp_failures"), total("other_failures")};
 }
 
-// The file names summary.json lists; the figure's is null when it could not be drawn.
+nlohmann::json figure_json(const BenchmarkSummary& s, const char* file) {
+  return s.figure_error.empty() ? nlohmann::json(file) : nlohmann::json(nullptr);
+}
+
+// The file names summary.json lists; the figures' are null when they could not be drawn.
 nlohmann::json files_json(const BenchmarkSummary& s) {
   return {{"instances", "instances.jsonl"},
           {"runs", "runs.jsonl"},
           {"csv", "summary.csv"},
           {"markdown", "summary.md"},
-          {"figure", s.figure_error.empty() ? nlohmann::json("success_rate.png") : nlohmann::json(nullptr)}};
+          {"figure", figure_json(s, "success_rate.png")},
+          {"runtime_ecdf_figure", figure_json(s, "runtime_ecdf.png")},
+          {"failed_trials_figure", figure_json(s, "failed_trials.png")}};
 }
 
 nlohmann::json dropped_json(const std::vector<DroppedInstance>& dropped) {
@@ -113,17 +119,31 @@ std::string overrides_from(const JsonFields& f) {
   return f.object("bo_overrides").json().dump();
 }
 
-// files.figure is null exactly when figure_error says why.
+// files.figure and the other figures are null exactly when figure_error says why.
 std::string figure_error_from(const JsonFields& f) {
   const JsonFields files = f.object("files");
   for (const char* key : {"instances", "runs", "csv", "markdown"}) (void)files.string(key);
-  require_key(files, "figure");
   const std::string error = f.optional_string("figure_error").value_or("");
-  if (files.has("figure") == !error.empty())
-    throw Error(f.where() + ": field 'files.figure' must be null exactly when field 'figure_error' is given");
-  if (!error.empty()) return error;
-  (void)files.string("figure");
-  return "";
+  for (const char* key : {"figure", "runtime_ecdf_figure", "failed_trials_figure"}) {
+    require_key(files, key);
+    if (files.has(key) == !error.empty())
+      throw Error(f.where() + ": field '" + files.field_name(key) + "' must be null exactly when field 'figure_error' is given");
+    if (error.empty()) (void)files.string(key);
+  }
+  return error;
+}
+
+// The band: low and high of one length, success_rate_after's or (no runs) none.
+void band_from(const JsonFields& f, OptimizerStatistics& s) {
+  const JsonFields band = f.object("success_rate_after_trials_interval_95");
+  s.success_rate_after_low = band.numbers("low");
+  s.success_rate_after_high = band.numbers("high");
+  const std::size_t n = s.success_rate_after_low.size();
+  if (s.success_rate_after_high.size() != n || (n != 0 && n != s.success_rate_after.size()))
+    throw Error(f.where() + ": field '" + band.field_name("low") + "' and '" + band.field_name("high") + "' have " +
+                std::to_string(n) + " and " + std::to_string(s.success_rate_after_high.size()) +
+                " values, expected none or one per success_rate_after_trials entry (" +
+                std::to_string(s.success_rate_after.size()) + ")");
 }
 
 }  // namespace
@@ -149,7 +169,8 @@ nlohmann::json to_json(const OptimizerStatistics& s) {
           {"bootstrap", {{"resamples", s.bootstrap_resamples}, {"seed", s.bootstrap_seed}}},
           {"failed_trials",
            {{"before_first_success", failed_json(s.failed_before_first_success, s.runs)},
-            {"over_run", failed_json(s.failed_over_run, s.runs)}}}};
+            {"over_run", failed_json(s.failed_over_run, s.runs)}}},
+          {"success_rate_after_trials_interval_95", {{"low", s.success_rate_after_low}, {"high", s.success_rate_after_high}}}};
 }
 
 OptimizerStatistics optimizer_statistics_from_json(const nlohmann::json& j, const std::string& optimizer,
@@ -183,6 +204,7 @@ OptimizerStatistics optimizer_statistics_from_json(const nlohmann::json& j, cons
   const JsonFields failed = f.object("failed_trials");
   s.failed_before_first_success = failed_from(failed, "before_first_success");
   s.failed_over_run = failed_from(failed, "over_run");
+  band_from(f, s);
   return s;
 }
 

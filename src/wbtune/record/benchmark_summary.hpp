@@ -17,9 +17,11 @@
 //   average_running_time, average_running_time_interval_95 {low, high},
 //   median_trials_to_success_interval_95 {low, high}, bootstrap {resamples, seed},
 //   failed_trials {before_first_success, over_run: {falls, qp_failures, other_failures:
-//   {total, mean_per_run}}}}}, rules {NAME: text}, files {instances,
-//   runs, csv, markdown, figure (null when the figure could not be drawn)}, figure_error (only
-//   then), wall_s.
+//   {total, mean_per_run}}}, success_rate_after_trials_interval_95 {low [k = 0..budget],
+//   high [...]} (empty arrays without runs)}}, rules {NAME: text}, files {instances, runs, csv,
+//   markdown, figure (success_rate.png), runtime_ecdf_figure (runtime_ecdf.png),
+//   failed_trials_figure (failed_trials.png); the figures are null when they could not be
+//   drawn}, figure_error (only then), wall_s.
 // Reading is strict: a missing field or a value of the wrong type is an Error naming the file
 // and the dotted field; results must hold exactly the optimisers named.
 #include "wbtune/record/instance_parameters.hpp"
@@ -73,6 +75,9 @@ struct OptimizerStatistics {
   std::uint64_t bootstrap_seed = 0;
   FailedTrialCounts failed_before_first_success;  // totals over its runs; JSON adds the mean per run
   FailedTrialCounts failed_over_run;
+  // k = 0..budget: the 95 % percentile bootstrap band of success_rate_after (the same resamples
+  // as the aRT interval); empty without runs.
+  std::vector<double> success_rate_after_low, success_rate_after_high;
 };
 
 // results.NAME of summary.json (the name is the key, not in the object).
@@ -106,7 +111,7 @@ struct BenchmarkSummary {
   std::vector<std::string> optimizers;
   std::vector<OptimizerStatistics> results;  // one per optimizers entry, in that order
   std::map<std::string, std::string> rules;  // the rules of the benchmark, in words
-  std::string figure_error;  // empty: success_rate.png was drawn
+  std::string figure_error;  // empty: the figures (success_rate.png, runtime_ecdf.png, failed_trials.png) were drawn
   double wall_s = 0.0;
 };
 
