@@ -105,7 +105,7 @@ const wbtune::cli::RegisterCommand reg{
        app.add_option("--seed", args.seed, "Seed of the instances and of the optimisers")
            ->check(wbtune::cli::whole_number(0, std::numeric_limits<long long>::max()))
            ->capture_default_str();
-       app.add_option("--out", args.out, "Output directory (instances.jsonl, runs.jsonl, summary.json/csv/md, success_rate.png)")
+       app.add_option("--out", args.out, "Output directory (instances.jsonl, runs.jsonl, summary.json/csv/md, success_rate.png, runtime_ecdf.png, failed_trials.png)")
            ->required();
        app.add_option("--check-levels", args.check_levels,
                       "Grid levels per variable of the instance check (default: 5 for the obstacle families, 3 for the 4-variable ones; "

@@ -18,6 +18,10 @@
 //   summary.md           the same as a Markdown table
 //   success_rate.png     success rate vs optimisation trials, one line per optimiser (gnuplot;
 //                        success_rate.gp and success_rate.dat stay next to it)
+//   runtime_ecdf.png     fraction of runs solved within k trials per optimiser over its 95 %
+//                        bootstrap band (runtime_ecdf.gp/.dat beside it)
+//   failed_trials.png    mean failed trials per run (falls, QP, other), before the first
+//                        success and over the run (failed_trials.gp/.dat beside it)
 // Run seeds: every optimiser gets the same seed on one run (instance, repeat). Repeat 0 gets the
 // range's stream seed + instance index (so --repeats 1 is the benchmark as it always was);
 // repeat r > 0 gets mix64 (box_reflection.hpp) of (stream seed, instance, r), its top bit
