@@ -197,6 +197,26 @@ TEST_F(ParallelTrials, AStopInBatchZeroKeepsTheNominalTrial) {
   EXPECT_TRUE(fs::exists(dir + "/summary.json"));
 }
 
+// The same stop when the trial beside the nominal one ends first (a fault at its first step):
+// it is held behind the nominal trial, dropped with the stop, and the stop is still reported as
+// during trial 1, whatever order the workers end in.
+TEST_F(ParallelTrials, AStopInBatchZeroDropsATrialThatEndedFirst) {
+  const std::string dir = temp_dir("parallel_stop_batch0_early");
+  optim::TaskOptimizationOptions o = options(dir, "bo", 2);
+  o.on_trial = [](const record::TrialRecord& trial) {
+    if (trial.trial == 0) optim::request_stop();
+  };
+  o.inject_fault = [](int trial) {
+    return trial == 1 ? scenario::FaultInjection{scenario::FaultKind::NonFiniteState, 0.0} : scenario::FaultInjection{};
+  };
+  const record::RunSummary stopped = optim::optimize_task(runner(), o);
+  EXPECT_TRUE(stopped.optimisation.value().interrupted);
+  EXPECT_THAT(stopped.optimisation.value().stop_reason, HasSubstr("interrupted during trial 1"));
+  EXPECT_EQ(stopped.trials, 1);
+  EXPECT_EQ(log_records(dir).size(), 1u);
+  EXPECT_FALSE(fs::exists(dir + "/trial_0001.csv"));
+}
+
 TEST_F(ParallelTrials, WidthsOutsideOneToTheBudgetAreRefused) {
   for (int width : {0, -3}) {
     const std::string dir = temp_dir("parallel_bad_" + std::to_string(width + 10));

@@ -79,11 +79,15 @@ class LocalBatch {
     for (int k = 0; k < static_cast<int>(omegas_.size()); ++k) start(k);
     while (!running_.empty() && !outcome_.interrupted) {
       if (stop_requested()) {
-        stop("interrupted during trial " + std::to_string(first_ + outcome_.finished) + " (continue with --resume)", true);
+        interrupt();
         break;
       }
       if (!poll_all()) pause();
     }
+    // The last workers may end in the same poll as the trial whose logging asked for the stop:
+    // their trials are held, not handed on, and dropped here, so this too is a stop during the
+    // first trial not logged (whatever the order in which the workers ended).
+    if (outcome_.stopped.empty() && stop_requested() && outcome_.finished < static_cast<int>(omegas_.size())) interrupt();
     stop_workers();
     for (int k = outcome_.finished; k < static_cast<int>(omegas_.size()); ++k) remove_logs(setup_.out_dir, first_ + k);
     return outcome_;
@@ -157,6 +161,11 @@ class LocalBatch {
       on_finished_(outcome_.finished, trial);
       ++outcome_.finished;
     }
+  }
+
+  // A stop request ends the batch at the first trial not handed on.
+  void interrupt() {
+    stop("interrupted during trial " + std::to_string(first_ + outcome_.finished) + " (continue with --resume)", true);
   }
 
   // The first reason the batch stopped is the one reported.
