@@ -69,15 +69,28 @@ nlohmann::json dropped_json(const std::vector<DroppedInstance>& dropped) {
   return j;
 }
 
-std::vector<DroppedInstance> dropped_from(const JsonFields& f) {
-  const nlohmann::json& list = f.json().at("instances_dropped");
-  if (!list.is_array()) throw Error(f.where() + ": field 'instances_dropped' must be an array, got " + list.dump());
-  std::vector<DroppedInstance> dropped;
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    const JsonFields d(list[k], f.where(), "instances_dropped[" + std::to_string(k) + "]");
-    dropped.push_back({d.integer("instance"), d.string("reason"), instance_parameters_from(d, "parameters")});
-  }
-  return dropped;
+// The array of objects at `key` (which must be there), each read by read_one.
+template <class Read>
+auto objects_from(const JsonFields& f, const std::string& key, const Read& read_one) {
+  require_key(f, key);
+  const nlohmann::json& list = f.json().at(key);
+  if (!list.is_array()) throw Error(f.where() + ": field '" + key + "' must be an array, got " + list.dump());
+  std::vector<decltype(read_one(f))> out;
+  for (std::size_t k = 0; k < list.size(); ++k) out.push_back(read_one(JsonFields(list[k], f.where(), key + "[" + std::to_string(k) + "]")));
+  return out;
+}
+
+DroppedInstance dropped_from(const JsonFields& d) {
+  return {d.integer("instance"), d.string("reason"), instance_parameters_from(d, "parameters")};
+}
+
+// The bootstrap a statistic was drawn with: {resamples, seed}.
+nlohmann::json bootstrap_json(int resamples, std::uint64_t seed) { return {{"resamples", resamples}, {"seed", seed}}; }
+
+void bootstrap_from(const JsonFields& f, int& resamples, std::uint64_t& seed) {
+  const JsonFields bootstrap = f.object("bootstrap");
+  resamples = bootstrap.integer("resamples");
+  seed = bootstrap.unsigned_integer("seed");
 }
 
 nlohmann::json comparison_json(const OptimizerComparison& c) {
@@ -92,7 +105,7 @@ nlohmann::json comparison_json(const OptimizerComparison& c) {
           {"b_fewer_trials", c.b_fewer},
           {"ties", c.ties},
           {"sign_test_p", c.sign_test_p},
-          {"bootstrap", {{"resamples", c.bootstrap_resamples}, {"seed", c.bootstrap_seed}}}};
+          {"bootstrap", bootstrap_json(c.bootstrap_resamples, c.bootstrap_seed)}};
 }
 
 OptimizerComparison comparison_from(const JsonFields& f) {
@@ -111,20 +124,8 @@ OptimizerComparison comparison_from(const JsonFields& f) {
   c.b_fewer = f.integer("b_fewer_trials");
   c.ties = f.integer("ties");
   c.sign_test_p = f.number("sign_test_p");
-  const JsonFields bootstrap = f.object("bootstrap");
-  c.bootstrap_resamples = bootstrap.integer("resamples");
-  c.bootstrap_seed = bootstrap.unsigned_integer("seed");
+  bootstrap_from(f, c.bootstrap_resamples, c.bootstrap_seed);
   return c;
-}
-
-std::vector<OptimizerComparison> comparisons_from(const JsonFields& f) {
-  require_key(f, "comparisons");
-  const nlohmann::json& list = f.json().at("comparisons");
-  if (!list.is_array()) throw Error(f.where() + ": field 'comparisons' must be an array, got " + list.dump());
-  std::vector<OptimizerComparison> comparisons;
-  for (std::size_t k = 0; k < list.size(); ++k)
-    comparisons.push_back(comparison_from(JsonFields(list[k], f.where(), "comparisons[" + std::to_string(k) + "]")));
-  return comparisons;
 }
 
 nlohmann::json results_json(const BenchmarkSummary& s) {
@@ -213,7 +214,7 @@ nlohmann::json to_json(const OptimizerStatistics& s) {
           {"average_running_time", nullable(s.average_running_time)},
           {"average_running_time_interval_95", interval_json(s.average_running_time_interval)},
           {"median_trials_to_success_interval_95", interval_json(s.median_trials_to_success_interval)},
-          {"bootstrap", {{"resamples", s.bootstrap_resamples}, {"seed", s.bootstrap_seed}}},
+          {"bootstrap", bootstrap_json(s.bootstrap_resamples, s.bootstrap_seed)},
           {"failed_trials",
            {{"before_first_success", failed_json(s.failed_before_first_success, s.runs)},
             {"over_run", failed_json(s.failed_over_run, s.runs)}}},
@@ -245,9 +246,7 @@ OptimizerStatistics optimizer_statistics_from_json(const nlohmann::json& j, cons
   s.average_running_time = required_nullable(f, "average_running_time");
   s.average_running_time_interval = interval_from(f, "average_running_time_interval_95");
   s.median_trials_to_success_interval = interval_from(f, "median_trials_to_success_interval_95");
-  const JsonFields bootstrap = f.object("bootstrap");
-  s.bootstrap_resamples = bootstrap.integer("resamples");
-  s.bootstrap_seed = bootstrap.unsigned_integer("seed");
+  bootstrap_from(f, s.bootstrap_resamples, s.bootstrap_seed);
   const JsonFields failed = f.object("failed_trials");
   s.failed_before_first_success = failed_from(failed, "before_first_success");
   s.failed_over_run = failed_from(failed, "over_run");
@@ -306,14 +305,13 @@ BenchmarkSummary benchmark_summary_from_json(const nlohmann::json& j, const std:
   s.checks_reused_from = f.optional_string("checks_reused_from").value_or("");
   s.instances_generated = f.integer("instances_generated");
   s.instances_valid = f.integer("instances_valid");
-  require_key(f, "instances_dropped");
-  s.instances_dropped = dropped_from(f);
+  s.instances_dropped = objects_from(f, "instances_dropped", dropped_from);
   s.optimizers = f.strings("optimizers");
   s.results = results_from(f, s.optimizers);
   s.rules = rules_from(f);
   s.figure_error = figure_error_from(f);
   s.wall_s = f.number("wall_s");
-  s.comparisons = comparisons_from(f);
+  s.comparisons = objects_from(f, "comparisons", comparison_from);
   s.repeats = f.integer("repeats");
   s.reflect = f.boolean("reflect");
   return s;
