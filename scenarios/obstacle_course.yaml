@@ -12,6 +12,8 @@
 # 1.6e10 points, so it refuses this scenario; the default preset searches continuously.
 # Measured: the nominal trial stops 25 cm short under the low plate; the hand-drawn weave
 # [0, -0.15, 0.03, 0.75,  0, -0.15, 0.17, 1.5,  0, 0.05, 0.17, 2.25] reaches the goal at 5.8 s.
+# The default preset first succeeds at trial 6 and stops after trial 12, when the acquisition's
+# optimum for trial 13 repeats trial 10 at the scenario's resolution (2026-12-24).
 name: obstacle_course
 description: Right hand raised 30 cm through two staggered plates, weaving out, up, in and up (fixed base, 12 variables).
 

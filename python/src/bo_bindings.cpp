@@ -118,6 +118,10 @@ void bind_ask_tell(BoClass& c) {
       .def_property_readonly("evaluation_count", [](const bo::BayesianOptimizer& b) { return b.evaluation_count(); })
       .def_property_readonly("should_stop", &bo::BayesianOptimizer::should_stop)
       .def_property_readonly("stop_reason", &bo::BayesianOptimizer::stop_reason)
+      .def_property_readonly("stop_before_running", &bo::BayesianOptimizer::stop_before_running,
+                             "After ask(): why the point just asked for is not worth evaluating (the "
+                             "acquisition's optimum repeats an observation; settings stopping.stop_at_repeat); "
+                             "empty otherwise.")
       .def_property_readonly("confidence", &bo::BayesianOptimizer::confidence, "Of the last BO suggestion, percent.");
 }
 

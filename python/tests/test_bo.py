@@ -47,6 +47,24 @@ def test_asked_points_lie_inside_the_box_and_ask_is_stable_until_tell():
         bo.tell(x, float(np.sum((x - 0.5) ** 2)))
 
 
+def test_a_repeating_optimum_is_reported_before_the_point_is_evaluated():
+    # A coarse resolution (a tenth of the box): once EI's optimum falls within half of it of an
+    # observation, the default preset says so after ask(), and tell() clears it.
+    bo = wbtune.BayesianOptimizer([0.0, 0.0], [1.0, 1.0], settings={"resolution": [0.1, 0.1]}, seed=3)
+    reason = ""
+    for _ in range(40):
+        x = bo.ask()
+        reason = bo.stop_before_running
+        if reason:
+            break
+        bo.tell(x, float(np.sum((x - 0.3) ** 2)))
+    assert reason.startswith("the acquisition's optimum repeats trial ")
+    bo.tell(x, float(np.sum((x - 0.3) ** 2)))
+    assert bo.stop_before_running == ""
+    paper = wbtune.BayesianOptimizer([0.0, 0.0], [1.0, 1.0], preset="paper", seed=3)
+    assert paper.settings["stopping"]["stop_at_repeat"] is False
+
+
 def test_the_paper_preset_starts_at_the_default_point_and_reports_confidence():
     bo = wbtune.BayesianOptimizer(LOWER, UPPER, preset="paper", default_point=[2.0, 7.0], seed=1)
     np.testing.assert_array_equal(bo.ask(), [2.0, 7.0])

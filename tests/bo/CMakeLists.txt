@@ -13,6 +13,7 @@ wbtune_add_test(test_bo
     test_output_transform.cpp
     test_failure_imputation.cpp
     test_no_collapse.cpp
+    test_stop_at_repeat.cpp
     test_batch_proposal.cpp
     test_trust_region.cpp
     test_settings.cpp

@@ -185,7 +185,7 @@ TEST(OptimizerState, JsonFormRefusalsKeepTheirWording) {
   EXPECT_EQ(json_refusal([](nlohmann::json&) {}), "");
 }
 
-TEST(OptimizerState, OlderStatesWithoutFailureFlagsLiesOrJitterAreRead) {
+TEST(OptimizerState, OlderStatesWithoutFailureFlagsLiesJitterOrPendingRepeatsAreRead) {
   const auto f = branin();
   Settings settings = default_settings();
   settings.seed = 8;
@@ -198,6 +198,7 @@ TEST(OptimizerState, OlderStatesWithoutFailureFlagsLiesOrJitterAreRead) {
   j["samples"].erase("failed");
   j["samples"].erase("believed");
   j["hyperparameters"].erase("jitter");
+  j.erase("pending_repeats");
   const BoState state = bo_state_from_json(j);
   for (const Observation& o : state.samples) EXPECT_FALSE(o.failed);
   EXPECT_EQ(state.believed, 0u);
@@ -207,10 +208,10 @@ TEST(OptimizerState, OlderStatesWithoutFailureFlagsLiesOrJitterAreRead) {
 TEST(OptimizerState, JsonFormRoundTripsByteForByte) {
   const nlohmann::json j = to_json(started_branin().state());
   EXPECT_EQ(to_json(bo_state_from_json(nlohmann::json::parse(j.dump(1)))).dump(1), j.dump(1));
-  // The keys of the saved form, as every saved state has had them.
+  // The keys of the saved form (pending_repeats since the repeat stop; older states lack it).
   std::vector<std::string> keys;
   for (const auto& [key, value] : j.items()) keys.push_back(key);
   EXPECT_EQ(keys, (std::vector<std::string>{"default_point", "design", "format", "hyperparameters", "last_bo", "lower",
-                                            "pending", "random_state", "samples", "samples_at_last_fit", "settings",
-                                            "upper", "version"}));
+                                            "pending", "pending_repeats", "random_state", "samples", "samples_at_last_fit",
+                                            "settings", "upper", "version"}));
 }

@@ -144,6 +144,33 @@ TEST(FunctionBenchmark, ScoresAgainstRandomSearchAndBoAheadOnTheSphere) {
   expect_error_mentioning([&] { function_benchmark_markdown(r, {}); }, {"no optimisers"});
 }
 
+// Regressions on shifted instances, the suite's own cells (3 instances x 5 seeds, seed 1):
+//  - sphere 2-D: when the suite handed the optimisers a grid step of a tenth of the box, BO's
+//    repeat guard took half of it as "the same trial", and the default preset stalled at a
+//    median regret of 0.08 (1.9e-8 without);
+//  - Ackley 2-D: with the noise kept below a tenth of the output spread, the ripples had to be
+//    interpolated by length scales at their lower bound, and one run of the 15 ended at 12.6,
+//    worse than random search's median (11.3); with the noise allowed up to the spread the
+//    worst run ends at 0.036.
+TEST(FunctionBenchmark, ShiftedInstancesNoStallAndNoSeedWorseThanRandomSearch) {
+  FunctionBenchmarkOptions o;
+  o.functions = {"sphere", "ackley"};
+  o.dimensions = {2};
+  o.optimizers = {"bo", "random"};
+  o.jobs = 2;
+  const FunctionBenchmarkResult r = run_function_benchmark(o);
+  ASSERT_EQ(r.cells.size(), 4u);
+  const FunctionCell& sphere_bo = r.cells[0];
+  const FunctionCell& ackley_bo = r.cells[2];
+  const FunctionCell& ackley_random = r.cells[3];
+  ASSERT_EQ(sphere_bo.function + "/" + sphere_bo.optimizer, "sphere/bo");
+  ASSERT_EQ(ackley_bo.function + "/" + ackley_bo.optimizer, "ackley/bo");
+  ASSERT_EQ(ackley_random.function + "/" + ackley_random.optimizer, "ackley/random");
+  EXPECT_LT(sphere_bo.median_regret, 1e-5);
+  EXPECT_LT(ackley_bo.median_regret, ackley_random.q25_regret);
+  EXPECT_LE(ackley_bo.worst_regret, ackley_random.median_regret);
+}
+
 TEST(FunctionBenchmark, TheRunsDoNotDependOnTheThreads) {
   FunctionBenchmarkOptions o = small_suite();
   o.functions = {"noisy_ackley"};

@@ -95,6 +95,25 @@ TEST(ObstacleScenario, OmegaOutsideTheBoundsIsRejected) {
   EXPECT_THROW(runner.run(Eigen::Vector3d(0.1, 1.0, 1.0)), Error);
 }
 
+// The course's twelve variables: the default preset's learned noise keeps its confidence below
+// 99 %, and before the repeat stop the run spent all 30 trials, the last ones at box corners,
+// after its first success at trial 6. Measured now: the acquisition's optimum repeats trial 10
+// when trial 13 is asked for, so the run ends after trial 12.
+TEST(ObstacleScenario, CourseStopsByItselfSoonAfterItsFirstSuccess) {
+  const TrialRunner runner(load_scenario(std::string(WBTUNE_SOURCE_DIR) + "/scenarios/obstacle_course.yaml"));
+  optim::TaskOptimizationOptions options;
+  options.out_dir = temp_dir("optimize_course");
+  const record::RunSummary summary = optim::optimize_task(runner, options);
+  ASSERT_TRUE(summary.trials_to_success.has_value());
+  ASSERT_TRUE(summary.optimisation.has_value());
+  EXPECT_THAT(summary.optimisation->stop_reason, ::testing::HasSubstr("the acquisition's optimum repeats trial"));
+  EXPECT_TRUE(summary.converged);
+  EXPECT_TRUE(summary.optimized.success);
+  const int last_trial = summary.trials - 1;
+  EXPECT_LE(last_trial - *summary.trials_to_success, 6);
+  EXPECT_LT(last_trial, 30);
+}
+
 TEST(ObstacleScenario, PaperAlgorithmSucceedsWithinSevenTrialsAndLogsEveryTrial) {
   const TrialRunner runner(load_scenario(shipped()));
   optim::TaskOptimizationOptions options;

@@ -125,6 +125,7 @@ void BayesianOptimizer::add_sample(const Eigen::VectorXd& x, double y, bool fail
   update_output_transform();
   update_learned_mean();
   pending_.reset();
+  pending_repeats_ = -1;
 }
 
 void BayesianOptimizer::update_hyperparameters() {
@@ -174,7 +175,8 @@ Eigen::VectorXd BayesianOptimizer::suggest() {
   const UnitBox* in = region ? &*region : nullptr;
   AcquisitionMinimum minimum = grid_ ? minimize_on_grid(gp_, acquisition, *grid_)
                                      : minimize_continuous(gp_, acquisition, settings_.continuous, random_, in);
-  if (repeats_a_sample(minimum.unit_point)) {
+  pending_repeats_ = repeated_sample(minimum.unit_point);
+  if (pending_repeats_ >= 0) {
     // The model puts its best guess on a point it has already seen and says noise is not the
     // reason: it learns nothing there. Go where it knows least instead (GP-LCB with a huge
     // kappa is the maximum of the posterior variance).
@@ -244,18 +246,19 @@ std::optional<UnitBox> BayesianOptimizer::trust_region() const {
   return trust_region_box(gp_.inputs().row(best).transpose(), gp_.kernel().length_scales(), state.length);
 }
 
-bool BayesianOptimizer::repeats_a_sample(const Eigen::VectorXd& unit_point) const {
-  if (gp_.sample_count() == 0 || gp_.noise_variance() >= settings_.repeat_noise_variance) return false;
+Eigen::Index BayesianOptimizer::repeated_sample(const Eigen::VectorXd& unit_point) const {
+  if (gp_.sample_count() == 0 || gp_.noise_variance() >= settings_.repeat_noise_variance) return -1;
   const Eigen::MatrixXd offsets = gp_.inputs().rowwise() - unit_point.transpose();
-  if (settings_.min_suggestion_distance > 0.0 && offsets.rowwise().norm().minCoeff() < settings_.min_suggestion_distance)
-    return true;
-  if (!(settings_.repeat_resolution > 0.0) || settings_.resolution.empty()) return false;
+  Eigen::Index nearest = 0;
+  if (settings_.min_suggestion_distance > 0.0 && offsets.rowwise().norm().minCoeff(&nearest) < settings_.min_suggestion_distance)
+    return nearest;
+  if (!(settings_.repeat_resolution > 0.0) || settings_.resolution.empty()) return -1;
   const auto dims = static_cast<Eigen::Index>(settings_.resolution.size());
   const Eigen::RowVectorXd half_widths =
       settings_.repeat_resolution * Eigen::Map<const Eigen::RowVectorXd>(settings_.resolution.data(), dims);
   for (Eigen::Index i = 0; i < offsets.rows(); ++i)
-    if ((offsets.row(i).cwiseAbs().array() < half_widths.array()).all()) return true;
-  return false;
+    if ((offsets.row(i).cwiseAbs().array() < half_widths.array()).all()) return i;
+  return -1;
 }
 
 Observation BayesianOptimizer::best() const {
@@ -279,6 +282,13 @@ Eigen::VectorXd BayesianOptimizer::recommendation() const {
     }
   }
   return best().x;
+}
+
+std::string BayesianOptimizer::stop_before_running() const {
+  if (!pending_) return {};
+  StoppingState state;
+  state.repeated_trial = static_cast<int>(pending_repeats_);
+  return bo::stop_before_running(settings_.stopping, state);
 }
 
 double BayesianOptimizer::confidence() const { return last_bo_ ? last_bo_->confidence : 0.0; }
@@ -329,6 +339,7 @@ BoState BayesianOptimizer::state() const {
   s.samples_at_last_fit = samples_at_last_fit_;
   s.random_state = random_.state();
   s.pending = pending_;
+  s.pending_repeats = static_cast<long>(pending_repeats_);
   s.last_bo = last_bo_;
   return s;
 }
@@ -394,6 +405,9 @@ BayesianOptimizer BayesianOptimizer::from_state(const BoState& state) {
   bo.samples_at_last_fit_ = state.samples_at_last_fit;
   if (state.pending) check_size(*state.pending, d, "pending");
   bo.pending_ = state.pending;
+  if (state.pending_repeats < -1 || state.pending_repeats >= static_cast<long>(state.samples.size()))
+    throw Error("bo state: pending_repeats is " + std::to_string(state.pending_repeats) + "; expected -1 or a sample index");
+  bo.pending_repeats_ = state.pending ? static_cast<Eigen::Index>(state.pending_repeats) : -1;
   if (state.last_bo) check_size(state.last_bo->x, d, "last_bo.x");
   bo.last_bo_ = state.last_bo;
   return bo;

@@ -56,6 +56,9 @@ class BayesianOptimizer {
   const std::optional<BoSuggestion>& last_bo_suggestion() const { return last_bo_; }
   bool should_stop() const { return !stop_reason().empty(); }
   std::string stop_reason() const;  // empty while running
+  // Non-empty when the point suggest() handed out (not observed yet) should not be run:
+  // settings.stopping.stop_at_repeat and the acquisition's optimum repeated a trial.
+  std::string stop_before_running() const;
 
   // Posterior at points given as rows in real units, in the caller's output units (with
   // output warping: the GP mean mapped back, and the delta-method variance).
@@ -82,7 +85,10 @@ class BayesianOptimizer {
   double incumbent() const;
   Eigen::VectorXd gp_targets() const;
   std::vector<double> modelled_costs() const;  // ys_ after settings_.failures
-  bool repeats_a_sample(const Eigen::VectorXd& unit_point) const;
+  bool repeats_a_sample(const Eigen::VectorXd& unit_point) const { return repeated_sample(unit_point) >= 0; }
+  // The first sample that unit_point repeats (see Settings::min_suggestion_distance and
+  // repeat_resolution), or -1.
+  Eigen::Index repeated_sample(const Eigen::VectorXd& unit_point) const;
   // The most uncertain of settings.continuous.candidates random points (in `region` if given)
   // that repeat no sample.
   AcquisitionMinimum least_known_new_point(const Acquisition& variance_search, const UnitBox* region);
@@ -101,6 +107,7 @@ class BayesianOptimizer {
   OutputTransform output_;  // GP targets are output_.to_gp(y); prior mean 0 (or learned) in those units
   long samples_at_last_fit_ = -1;
   std::optional<Eigen::VectorXd> pending_;
+  Eigen::Index pending_repeats_ = -1;  // the sample pending_'s acquisition optimum repeated, or -1
   std::optional<BoSuggestion> last_bo_;
 };
 

@@ -58,6 +58,7 @@ struct BoState {
   long samples_at_last_fit = -1;           // sample count at the last likelihood fit; -1: none yet
   std::string random_state;                // Random::state()
   std::optional<Eigen::VectorXd> pending;  // handed out by suggest() and not yet observed
+  long pending_repeats = -1;  // the sample whose trial pending's acquisition optimum repeated, or -1
   std::optional<BoSuggestion> last_bo;
 };
 

@@ -31,6 +31,7 @@ Settings paper_settings() {
   s.stopping.confidence_threshold = 99.0;
   s.stopping.max_iterations = 30;
   s.stopping.no_improvement_iterations = 0;
+  s.stopping.stop_at_repeat = false;  // the paper stops by its confidence alone
   s.recommendation = RecommendationType::acquisition_argmin;
   return s;
 }
@@ -67,6 +68,16 @@ Settings paper_settings() {
 // Result: Hartmann-6 median 2.8e-5 (before: 0.12), 37/60 seeds ok (before: 26/60). The rest
 // end in the local minimum (regret 0.119); which seeds do is set by the initial design: the
 // same seeds end there with every setting above.
+// Later, on the shifted and rotated functions of `bench bo-suite` (docs/benchmarks.md):
+//  - noise cap (max_noise_variance) 0.1 -> 1 of the standardised spread: with 0.1 a rippled
+//    cost (Ackley) is interpolated by length scales at their floor, white noise around the
+//    samples, and EI stays in the first basin. Suite score 83.3 -> 85.0, cells whose every run
+//    beats random search's median 34 -> 37 of 42; Branin 2.6e-7 -> 3.7e-7, Hartmann-6
+//    3.3e-6 -> 3.6e-6; obstacle and weight families unchanged (the same runs, aRT 13.69 ->
+//    13.72 on weight).
+//  - stopping.stop_at_repeat: the obstacle course (12 variables) spent all 30 trials after
+//    its first success at trial 6, its confidence never reaching 99 % with a learned noise;
+//    it now stops after trial 12. Asked only after a success (optim/trial_loop.cpp).
 Settings default_settings() { return Settings{}; }
 
 std::vector<std::string> preset_names() { return {"default", "paper"}; }

@@ -11,9 +11,10 @@
 //                       maximum a posteriori (log-normal prior) with signal variance and noise
 //                       by maximum likelihood, refitted every sample, EI optimised
 //                       continuously (no grid), Sobol initial points plus the caller's default
-//                       point, and a plain iteration budget (measurements: settings.cpp).
+//                       point, an iteration budget, and a stop once EI's optimum repeats a
+//                       trial already run (measurements: settings.cpp).
 //                       Failed trials enter the GP at the worst successful cost; the noise
-//                       is kept below the signal and a tenth of the observed spread, and a
+//                       is kept below the signal and the observed spread, and a
 //                       suggestion never repeats an observed point (no collapse into noise),
 //                       nor lands within half the caller's resolution of one on every axis.
 // Presets and enum names: settings.cpp; check_settings: settings_check.cpp. The JSON form (a
@@ -77,7 +78,7 @@ struct Settings {
   HyperparameterPolicy hyperparameters = HyperparameterPolicy::maximum_likelihood;
   DataDrivenLengthScaleSettings data_driven;
   LikelihoodFitSettings likelihood{.min_noise_variance = 1e-12,
-                                   .max_noise_variance = 0.1,
+                                   .max_noise_variance = 1.0,
                                    .length_scale_prior_median = 0.5,
                                    .length_scale_prior_sigma = 1.5,
                                    .max_noise_to_signal = 1.0};

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 namespace wbtune::bo {
 
@@ -31,6 +32,12 @@ std::string stop_reason(const StoppingSettings& settings, const StoppingState& s
     return msg.str();
   }
   return {};
+}
+
+std::string stop_before_running(const StoppingSettings& settings, const StoppingState& state) {
+  if (!settings.stop_at_repeat || state.repeated_trial < 0) return {};
+  return "the acquisition's optimum repeats trial " + std::to_string(state.repeated_trial) +
+         " (the model expects nothing new from another trial)";
 }
 
 }  // namespace wbtune::bo

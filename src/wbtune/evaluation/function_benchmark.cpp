@@ -43,7 +43,10 @@ double regret_of_run(const TestFunction& f, const optimizers::OptimizerIdentity&
   request.identity = identity;
   request.lower = f.lower();
   request.upper = f.upper();
-  request.grid_steps = (request.upper - request.lower) / 10.0;
+  // A test function has no resolution: a grid step would also be the BO's repeat guard
+  // (half a step on every axis is "the same trial"), which stalled the default preset at a
+  // regret of 0.08 on the 2-D sphere. Only the paper preset, which searches a grid, gets one.
+  if (identity.kind == "bo" && identity.preset == "paper") request.grid_steps = (request.upper - request.lower) / 10.0;
   request.default_point = Eigen::VectorXd::Zero(f.dimension);
   request.seed = seed;
   request.may_stop = false;

@@ -102,7 +102,7 @@ class TrialLoop {
         i += static_cast<int>(batch.size());
         observe_new_trials();
       } else {
-        step(i);
+        if (!step(i)) break;
         ++i;
       }
       stop_reason_ = optimizer_.stop_reason();
@@ -152,10 +152,18 @@ class TrialLoop {
 
  private:
   // Trial i: the optimiser's suggestion, read back from the log or run.
-  void step(int i) {
+  // One trial; false (nothing run) when the optimiser says its suggestion is not worth a trial.
+  // Only once the task has succeeded: before that, the model has not found what it is looking
+  // for, whatever it expects, and BO's fallback (the most uncertain point) searches on.
+  bool step(int i) {
     const auto update_start = Clock::now();
     const Eigen::VectorXd omega = optimizer_.suggest();
     const double update_s = seconds_since(update_start);
+    if (trials_to_success_) stop_reason_ = optimizer_.stop_before_running();
+    if (!stop_reason_.empty()) {
+      stopped_before_running_ = true;
+      return false;
+    }
     const std::optional<double> confidence = optimizer_.confidence();
     if (std::optional<TrialRecord> logged = read_back(omega, i)) {
       restore_scalings(*logged);
@@ -167,6 +175,7 @@ class TrialLoop {
       log_and_keep(std::move(t));
     }
     observe_new_trials();
+    return true;
   }
 
   // Trials i, i + 1, ... of batch `number` (--parallel N > 1), proposed together: those already
@@ -267,6 +276,7 @@ class TrialLoop {
   double sim_seconds_ = 0.0, rollout_seconds_ = 0.0;
   std::optional<int> trials_to_success_;
   std::string stop_reason_;
+  bool stopped_before_running_ = false;  // by the optimiser's own rule on its next suggestion
   bool interrupted_ = false;
   std::optional<std::size_t> recommended_;
   std::size_t observed_ = 0;         // trials_ the optimiser has observed
@@ -286,7 +296,7 @@ void TrialLoop::outcome_summary(record::RunSummary& summary) const {
   summary.trials = static_cast<int>(std::count_if(trials_.begin(), trials_.end(), [](const TrialRecord& t) { return !t.replay; }));
   summary.trials_to_success = trials_to_success_;
   summary.confidence = optimizer_.confidence();
-  summary.converged = stop_reason_.find("confidence") != std::string::npos || nominal.success;
+  summary.converged = stop_reason_.find("confidence") != std::string::npos || stopped_before_running_ || nominal.success;
   summary.sim_s = sim_seconds_;
   summary.rollout_wall_s = rollout_seconds_;
   summary.rollout_realtime_factor = rollout_seconds_ > 0 ? sim_seconds_ / rollout_seconds_ : 0.0;

@@ -32,6 +32,7 @@ class BoOptimizer final : public Optimizer {
   void observe(const Eigen::VectorXd& omega, double cost) override { bo_.observe(omega, cost); }
   void observe_failed(const Eigen::VectorXd& omega, double cost) override { bo_.observe(omega, cost, true); }
   std::string stop_reason() const override { return bo_.stop_reason(); }
+  std::string stop_before_running() const override { return bo_.stop_before_running(); }
   std::optional<double> confidence() const override {
     if (!bo_.last_bo_suggestion()) return std::nullopt;
     return bo_.confidence();
@@ -82,7 +83,7 @@ std::unique_ptr<Optimizer> make_bo_optimizer(const OptimizerRequest& r) {
   bo::Settings settings = settings_of(r.identity.settings, r.identity.preset);
   settings.preset = r.identity.preset;
   settings.seed = r.seed;
-  if (!r.may_stop) settings.stopping = {0.0, 0, 0};  // no confidence, iteration or stall limit
+  if (!r.may_stop) settings.stopping = {0.0, 0, 0, false};  // no confidence, iteration, stall or repeat stop
   if (searches_the_problems_grid(settings, r)) {
     refuse_an_oversized_grid(r);
     for (double v : bo::grid_values(r.upper - r.lower, r.grid_steps)) settings.grid_steps.push_back(static_cast<int>(v));

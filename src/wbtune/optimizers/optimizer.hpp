@@ -51,6 +51,9 @@ class Optimizer {
   }
   // Empty while the optimiser wants more trials; otherwise why it is done.
   virtual std::string stop_reason() const { return {}; }
+  // Asked after suggest(): non-empty when the point just suggested should not be run, and the
+  // run ends before it (BO: its acquisition's optimum repeats a trial; bo/stopping_criteria.hpp).
+  virtual std::string stop_before_running() const { return {}; }
   // BO's confidence in its last suggestion (percent, paper eq. 14); none for other optimisers.
   virtual std::optional<double> confidence() const { return std::nullopt; }
   // The omega it would settle on now.

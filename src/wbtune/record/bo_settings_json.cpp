@@ -170,6 +170,7 @@ void visit_stopping(V& v, S& st) {
   v.field("confidence_threshold", st.confidence_threshold);
   v.field("max_iterations", st.max_iterations);
   v.field("no_improvement_iterations", st.no_improvement_iterations);
+  v.field("stop_at_repeat", st.stop_at_repeat);
 }
 
 // Every field of Settings but `preset`, which selects the base before the others are read.

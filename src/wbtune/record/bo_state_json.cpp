@@ -100,6 +100,7 @@ nlohmann::json to_json(const bo::BoState& s) {
   j["samples_at_last_fit"] = s.samples_at_last_fit;
   j["random_state"] = s.random_state;
   j["pending"] = optional_vector_to_json(s.pending);
+  j["pending_repeats"] = s.pending_repeats;
   j["last_bo"] = suggestion_to_json(s.last_bo);
   return j;
 }
@@ -123,6 +124,7 @@ bo::BoState bo_state_from_json(const nlohmann::json& j) {
     s.hyperparameters = hyperparameters_from_json(j.at("hyperparameters"));
     s.samples_at_last_fit = j.at("samples_at_last_fit").get<long>();
     s.pending = optional_vector_from_json(j.at("pending"));
+    s.pending_repeats = j.value("pending_repeats", -1L);  // absent before the repeat stop
     if (!j.at("last_bo").is_null()) s.last_bo = suggestion_from_json(j.at("last_bo"));
     return s;
   } catch (const nlohmann::json::exception& e) {
