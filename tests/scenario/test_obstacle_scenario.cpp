@@ -112,6 +112,9 @@ TEST(ObstacleScenario, CourseStopsByItselfSoonAfterItsFirstSuccess) {
   const int last_trial = summary.trials - 1;
   EXPECT_LE(last_trial - *summary.trials_to_success, 6);
   EXPECT_LT(last_trial, 30);
+  // The confidence reported is that of the last trial run (98.5 %), not of the suggestion
+  // that was stopped (the most uncertain point, about 0 %).
+  EXPECT_GT(summary.confidence.value_or(0.0), 90.0);
 }
 
 TEST(ObstacleScenario, PaperAlgorithmSucceedsWithinSevenTrialsAndLogsEveryTrial) {

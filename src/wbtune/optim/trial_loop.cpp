@@ -295,7 +295,8 @@ void TrialLoop::outcome_summary(record::RunSummary& summary) const {
   summary.optimized = record::outcome_of(best_observed(trials_));
   summary.trials = static_cast<int>(std::count_if(trials_.begin(), trials_.end(), [](const TrialRecord& t) { return !t.replay; }));
   summary.trials_to_success = trials_to_success_;
-  summary.confidence = optimizer_.confidence();
+  // A suggestion stopped before it ran is no trial: the confidence is that of the last one run.
+  summary.confidence = stopped_before_running_ && !trials_.empty() ? trials_.back().confidence : optimizer_.confidence();
   summary.converged = stop_reason_.find("confidence") != std::string::npos || stopped_before_running_ || nominal.success;
   summary.sim_s = sim_seconds_;
   summary.rollout_wall_s = rollout_seconds_;

@@ -152,6 +152,8 @@ void outcome_section(std::ostream& h, const Summary& s) {
   h << "<dt>trials to success</dt><dd>"
     << (s.trials_to_success ? std::to_string(*s.trials_to_success) : std::string("none succeeded")) << "</dd>\n";
   h << "<dt>converged</dt><dd>" << yes_no(s.converged) << "</dd>\n";
+  if (s.optimisation && !s.optimisation->stop_reason.empty())
+    h << "<dt>stopped</dt><dd>" << html_escape(s.optimisation->stop_reason) << "</dd>\n";
   if (s.confidence) h << "<dt>confidence</dt><dd>" << fixed(*s.confidence, 1) << " %</dd>\n";
   h << "</dl>\n";
 }
