@@ -1,6 +1,7 @@
 // The obstacle scenario against its physical outcome: the plate, and nothing else, is what
 // makes the nominal trial fail; an omega that moves the hand early gets past it; Algorithm 1
-// finds such an omega in a handful of trials; the same omega always gives the same trial.
+// finds such an omega in a handful of trials; the same omega always gives the same trial; the
+// twelve-variable obstacle course's default run stops by itself soon after its first success.
 #include "scenario_test_support.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
