@@ -142,14 +142,15 @@ void expect_no_collapse(const Function& f, bool every_seed) {
       EXPECT_GE(bo.max_noise_at_repeat, defaults.repeat_noise_variance) << f.name << " seed " << seed;
     }
   }
-  EXPECT_LT(median(bo_best), median(random_best)) << f.name;
+  const double random_median = median(random_best);
+  EXPECT_LT(median(bo_best), random_median) << f.name;
   if (every_seed) {
     for (int s = 0; s < seeds; ++s) {
-      EXPECT_LE(bo_best[static_cast<std::size_t>(s)], median(random_best)) << f.name << " seed " << 500 + s;
+      EXPECT_LE(bo_best[static_cast<std::size_t>(s)], random_median) << f.name << " seed " << 500 + s;
     }
   }
   testing::Test::RecordProperty("median_best_bo", std::to_string(median(bo_best)));
-  testing::Test::RecordProperty("median_best_random", std::to_string(median(random_best)));
+  testing::Test::RecordProperty("median_best_random", std::to_string(random_median));
 }
 
 }  // namespace
