@@ -3,8 +3,8 @@
 # controller does not know: its gravity compensation is short, the hand sags and the nominal
 # trial ends 4.8 cm from the goal at 15 s, standing. With the masses doubled the robot leans
 # past the fall threshold. Measured: default preset (what this file gets: it names no
-# optimiser settings), first success at trial 7, stop after 9 trials (the acquisition's optimum
-# repeating a trial; 2026-12-24); paper preset with its
+# optimiser settings), first success at trial 7, stop after 10 trials (the acquisition's optimum
+# repeating a trial; safe exploration on, 0 falls; 2026-12-25); paper preset with its
 # own length scales (no per-scenario factor), first success at trial 2, no confidence stop
 # within 15 (with the heavy weight's factor 8: trial 2, stop after 9).
 # Shared with heavy_weight.yaml: the floating-base robot stands on its own feet and reaches with

@@ -2,8 +2,8 @@
 # 4 N (a push for the rest of the trial, world axes). The controller does not know it: the hand
 # sags below its reference and the nominal trial ends 3.8 cm from the goal at 15 s (tolerance
 # 3 cm), standing. Measured: default preset (what this file gets: it names no optimiser
-# settings), first success at trial 7, stop after 8 trials (the acquisition's optimum
-# repeating a trial; 2026-12-24); paper preset with its own length
+# settings), first success at trial 6, stop after 9 trials (the acquisition's optimum
+# repeating a trial; safe exploration on, 0 falls; 2026-12-25); paper preset with its own length
 # scales (the authors' per-scenario factor belongs to their two scenarios only), first
 # success at trial 2, no confidence stop within 15 (with the heavy weight's factor 8: trial 2,
 # stop after 9).

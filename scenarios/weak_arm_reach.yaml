@@ -1,8 +1,8 @@
 # A reach with a weak right arm (issue 14). The shoulder (pitch, roll, yaw) and elbow motors
 # deliver 80 % of the torque the controller commands; the controller assumes full strength.
 # The nominal trial ends 3.8 cm from the goal at 15 s, standing. Measured: default preset (what
-# this file gets: it names no optimiser settings), first success at trial 3, stop after 7
-# trials (the acquisition's optimum repeating a trial; 2026-12-24). The paper preset's second trial, the fast corner of its initial grid (t' = 2 s),
+# this file gets: it names no optimiser settings), first success at trial 3, stop after 6
+# trials (the acquisition's optimum repeating a trial; safe exploration on, 0 falls; 2026-12-25). The paper preset's second trial, the fast corner of its initial grid (t' = 2 s),
 # topples the robot, and it has no treatment of failed trials (cost 10 enters its GP as is):
 # with its own length scales (no per-scenario factor) it falls 3 times in 15 trials and first
 # succeeds at trial 8; with the heavy weight's factor 8 it stopped at 99 % confidence after 8

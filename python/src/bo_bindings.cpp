@@ -103,7 +103,7 @@ void bind_ask_tell(BoClass& c) {
           return to_numpy(x);
         },
         "The next point to evaluate (the same until the next tell).")
-      .def("tell", [](bo::BayesianOptimizer& b, const py::object& x, const py::object& y) {
+      .def("tell", [](bo::BayesianOptimizer& b, const py::object& x, const py::object& y, bool failed) {
              const Eigen::VectorXd point = to_vector(x, "x", b.dimension());
              const double value = to_number(y, "y");
              try {
@@ -112,9 +112,11 @@ void bind_ask_tell(BoClass& c) {
                throw Error(e.what());
              }
              py::gil_scoped_release release;
-             b.observe(point, value);
+             b.observe(point, value, failed);
            },
-           py::arg("x"), py::arg("y"), "Adds the cost y observed at x.")
+           py::arg("x"), py::arg("y"), py::arg("failed") = false,
+           "Adds the cost y observed at x; failed=True for a trial that ended abnormally (a fall), "
+           "whose y is a penalty (settings failures) and which the failure classifier learns from.")
       .def_property_readonly("evaluation_count", [](const bo::BayesianOptimizer& b) { return b.evaluation_count(); })
       .def_property_readonly("should_stop", &bo::BayesianOptimizer::should_stop)
       .def_property_readonly("stop_reason", &bo::BayesianOptimizer::stop_reason)
@@ -122,7 +124,21 @@ void bind_ask_tell(BoClass& c) {
                              "After ask(): why the point just asked for is not worth evaluating (the "
                              "acquisition's optimum repeats an observation; settings stopping.stop_at_repeat); "
                              "empty otherwise.")
-      .def_property_readonly("confidence", &bo::BayesianOptimizer::confidence, "Of the last BO suggestion, percent.");
+      .def_property_readonly("confidence", &bo::BayesianOptimizer::confidence, "Of the last BO suggestion, percent.")
+      .def_property_readonly("predicted_failure_probability",
+                             [](const bo::BayesianOptimizer& b) -> py::object {
+                               if (!b.last_safety()) return py::none();
+                               return py::float_(b.last_safety()->failure_probability);
+                             },
+                             "After ask(): the failure classifier's prediction for the point (settings safety, "
+                             "with floating_base_only false), None without a classifier.")
+      .def_property_readonly("safety_bound_met",
+                             [](const bo::BayesianOptimizer& b) -> py::object {
+                               if (!b.last_safety()) return py::none();
+                               return py::bool_(b.last_safety()->meets_bound);
+                             },
+                             "After ask(): False when no candidate met safety.max_failure_probability and the "
+                             "least risky point was asked for; None without a classifier.");
 }
 
 // What the optimiser has learnt: the best point, the recommendation, the data, the surrogate.

@@ -106,6 +106,29 @@ def test_settings_override_the_preset():
     assert bo.settings["initial_points"] == 2
 
 
+def test_failed_trials_train_the_failure_classifier_that_keeps_asks_safe():
+    # Trials fail beyond x0 = 0.5 (unit box); with safety switched on for the engine alone
+    # (floating_base_only false) every ask after the first tell carries a prediction.
+    bo = wbtune.BayesianOptimizer([0.0, 0.0], [1.0, 1.0], default_point=[0.2, 0.5], seed=4,
+                                  settings={"safety": {"floating_base_only": False}})
+    assert bo.predicted_failure_probability is None
+    risks, failures = [], 0
+    for i in range(15):
+        x = bo.ask()
+        if i > 0:
+            risks.append(bo.predicted_failure_probability)
+            assert bo.safety_bound_met in (True, False)
+        failed = bool(x[0] > 0.5)
+        failures += failed
+        bo.tell(x, 2.0 if failed else float((x[0] - 0.9) ** 2 + (x[1] - 0.5) ** 2), failed=failed)
+    assert all(0.0 <= r <= 1.0 for r in risks)
+    assert failures <= 5
+    plain = wbtune.BayesianOptimizer([0.0, 0.0], [1.0, 1.0], seed=4)
+    plain.tell(plain.ask(), 1.0, failed=True)
+    plain.ask()
+    assert plain.predicted_failure_probability is None  # the engine alone: no robot, no classifier
+
+
 @pytest.mark.parametrize(
     "call, kind, pattern",
     [

@@ -14,6 +14,8 @@ wbtune_add_test(test_bo
     test_failure_imputation.cpp
     test_no_collapse.cpp
     test_stop_at_repeat.cpp
+    test_failure_classifier.cpp
+    test_safe_search.cpp
     test_batch_proposal.cpp
     test_trust_region.cpp
     test_settings.cpp

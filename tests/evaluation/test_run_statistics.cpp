@@ -147,7 +147,7 @@ TEST(RunStatistics, SummaryFilesHaveAFieldForEveryColumn) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("wbtune-summary-files-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   write_summary_csv(dir / "summary.csv", stats);
-  write_summary_markdown(dir / "summary.md", {"obstacle", 2, 0, 4}, stats);
+  write_summary_markdown(dir / "summary.md", {"obstacle", 2, 0, 4, ""}, stats);
   const auto commas = [](const std::string& l) { return std::count(l.begin(), l.end(), ','); };
   const std::vector<std::string> csv = lines_of(dir / "summary.csv");
   ASSERT_EQ(csv.size(), 3u);

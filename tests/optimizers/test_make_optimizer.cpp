@@ -57,6 +57,24 @@ TEST(MakeOptimizer, NamesSayWhichOptimiserAndPreset) {
     EXPECT_EQ(make_optimizer(request(kind))->name(), kind);
 }
 
+TEST(MakeOptimizer, TheDefaultPresetPredictsFailuresOnlyForARobotThatCanFall) {
+  // The nominal trial and one failed trial observed: does the next suggestion carry a
+  // prediction of its failure probability?
+  const auto predicts = [](const std::string& name, bool can_fall) {
+    OptimizerRequest r = request(name);
+    r.robot_can_fall = can_fall;
+    std::unique_ptr<Optimizer> optimizer = make_optimizer(r);
+    optimizer->observe(r.default_point, 1.0);
+    optimizer->observe_failed(optimizer->suggest(), 2.0);
+    (void)optimizer->suggest();
+    return optimizer->predicted_failure_probability().has_value();
+  };
+  EXPECT_TRUE(predicts("bo", true));
+  EXPECT_FALSE(predicts("bo", false));
+  EXPECT_FALSE(predicts("bo-paper", true)) << "the paper preset has no failure model";
+  EXPECT_FALSE(predicts("random", true));
+}
+
 TEST(MakeOptimizer, UnknownKindListsTheValidOnes) {
   OptimizerRequest r = request("cmaes");
   r.identity.kind = "simplex";

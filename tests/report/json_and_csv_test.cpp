@@ -160,6 +160,7 @@ TEST(ResultsReader, RecommendationIsReadBesideTheBestObservedAndShownAsSuch) {
   EXPECT_THAT(html, HasSubstr("<tr><th>optimiser&#39;s recommendation</th><td class=num>8</td><td><span class=bad>no</span></td>"
                               "<td class=num>162.0 mm"));
   EXPECT_THAT(html, HasSubstr("<dt>stopped</dt><dd>confidence 99.2 % reached the target</dd>"));
+  EXPECT_THAT(html, HasSubstr("<dt>failed trials before the first success</dt><dd>0 falls, 0 QP failures, 6 other</dd>"));
 
   for (const bool null : {true, false}) {
     nlohmann::json older = summary;

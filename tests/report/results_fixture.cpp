@@ -132,6 +132,7 @@ void write_summary(const fs::path& dir, int n) {
   s.optimized = {kOptimizedTrial, true, 0.02, omega_of_trial(kOptimizedTrial, n), 0.35, false};
   s.trials = kTrials;
   s.trials_to_success = kOptimizedTrial;
+  s.failed_trials = record::RunFailedTrials{{0, 0, 6}, {0, 0, 6}};  // the trials before it fail their goal
   s.confidence = 99.2;
   s.converged = true;
   s.sim_s = 72.2;
@@ -216,6 +217,11 @@ fs::path make_results_dir(const std::string& name, const FixtureOptions& options
     // Trial 0 without the closest approach and the goal, as in logs written before they were logged.
     if (trial > 0) record["closest_goal_error_m"] = success ? 0.02 : 0.05 + 0.001 * trial;
     if (trial == 0) record.erase("goal_m");
+    // Two trials chosen with a failure classifier, the second when no candidate met its bound.
+    if (trial == 5 || trial == 6) {
+      record["predicted_failure_probability"] = trial == 5 ? 0.125 : 0.375;
+      record["safety_bound_met"] = trial == 5;
+    }
     lines += record.dump() + "\n";
   }
   if (options.half_written_last_line) lines += R"({"trial": 8, "omega": [0.1, 1.0], "cost": {"track)";

@@ -71,6 +71,7 @@ RunSummary optimisation_summary() {
   s.optimized = {4, true, 0.01, {0.2, 1.0}, 0.5, false};
   s.trials = 5;
   s.trials_to_success = 4;
+  s.failed_trials = RunFailedTrials{{2, 1, 0}, {3, 1, 1}};
   s.confidence = 99.5;
   s.converged = true;
   OptimizationEnd& end = s.optimisation.emplace();
@@ -109,6 +110,9 @@ TEST(RunSummaryRecord, ARolloutHasNoOptimisationFieldsAndOptionalKeysAreLeftOut)
   EXPECT_EQ(optimisation.at("seed").get<std::uint64_t>(), 18446744073709551615ull);
   EXPECT_TRUE(optimisation.at("cost_scalings").at("first_trial_max_energy").is_null());
   EXPECT_EQ(optimisation.at("parallel").at("workers"), "processes");
+  EXPECT_EQ(optimisation.at("failed_trials").at("before_first_success"),
+            (nlohmann::json{{"falls", 2}, {"qp_failures", 1}, {"other_failures", 0}}));
+  EXPECT_FALSE(rollout.contains("failed_trials"));
 }
 
 TEST(RunSummaryRecord, OnlyARunWithAPresetAndAFailedNominalTrialExpectsASurrogate) {
@@ -134,6 +138,8 @@ TEST(RunSummaryRecord, ErrorsNameTheFileAndTheField) {
   EXPECT_THAT(error_with([](nlohmann::json& j) { j["seed"] = -1; }), AllOf(HasSubstr("'seed'"), HasSubstr("whole number >= 0")));
   EXPECT_THAT(error_with([](nlohmann::json& j) { j.erase("stop_reason"); }), HasSubstr("'stop_reason'"));
   EXPECT_THAT(error_with([](nlohmann::json& j) { j["parallel"].erase("batches"); }), HasSubstr("'parallel.batches'"));
+  EXPECT_THAT(error_with([](nlohmann::json& j) { j["failed_trials"]["over_run"].erase("falls"); }),
+              AllOf(HasSubstr("/r/summary.json"), HasSubstr("'failed_trials.over_run.falls'")));
   EXPECT_THAT(error_with([](nlohmann::json& j) { j["camera"]["lookat"] = {1.0}; }),
               AllOf(HasSubstr("'camera.lookat'"), HasSubstr("1 entries, expected 3")));
   EXPECT_THAT(error_with([](nlohmann::json& j) { j["camera"]["distance"] = 0.0; }), HasSubstr("must be positive"));
@@ -145,8 +151,10 @@ TEST(RunSummaryRecord, ErrorsNameTheFileAndTheField) {
 
 TEST(RunSummaryRecord, OlderSummariesReadWithTheirFallbacks) {
   nlohmann::json older = to_json(optimisation_summary());
-  for (const char* key : {"robot_model", "goal", "recommended", "interrupted", "resumed_trials", "camera"}) older.erase(key);
+  for (const char* key : {"robot_model", "goal", "recommended", "interrupted", "resumed_trials", "camera", "failed_trials"})
+    older.erase(key);
   const RunSummary s = run_summary_from_json(older, "x");
+  EXPECT_FALSE(s.failed_trials.has_value());
   EXPECT_EQ(s.robot_model, "");
   EXPECT_FALSE(s.goal.has_value());
   ASSERT_TRUE(s.optimisation.has_value());

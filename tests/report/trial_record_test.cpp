@@ -147,6 +147,23 @@ TEST(TrialRecord, TheBatchIsWrittenOnlyForParallelRunsAndReadBack) {
   EXPECT_THAT(error_of(write_log("batch_type", {bad.dump()})), HasSubstr("'batch'"));
 }
 
+TEST(TrialRecord, TheFailurePredictionIsWrittenOnlyForTrialsChosenWithAClassifier) {
+  EXPECT_FALSE(nlohmann::json::parse(kLine).contains("predicted_failure_probability"));
+  EXPECT_FALSE(nlohmann::json::parse(kLine).contains("safety_bound_met"));
+  TrialRecord r = sample();
+  r.predicted_failure_probability = 0.375;
+  r.safety_bound_met = false;
+  const nlohmann::json j = to_json(r);
+  EXPECT_EQ(j.at("predicted_failure_probability"), 0.375);
+  EXPECT_EQ(j.at("safety_bound_met"), false);
+  const TrialRecord back = from_json(j, "line");
+  EXPECT_EQ(back.predicted_failure_probability, 0.375);
+  EXPECT_EQ(back.safety_bound_met, false);
+  nlohmann::json bad = j;
+  bad["safety_bound_met"] = "no";
+  EXPECT_THAT(error_of(write_log("safety_type", {bad.dump()})), AllOf(HasSubstr("trials.jsonl:1"), HasSubstr("'safety_bound_met'")));
+}
+
 TEST(TrialRecord, AHalfWrittenLastLineIsDroppedAnyOtherBadLineIsAnError) {
   const std::string half = kLine.substr(0, kLine.size() / 2);
   const TrialLogFile log = read_trial_log(write_log("half", {kLine, half}));

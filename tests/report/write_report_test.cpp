@@ -98,6 +98,11 @@ TEST(WriteReport, HtmlLinksEveryFigureListsEveryTrialAndShowsTheOutcome) {
   EXPECT_THAT(html, HasSubstr("100.0 mm"));           // nominal goal error
   EXPECT_THAT(html, HasSubstr("20.1 s"));             // wall time
   EXPECT_THAT(html, HasSubstr("BO update time"));
+  // The failure classifier's prediction per trial, flagged when no candidate met the bound.
+  EXPECT_THAT(html, HasSubstr("<th>predicted risk</th>"));
+  EXPECT_THAT(html, HasSubstr("<td class=num>12 %</td></tr>"));  // 12.5 %, rounded to even
+  EXPECT_THAT(html, HasSubstr("title=\"no candidate met the bound: the least risky point\">38 %</span>"));
+  EXPECT_THAT(html, HasSubstr("<dt>failed trials over the run</dt><dd>0 falls, 0 QP failures, 6 other</dd>"));
 }
 
 TEST(WriteReport, HalfWrittenLastTrialLineIsSkippedAndReported) {

@@ -1,5 +1,5 @@
 // `wbtune bench bo`: cost of one BO iteration on the paper's grids and without a grid in 20-D,
-// peak memory of the 160,000-point grid, and the default preset's regret on Branin and
+// with and without the failure classifier in 4-D, peak memory of the 160,000-point grid, and the default preset's regret on Branin and
 // Hartmann-6 (10 seeds, 10 initial + 40 BO evaluations). --bo-overrides changes the default
 // preset for the continuous and regret figures, so an ablation is measured in the same run
 // conditions.
@@ -41,7 +41,9 @@ double peak_rss_mb() {
 }
 
 // Median time of observe(n-th sample) + suggest() with n - 1 samples already in the model.
-double iteration_ms(const Settings& settings, int dimension, int samples, int repeats) {
+// With `failures`, samples with x_0 < 0.4 fail: the cost's minimum (0.3, ...) lies among them, so
+// with safety every suggestion needs the safe candidate search (the worst case).
+double iteration_ms(const Settings& settings, int dimension, int samples, int repeats, bool failures = false) {
   const SearchSpace space(Eigen::VectorXd::Zero(dimension), Eigen::VectorXd::Ones(dimension));
   auto cost = [](const Eigen::VectorXd& x) {
     double sum = 0.1 * std::sin(10.0 * x[0]);
@@ -53,15 +55,17 @@ double iteration_ms(const Settings& settings, int dimension, int samples, int re
   for (int i = 0; i < samples - 1; ++i) {
     Eigen::VectorXd x(dimension);
     for (int d = 0; d < dimension; ++d) x[d] = random.uniform();
-    base.observe(x, cost(x));
+    const bool failed = failures && x[0] < 0.4;
+    base.observe(x, failed ? 2.0 : cost(x), failed);
   }
   std::vector<double> times;
   for (int r = 0; r < repeats; ++r) {
     BayesianOptimizer bo = base;
     Eigen::VectorXd x(dimension);
     for (int d = 0; d < dimension; ++d) x[d] = random.uniform();
+    const bool failed = failures && x[0] < 0.4;
     const auto start = Clock::now();
-    bo.observe(x, cost(x));
+    bo.observe(x, failed ? 2.0 : cost(x), failed);
     bo.suggest();
     times.push_back(elapsed_ms(start));
   }
@@ -112,6 +116,17 @@ void run(bool json, const std::string& overrides) {
   figures.set("iter_ms_grid400_n10", iteration_ms(paper, 2, 10, 51));
   Settings continuous = preset;
   figures.set("iter_ms_cont_d20_n100", iteration_ms(continuous, 20, 100, 5));
+  // The failure classifier's cost (bo/safe_search.hpp): 4-D, 30 trials, a third of them failed,
+  // without and with safety, in the same run.
+  Settings unsafe = preset, safe = preset;
+  unsafe.safety.mode = wbtune::bo::SafetyMode::off;
+  safe.safety.floating_base_only = false;
+  if (safe.safety.mode == wbtune::bo::SafetyMode::off) safe.safety.mode = wbtune::bo::SafetyMode::expand;
+  const double unsafe_ms = iteration_ms(unsafe, 4, 30, 21, true);
+  const double safe_ms = iteration_ms(safe, 4, 30, 21, true);
+  figures.set("iter_ms_cont_d4_n30_failures", unsafe_ms);
+  figures.set("iter_ms_safe_d4_n30_failures", safe_ms);
+  figures.set("safe_to_plain_iteration_ratio", safe_ms / unsafe_ms);
   const RegretResult branin = regret_protocol(preset, wbtune::bo::branin(), 10, 10, 40);
   figures.set("branin_median_regret", branin.median_regret);
   figures.set("branin_median_ms_per_iter", branin.median_ms_per_iteration);

@@ -14,6 +14,8 @@ wbtune_add_module(bo
     hyperparameter_policy.cpp
     output_transform.cpp
     failure_imputation.cpp
+    failure_classifier.cpp
+    safe_search.cpp
     acquisition.cpp
     acquisition_search.cpp
     trust_region.cpp

@@ -31,6 +31,15 @@ void check_size(const Eigen::VectorXd& v, Eigen::Index size, const std::string& 
   throw Error(msg.str());
 }
 
+// GP-LCB with a huge constant kappa: its minimum is the posterior variance's maximum.
+Acquisition variance_acquisition(int dimension) {
+  AcquisitionSettings explore;
+  explore.type = AcquisitionType::lcb_std;
+  explore.kappa_schedule = KappaSchedule::constant;
+  explore.kappa = 1e8;
+  return Acquisition(explore, 1, dimension, 0.0);
+}
+
 Settings checked(Settings settings, int dimension) {
   check_settings(settings, dimension);
   return settings;
@@ -161,7 +170,9 @@ double BayesianOptimizer::incumbent() const {
 Eigen::VectorXd BayesianOptimizer::suggest() {
   if (pending_) return *pending_;
   const auto n = static_cast<Eigen::Index>(ys_.size());
+  last_safety_.reset();
   if (n < design_.rows()) {
+    if (safety_applies(settings_.safety) && real_sample_count() > 0) keep_design_point_safe(n);
     pending_ = (n == 0 && default_point_) ? *default_point_ : space_.from_unit(design_.row(n).transpose());
     return *pending_;
   }
@@ -176,21 +187,19 @@ Eigen::VectorXd BayesianOptimizer::suggest() {
   AcquisitionMinimum minimum = grid_ ? minimize_on_grid(gp_, acquisition, *grid_)
                                      : minimize_continuous(gp_, acquisition, settings_.continuous, random_, in);
   pending_repeats_ = repeated_sample(minimum.unit_point);
+  const Acquisition variance_search = variance_acquisition(dimension());  // for a repeat
   if (pending_repeats_ >= 0) {
     // The model puts its best guess on a point it has already seen and says noise is not the
     // reason: it learns nothing there. Go where it knows least instead (GP-LCB with a huge
     // kappa is the maximum of the posterior variance).
-    AcquisitionSettings explore;
-    explore.type = AcquisitionType::lcb_std;
-    explore.kappa_schedule = KappaSchedule::constant;
-    explore.kappa = 1e8;
-    const Acquisition variance_search(explore, iteration, dimension(), 0.0);
     minimum = grid_ ? minimize_on_grid(gp_, variance_search, *grid_)
                     : minimize_continuous(gp_, variance_search, settings_.continuous, random_, in);
     // With long length scales the variance peaks at the box's corners, sampled or not: then the
     // most uncertain of random points that repeat nothing.
     if (!grid_ && repeats_a_sample(minimum.unit_point)) minimum = least_known_new_point(variance_search, in);
   }
+  if (safety_applies(settings_.safety) && real_sample_count() > 0)
+    minimum = kept_safe(minimum, pending_repeats_ >= 0 ? variance_search : acquisition, in);
   // Rounding in from_unit may step a hair outside the box; the point is ours, so pin it.
   Eigen::VectorXd x = space_.from_unit(minimum.unit_point).cwiseMax(space_.lower()).cwiseMin(space_.upper());
   BoSuggestion s;
@@ -233,6 +242,46 @@ AcquisitionMinimum BayesianOptimizer::least_known_new_point(const Acquisition& v
     best.value = variance_search.value(mean[0], variance[0]);
   }
   return best;
+}
+
+std::optional<FailureClassifier> BayesianOptimizer::failure_model() const {
+  const auto n = static_cast<Eigen::Index>(real_sample_count());
+  if (!safety_applies(settings_.safety) || n == 0) return std::nullopt;
+  const std::vector<bool> failed(failed_.begin(), failed_.begin() + n);
+  // Length scales: the cost model's, shorter and longer (failures often follow the cost's
+  // structure), and shared ones from local to global; the Laplace evidence picks one.
+  std::vector<Eigen::VectorXd> scales;
+  for (double factor : {0.5, 1.0, 2.0}) scales.push_back(gp_.kernel().length_scales() * factor);
+  for (double shared : {0.1, 0.2, 0.4, 0.8}) scales.push_back(Eigen::VectorXd::Constant(1, shared));
+  return fit_failure_classifier(gp_.inputs().topRows(n), failed, settings_.kernel, scales, settings_.safety.latent_variance);
+}
+
+AcquisitionMinimum BayesianOptimizer::kept_safe(const AcquisitionMinimum& minimum, const Acquisition& acquisition,
+                                                const UnitBox* region) {
+  const FailureClassifier model = *failure_model();
+  const double risk = model.failure_probability(minimum.unit_point.transpose())[0];
+  if (risk <= settings_.safety.max_failure_probability) {
+    last_safety_ = SafetyVerdict{risk, true, false};
+    return minimum;
+  }
+  const auto n = static_cast<Eigen::Index>(real_sample_count());
+  const std::vector<bool> failed(failed_.begin(), failed_.begin() + n);
+  const Eigen::MatrixXd random_points = safe_candidates(settings_.safety, gp_.inputs().topRows(n), failed, random_, region);
+  // The acquisition's own optimum stays a candidate: when nothing meets the bound it may be
+  // among the least risky points.
+  Eigen::MatrixXd candidates(random_points.rows() + 1, random_points.cols());
+  candidates << minimum.unit_point.transpose(), random_points;
+  const SafeChoice choice = choose_safe_point(gp_, acquisition, model, candidates, settings_.safety,
+                                              [&](const Eigen::VectorXd& p) { return repeats_a_sample(p); });
+  last_safety_ = SafetyVerdict{choice.failure_probability, choice.meets_bound, true};
+  return choice.minimum;
+}
+
+void BayesianOptimizer::keep_design_point_safe(Eigen::Index row) {
+  AcquisitionMinimum planned;
+  planned.unit_point = design_.row(row).transpose();
+  // Widening: the most uncertain of the safe points.
+  design_.row(row) = kept_safe(planned, variance_acquisition(dimension()), nullptr).unit_point.transpose();
 }
 
 std::optional<UnitBox> BayesianOptimizer::trust_region() const {

@@ -9,6 +9,7 @@
 // and an optimiser restored by from_state() produces exactly the suggestions the original
 // would have produced.
 #include "wbtune/bo/acquisition_search.hpp"
+#include "wbtune/bo/failure_classifier.hpp"
 #include "wbtune/bo/gaussian_process.hpp"
 #include "wbtune/bo/grid.hpp"
 #include "wbtune/bo/optimizer_state.hpp"
@@ -24,6 +25,14 @@
 #include <vector>
 
 namespace wbtune::bo {
+
+// What the safety filter (settings.safety, safe_search.hpp) decided about the last point
+// suggest() handed out.
+struct SafetyVerdict {
+  double failure_probability = 0.0;  // predicted for the point handed out
+  bool meets_bound = true;           // false: no candidate met the bound; the least risky one
+  bool replaced = false;             // the acquisition's optimum (or the design point) was not safe
+};
 
 class BayesianOptimizer {
  public:
@@ -60,6 +69,13 @@ class BayesianOptimizer {
   // settings.stopping.stop_at_repeat and the acquisition's optimum repeated a trial.
   std::string stop_before_running() const;
 
+  // The failure classifier over the trials observed so far (not a batch's lies); none before
+  // the first trial or when settings.safety does not apply (safety_applies).
+  std::optional<FailureClassifier> failure_model() const;
+  // For the point the last suggest() handed out; none when safety is off or it had no data.
+  // Not part of the saved state (informative only).
+  const std::optional<SafetyVerdict>& last_safety() const { return last_safety_; }
+
   // Posterior at points given as rows in real units, in the caller's output units (with
   // output warping: the GP mean mapped back, and the delta-method variance).
   void predict(const Eigen::MatrixXd& points, Eigen::VectorXd& mean, Eigen::VectorXd& variance) const;
@@ -92,6 +108,13 @@ class BayesianOptimizer {
   // The most uncertain of settings.continuous.candidates random points (in `region` if given)
   // that repeat no sample.
   AcquisitionMinimum least_known_new_point(const Acquisition& variance_search, const UnitBox* region);
+  std::size_t real_sample_count() const { return ys_.size() - believed_; }
+  // settings.safety applied to `minimum`, found with `acquisition` in `region`: kept when safe,
+  // else the acquisition's best safe candidate (safe_search.hpp). Sets last_safety_.
+  AcquisitionMinimum kept_safe(const AcquisitionMinimum& minimum, const Acquisition& acquisition, const UnitBox* region);
+  // Design row `row` replaced by the most uncertain safe point when the trials so far predict
+  // it to fail.
+  void keep_design_point_safe(Eigen::Index row);
 
   SearchSpace space_;
   Settings settings_;
@@ -109,6 +132,7 @@ class BayesianOptimizer {
   std::optional<Eigen::VectorXd> pending_;
   Eigen::Index pending_repeats_ = -1;  // the sample pending_'s acquisition optimum repeated, or -1
   std::optional<BoSuggestion> last_bo_;
+  std::optional<SafetyVerdict> last_safety_;
 };
 
 }  // namespace wbtune::bo

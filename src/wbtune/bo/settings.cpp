@@ -19,6 +19,7 @@ Settings paper_settings() {
   s.noise_variance = 0.0;
   s.jitter = 1e-10;  // as before the default preset's floor came down (see default_settings)
   s.failures = FailureImputation::none;  // the scenario's failure_cost enters the GP
+  s.safety.mode = SafetyMode::off;       // the authors bounded omega by hand instead
   s.min_suggestion_distance = 0.0;       // a grid point may be proposed again
   s.repeat_resolution = 0.0;
   s.hyperparameters = HyperparameterPolicy::data_driven_length_scales;
@@ -78,6 +79,12 @@ Settings paper_settings() {
 //  - stopping.stop_at_repeat: the obstacle course (12 variables) spent all 30 trials after
 //    its first success at trial 6, its confidence never reaching 99 % with a learned noise;
 //    it now stops after trial 12. Asked only after a success (optim/trial_loop.cpp).
+// On the floating-base families (`bench sample-efficiency --repeats 5 --reflect`, tuning;
+// docs/safe-learning.md):
+//  - safety (mode expand, bound 0.2, latent variance 4, 4000 candidates): falls before the
+//    first success per run 5.85 -> 2.65 on weight (aRT 13.72 -> 12.56), 0.71 -> 0.58 on
+//    actuator, 0.12 -> 0.06 on model_error, none on push (aRT 4.00 -> 4.46). Bound mode 3.08,
+//    bound 0.1 2.80 (aRT 14.91), 2000 candidates 4.03 on weight.
 Settings default_settings() { return Settings{}; }
 
 std::vector<std::string> preset_names() { return {"default", "paper"}; }

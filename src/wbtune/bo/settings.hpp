@@ -17,6 +17,8 @@
 //                       is kept below the signal and the observed spread, and a
 //                       suggestion never repeats an observed point (no collapse into noise),
 //                       nor lands within half the caller's resolution of one on every axis.
+//                       On robots that can fall, a GP classifier of the failed trials keeps
+//                       every trial where it predicts a failure probability of at most 0.2.
 // Presets and enum names: settings.cpp; check_settings: settings_check.cpp. The JSON form (a
 // partial object on top of a preset, unknown keys rejected): record/bo_settings_json.hpp.
 #include "wbtune/bo/acquisition.hpp"
@@ -26,6 +28,7 @@
 #include "wbtune/bo/initial_design.hpp"
 #include "wbtune/bo/kernel.hpp"
 #include "wbtune/bo/output_transform.hpp"
+#include "wbtune/bo/safe_search.hpp"
 #include "wbtune/bo/stopping_criteria.hpp"
 #include "wbtune/bo/trust_region.hpp"
 
@@ -74,6 +77,8 @@ struct Settings {
 
   // How failed trials (flagged by the caller) enter the GP (failure_imputation.hpp).
   FailureImputation failures = FailureImputation::worst_success;
+  // A classifier of those failures keeps the trials where it predicts few (safe_search.hpp).
+  SafetySettings safety;
 
   HyperparameterPolicy hyperparameters = HyperparameterPolicy::maximum_likelihood;
   DataDrivenLengthScaleSettings data_driven;

@@ -58,6 +58,10 @@ void check_settings(const Settings& s, int dimension) {
   check_settings(s.trust_region);
   if (s.trust_region.enabled && s.search != AcquisitionSearch::continuous)
     throw Error("bo settings: trust_region.enabled needs search = continuous (a grid is searched whole)");
+  check_settings(s.safety);
+  if (safety_applies(s.safety) && s.search != AcquisitionSearch::continuous)
+    throw Error("bo settings: safety.mode '" + to_string(s.safety.mode) +
+                "' needs search = continuous (a grid is searched whole); set safety.mode: off");
   check_settings(s.stopping);
   if (s.search == AcquisitionSearch::grid) {
     check_per_dimension("grid_steps", s.grid_steps.size(), dimension);

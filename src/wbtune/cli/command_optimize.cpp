@@ -62,7 +62,13 @@ void print_outcome(const wbtune::record::RunSummary& summary) {
             << (summary.nominal.success ? "succeeded" : "failed") << ", best observed " << outcome_text(summary.optimized);
   if (end.recommended && end.recommended->trial != summary.optimized.trial)
     std::cout << ", optimiser's recommendation " << outcome_text(*end.recommended);
-  std::cout << " after " << summary.trials << " trials, " << summary.wall_s << " s\n";
+  std::cout << " after " << summary.trials << " trials";
+  if (summary.failed_trials) {
+    const wbtune::record::FailedTrialCounts& before = summary.failed_trials->before_first_success;
+    std::cout << " (" << before.falls << " falls, " << before.qp_failures << " QP failures, " << before.other_failures
+              << " other failures before the first success)";
+  }
+  std::cout << ", " << summary.wall_s << " s\n";
 }
 
 // The movie, then the report, which embeds it. The trials are already safe on disk: a movie or a

@@ -125,7 +125,14 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
     run.trials_to_success = index;
     return true;
   };
-  const auto run_trial = [&](int index, const Eigen::VectorXd& x) { return run_at(index, x, flipped(x)); };
+  const auto run_trial = [&](int index, const Eigen::VectorXd& x) {
+    const bool first_success = run_at(index, x, flipped(x));
+    if (batch == 1) {  // the optimiser's prediction is of its one suggestion
+      run.trials.back().predicted_failure_probability = opt->predicted_failure_probability();
+      if (opt->predicted_failure_probability()) run.trials.back().safety_bound_met = opt->met_safety_bound();
+    }
+    return first_success;
+  };
   const auto observe = [&](std::size_t k) {
     const record::TrialRecord& t = run.trials[k];
     opt->observe_trial(seen[k], t.cost.objective, t.failure.has_value());

@@ -48,12 +48,6 @@ void check_bootstrap(const std::vector<double>& trials_to_success, int budget, i
   if (resamples < 1) throw Error("bootstrap: " + std::to_string(resamples) + " resamples, expected at least 1");
 }
 
-void add(FailedTrials& counts, TrialFailure kind) {
-  if (kind == TrialFailure::Fall) ++counts.falls;
-  if (kind == TrialFailure::QpFailure) ++counts.qp_failures;
-  if (kind == TrialFailure::Other) ++counts.other_failures;
-}
-
 }  // namespace
 
 Interval wilson_interval(int successes, int runs, double z) {
@@ -129,24 +123,6 @@ Interval bootstrap_median_interval(const std::vector<double>& values, int resamp
 
 std::uint64_t bootstrap_seed(std::uint64_t sweep_seed, const std::string& optimizer) {
   return splitmix64_finalizer(io::fnv1a(optimizer) ^ (sweep_seed + kGoldenGamma));
-}
-
-TrialFailure trial_failure(const record::TrialRecord& trial) {
-  if (trial.fell) return TrialFailure::Fall;
-  if (!trial.failure) return TrialFailure::None;
-  if (trial.failure->find("qp_failure:") != std::string::npos) return TrialFailure::QpFailure;
-  return TrialFailure::Other;
-}
-
-RunFailedTrials count_failed_trials(const std::vector<record::TrialRecord>& trials, std::optional<int> trials_to_success) {
-  RunFailedTrials counts;
-  for (const record::TrialRecord& t : trials) {
-    if (t.trial < 1) continue;  // trial 0 is the nominal one, not the optimiser's
-    const TrialFailure kind = trial_failure(t);
-    add(counts.over_run, kind);
-    if (!trials_to_success || t.trial < *trials_to_success) add(counts.before_first_success, kind);
-  }
-  return counts;
 }
 
 }  // namespace wbtune::evaluation

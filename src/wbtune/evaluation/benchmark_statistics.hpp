@@ -10,11 +10,13 @@
 //   - the same bootstrap's band of the runtime ECDF (the fraction of runs that succeeded within
 //     k trials, k = 0..budget);
 //   - failed trials of a run by kind (fall, QP failure, other), before its first success and
-//     over the whole run, nominal trial 0 excluded.
+//     over the whole run, nominal trial 0 excluded (record/failed_trials.hpp, which a run's
+//     summary shares).
 // Trials to success are 1-based (1..budget) and +infinity for a run without a success.
 // Errors: wbtune::Error for a success count outside [0, runs], a budget or a resample count
 // below 1, or a trial to success outside 1..budget.
 #include "wbtune/record/benchmark_summary.hpp"
+#include "wbtune/record/failed_trials.hpp"
 #include "wbtune/record/trial_record.hpp"
 
 #include <cstdint>
@@ -62,22 +64,11 @@ Interval bootstrap_median_interval(const std::vector<double>& values, int resamp
 // A stable seed for an optimiser's resampling: FNV-1a of the name, mixed with the sweep's seed.
 std::uint64_t bootstrap_seed(std::uint64_t sweep_seed, const std::string& optimizer);
 
-enum class TrialFailure { None, Fall, QpFailure, Other };
-
-// A fall when the trial fell; a QP failure when its failure text names one ("qp_failure:", the
-// controller had to soften its QP); any other failure text is Other; no failure text is None
-// (an unsuccessful trial that ran to its time limit did not fail).
-TrialFailure trial_failure(const record::TrialRecord& trial);
-
-// Counts of failed trials by kind: falls, qp_failures, other_failures.
+// Failed trials by kind: record/failed_trials.hpp, shared with a run's summary.
+using record::count_failed_trials;
+using record::RunFailedTrials;
+using record::trial_failure;
+using record::TrialFailure;
 using FailedTrials = record::FailedTrialCounts;
-
-struct RunFailedTrials {
-  FailedTrials before_first_success;  // trials 1..trials_to_success - 1 (a run without a success: all)
-  FailedTrials over_run;              // trials 1.. of the run (a batch may go on after its success)
-};
-
-// trials: the run's records (by their trial index; trial 0, the nominal one, is left out).
-RunFailedTrials count_failed_trials(const std::vector<record::TrialRecord>& trials, std::optional<int> trials_to_success);
 
 }  // namespace wbtune::evaluation

@@ -49,6 +49,10 @@ void print_progress(std::ostream* out, const record::TrialRecord& t, const std::
     line << std::setprecision(1) << *t.confidence << " %";
   else
     line << "-";
+  if (t.predicted_failure_probability) {
+    line << "  risk " << std::setprecision(0) << 100.0 * *t.predicted_failure_probability << " %";
+    if (t.safety_bound_met == false) line << " (none safe: least risky)";
+  }
   line << std::setprecision(2) << "  " << t.rollout_wall_s + t.bo_update_s << " s";
   if (t.failure) line << "  [" << *t.failure << "]";
   *out << line.str() << std::endl;

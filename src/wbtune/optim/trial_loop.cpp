@@ -165,6 +165,8 @@ class TrialLoop {
       return false;
     }
     const std::optional<double> confidence = optimizer_.confidence();
+    const std::optional<double> risk = optimizer_.predicted_failure_probability();
+    const bool bound_met = optimizer_.met_safety_bound();
     if (std::optional<TrialRecord> logged = read_back(omega, i)) {
       restore_scalings(*logged);
       keep(std::move(*logged));
@@ -172,6 +174,8 @@ class TrialLoop {
       TrialRecord t = run_logged(runner_, omega, i, options_.out_dir, normaliser_, &options_);
       t.bo_update_s = update_s;
       t.confidence = confidence;
+      t.predicted_failure_probability = risk;
+      if (risk) t.safety_bound_met = bound_met;
       log_and_keep(std::move(t));
     }
     observe_new_trials();
@@ -295,6 +299,7 @@ void TrialLoop::outcome_summary(record::RunSummary& summary) const {
   summary.optimized = record::outcome_of(best_observed(trials_));
   summary.trials = static_cast<int>(std::count_if(trials_.begin(), trials_.end(), [](const TrialRecord& t) { return !t.replay; }));
   summary.trials_to_success = trials_to_success_;
+  summary.failed_trials = record::count_failed_trials(trials_, trials_to_success_);
   // A suggestion stopped before it ran is no trial: the confidence is that of the last one run.
   summary.confidence = stopped_before_running_ && !trials_.empty() ? trials_.back().confidence : optimizer_.confidence();
   summary.converged = stop_reason_.find("confidence") != std::string::npos || stopped_before_running_ || nominal.success;

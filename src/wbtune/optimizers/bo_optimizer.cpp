@@ -37,6 +37,11 @@ class BoOptimizer final : public Optimizer {
     if (!bo_.last_bo_suggestion()) return std::nullopt;
     return bo_.confidence();
   }
+  std::optional<double> predicted_failure_probability() const override {
+    if (!bo_.last_safety()) return std::nullopt;
+    return bo_.last_safety()->failure_probability;
+  }
+  bool met_safety_bound() const override { return !bo_.last_safety() || bo_.last_safety()->meets_bound; }
   Eigen::VectorXd recommendation() const override { return bo_.recommendation(); }
   bool predict(const Eigen::MatrixXd& points, Eigen::VectorXd& mean, Eigen::VectorXd& variance) const override {
     bo_.predict(points, mean, variance);
@@ -84,6 +89,12 @@ std::unique_ptr<Optimizer> make_bo_optimizer(const OptimizerRequest& r) {
   settings.preset = r.identity.preset;
   settings.seed = r.seed;
   if (!r.may_stop) settings.stopping = {0.0, 0, 0, false};  // no confidence, iteration, stall or repeat stop
+  if (settings.safety.floating_base_only) {  // resolved here: the engine knows no robot
+    if (r.robot_can_fall)
+      settings.safety.floating_base_only = false;
+    else
+      settings.safety.mode = bo::SafetyMode::off;
+  }
   if (searches_the_problems_grid(settings, r)) {
     refuse_an_oversized_grid(r);
     for (double v : bo::grid_values(r.upper - r.lower, r.grid_steps)) settings.grid_steps.push_back(static_cast<int>(v));

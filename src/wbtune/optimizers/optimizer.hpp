@@ -56,6 +56,10 @@ class Optimizer {
   virtual std::string stop_before_running() const { return {}; }
   // BO's confidence in its last suggestion (percent, paper eq. 14); none for other optimisers.
   virtual std::optional<double> confidence() const { return std::nullopt; }
+  // The failure probability the optimiser predicted for its last suggestion, and whether it met
+  // the user's bound (bo/safe_search.hpp); none for an optimiser without a failure model.
+  virtual std::optional<double> predicted_failure_probability() const { return std::nullopt; }
+  virtual bool met_safety_bound() const { return true; }
   // The omega it would settle on now.
   virtual Eigen::VectorXd recommendation() const = 0;
   // Surrogate posterior at points (rows, real units), for plots; false if there is no surrogate.
@@ -76,6 +80,9 @@ struct OptimizerRequest {
   // False for benchmark runs, which spend their whole budget: an optimiser whose stop rule is
   // one of its settings (BO's confidence and iteration limits) then never stops by itself.
   bool may_stop = true;
+  // The robot has a floating base, so a trial can end in a fall: BO's default preset then keeps
+  // its trials where its failure classifier predicts few (bo/safe_search.hpp).
+  bool robot_can_fall = false;
 };
 
 // The registry's factory for request.identity.kind (optimizer_registry.hpp); throws

@@ -10,7 +10,7 @@
 # wbtune_io, wbtune_bo, nlohmann-json and Eigen for an instance check's omega), so the writer
 # and every reader share it.
 wbtune_add_module(record
-  SOURCES json_fields.cpp trial_record.cpp run_summary.cpp surrogate_record.cpp run_info.cpp bench_figures.cpp
+  SOURCES json_fields.cpp trial_record.cpp failed_trials.cpp run_summary.cpp surrogate_record.cpp run_info.cpp bench_figures.cpp
           bo_settings_json.cpp bo_state_json.cpp
           instance_parameters.cpp instance_check_record.cpp benchmark_run_record.cpp sweep_item.cpp benchmark_summary.cpp
   DEPS wbtune_common wbtune_io wbtune_bo nlohmann_json::nlohmann_json Eigen3::Eigen)

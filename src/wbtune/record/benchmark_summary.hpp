@@ -28,6 +28,7 @@
 //   repeats, reflect.
 // Reading is strict: a missing field or a value of the wrong type is an Error naming the file
 // and the dotted field; results must hold exactly the optimisers named.
+#include "wbtune/record/failed_trials.hpp"
 #include "wbtune/record/instance_parameters.hpp"
 
 #include <nlohmann/json.hpp>
@@ -45,15 +46,6 @@ namespace wbtune::record {
 // for an optimiser without runs, unknown; null in JSON.
 struct ConfidenceInterval {
   std::optional<double> low, high;
-};
-
-// Optimisation trials (the nominal trial 0 excluded) that failed, by kind
-// (evaluation/benchmark_statistics.hpp: trial_failure).
-struct FailedTrialCounts {
-  int falls = 0;
-  int qp_failures = 0;
-  int other_failures = 0;
-  bool operator==(const FailedTrialCounts&) const = default;
 };
 
 // Sample-efficiency statistics of one optimiser over the benchmark's valid instances.

@@ -173,6 +173,17 @@ void visit_stopping(V& v, S& st) {
   v.field("stop_at_repeat", st.stop_at_repeat);
 }
 
+template <class V, class S>
+void visit_safety(V& v, S& f) {
+  v.enumeration("mode", f.mode, safety_mode_from_string);
+  v.field("floating_base_only", f.floating_base_only);
+  v.field("max_failure_probability", f.max_failure_probability);
+  v.field("expansion_radius", f.expansion_radius);
+  v.field("risk_tolerance", f.risk_tolerance);
+  v.field("latent_variance", f.latent_variance);
+  v.field("candidates", f.candidates);
+}
+
 // Every field of Settings but `preset`, which selects the base before the others are read.
 template <class V, class S>
 void visit_settings(V& v, S& s) {
@@ -187,6 +198,7 @@ void visit_settings(V& v, S& s) {
   v.field("noise_variance", s.noise_variance);
   v.field("jitter", s.jitter);
   v.enumeration("failures", s.failures, failure_imputation_from_string);
+  v.section("safety", [&](V& f) { visit_safety(f, s.safety); });
   v.enumeration("hyperparameters", s.hyperparameters, hyperparameter_policy_from_string);
   v.section("data_driven", [&](V& d) { visit_data_driven(d, s.data_driven); });
   v.section("likelihood", [&](V& l) { visit_likelihood(l, s.likelihood); });

@@ -168,6 +168,7 @@ nlohmann::json to_json(const RunSummary& s) {
   j["optimized"] = outcome_json(s.optimized);
   j["trials"] = s.trials;
   j["trials_to_success"] = nullable(s.trials_to_success);
+  if (s.failed_trials) j["failed_trials"] = to_json(*s.failed_trials);
   j["confidence"] = nullable(s.confidence);
   j["converged"] = s.converged;
   j["sim_s"] = s.sim_s;
@@ -197,6 +198,8 @@ RunSummary run_summary_from_json(const nlohmann::json& j, const std::string& whe
   s.trials = f.integer("trials");
   if (!f.contains("trials_to_success")) throw Error(where + ": missing field 'trials_to_success'");
   s.trials_to_success = f.optional_integer("trials_to_success");
+  // Fallback of older summaries: absent, unknown.
+  if (f.has("failed_trials")) s.failed_trials = run_failed_trials_from_json(j.at("failed_trials"), where, "failed_trials");
   s.confidence = f.nullable_number("confidence");
   s.converged = f.boolean("converged");
   s.sim_s = f.number("sim_s");

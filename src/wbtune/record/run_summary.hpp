@@ -11,8 +11,9 @@
 //   scenario has one), omega_names, omega_units, bounds {lower, upper}, snapshot_times,
 //   camera {lookat, distance, azimuth, elevation: each only when the scenario gives it},
 //   preset, optimizer, goal (null: unknown), nominal, optimized {trial, success, goal_error_m,
-//   omega, cost, fell}, trials, trials_to_success (null: none succeeded), confidence (null),
-//   converged, sim_s, rollout_wall_s, rollout_realtime_factor, wall_s;
+//   omega, cost, fell}, trials, trials_to_success (null: none succeeded), failed_trials
+//   {before_first_success, over_run: {falls, qp_failures, other_failures}} (failed_trials.hpp;
+//   absent in summaries written before it), confidence (null), converged, sim_s, rollout_wall_s, rollout_realtime_factor, wall_s;
 //   an optimisation's only (a rollout writes none of them): seed, recommended (null when the
 //   run was interrupted), stop_reason, interrupted, resumed_trials, cost_scalings
 //   {first_trial_max_energy, first_trial_total}, parallel {width, workers, batches,
@@ -23,6 +24,7 @@
 // the file and the dotted field. The fields older summaries lack have their fallbacks in
 // from_json and nowhere else.
 #include "wbtune/record/camera_settings.hpp"
+#include "wbtune/record/failed_trials.hpp"
 #include "wbtune/record/trial_record.hpp"
 
 #include <nlohmann/json.hpp>
@@ -95,6 +97,8 @@ struct RunSummary {
   TrialOutcome optimized;  // the best trial observed: a success first, then the lowest cost
   int trials = 0;          // run, the replay of the recommendation not counted
   std::optional<int> trials_to_success;
+  // Of the trials after the nominal one; nullopt only in summaries written before it was.
+  std::optional<RunFailedTrials> failed_trials;
   std::optional<double> confidence;  // the optimiser's, percent
   bool converged = false;
   double sim_s = 0.0, rollout_wall_s = 0.0, rollout_realtime_factor = 0.0, wall_s = 0.0;

@@ -80,6 +80,9 @@ nlohmann::json to_json(const TrialRecord& r) {
   j["rollout_wall_s"] = r.rollout_wall_s;
   j["bo_update_s"] = r.bo_update_s;
   j["confidence"] = nullable(r.confidence);
+  // Only trials chosen with a failure classifier have them (the format is otherwise unchanged).
+  if (r.predicted_failure_probability) j["predicted_failure_probability"] = nullable(r.predicted_failure_probability);
+  if (r.safety_bound_met) j["safety_bound_met"] = *r.safety_bound_met;
   j["replay"] = r.replay;
   if (r.batch) j["batch"] = *r.batch;
   j["cost_scalings"] = {{"first_trial_max_energy", nullable(r.cost_scalings.first_trial_max_energy)},
@@ -108,6 +111,9 @@ TrialRecord from_json(const nlohmann::json& j, const std::string& where) {
   r.rollout_wall_s = f.number("rollout_wall_s");
   r.bo_update_s = f.number("bo_update_s");
   r.confidence = f.nullable_number("confidence");
+  // Logged since the failure classifier; absent in older logs (unknown, like null).
+  r.predicted_failure_probability = f.optional_number("predicted_failure_probability");
+  r.safety_bound_met = f.optional_boolean("safety_bound_met");
   r.replay = f.boolean("replay");
   // Only trials of a run with --parallel N > 1 have it.
   r.batch = f.optional_integer("batch");

@@ -13,7 +13,9 @@
 // or infinity, is written as null, JSON having neither):
 //   trial, omega, omega_names, cost {tracking, goal, energy, j_T, j_T_normalised, objective},
 //   success, goal_error_m, closest_goal_error_m, goal_m, fell, failure, degraded_control_steps,
-//   sim_s, rollout_wall_s, bo_update_s, confidence, replay, batch (--parallel runs only),
+//   sim_s, rollout_wall_s, bo_update_s, confidence, predicted_failure_probability and
+//   safety_bound_met (trials chosen with a failure classifier only), replay, batch (--parallel
+//   runs only),
 //   cost_scalings {first_trial_max_energy, first_trial_total}
 // Reading is strict: a missing required field or a value of the wrong type is an Error naming
 // the field, and, through read_trial_log, the file and the line. The only fields a log may
@@ -56,6 +58,11 @@ struct TrialRecord {
   int degraded_control_steps = 0;
   double sim_s = 0.0, rollout_wall_s = 0.0, bo_update_s = 0.0;
   std::optional<double> confidence;  // BO's, percent
+  // What the optimiser's failure classifier predicted for this trial (bo/safe_search.hpp), and
+  // whether the prediction met the user's bound (false: no candidate did; the least risky one
+  // ran). nullopt (absent) without a classifier, for the nominal trial, and in older logs.
+  std::optional<double> predicted_failure_probability;
+  std::optional<bool> safety_bound_met;
   bool replay = false;               // the replay of the optimiser's recommendation
   // With --parallel N > 1: the batch the trial ran in (0 the nominal trial, alone; trials of
   // one batch ran at the same time). nullopt (absent from the JSON) when trials ran one by one.

@@ -64,6 +64,13 @@ figcaption { color: #444; font-size: 0.92em; margin-top: 0.3em; max-width: 1100p
 dl { display: grid; grid-template-columns: max-content auto; gap: 0.2em 1em; } dt { font-weight: bold; } dd { margin: 0; }
 )";
 
+// The failure classifier's prediction for a trial, flagged when no candidate met the bound.
+std::string risk_text(const record::TrialRecord& r) {
+  if (!r.predicted_failure_probability) return "&ndash;";
+  const std::string risk = fixed(100.0 * *r.predicted_failure_probability, 0) + " %";
+  return r.safety_bound_met == false ? "<span class=bad title=\"no candidate met the bound: the least risky point\">" + risk + "</span>" : risk;
+}
+
 }  // namespace
 
 std::string html_escape(std::string_view text) { return markup_escape(text); }
@@ -80,7 +87,7 @@ void trials_table(std::ostream& h, const Summary& s, const TrialHistory& log) {
     const bool batched = std::any_of(log.trials.begin(), log.trials.end(), [](const TrialRecord& r) { return r.batch.has_value(); });
     h << "<table>\n<tr><th>trial</th>" << (batched ? "<th>batch</th>" : "") << "<th>omega</th><th>j_T (normalised)</th><th>j_T</th><th>tracking</th>"
          "<th>goal</th><th>energy</th><th>success</th><th>goal error</th><th>closest approach</th><th>fell</th><th>failure</th>"
-         "<th>sim time</th><th>rollout wall</th><th>BO update</th><th>confidence</th></tr>\n";
+         "<th>sim time</th><th>rollout wall</th><th>BO update</th><th>confidence</th><th>predicted risk</th></tr>\n";
     for (const TrialRecord& r : log.trials) {
       const bool optimized = r.trial == s.optimized.trial;
       h << "<tr class=\"" << (r.success ? "success" : "") << (optimized ? " optimized" : "")
@@ -97,7 +104,8 @@ void trials_table(std::ostream& h, const Summary& s, const TrialHistory& log) {
         << (r.failure ? html_escape(*r.failure) : "") << "</td><td class=num>" << optional_number(r.sim_s, " s")
         << "</td><td class=num>" << optional_number(r.rollout_wall_s, " s") << "</td><td class=num>"
         << optional_number(r.bo_update_s, " s") << "</td><td class=num>"
-        << (r.confidence ? fixed(*r.confidence, 1) + " %" : "&ndash;") << "</td></tr>\n";
+        << (r.confidence ? fixed(*r.confidence, 1) + " %" : "&ndash;") << "</td><td class=num>"
+        << risk_text(r) << "</td></tr>\n";
     }
     h << "</table>\n";
   }
@@ -151,6 +159,14 @@ void outcome_section(std::ostream& h, const Summary& s) {
   h << "<dt>trials</dt><dd>" << s.trials << "</dd>\n";
   h << "<dt>trials to success</dt><dd>"
     << (s.trials_to_success ? std::to_string(*s.trials_to_success) : std::string("none succeeded")) << "</dd>\n";
+  if (s.failed_trials) {
+    const auto counts = [](const record::FailedTrialCounts& c) {
+      return std::to_string(c.falls) + " falls, " + std::to_string(c.qp_failures) + " QP failures, " +
+             std::to_string(c.other_failures) + " other";
+    };
+    h << "<dt>failed trials before the first success</dt><dd>" << counts(s.failed_trials->before_first_success) << "</dd>\n";
+    h << "<dt>failed trials over the run</dt><dd>" << counts(s.failed_trials->over_run) << "</dd>\n";
+  }
   h << "<dt>converged</dt><dd>" << yes_no(s.converged) << "</dd>\n";
   if (s.optimisation && !s.optimisation->stop_reason.empty())
     h << "<dt>stopped</dt><dd>" << html_escape(s.optimisation->stop_reason) << "</dd>\n";

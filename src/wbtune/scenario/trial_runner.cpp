@@ -185,6 +185,7 @@ optimizers::OptimizerRequest TrialRunner::optimizer_request(const optimizers::Op
   request.variable_names = variable_names();
   request.default_point = default_omega();
   request.seed = seed;
+  request.robot_can_fall = robot_.floating_base();
   return request;
 }
 
