@@ -23,8 +23,10 @@ void refuse(const std::string& field, double value, const std::string& expected)
   throw Error(msg.str());
 }
 
-// Perturbations of the safe trials: 50 around each of up to 20 of them, at log-uniform
-// scales from 1e-3 (refining beside a safe optimum) to 0.3 of the unit cube (widening).
+// Perturbations of up to 20 safe trials (the newest), at log-uniform scales from 1e-3
+// (refining beside a safe optimum) to 0.3 of the unit cube (widening; expand: its radius):
+// 50 around each beside the uniform candidates, or in expand mode the candidates shared
+// among them (at least 50 each).
 constexpr int kAnchors = 20;
 constexpr int kPerAnchor = 50;
 constexpr double kMinScale = 1e-3, kMaxScale = 0.3;
