@@ -247,7 +247,7 @@ AcquisitionMinimum BayesianOptimizer::least_known_new_point(const Acquisition& v
 std::optional<FailureClassifier> BayesianOptimizer::failure_model() const {
   const auto n = static_cast<Eigen::Index>(real_sample_count());
   if (!safety_applies(settings_.safety) || n == 0) return std::nullopt;
-  const std::vector<bool> failed(failed_.begin(), failed_.begin() + n);
+  const std::vector<bool> failed = real_failures();
   // Length scales: the cost model's, shorter and longer (failures often follow the cost's
   // structure), and shared ones from local to global; the Laplace evidence picks one.
   std::vector<Eigen::VectorXd> scales;
@@ -265,8 +265,7 @@ AcquisitionMinimum BayesianOptimizer::kept_safe(const AcquisitionMinimum& minimu
     return minimum;
   }
   const auto n = static_cast<Eigen::Index>(real_sample_count());
-  const std::vector<bool> failed(failed_.begin(), failed_.begin() + n);
-  const Eigen::MatrixXd random_points = safe_candidates(settings_.safety, gp_.inputs().topRows(n), failed, random_, region);
+  const Eigen::MatrixXd random_points = safe_candidates(settings_.safety, gp_.inputs().topRows(n), real_failures(), random_, region);
   // The acquisition's own optimum stays a candidate: when nothing meets the bound it may be
   // among the least risky points.
   Eigen::MatrixXd candidates(random_points.rows() + 1, random_points.cols());

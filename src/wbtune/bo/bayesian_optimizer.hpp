@@ -109,6 +109,8 @@ class BayesianOptimizer {
   // that repeat no sample.
   AcquisitionMinimum least_known_new_point(const Acquisition& variance_search, const UnitBox* region);
   std::size_t real_sample_count() const { return ys_.size() - believed_; }
+  // The failure flags of the real samples (a batch's lies, which come last, left out).
+  std::vector<bool> real_failures() const { return {failed_.begin(), failed_.begin() + static_cast<std::ptrdiff_t>(real_sample_count())}; }
   // settings.safety applied to `minimum`, found with `acquisition` in `region`: kept when safe,
   // else the acquisition's best safe candidate (safe_search.hpp). Sets last_safety_.
   AcquisitionMinimum kept_safe(const AcquisitionMinimum& minimum, const Acquisition& acquisition, const UnitBox* region);

@@ -80,6 +80,17 @@ FailureClassifier::FailureClassifier(Kernel kernel, Eigen::MatrixXd inputs, cons
   find_mode();
 }
 
+void FailureClassifier::likelihood_derivatives(const Eigen::VectorXd& f, Eigen::VectorXd& gradient, Eigen::VectorXd& w) const {
+  gradient.resize(f.size());
+  w.resize(f.size());
+  for (Eigen::Index i = 0; i < f.size(); ++i) {
+    const double z = labels_[i] * f[i];
+    const double r = mills_ratio(z);
+    gradient[i] = labels_[i] * r;
+    w[i] = r * (z + r);  // -d2/df2 log Phi(y f) >= 0
+  }
+}
+
 // R&W Algorithm 3.1 on g = f - m (the prior mean moved out), with step halving on the objective
 // Psi = log p(y | f) - g' K^-1 g / 2, which is concave (the probit is log-concave): Newton's
 // full step only overshoots far from the mode.
@@ -94,18 +105,13 @@ void FailureClassifier::find_mode() {
   double psi = objective(a, g);
   const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
   for (iterations_ = 0; iterations_ < kMaxNewtonSteps; ++iterations_) {
-    Eigen::VectorXd gradient(n), w(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double z = labels_[i] * (prior_mean_ + g[i]);
-      const double r = mills_ratio(z);
-      gradient[i] = labels_[i] * r;
-      w[i] = r * (z + r);  // -d2/df2 log Phi(y f) >= 0
-    }
+    Eigen::VectorXd gradient, w;
+    likelihood_derivatives((g.array() + prior_mean_).matrix(), gradient, w);
     const Eigen::VectorXd s = w.cwiseSqrt();
     const Eigen::LLT<Eigen::MatrixXd> factor(identity + s.asDiagonal() * covariance_ * s.asDiagonal());
     const Eigen::VectorXd b = w.cwiseProduct(g) + gradient;
-    const Eigen::VectorXd a_full = b - s.cwiseProduct(factor.solve(s.cwiseProduct(covariance_ * b)));
-    Eigen::VectorXd a_new = a_full, g_new = covariance_ * a_new;
+    Eigen::VectorXd a_new = b - s.cwiseProduct(factor.solve(s.cwiseProduct(covariance_ * b)));
+    Eigen::VectorXd g_new = covariance_ * a_new;
     double psi_new = objective(a_new, g_new);
     for (int h = 0; h < kMaxHalvings && psi_new < psi; ++h) {
       a_new = 0.5 * (a + a_new);
@@ -121,14 +127,8 @@ void FailureClassifier::find_mode() {
     if (converged) break;
   }
   mode_ = (g.array() + prior_mean_).matrix();
-  gradient_.resize(n);
-  Eigen::VectorXd w(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double z = labels_[i] * mode_[i];
-    const double r = mills_ratio(z);
-    gradient_[i] = labels_[i] * r;
-    w[i] = r * (z + r);
-  }
+  Eigen::VectorXd w;
+  likelihood_derivatives(mode_, gradient_, w);
   sqrt_w_ = w.cwiseSqrt();
   b_factor_.compute(identity + sqrt_w_.asDiagonal() * covariance_ * sqrt_w_.asDiagonal());
   const Eigen::MatrixXd l = b_factor_.matrixL();

@@ -52,6 +52,8 @@ class FailureClassifier {
 
  private:
   void find_mode();
+  // d log p(y | f) / d f and W = -d2 log p(y | f) / d f2 (diagonal) at latent values f.
+  void likelihood_derivatives(const Eigen::VectorXd& f, Eigen::VectorXd& gradient, Eigen::VectorXd& w) const;
 
   Kernel kernel_;
   Eigen::MatrixXd inputs_;
