@@ -3,6 +3,7 @@
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
+#include "wbtune/execution/command_executor.hpp"
 #include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/optim/trial_batch.hpp"
@@ -30,6 +31,9 @@ struct OptimizeArgs {
   bool no_movie = false;
   bool resume = false;
   bool overwrite = false;
+  std::string trial_command;
+  double trial_timeout = 600.0;
+  int trial_attempts = 3;
 };
 
 // The first SIGINT, SIGTERM or SIGHUP: the trial under way ends at its next control period and
@@ -117,6 +121,16 @@ void add_optimize_options(CLI::App& app, OptimizeArgs& args) {
   app.add_flag("--overwrite", args.overwrite,
                "Clear the previous run in --out first (a non-empty --out is refused otherwise)")
       ->excludes("--resume");
+  app.add_option("--trial-command", args.trial_command,
+                 "Run every trial with this program instead of wbtune's own rollout (a robot, another simulator): "
+                 "placeholders {reference} {reference_csv} {log} {qpos} {trial} {trial_id} {scenario}; "
+                 "docs/external-trials.md");
+  app.add_option("--trial-timeout", args.trial_timeout,
+                 "Seconds a trial program may take before it is killed and the trial fails (default 600)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--trial-attempts", args.trial_attempts,
+                 "Runs of a trial whose program fails or whose log is refused, in all, before the run stops (default 3)")
+      ->check(wbtune::cli::whole_number(1, 100));
 }
 
 // Under mpirun every rank runs this command: rank 0 optimises, the others run its trials.
@@ -147,14 +161,23 @@ wbtune::optim::TaskOptimizationOptions task_options(const OptimizeArgs& args, wb
   return options;
 }
 
+// The trial program of --trial-command; null for wbtune's own rollout.
+std::unique_ptr<wbtune::execution::TrialExecutor> trial_executor(const OptimizeArgs& args) {
+  if (args.trial_command.empty()) return nullptr;
+  return std::make_unique<wbtune::execution::CommandExecutor>(
+      wbtune::execution::CommandSettings{args.trial_command, args.trial_timeout, args.trial_attempts});
+}
+
 void run_optimize(const OptimizeArgs& args) {
   const wbtune::scenario::TrialRunner runner(wbtune::scenario::load_scenario(args.scenario));
+  const std::unique_ptr<wbtune::execution::TrialExecutor> executor = trial_executor(args);
   const std::unique_ptr<wbtune::parallel::MpiWorld> world = join_mpi(args);
   if (world && world->rank() != 0) {
     world->serve([&runner](const std::string& item) { return wbtune::optim::run_trial_item_text(runner, item); });
     return;
   }
-  const wbtune::optim::TaskOptimizationOptions options = task_options(args, world.get());
+  wbtune::optim::TaskOptimizationOptions options = task_options(args, world.get());
+  options.executor = executor.get();
   catch_stop_signals();
   const wbtune::record::RunSummary summary = wbtune::optim::optimize_task(runner, options);
   const bool already_finished = summary.already_finished;  // its movie and report are there

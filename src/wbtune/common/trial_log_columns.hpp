@@ -8,6 +8,14 @@
 //   trial_NNN_qpos.csv  t, <scene qpos names>..., mocap_<body>_x, mocap_<body>_y, mocap_<body>_z...
 //                       (qpos names: qpos_column below)
 //
+//   executed log        a trial another program ran, as it gives it back (execution/, its checks
+//                       scenario/executed_trial.hpp): "# trial_id: ID" on a comment line, then
+//                       t, act_x, act_y, act_z, [goal_act_x, goal_act_y, goal_act_z,]
+//                       tau_<actuated joint>..., [fell,] [stopped,] [degraded,] [err_<task>...,] anything else
+//                       (goal_act_*: the goal task's point, when it is not the scored task;
+//                       fell, stopped, degraded: 0 or 1 per row). wbtune's own rollouts write it too
+//                       (`wbtune play-trial`), every number with 17 significant digits.
+//
 // Readers look columns up by these names, never by position.
 #include <array>
 #include <optional>
@@ -23,6 +31,11 @@ inline constexpr std::string_view kGoalError = "goal_err";
 inline constexpr std::string_view kTorquePrefix = "tau_";      // + actuated joint name
 inline constexpr std::string_view kTaskErrorPrefix = "err_";   // + task name (|error| of its rows)
 inline constexpr std::string_view kMocapPrefix = "mocap_";     // + body + "_" + axis letter
+inline constexpr std::array<std::string_view, 3> kGoalActual{"goal_act_x", "goal_act_y", "goal_act_z"};
+inline constexpr std::string_view kFell = "fell";
+inline constexpr std::string_view kStopped = "stopped";
+inline constexpr std::string_view kDegraded = "degraded";
+inline constexpr std::string_view kTrialIdComment = "# trial_id: ";
 
 inline std::string torque_column(std::string_view joint) { return std::string(kTorquePrefix) + std::string(joint); }
 inline std::string task_error_column(std::string_view task) { return std::string(kTaskErrorPrefix) + std::string(task); }

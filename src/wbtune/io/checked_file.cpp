@@ -82,7 +82,7 @@ struct CheckedFile::State {
 };
 
 CheckedFile::CheckedFile(std::string path, Mode mode) {
-  const int flags = O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC | (mode == Mode::Exclusive ? O_EXCL : O_TRUNC);
+  const int flags = O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC | (mode == Mode::Exclusive ? O_EXCL : mode == Mode::Append ? O_APPEND : O_TRUNC);
   // O_NONBLOCK: a named pipe in the file's place is refused below instead of blocking the open.
   const int fd = ::open(path.c_str(), flags | O_NONBLOCK, 0644);
   if (fd < 0) {

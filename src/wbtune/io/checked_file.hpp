@@ -21,6 +21,7 @@ class CheckedFile {
   enum class Mode {
     Truncate,   // create, or empty an existing regular file
     Exclusive,  // create a new file; an existing one (or a link) is an error
+    Append,     // create, or write at the end of an existing regular file
   };
   // Throws Error("PATH: cannot create (reason)") when the file cannot be opened as asked.
   CheckedFile(std::string path, Mode mode);

@@ -74,6 +74,11 @@ record::RunSummary optimize_task(const scenario::TrialRunner& runner, const Task
   if (options.parallel > max_trials)
     throw Error("--parallel " + std::to_string(options.parallel) + " is larger than the budget of " +
                 std::to_string(max_trials) + " trials (--max-trials): no batch could be that wide");
+  if (options.executor && options.mpi)
+    throw Error("a trial program (--trial-command) runs the trials of this process and its workers, not of MPI ranks: run "
+                "without mpirun (--parallel N starts N programs at a time)");
+  if (options.executor && options.inject_fault && !options.executor->takes_faults())
+    throw Error("faults are forced into wbtune's own rollouts only, not into trials a program outside wbtune runs");
   // The optimiser first: one that cannot run on this scenario (the paper's grid beyond ~8
   // variables) is refused, naming the scenario file, before --out is touched.
   const optimizers::OptimizerRequest request = optimizer_request(runner, options);

@@ -19,6 +19,7 @@
 // run, locked for the run), every file is written without following links and every write is
 // checked (an Error names the file and the system's reason). The loop itself is
 // trial_loop.hpp, the files beside the trials run_output.hpp; `wbtune rollout` is rollout_task.hpp.
+#include "wbtune/execution/trial_executor.hpp"
 #include "wbtune/record/run_summary.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/scenario/fault_injection.hpp"
@@ -58,10 +59,19 @@ struct TaskOptimizationOptions {
   // Test seam (scenario/fault_injection.hpp): the fault forced into trial i, none when unset.
   // With parallel > 1 it is called in the worker process of trial i.
   std::function<scenario::FaultInjection(int trial)> inject_fault;
+  // Who runs the trials (execution/trial_executor.hpp): null, wbtune's own rollout in this
+  // process; e.g. a CommandExecutor for a program outside wbtune (not under MPI, and without
+  // inject_fault, which only wbtune's own rollout takes).
+  const execution::TrialExecutor* executor = nullptr;
   // Called with the trials.jsonl record of each trial run (not of those --resume reads back),
   // once it is logged; an exception it throws ends the run and propagates (the Python module).
   std::function<void(const record::TrialRecord& trial)> on_trial;
 };
+
+// The executor the options name, the in-process one when none.
+inline const execution::TrialExecutor& executor_of(const TaskOptimizationOptions& options) {
+  return options.executor ? *options.executor : execution::in_process_executor();
+}
 
 // Asks a running optimize_task to stop (e.g. from a SIGINT handler: it only sets an atomic
 // flag, common/stop_request.hpp). The trial under way ends at its next control period and is

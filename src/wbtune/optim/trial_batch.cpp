@@ -39,11 +39,7 @@ std::string read_whole(const std::string& path) {
   return text.str();
 }
 
-void remove_logs(const std::string& dir, int index) {
-  std::error_code ignored;
-  fs::remove(trial_stem(dir, index) + ".csv", ignored);
-  fs::remove(trial_stem(dir, index) + "_qpos.csv", ignored);
-}
+void remove_logs(const std::string& dir, int index) { execution::remove_trial_logs(trial_stem(dir, index)); }
 
 // The CSV logs a rank sent back, written into the results folder (rank 0 writes every file).
 void write_inline_logs(const std::string& dir, int index, const InlineLogs& logs) {
@@ -104,7 +100,10 @@ class LocalBatch {
     const TrialItem item = trial_item(setup_, first_ + k, omegas_[static_cast<std::size_t>(k)], false);
     const scenario::TrialRunner& runner = *setup_.runner;
     const auto& fault = setup_.inject_fault;
-    const parallel::Job job = [&runner, &fault, item](int) { return to_text(run_trial_item(runner, item, fault)); };
+    const execution::TrialExecutor& executor = *setup_.executor;
+    const parallel::Job job = [&runner, &fault, &executor, item](int) {
+      return to_text(run_trial_item(runner, item, fault, executor));
+    };
     running_[k] = {parallel::start_child(job, first_ + k, scratch_.path(), "trial"), Clock::now(), attempt};
   }
 
@@ -242,15 +241,9 @@ std::string trial_stem(const std::string& dir, int index) {
 }
 
 scenario::TrialOutcome run_trial_logs(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index,
-                                      const std::string& dir, const scenario::FaultInjection& fault) {
-  const std::string stem = trial_stem(dir, index);
-  scenario::TrialOutcome outcome = scenario::run_with_fault(runner, omega, {stem + ".csv", stem + "_qpos.csv"}, fault);
-  if (outcome.interrupted) {  // no result: nothing of it stays in the folder, --resume runs it again
-    remove_logs(dir, index);
-    throw Interrupted("interrupted during trial " + std::to_string(index) + " at t = " + number_text(outcome.sim_time) +
-                      " s (continue with --resume)");
-  }
-  return outcome;
+                                      const std::string& dir, const scenario::FaultInjection& fault,
+                                      const execution::TrialExecutor& executor) {
+  return executor.run(runner, omega, index, trial_stem(dir, index), fault);
 }
 
 record::TrialRecord score_into_record(const scenario::TrialRunner& runner, int index, scenario::TrialOutcome& outcome,
@@ -260,13 +253,15 @@ record::TrialRecord score_into_record(const scenario::TrialRunner& runner, int i
 }
 
 record::TrialRecord run_trial(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index,
-                              const std::string& dir, cost::CostNormaliser& normaliser, const scenario::FaultInjection& fault) {
-  scenario::TrialOutcome outcome = run_trial_logs(runner, omega, index, dir, fault);
+                              const std::string& dir, cost::CostNormaliser& normaliser, const scenario::FaultInjection& fault,
+                              const execution::TrialExecutor& executor) {
+  scenario::TrialOutcome outcome = run_trial_logs(runner, omega, index, dir, fault, executor);
   return score_into_record(runner, index, outcome, normaliser);
 }
 
 TrialItemResult run_trial_item(const scenario::TrialRunner& runner, const TrialItem& item,
-                               const std::function<scenario::FaultInjection(int trial)>& inject_fault) {
+                               const std::function<scenario::FaultInjection(int trial)>& inject_fault,
+                               const execution::TrialExecutor& executor) {
   const Eigen::VectorXd omega = Eigen::Map<const Eigen::VectorXd>(item.omega.data(), static_cast<Eigen::Index>(item.omega.size()));
   // A rank writes its logs in a folder of its own and sends them back.
   std::optional<io::ScratchFolder> scratch;
@@ -275,7 +270,7 @@ TrialItemResult run_trial_item(const scenario::TrialRunner& runner, const TrialI
   const scenario::FaultInjection fault = inject_fault ? inject_fault(item.trial) : scenario::FaultInjection{};
   TrialItemResult result;
   try {
-    result.outcome = run_trial_logs(runner, omega, item.trial, dir, fault);
+    result.outcome = run_trial_logs(runner, omega, item.trial, dir, fault, executor);
   } catch (const Interrupted&) {
     result.interrupted = true;
     return result;

@@ -22,6 +22,7 @@
 //     (Under MPI a rank whose item failed is not retried: the batch stops at once.)
 // A worker dies with its parent (even by kill -9), so no orphan writes into the folder.
 #include "wbtune/cost/cost_normaliser.hpp"
+#include "wbtune/execution/trial_executor.hpp"
 #include "wbtune/optim/trial_item.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/scenario/fault_injection.hpp"
@@ -42,17 +43,19 @@ namespace wbtune::optim {
 // trial_NNNN under dir: the stem of a trial's CSV logs (.csv, _qpos.csv).
 std::string trial_stem(const std::string& dir, int index);
 
-// Runs trial `index` at omega with its CSV logs in dir. Throws Interrupted (its partial CSV
-// logs removed) when a stop was requested during it.
+// Runs trial `index` at omega with its CSV logs in dir, by `executor` (execution/). Throws
+// Interrupted (its partial CSV logs removed) when a stop was requested during it.
 scenario::TrialOutcome run_trial_logs(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index,
-                                      const std::string& dir, const scenario::FaultInjection& fault = {});
+                                      const std::string& dir, const scenario::FaultInjection& fault = {},
+                                      const execution::TrialExecutor& executor = execution::in_process_executor());
 // Scores trial `index` with `normaliser` (the first trial scored sets its scalings) into its record.
 record::TrialRecord score_into_record(const scenario::TrialRunner& runner, int index, scenario::TrialOutcome& outcome,
                                       cost::CostNormaliser& normaliser);
 // Both: one trial run and scored in this process.
 record::TrialRecord run_trial(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index,
                               const std::string& dir, cost::CostNormaliser& normaliser,
-                              const scenario::FaultInjection& fault = {});
+                              const scenario::FaultInjection& fault = {},
+                              const execution::TrialExecutor& executor = execution::in_process_executor());
 
 // Where a batch runs and what its workers need.
 struct BatchSetup {
@@ -61,6 +64,8 @@ struct BatchSetup {
   // Test seam (scenario/fault_injection.hpp), called in the worker: local workers only.
   std::function<scenario::FaultInjection(int trial)> inject_fault;
   parallel::MpiWorld* mpi = nullptr;  // the ranks to use; local worker processes when null
+  // Who runs the trials (local workers only: the ranks run wbtune's own rollouts).
+  const execution::TrialExecutor* executor = &execution::in_process_executor();
 };
 
 // What a batch did. overhead_s: summed over the finished trials, the wall time each took from
@@ -82,7 +87,8 @@ BatchOutcome run_batch(const BatchSetup& setup, int first_index, const std::vect
 // when the item asks for them inline, written then in a scratch folder of the worker's own;
 // or interrupted). inject_fault, when given, is asked for the trial's fault.
 TrialItemResult run_trial_item(const scenario::TrialRunner& runner, const TrialItem& item,
-                               const std::function<scenario::FaultInjection(int trial)>& inject_fault = {});
+                               const std::function<scenario::FaultInjection(int trial)>& inject_fault = {},
+                               const execution::TrialExecutor& executor = execution::in_process_executor());
 // The same on the texts that travel (trial_item.hpp), e.g. for the ranks of an MPI job other
 // than 0, which serve items until rank 0 is done (MpiWorld::serve). Throws Error when `item`
 // is unreadable.

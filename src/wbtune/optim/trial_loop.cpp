@@ -37,7 +37,7 @@ TrialRecord run_logged(const scenario::TrialRunner& runner, const Eigen::VectorX
                        cost::CostNormaliser& normaliser, const TaskOptimizationOptions* options = nullptr) {
   const scenario::FaultInjection fault =
       options && options->inject_fault ? options->inject_fault(index) : scenario::FaultInjection{};
-  return run_trial(runner, omega, index, dir, normaliser, fault);
+  return run_trial(runner, omega, index, dir, normaliser, fault, options ? executor_of(*options) : execution::in_process_executor());
 }
 
 // Algorithm 1 on one results folder: every trial either read back from the log of a resumed
@@ -210,7 +210,7 @@ class TrialLoop {
     }
     std::vector<Eigen::VectorXd> to_run;
     for (int b = k; b < size; ++b) to_run.push_back(batch[static_cast<std::size_t>(b)].omega);
-    const BatchSetup setup{&runner_, options_.out_dir, options_.inject_fault, options_.mpi};
+    const BatchSetup setup{&runner_, options_.out_dir, options_.inject_fault, options_.mpi, &executor_of(options_)};
     const BatchOutcome outcome = run_batch(setup, i + k, to_run, [&](int r, scenario::TrialOutcome& trial) {
       worker_rollout_s_ += trial.wall_time;
       log_trial(k + r, score_into_record(runner_, i + k + r, trial, normaliser_));
@@ -251,7 +251,8 @@ class TrialLoop {
     const std::string log_file = options_.out_dir + "/trials.jsonl: trial " + std::to_string(i);
     if ((as_vector(t.omega) - omega).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + omega.cwiseAbs().maxCoeff()))
       throw Error(log_file + " does not match what the optimiser proposes now; was the run made with another build or scenario?");
-    if (!logs_complete(trial_stem(options_.out_dir, i), t, runner_.scenario().control_period)) {
+    // A trial another program ran (a robot) is not run again for its logs: they are its own.
+    if (executor_of(options_).reruns_are_free() && !logs_complete(trial_stem(options_.out_dir, i), t, runner_.scenario().control_period)) {
       const TrialRecord again = run_logged(runner_, omega, i, options_.out_dir, normaliser_, &options_);
       if (std::abs(again.cost.objective - t.cost.objective) > 1e-9 * (1.0 + std::abs(t.cost.objective)))
         throw Error(log_file + " run again to rewrite its CSV logs cost " + number_text(again.cost.objective) +

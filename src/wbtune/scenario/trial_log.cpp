@@ -2,6 +2,8 @@
 
 #include "wbtune/common/trial_log_columns.hpp"
 
+#include <limits>
+
 
 namespace wbtune::scenario {
 
@@ -34,6 +36,18 @@ TrialLog::TrialLog(const TrialLogFiles& files, const model::RobotModel& robot, c
     for (auto c : trial_log::kActual) out << "," << c;
     out << "," << trial_log::kGoalError;
     for (const auto& joint : robot.actuated_joint_names()) out << "," << trial_log::torque_column(joint);
+    for (const auto& task : controller.tasks()) out << "," << trial_log::task_error_column(task->name());
+    out << "\n";
+  }
+  if (!files.executed_csv.empty()) {
+    executed_.emplace(files.executed_csv, io::CheckedFile::Mode::Truncate);
+    std::ostream& out = executed_->stream();
+    out.precision(std::numeric_limits<double>::max_digits10);
+    out << trial_log::kTrialIdComment << files.trial_id << "\n" << trial_log::kTime;
+    for (auto c : trial_log::kActual) out << "," << c;
+    for (auto c : trial_log::kGoalActual) out << "," << c;
+    for (const auto& joint : robot.actuated_joint_names()) out << "," << trial_log::torque_column(joint);
+    out << "," << trial_log::kFell << "," << trial_log::kStopped << "," << trial_log::kDegraded;
     for (const auto& task : controller.tasks()) out << "," << trial_log::task_error_column(task->name());
     out << "\n";
   }
@@ -70,11 +84,27 @@ void TrialLog::write_step(double t, const Eigen::Vector3d& reference, const Eige
   out << "\n";
 }
 
-bool TrialLog::failed() const { return (series_ && series_->failed()) || (qpos_ && qpos_->failed()); }
+void TrialLog::write_executed_step(double t, const Eigen::Vector3d& actual, const Eigen::Vector3d& goal_actual,
+                                   const control::ControlOutput& control, bool fell) {
+  if (!executed_) return;
+  std::ostream& out = executed_->stream();
+  out << t;
+  for (int i = 0; i < 3; ++i) out << "," << actual(i);
+  for (int i = 0; i < 3; ++i) out << "," << goal_actual(i);
+  for (Eigen::Index i = 0; i < control.tau.size(); ++i) out << "," << control.tau(i);
+  out << "," << (fell ? 1 : 0) << ",0," << (control.mode != control::ControlMode::Optimal ? 1 : 0);
+  for (const auto& task : control.tasks) out << "," << task.error.norm();
+  out << "\n";
+}
+
+bool TrialLog::failed() const {
+  return (series_ && series_->failed()) || (qpos_ && qpos_->failed()) || (executed_ && executed_->failed());
+}
 
 void TrialLog::close() {
   if (series_) series_->close();
   if (qpos_) qpos_->close();
+  if (executed_) executed_->close();
 }
 
 }  // namespace wbtune::scenario

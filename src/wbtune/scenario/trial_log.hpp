@@ -20,10 +20,14 @@
 
 namespace wbtune::scenario {
 
-// Where to stream a trial's time series (empty = not written).
+// Where to stream a trial's time series (empty = not written). The executed log is the form
+// another program gives a trial back in (common/trial_log_columns.hpp), with trial_id on its
+// first line: what `wbtune play-trial` writes when it plays the robot.
 struct TrialLogFiles {
   std::string series_csv;
   std::string qpos_csv;
+  std::string executed_csv;
+  std::string trial_id;  // for executed_csv
 };
 
 class TrialLog {
@@ -35,11 +39,15 @@ class TrialLog {
   void write_qpos(double t, const mjData& scene_data);
   void write_step(double t, const Eigen::Vector3d& reference, const Eigen::Vector3d& actual, double goal_error,
                   const control::ControlOutput& control);
+  // One row of the executed log: the scored and goal tasks' points, the torques, whether the
+  // step fell or left the full QP, and every task's error norm.
+  void write_executed_step(double t, const Eigen::Vector3d& actual, const Eigen::Vector3d& goal_actual,
+                           const control::ControlOutput& control, bool fell);
   bool failed() const;  // a write went wrong: end the trial
   void close();         // throws Error naming the file and the reason
 
  private:
-  std::optional<io::CheckedFile> series_, qpos_;
+  std::optional<io::CheckedFile> series_, qpos_, executed_;
   const mjModel& scene_;
   const std::vector<std::unique_ptr<ActiveDisturbance>>& disturbances_;
   std::vector<double> extra_;  // scratch for the disturbances' qpos columns

@@ -206,6 +206,22 @@ std::vector<std::string> TrialRunner::variable_units() const {
   return units;
 }
 
+TrialReference TrialRunner::reference(const Eigen::VectorXd& omega) const {
+  trajectory::OptimizableTrajectory optimised = default_trajectory_;
+  optimised.set_omega(omega);
+  const PreparedTrial trial(scenario_, robot_, scene_, optimised.trajectory());
+  TrialReference r{omega, variable_names(), variable_units(), {}, {}, robot_.actuated_joint_names(),
+                   scoring_geometry(*trial.tasks), scenario_.control_period, scenario_.termination.time_limit,
+                   scenario_.termination.goal_tolerance, scenario_.termination.fall_height, scenario_.termination.fall_tilt,
+                   robot_.floating_base()};
+  for (const DrivenTask& d : trial.tasks->driven())
+    r.driven.push_back({d.spec->name, d.task->frame().name, d.task->offset(), d.task->axes(), d.origin, d.trajectory,
+                        &d == &trial.tasks->scored(), &d == &trial.tasks->goal_task()});
+  for (const TaskSpec& spec : scenario_.tasks)
+    if (!spec.trajectory) r.held.push_back({spec.name, spec.type});
+  return r;
+}
+
 TrialOutcome TrialRunner::run(const Eigen::VectorXd& omega, const TrialLogFiles& logs, const StepObserver& observe) const {
   return run_trial(omega, logs, observe, nullptr);
 }
@@ -222,7 +238,7 @@ TrialOutcome TrialRunner::run_trial(const Eigen::VectorXd& omega, const TrialLog
   FaultInjector injector(fault ? *fault : FaultInjection{}, robot_, trial.sim, trial.controller);
   mjData& scene_data = *trial.sim.scene_data();
   TrialLog log(logs, robot_, trial.controller, *trial.sim.scene_model(), trial.disturbances);
-  TrialScoring scoring(scenario_, *trial.tasks);
+  TrialScoring scoring(scenario_, scoring_geometry(*trial.tasks));
 
   const auto before_control = [&](double time) {
     const double t = time - trial.start_time;
@@ -243,16 +259,18 @@ TrialOutcome TrialRunner::run_trial(const Eigen::VectorXd& omega, const TrialLog
     const control::ControlOutput& c = *trial.control_law.last_output();
     if (observe) observe(report, c);
     const double t = c.time - trial.start_time;
-    scoring.add_step(t, c);
+    scoring.add_step(t, c, *trial.tasks);
     const control::PositionTask& scored = *trial.tasks->scored().task;
     log.write_step(t, scored.reference_position(), scored.position(), scoring.goal_error(), c);
+    log.write_executed_step(t, scored.position(), trial.tasks->goal_task().task->position(), c,
+                            report.status == simulation::StepStatus::Fallen);
     if (log.failed() || report.status != simulation::StepStatus::Ok) return false;
     return !scoring.goal_reached();
   };
 
   const simulation::StepReport& last = trial.sim.run(scenario_.termination.time_limit, before_control, after_step);
   log.close();  // throws Error naming the file and the reason
-  scoring.finish(last, scene_data, outcome);
+  scoring.finish(simulator_end(last, scene_data), last.status == simulation::StepStatus::Fallen, outcome);
   outcome.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return outcome;
 }

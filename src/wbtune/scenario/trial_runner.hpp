@@ -14,6 +14,7 @@
 #include "wbtune/scenario/scenario.hpp"
 #include "wbtune/scenario/trial_log.hpp"
 #include "wbtune/scenario/trial_outcome.hpp"
+#include "wbtune/scenario/trial_reference.hpp"
 #include "wbtune/scenario/trial_tasks.hpp"
 #include "wbtune/simulation/scene.hpp"
 #include "wbtune/simulation/simulator.hpp"
@@ -55,6 +56,10 @@ class TrialRunner {
   // (benchmarks time the controller with it).
   using StepObserver = std::function<void(const simulation::StepReport&, const control::ControlOutput&)>;
   TrialOutcome run(const Eigen::VectorXd& omega, const TrialLogFiles& logs = {}, const StepObserver& observe = {}) const;
+
+  // What the trial at omega asks of a program that runs it outside wbtune (trial_reference.hpp):
+  // the trial is prepared as run() prepares it, not run. Throws Error as run() does for a bad omega.
+  TrialReference reference(const Eigen::VectorXd& omega) const;
 
  private:
   // The tests' seam, declared and documented in fault_injection.hpp.

@@ -23,23 +23,32 @@ std::string mujoco_warnings(const mjData& d) {
 
 }  // namespace
 
-TrialScoring::TrialScoring(const Scenario& s, const TrialTasks& tasks)
-    : scenario_(s),
-      tasks_(tasks),
-      goal_(tasks.goal_task().goal()),
-      scored_goal_(tasks.scored().goal()),
-      accumulator_(tasks.scored().trajectory.end_time(), s.cost.goal_error) {}
+ScoringGeometry scoring_geometry(const TrialTasks& tasks) {
+  ScoringGeometry g;
+  g.scored_axes = tasks.scored().task->axes();
+  g.scored_goal = tasks.scored().goal();
+  g.goal_time = tasks.scored().trajectory.end_time();
+  g.goal_axes = tasks.goal_task().task->axes();
+  g.goal = tasks.goal_task().goal();
+  return g;
+}
 
-void TrialScoring::add_step(double t, const control::ControlOutput& c) {
-  if (c.mode != control::ControlMode::Optimal && degraded_steps_++ == 0)
-    first_degraded_ = "first at t = " + number_text(t) + " s: " + c.message;
-  const control::PositionTask& scored = *tasks_.scored().task;
-  const std::vector<int>& axes = scored.axes();
-  accumulator_.add_step(t, select_axes(scored.reference_position(), axes), select_axes(scored.position(), axes),
-                        select_axes(scored_goal_, axes), c.tau);
-  const control::PositionTask& goal_task = *tasks_.goal_task().task;
-  goal_error_ = select_axes(goal_ - goal_task.position(), goal_task.axes()).norm();
-  last_time_ = t;
+TrialScoring::TrialScoring(const Scenario& s, ScoringGeometry geometry)
+    : scenario_(s), geometry_(std::move(geometry)), accumulator_(geometry_.goal_time, s.cost.goal_error) {}
+
+void TrialScoring::add_step(const ScoredStep& step) {
+  if (step.degraded && degraded_steps_++ == 0) first_degraded_ = "first at t = " + number_text(step.t) + " s: " + step.why_degraded;
+  const std::vector<int>& axes = geometry_.scored_axes;
+  accumulator_.add_step(step.t, select_axes(step.reference, axes), select_axes(step.actual, axes),
+                        select_axes(geometry_.scored_goal, axes), *step.tau);
+  goal_error_ = select_axes(geometry_.goal - step.goal_actual, geometry_.goal_axes).norm();
+  last_time_ = step.t;
+}
+
+void TrialScoring::add_step(double t, const control::ControlOutput& c, const TrialTasks& tasks) {
+  const control::PositionTask& scored = *tasks.scored().task;
+  add_step({t, scored.reference_position(), scored.position(), tasks.goal_task().task->position(), &c.tau,
+            c.mode != control::ControlMode::Optimal, c.message});
 }
 
 bool TrialScoring::goal_reached() const {
@@ -48,16 +57,15 @@ bool TrialScoring::goal_reached() const {
   return goal_error_ <= scenario_.termination.goal_tolerance && accumulator_.sums().duration > 0.0;
 }
 
-void TrialScoring::finish(const simulation::StepReport& last, const mjData& scene_data, TrialOutcome& outcome) const {
+void TrialScoring::finish(const std::string& ended_by, bool fell, TrialOutcome& outcome) const {
   outcome.sums = accumulator_.sums();
-  outcome.goal = goal_;
+  outcome.goal = geometry_.goal;
   outcome.goal_error = goal_error_;
   outcome.sim_time = last_time_;
   outcome.degraded_steps = degraded_steps_;
-  if (last.status != simulation::StepStatus::Ok) {
-    outcome.failure = simulation::to_string(last.status) + (last.message.empty() ? "" : ": " + last.message);
-    outcome.fell = last.status == simulation::StepStatus::Fallen;
-    if (last.status == simulation::StepStatus::MujocoWarning) outcome.failure += mujoco_warnings(scene_data);
+  if (!ended_by.empty()) {
+    outcome.failure = ended_by;
+    outcome.fell = fell;
   } else if (degraded_steps_ > 0) {
     // The softened QP (or the safe fallback) broke a hard constraint of the task — a joint
     // limit, a contact — to keep going: the execution goes on to be scored, but it cannot
@@ -66,6 +74,13 @@ void TrialScoring::finish(const simulation::StepReport& last, const mjData& scen
                       std::to_string(outcome.sums.steps) + " control steps, " + first_degraded_;
   }
   outcome.success = goal_reached() && outcome.failure.empty() && !outcome.interrupted;
+}
+
+std::string simulator_end(const simulation::StepReport& last, const mjData& scene_data) {
+  if (last.status == simulation::StepStatus::Ok) return {};
+  std::string text = simulation::to_string(last.status) + (last.message.empty() ? "" : ": " + last.message);
+  if (last.status == simulation::StepStatus::MujocoWarning) text += mujoco_warnings(scene_data);
+  return text;
 }
 
 }  // namespace wbtune::scenario

@@ -34,6 +34,7 @@ class TrialTasks {
   // References (and modulated weights) of the driven tasks at trial time t.
   void drive(double t);
 
+  const std::vector<DrivenTask>& driven() const { return driven_; }
   const DrivenTask& scored() const { return *scored_; }     // the optimised task
   const DrivenTask& goal_task() const { return *goal_task_; }  // decides success
   // Each driven task's origin by name (for disturbances placed relative to a task).
