@@ -9,9 +9,9 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 CONFIG REQUIRED)  # uses the Python3 found above
 
 pybind11_add_module(wbtune_python MODULE NO_EXTRAS  # NO_EXTRAS: no LTO, whose serial link is slow
-  src/module.cpp src/conversions.cpp src/scenario_bindings.cpp src/optimize_bindings.cpp src/bo_bindings.cpp)
+  src/module.cpp src/conversions.cpp src/scenario_bindings.cpp src/optimize_bindings.cpp src/trial_program.cpp src/bo_bindings.cpp)
 set_target_properties(wbtune_python PROPERTIES OUTPUT_NAME wbtune LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(wbtune_python PRIVATE wbtune_optim wbtune_scenario wbtune_report wbtune_bo wbtune_record nlohmann_json::nlohmann_json)
+target_link_libraries(wbtune_python PRIVATE wbtune_optim wbtune_execution wbtune_scenario wbtune_report wbtune_bo wbtune_record nlohmann_json::nlohmann_json)
 
 set(WBTUNE_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where `cmake --install` puts the wbtune module, relative to CMAKE_INSTALL_PREFIX")

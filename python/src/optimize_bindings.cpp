@@ -4,6 +4,7 @@
 #include "bindings.hpp"
 
 #include "conversions.hpp"
+#include "trial_program.hpp"
 
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
@@ -21,10 +22,6 @@
 namespace wbtune::python {
 
 namespace {
-
-// Thrown through optimize_task to end it when Python raised (in on_trial or a signal handler);
-// the Python exception itself is kept and re-raised once the GIL is held again.
-struct PythonRaised {};
 
 void warn(const std::string& message) {
   py::module_::import("warnings").attr("warn")(message, py::module_::import("builtins").attr("RuntimeWarning"), 2);
@@ -82,13 +79,18 @@ std::vector<std::string> write_movie_and_report(const std::string& out, bool mov
 
 py::object optimize(const PyScenario& scenario, const py::object& out_value, const py::object& optimizer, const py::object& preset,
                     const py::object& max_trials, const py::object& seed, const py::object& parallel, const py::object& on_trial,
-                    bool report, bool movie, bool progress, bool resume) {
+                    bool report, bool movie, bool progress, bool resume, const py::object& run_trial, const py::object& trial_attempts) {
   const std::string out = to_path(out_value, "out");
   if (!on_trial.is_none() && !PyCallable_Check(on_trial.ptr()))
     throw py::type_error("on_trial: expected a callable taking one dict, got " + std::string(py::str(on_trial.get_type().attr("__name__"))));
   optim::TaskOptimizationOptions options = options_from(optimizer, preset, max_trials, seed, parallel, out, resume);
   if (progress) options.progress = &std::cout;
   std::exception_ptr raised;
+  std::unique_ptr<execution::FunctionExecutor> executor;
+  if (!run_trial.is_none()) {
+    executor = python_trial_executor(run_trial, static_cast<int>(checked_int(trial_attempts, "trial_attempts", 1)), raised);
+    options.executor = executor.get();
+  }
   options.on_trial = [&](const record::TrialRecord& trial) {
     py::gil_scoped_acquire acquire;
     try {
@@ -148,14 +150,20 @@ void bind_optimize(py::module_& m) {
   m.def("optimize", &optimize, py::arg("scenario"), py::kw_only(), py::arg("out"), py::arg("optimizer") = py::none(),
         py::arg("preset") = py::none(), py::arg("max_trials") = py::none(), py::arg("seed") = py::none(),
         py::arg("parallel") = 1, py::arg("on_trial") = py::none(), py::arg("report") = true, py::arg("movie") = true, py::arg("progress") = false,
-        py::arg("resume") = false,
+        py::arg("resume") = false, py::arg("run_trial") = py::none(), py::arg("trial_attempts") = 3,
         "Optimises the scenario's waypoints (paper Algorithm 1) like `wbtune optimize`, writing the same files into\n"
         "`out` (trials.jsonl, trial_NNNN*.csv, run.json, summary.json, surrogate.json, nominal_vs_optimised.mp4 unless\n"
         "movie=False, report.html unless report=False). optimizer, preset, max_trials, seed override the scenario's;\n"
         "parallel=N runs N trials at a time in worker processes (the optimiser proposes batches, as --parallel N).\n"
         "on_trial(record) is called after each trial with its trials.jsonl record (a dict); an exception it raises\n"
         "stops the run and propagates. Returns summary.json as a dict. A movie or report that cannot be made is a\n"
-        "RuntimeWarning, as on the command line.");
+        "RuntimeWarning, as on the command line.\n"
+        "run_trial(reference) runs each trial instead of wbtune's own rollout (a robot, another simulator): it gets\n"
+        "the trial's reference (a dict: omega, the tasks' waypoints, \"samples\" with the references at every\n"
+        "control time as arrays, the log's required columns) and returns the executed log as a dict of 1-D arrays\n"
+        "(t, act_x, act_y, act_z, tau_<joint>..., optionally fell, stopped, degraded, and \"qpos\": a dict for the\n"
+        "report's frames). A log that is refused is asked for again, up to trial_attempts times in all\n"
+        "(docs/external-trials.md).");
   m.def("movie", &movie, py::arg("dir"), py::arg("out"), py::arg("trials") = py::none(), py::arg("speed") = py::none(),
         "Renders trials of a results directory side by side into an MP4 like `wbtune movie` (needs ffmpeg on PATH);\n"
         "trials default to the nominal and the optimised one. Returns what was written (frames, size, timings).");

@@ -3,6 +3,7 @@
 #include "bindings.hpp"
 
 #include "conversions.hpp"
+#include "trial_program.hpp"
 
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
@@ -152,6 +153,9 @@ void bind_scenario(py::module_& m) {
       }, "(lower, upper) of omega, real units.")
       .def_property_readonly("nominal_omega", [](const PyScenario& s) { return to_numpy(s.runner->default_omega()); })
       .def_property_readonly("grid_steps", [](const PyScenario& s) { return to_numpy(s.runner->grid_steps()); })
+      .def("play_trial", &play_trial, py::arg("reference"),
+           "Plays the robot for a trial reference (as optimize's run_trial is given it) with wbtune's own rollout of its\n"
+           "omega: returns the executed log as run_trial returns it, a dict of column arrays with \"qpos\".")
       .def("rollout", &PyScenario::rollout, py::arg("omega") = py::none(), py::arg("out") = py::none(),
            "One trial at omega (default: the nominal one). Writes its logs into `out` (a temporary folder when\n"
            "None) and returns a namespace: cost (the task-quality cost j_T, eq. 11; an optimisation divides it by\n"

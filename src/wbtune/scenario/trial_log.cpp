@@ -43,7 +43,8 @@ TrialLog::TrialLog(const TrialLogFiles& files, const model::RobotModel& robot, c
     executed_.emplace(files.executed_csv, io::CheckedFile::Mode::Truncate);
     std::ostream& out = executed_->stream();
     out.precision(std::numeric_limits<double>::max_digits10);
-    out << trial_log::kTrialIdComment << files.trial_id << "\n" << trial_log::kTime;
+    if (!files.trial_id.empty()) out << trial_log::kTrialIdComment << files.trial_id << "\n";
+    out << trial_log::kTime;
     for (auto c : trial_log::kActual) out << "," << c;
     for (auto c : trial_log::kGoalActual) out << "," << c;
     for (const auto& joint : robot.actuated_joint_names()) out << "," << trial_log::torque_column(joint);

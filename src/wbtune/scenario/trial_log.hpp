@@ -27,7 +27,7 @@ struct TrialLogFiles {
   std::string series_csv;
   std::string qpos_csv;
   std::string executed_csv;
-  std::string trial_id;  // for executed_csv
+  std::string trial_id;  // for executed_csv: its first line, when not empty
 };
 
 class TrialLog {
