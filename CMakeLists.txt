@@ -73,6 +73,8 @@ endforeach()
 if(WBTUNE_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+# Example trial programs for trials run outside wbtune (examples/trial-programs/).
+add_subdirectory(examples/trial-programs)
 # The Python module is off under the sanitizers: an ASan-instrumented extension needs the ASan
 # runtime loaded before the (uninstrumented) interpreter starts, i.e. LD_PRELOAD of libasan for
 # every python process, and then reports CPython's own allocations as leaks. The C++ code it

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <thread>
@@ -147,6 +148,21 @@ TEST(CommandOptimisation, TheObstacleAndHeavyWeightRunsMatchInProcess) {
     const auto route = optimise(runner, testing::temp_dir(std::string("command_") + file), &play, 3);
     expect_same_trials(route, in_process);
   }
+}
+
+TEST(CommandOptimisation, AProgramWithAnotherControllerIsScoredAndOptimisedToo) {
+  // examples/trial-programs/joint_pd_robot: joint PD through inverse kinematics, its own MuJoCo.
+  const CommandExecutor pd({std::string(WBTUNE_JOINT_PD_ROBOT) + " {reference} {log} --qpos {qpos}", 120, 1});
+  const scenario::TrialRunner runner = testing::shipped_runner("obstacle_avoidance.yaml");
+  const std::string dir = testing::temp_dir("command_pd");
+  const auto trials = optimise(runner, dir, &pd, 3);
+  ASSERT_EQ(trials.size(), 4u);
+  EXPECT_FALSE(trials[0].success);  // the obstacle stops its hand too
+  EXPECT_FALSE(trials[0].failure.has_value()) << *trials[0].failure;  // no QP: the goal missed, nothing failed
+  const auto in_process = optimise(runner, testing::temp_dir("command_pd_in_process"), nullptr, 3);
+  EXPECT_NE(trials[0].cost.j_T, in_process[0].cost.j_T);  // another controller, another execution
+  EXPECT_TRUE(std::any_of(trials.begin(), trials.end(), [](const record::TrialRecord& t) { return t.success; }));
+  EXPECT_TRUE(fs::exists(dir + "/trial_0000_qpos.csv"));
 }
 
 TEST(CommandOptimisation, ResumeDoesNotRunARobotsTrialAgainForItsLogs) {

@@ -47,6 +47,12 @@ nlohmann::json log_columns_json(const scenario::TrialReference& r, const TrialFi
   return {{"path", files.log}, {"qpos_path", files.qpos}, {"required_columns", required}, {"optional_columns", optional}};
 }
 
+nlohmann::json start_json(const scenario::TrialReference& r) {
+  nlohmann::json mocap = nlohmann::json::object();
+  for (const auto& [body, position] : r.start_mocap) mocap[body] = vector_json(position);
+  return {{"scene", r.scene_file}, {"qpos_names", r.qpos_names}, {"qpos", r.start_qpos}, {"mocap_pos", mocap}};
+}
+
 }  // namespace
 
 TrialFiles trial_files(const std::string& stem) {
@@ -82,6 +88,7 @@ nlohmann::json reference_json(const scenario::TrialReference& r, int index, cons
             {"fall_height", r.fall_height},
             {"fall_tilt", r.fall_tilt},
             {"floating_base", r.floating_base}}},
+          {"start", start_json(r)},
           {"tasks", tasks},
           {"held_tasks", held},
           {"reference_csv", std::filesystem::path(files.reference_csv).filename().string()},
@@ -95,14 +102,18 @@ std::string reference_csv_text(const scenario::TrialReference& r) {
   for (const scenario::DrivenReference& d : r.driven)
     for (const char* kind : {"", "v", "a"})
       for (const char axis : {'x', 'y', 'z'}) out << "," << d.name << "_" << kind << axis;
+  for (const auto& [body, position] : r.start_mocap)
+    for (int axis = 0; axis < 3; ++axis) out << "," << trial_log::mocap_column(body, axis);
   out << "\n";
-  for (const double t : r.control_times()) {
-    out << t;
+  const std::vector<double> times = r.control_times();
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    out << times[k];
     for (const scenario::DrivenReference& d : r.driven) {
-      const trajectory::TrajectorySample s = d.sample(t);
+      const trajectory::TrajectorySample s = d.sample(times[k]);
       for (const Eigen::VectorXd* v : {&s.position, &s.velocity, &s.acceleration})
         for (Eigen::Index i = 0; i < 3; ++i) out << "," << (*v)(i);
     }
+    for (Eigen::Index c = 0; c < r.mocap_series.cols(); ++c) out << "," << r.mocap_series(static_cast<Eigen::Index>(k), c);
     out << "\n";
   }
   return out.str();

@@ -6,6 +6,7 @@
 //                       "scenario": FILE, "omega": {"names", "units", "values"},
 //                       "control_period": S, "time_limit": S,
 //                       "termination": {"goal_task", "goal_tolerance", "fall_height", "fall_tilt", "floating_base"},
+//                       "start": {"scene": MJCF, "qpos_names", "qpos", "mocap_pos": {BODY: [x, y, z]}},
 //                       "tasks": [{"name", "frame", "offset", "axes", "origin", "goal", "optimised", "decides_goal",
 //                                  "waypoints": {"times": [...], "points": [[x, y, z], ...]}}],
 //                       "held_tasks": [{"name", "type"}],
@@ -14,7 +15,8 @@
 //                      initial state); origin, goal and the CSV are world coordinates.
 // STEM_reference.csv   t, then for every task NAME_x, NAME_y, NAME_z, NAME_vx, NAME_vy, NAME_vz,
 //                      NAME_ax, NAME_ay, NAME_az: the reference wbtune's own controller is given at
-//                      each control time 0, T, 2T, ... up to the time limit.
+//                      each control time 0, T, 2T, ... up to the time limit; then mocap_BODY_x, _y, _z
+//                      for every mocap body of the scene, where the disturbances put it then.
 // Every number is written so that it reads back to the same double.
 // The trial id names the trial and its omega (trial_NNNN-HASH): a log that names another is refused.
 #include "wbtune/scenario/trial_reference.hpp"

@@ -52,6 +52,19 @@ struct TrialReference {
   double fall_height = 0.0;     // m (floating base)
   double fall_tilt = 0.0;       // rad (floating base)
   bool floating_base = false;
+  // Where wbtune's own simulation starts the trial: the scene file, its qpos (names as in the
+  // qpos log: trial_log.hpp qpos_names) and its mocap bodies' positions, after the
+  // disturbances have placed what they place (an obstacle). Changes a disturbance makes to the
+  // model itself (a payload's mass, model errors, actuator faults) are not in it: on a robot the
+  // disturbance is the real one.
+  std::string scene_file;
+  std::vector<std::string> qpos_names;
+  std::vector<double> start_qpos;
+  std::vector<std::pair<std::string, Eigen::Vector3d>> start_mocap;  // body name, world position
+  // The mocap bodies' positions at every control time (row k: control_times()[k]; columns x, y,
+  // z of each start_mocap body in turn), as the disturbances move them (an obstacle that comes
+  // in): a program with a scene of its own moves them so, a robot meets the real ones.
+  Eigen::MatrixXd mocap_series;
 
   const DrivenReference& scored() const;
   const DrivenReference& goal_task() const;

@@ -206,19 +206,55 @@ std::vector<std::string> TrialRunner::variable_units() const {
   return units;
 }
 
+namespace {
+
+// The mocap bodies where the disturbances put them at each control time: each disturbance's
+// before_control on the prepared trial's scene data (a copy of its own, never stepped).
+void sample_mocap(PreparedTrial& trial, TrialReference& r) {
+  const mjModel& m = *trial.sim.scene_model();
+  mjData& d = *trial.sim.scene_data();
+  const std::vector<double> times = r.control_times();
+  r.mocap_series.resize(static_cast<Eigen::Index>(times.size()), 3 * m.nmocap);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    for (const auto& disturbance : trial.disturbances) disturbance->before_control(times[k], d);
+    for (int i = 0; i < 3 * m.nmocap; ++i) r.mocap_series(static_cast<Eigen::Index>(k), i) = d.mocap_pos[i];
+  }
+}
+
+}  // namespace
+
 TrialReference TrialRunner::reference(const Eigen::VectorXd& omega) const {
   trajectory::OptimizableTrajectory optimised = default_trajectory_;
   optimised.set_omega(omega);
-  const PreparedTrial trial(scenario_, robot_, scene_, optimised.trajectory());
-  TrialReference r{omega, variable_names(), variable_units(), {}, {}, robot_.actuated_joint_names(),
-                   scoring_geometry(*trial.tasks), scenario_.control_period, scenario_.termination.time_limit,
-                   scenario_.termination.goal_tolerance, scenario_.termination.fall_height, scenario_.termination.fall_tilt,
-                   robot_.floating_base()};
+  PreparedTrial trial(scenario_, robot_, scene_, optimised.trajectory());
+  TrialReference r;
+  r.omega = omega;
+  r.omega_names = variable_names();
+  r.omega_units = variable_units();
+  r.torque_joints = robot_.actuated_joint_names();
+  r.geometry = scoring_geometry(*trial.tasks);
+  r.control_period = scenario_.control_period;
+  r.time_limit = scenario_.termination.time_limit;
+  r.goal_tolerance = scenario_.termination.goal_tolerance;
+  r.fall_height = scenario_.termination.fall_height;
+  r.fall_tilt = scenario_.termination.fall_tilt;
+  r.floating_base = robot_.floating_base();
   for (const DrivenTask& d : trial.tasks->driven())
     r.driven.push_back({d.spec->name, d.task->frame().name, d.task->offset(), d.task->axes(), d.origin, d.trajectory,
                         &d == &trial.tasks->scored(), &d == &trial.tasks->goal_task()});
   for (const TaskSpec& spec : scenario_.tasks)
     if (!spec.trajectory) r.held.push_back({spec.name, spec.type});
+  const mjModel& m = *trial.sim.scene_model();
+  const mjData& d = *trial.sim.scene_data();
+  r.scene_file = scenario_.scene;
+  r.qpos_names = qpos_names(&m);
+  r.start_qpos.assign(d.qpos, d.qpos + m.nq);
+  for (int b = 0; b < m.nbody; ++b)
+    if (const int k = m.body_mocapid[b]; k >= 0) {
+      const char* name = mj_id2name(&m, mjOBJ_BODY, b);
+      r.start_mocap.emplace_back(name ? name : "body" + std::to_string(b), Eigen::Vector3d(d.mocap_pos[3 * k], d.mocap_pos[3 * k + 1], d.mocap_pos[3 * k + 2]));
+    }
+  sample_mocap(trial, r);
   return r;
 }
 
