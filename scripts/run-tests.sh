@@ -5,7 +5,8 @@
 #  2. AddressSanitizer + UndefinedBehaviorSanitizer build in build-sanitize/ (-O2 -g, MPI off): every
 #     test except the BO regret statistics (20 seeds x 30 evaluations each; they check the
 #     optimiser's quality, which stage 1 does, and would take minutes under the sanitizers);
-#  3. the scenario loader fuzzed for 60 s by libFuzzer (clang, ASan + UBSan) in build-fuzz/
+#  3. the scenario loader fuzzed for 60 s and the reading of a trial log for 30 s by libFuzzer
+#     (clang, ASan + UBSan) in build-fuzz/
 #     (scripts/run-fuzz.sh);
 #  4. the results-folder and command-line tests from a clone of HEAD directly below $HOME, in a
 #     folder whose name has a space and a non-ASCII letter, built through a symbolic link

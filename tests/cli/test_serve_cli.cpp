@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cctype>
 
 namespace wbtune::cli::testing {
 namespace {
@@ -13,13 +13,14 @@ namespace {
 TEST(ServeCli, ListensOnTheLoopbackAndStopsOnSigint) {
   const auto dir = fresh_dir("serve_sigint");
   WbtuneProcess serve({"serve", "--root", (dir / "root").string(), "--port", "0"}, dir);
-  std::smatch match;
+  const std::string listening = "listening on http://127.0.0.1:";
   std::string out;
-  for (int i = 0; i < 200 && !std::regex_search(out, match, std::regex("listening on http://127\\.0\\.0\\.1:([0-9]+)")); ++i) {
+  for (int i = 0; i < 400 && out.find(listening) == std::string::npos; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     out = read_file(dir / "stdout.txt");
   }
-  ASSERT_FALSE(match.empty()) << out;
+  ASSERT_NE(out.find(listening), std::string::npos) << out;
+  EXPECT_NE(std::isdigit(static_cast<unsigned char>(out[out.find(listening) + listening.size()])), 0) << out;
   serve.send(SIGINT);
   const Finished f = serve.wait();
   EXPECT_TRUE(f.exited);

@@ -178,6 +178,11 @@ TEST(CommandOptimisation, ResumeDoesNotRunARobotsTrialAgainForItsLogs) {
   EXPECT_EQ(fs::last_write_time(dir + "/trial_0001_program.txt"), output_written);
   EXPECT_FALSE(fs::exists(dir + "/trial_0001.csv"));
   EXPECT_TRUE(fs::exists(dir + "/trial_0003_program.txt"));
+  // A run whose trials a program ran is not continued with wbtune's own rollouts.
+  fs::remove(dir + "/summary.json");
+  const std::string why = error_of([&] { optimise(runner, dir, nullptr, 4, true); });
+  EXPECT_NE(why.find("the run was started with trials_run_by = \"command\"; this command gives trials_run_by = null"), std::string::npos)
+      << why;
 }
 
 }  // namespace

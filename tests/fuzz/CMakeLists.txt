@@ -28,3 +28,20 @@ add_test(NAME fuzz_scenario_loader_60s
           -dict=${CMAKE_CURRENT_SOURCE_DIR}/scenario.dict -artifact_prefix=${WBTUNE_FUZZ_DIR}/
           ${WBTUNE_FUZZ_DIR}/corpus ${WBTUNE_FUZZ_DIR}/seeds)
 set_tests_properties(fuzz_scenario_loader_60s PROPERTIES FIXTURES_REQUIRED scenario_seeds LABELS fuzz TIMEOUT 300)
+
+# A trial program's log read back and scored (scenario/executed_trial.hpp): 30 s from the logs of
+# two real trials.
+add_executable(fuzz_executed_log fuzz_executed_log.cpp)
+target_link_libraries(fuzz_executed_log PRIVATE wbtune_scenario)
+target_compile_definitions(fuzz_executed_log PRIVATE WBTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_options(fuzz_executed_log PRIVATE -fsanitize=fuzzer)
+add_executable(write_log_seeds write_log_seeds.cpp)
+target_link_libraries(write_log_seeds PRIVATE wbtune_scenario)
+target_compile_definitions(write_log_seeds PRIVATE WBTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+file(MAKE_DIRECTORY ${WBTUNE_FUZZ_DIR}/log_corpus)
+add_test(NAME fuzz_executed_log_seeds COMMAND write_log_seeds ${WBTUNE_FUZZ_DIR}/log_seeds)
+set_tests_properties(fuzz_executed_log_seeds PROPERTIES FIXTURES_SETUP log_seeds LABELS fuzz)
+add_test(NAME fuzz_executed_log_30s
+  COMMAND fuzz_executed_log -max_total_time=30 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -max_len=200000
+          -artifact_prefix=${WBTUNE_FUZZ_DIR}/log- ${WBTUNE_FUZZ_DIR}/log_corpus ${WBTUNE_FUZZ_DIR}/log_seeds)
+set_tests_properties(fuzz_executed_log_30s PROPERTIES FIXTURES_REQUIRED log_seeds LABELS fuzz TIMEOUT 300)

@@ -42,7 +42,9 @@ double max_rise(const std::string& csv) {
 TEST(ObstacleScenario, NominalTrialIsBlockedBelowThePlate) {
   const TrialRunner runner(load_scenario(shipped()));
   const std::string csv = temp_dir("nominal") + ".csv";
-  const TrialOutcome nominal = runner.run(runner.default_omega(), {csv, {}});
+  TrialLogFiles logs;
+  logs.series_csv = csv;
+  const TrialOutcome nominal = runner.run(runner.default_omega(), logs);
   EXPECT_FALSE(nominal.success);
   EXPECT_TRUE(nominal.failure.empty()) << nominal.failure;
   EXPECT_GT(nominal.goal_error, 0.1);

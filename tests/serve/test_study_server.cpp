@@ -106,23 +106,26 @@ void expect_same_trials(const std::string& folder, const std::vector<record::Tri
 }
 
 TEST(Serve, ARobotLoopOverHttpGivesTheInProcessTrials) {
-  const std::string file = scenario_file("obstacle_avoidance.yaml");
-  const scenario::TrialRunner runner(scenario::load_scenario(file));
-  const auto expected = in_process(runner, "serve_expected", 3);
-  const ServeSettings settings = settings_for("serve_root");
-  {
-    RunningServer server(settings);
-    httplib::Client c = server.client();
-    create(c, "obstacle", file, 3);
-    EXPECT_EQ(robot_loop(c, "obstacle", runner), 4);
-    const Json summary = body_of(c.Get("/studies/obstacle/summary"));
-    EXPECT_EQ(summary["trials"], 4);
-    EXPECT_EQ(body_of(c.Get("/studies/obstacle/trials"))["trials"].size(), 4u);
-    EXPECT_EQ(body_of(c.Get("/studies/obstacle"))["state"], "finished");
+  for (const char* shipped : {"obstacle_avoidance.yaml", "heavy_weight.yaml"}) {
+    SCOPED_TRACE(shipped);
+    const std::string file = scenario_file(shipped);
+    const scenario::TrialRunner runner(scenario::load_scenario(file));
+    const auto expected = in_process(runner, std::string("serve_expected_") + shipped, 3);
+    const ServeSettings settings = settings_for(std::string("serve_root_") + shipped);
+    {
+      RunningServer server(settings);
+      httplib::Client c = server.client();
+      create(c, "study", file, 3);
+      EXPECT_EQ(robot_loop(c, "study", runner), 4);
+      const Json summary = body_of(c.Get("/studies/study/summary"));
+      EXPECT_EQ(summary["trials"], 4);
+      EXPECT_EQ(body_of(c.Get("/studies/study/trials"))["trials"].size(), 4u);
+      EXPECT_EQ(body_of(c.Get("/studies/study"))["state"], "finished");
+    }
+    expect_same_trials(settings.root + "/study", expected);
+    EXPECT_TRUE(fs::exists(settings.root + "/study/report.html"));
+    EXPECT_TRUE(fs::exists(settings.root + "/studies.json"));
   }
-  expect_same_trials(settings.root + "/obstacle", expected);
-  EXPECT_TRUE(fs::exists(settings.root + "/obstacle/report.html"));
-  EXPECT_TRUE(fs::exists(settings.root + "/studies.json"));
 }
 
 TEST(Serve, TheRequestCorpusIsRefusedClearlyAndNothingIsLost) {

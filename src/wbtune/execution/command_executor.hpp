@@ -33,6 +33,7 @@ class CommandExecutor : public ExternalExecutor {
   // Throws Error for an empty command, an unknown placeholder, a timeout <= 0 or attempts < 1.
   explicit CommandExecutor(CommandSettings settings);
   const CommandSettings& settings() const { return settings_; }
+  std::string route() const override { return "command"; }
 
  protected:
   TrialAnswer attempt(const TrialRequest& request, int attempt) const override;

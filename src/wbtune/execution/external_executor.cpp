@@ -86,11 +86,6 @@ std::string with_trial_id(const std::string& log_text, const std::string& trial_
   return std::string(trial_log::kTrialIdComment) + trial_id + "\n" + log_text;
 }
 
-scenario::TrialOutcome score_log_text(const TrialRequest& request, const std::string& log_text, const std::string& where) {
-  const scenario::ExecutedTrial log = scenario::parse_executed_trial(log_text, where, request.reference, request.trial_id);
-  return scenario::score_executed_trial(request.runner->scenario(), request.reference, log, where);
-}
-
 scenario::TrialOutcome ExternalExecutor::run(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index,
                                              const std::string& stem, const scenario::FaultInjection&) const {
   const TrialRequest request = make_trial_request(runner, omega, index, stem);
@@ -109,8 +104,7 @@ scenario::TrialOutcome ExternalExecutor::run(const scenario::TrialRunner& runner
     if (answer.kind == TrialAnswer::Kind::Log) {
       const std::string where = log_name(request);
       try {
-        const std::string text = answer.log_text;
-        const scenario::ExecutedTrial log = scenario::parse_executed_trial(text, where, request.reference, request.trial_id);
+        const scenario::ExecutedTrial log = scenario::parse_executed_trial(answer.log_text, where, request.reference, request.trial_id);
         scenario::TrialOutcome outcome = scenario::score_executed_trial(runner.scenario(), request.reference, log, where);
         outcome.wall_time = answer.wall_s;
         keep_accepted(request, answer, log, outcome);

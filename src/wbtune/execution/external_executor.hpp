@@ -79,7 +79,4 @@ TrialRequest make_trial_request(const scenario::TrialRunner& runner, const Eigen
 // request's answer is the asked trial's); unchanged when it has one (then it is checked).
 std::string with_trial_id(const std::string& log_text, const std::string& trial_id);
 
-// Reads, checks and scores a log's text for the request (LogRefused when it is refused).
-scenario::TrialOutcome score_log_text(const TrialRequest& request, const std::string& log_text, const std::string& where);
-
 }  // namespace wbtune::execution

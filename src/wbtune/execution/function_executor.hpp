@@ -17,6 +17,7 @@ class FunctionExecutor : public ExternalExecutor {
  public:
   // `name` names the function in messages ("run_trial"). Throws Error for an empty function or attempts < 1.
   FunctionExecutor(TrialFunction function, std::string name, int attempts);
+  std::string route() const override { return "function"; }
 
  protected:
   TrialAnswer attempt(const TrialRequest& request, int attempt) const override;

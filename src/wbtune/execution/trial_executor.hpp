@@ -29,6 +29,9 @@ class TrialExecutor {
   virtual bool reruns_are_free() const = 0;
   // Faults can be forced into its trials (tests: scenario/fault_injection.hpp).
   virtual bool takes_faults() const = 0;
+  // The route of trials run outside wbtune ("command", "function", "http"); empty for wbtune's
+  // own rollout. Part of a run's identity (run.json), so --resume does not switch routes.
+  virtual std::string route() const = 0;
 };
 
 class InProcessExecutor : public TrialExecutor {
@@ -37,6 +40,7 @@ class InProcessExecutor : public TrialExecutor {
                              const std::string& stem, const scenario::FaultInjection& fault) const override;
   bool reruns_are_free() const override { return true; }
   bool takes_faults() const override { return true; }
+  std::string route() const override { return {}; }
 };
 
 // The executor to use when none is given: the in-process one.

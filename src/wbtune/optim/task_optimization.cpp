@@ -25,7 +25,9 @@ using Clock = WallClock;
 
 // A run with --parallel N > 1 proposes other points than a sequential one, so N is part of it
 // (absent for N = 1, as in runs made before --parallel).
-record::RunInfo run_identity(const scenario::TrialRunner& runner, const optimizers::OptimizerRequest& request, int parallel) {
+// So is the route of trials run outside wbtune (execution/trial_executor.hpp).
+record::RunInfo run_identity(const scenario::TrialRunner& runner, const optimizers::OptimizerRequest& request, int parallel,
+                             const execution::TrialExecutor& executor) {
   record::RunInfo identity;
   identity.scenario_file = runner.scenario().file;
   identity.optimizer = request.identity.name();
@@ -33,6 +35,7 @@ record::RunInfo run_identity(const scenario::TrialRunner& runner, const optimize
   identity.seed = request.seed;
   identity.omega_names = runner.variable_names();
   identity.parallel = parallel;
+  identity.trials_run_by = executor.route();
   return identity;
 }
 
@@ -55,7 +58,7 @@ optimizers::OptimizerRequest optimizer_request(const scenario::TrialRunner& runn
 std::optional<record::RunSummary> start_or_resume(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options,
                                                   const optimizers::OptimizerRequest& request, int max_trials,
                                                   record::TrialLogFile& finished) {
-  record::RunInfo identity = run_identity(runner, request, options.parallel);
+  record::RunInfo identity = run_identity(runner, request, options.parallel, executor_of(options));
   identity.inputs = input_hashes(runner.scenario());
   if (options.resume)
     return read_run_to_resume({options.out_dir, options.progress}, runner.scenario(), identity, max_trials, finished);

@@ -14,6 +14,7 @@ nlohmann::json to_json(const RunInfo& r) {
                       {"seed", r.seed},
                       {"omega_names", r.omega_names}};
   if (r.parallel > 1) j["parallel"] = r.parallel;
+  if (!r.trials_run_by.empty()) j["trials_run_by"] = r.trials_run_by;
   if (r.inputs) {
     nlohmann::json inputs = nlohmann::json::object();
     for (const auto& [role, input] : *r.inputs) inputs[role] = {{"file", input.file}, {"hash", input.hash}};
@@ -31,6 +32,7 @@ RunInfo run_info_from_json(const nlohmann::json& j, const std::string& where) {
   r.seed = f.unsigned_integer("seed");
   r.omega_names = f.strings("omega_names");
   r.parallel = f.optional_integer("parallel").value_or(1);
+  r.trials_run_by = f.optional_string("trials_run_by").value_or("");
   if (r.parallel < 2 && f.has("parallel"))
     throw Error(where + ": field 'parallel' is " + std::to_string(r.parallel) + ", expected a width > 1 (absent for 1)");
   if (const std::optional<JsonFields> inputs = f.optional_object("inputs")) {

@@ -5,7 +5,8 @@
 //
 // The JSON form (keys sorted): scenario_file, optimizer (the kind asked for, e.g. "bo"), preset,
 // seed, omega_names, parallel (the --parallel width; only when > 1, as in runs made before
-// --parallel), inputs {ROLE: {file, hash}} for the roles "scenario", "robot.model",
+// --parallel), trials_run_by (the route of trials run outside wbtune: "command", "function",
+// "http"; absent for wbtune's own rollouts, as in runs made before the routes), inputs {ROLE: {file, hash}} for the roles "scenario", "robot.model",
 // "robot.scene" and, when the scenario has one, "robot.description" (hash: FNV-1a of the
 // file's bytes, 16 hex digits, or "unreadable").
 // Reading is strict: an Error names the file and the field. The one fallback: run.json of runs
@@ -32,6 +33,9 @@ struct RunInfo {
   std::uint64_t seed = 0;
   std::vector<std::string> omega_names;
   int parallel = 1;  // trials at a time
+  // Who runs the trials when not wbtune's own rollout ("command", "function", "http"): a run
+  // whose trials a robot ran is not continued in simulation, nor the other way round.
+  std::string trials_run_by;
   std::optional<std::map<std::string, InputFile>> inputs;  // by role
 };
 

@@ -41,6 +41,7 @@ struct AskedTrial {
 class RemoteExecutor : public execution::ExternalExecutor {
  public:
   RemoteExecutor(double timeout_s, int attempts);
+  std::string route() const override { return "http"; }
 
   // The pending trial (the same one until its log is accepted), its timeout started at the first
   // ask; nullopt when none is pending.
