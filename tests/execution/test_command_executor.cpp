@@ -7,6 +7,7 @@
 #include "wbtune/common/stop_request.hpp"
 #include "wbtune/execution/command_executor.hpp"
 #include "wbtune/optim/task_optimization.hpp"
+#include "wbtune/record/run_summary.hpp"
 #include "wbtune/record/trial_record.hpp"
 
 #include <gtest/gtest.h>
@@ -159,10 +160,13 @@ TEST(CommandOptimisation, AProgramWithAnotherControllerIsScoredAndOptimisedToo) 
   ASSERT_EQ(trials.size(), 4u);
   EXPECT_FALSE(trials[0].success);  // the obstacle stops its hand too
   EXPECT_FALSE(trials[0].failure.has_value()) << *trials[0].failure;  // no QP: the goal missed, nothing failed
-  const auto in_process = optimise(runner, testing::temp_dir("command_pd_in_process"), nullptr, 3);
+  const std::string in_process_dir = testing::temp_dir("command_pd_in_process");
+  const auto in_process = optimise(runner, in_process_dir, nullptr, 3);
   EXPECT_NE(trials[0].cost.j_T, in_process[0].cost.j_T);  // another controller, another execution
   EXPECT_TRUE(std::any_of(trials.begin(), trials.end(), [](const record::TrialRecord& t) { return t.success; }));
   EXPECT_TRUE(fs::exists(dir + "/trial_0000_qpos.csv"));
+  EXPECT_EQ(record::read_run_summary(dir + "/summary.json").trials_run_by, "command");
+  EXPECT_EQ(record::read_run_summary(in_process_dir + "/summary.json").trials_run_by, "");
 }
 
 TEST(CommandOptimisation, ResumeDoesNotRunARobotsTrialAgainForItsLogs) {

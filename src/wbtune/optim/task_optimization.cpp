@@ -99,6 +99,7 @@ record::RunSummary optimize_task(const scenario::TrialRunner& runner, const Task
   record::RunSummary summary = base_summary(runner);
   summary.preset = request.identity.preset;
   summary.optimizer = request.identity.name();
+  summary.trials_run_by = executor_of(options).route();
   const std::vector<record::TrialRecord> trials = run_trial_loop(runner, options, *optimizer, finished, max_trials, summary);
   summary.optimisation->seed = request.seed;
   if (!trials.front().success) {

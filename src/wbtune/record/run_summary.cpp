@@ -163,6 +163,7 @@ nlohmann::json to_json(const RunSummary& s) {
   j["camera"] = to_json(s.camera);
   j["preset"] = s.preset;
   j["optimizer"] = s.optimizer;
+  if (!s.trials_run_by.empty()) j["trials_run_by"] = s.trials_run_by;
   j["goal"] = nullable(s.goal);
   j["nominal"] = outcome_json(s.nominal);
   j["optimized"] = outcome_json(s.optimized);
@@ -191,6 +192,7 @@ RunSummary run_summary_from_json(const nlohmann::json& j, const std::string& whe
   read_scenario_fields(f, s);
   s.preset = f.string("preset");
   s.optimizer = f.string("optimizer");
+  s.trials_run_by = f.optional_string("trials_run_by").value_or("");
   s.goal = point_from(f, "goal");  // fallback of older summaries: absent, like null (unknown)
   const std::size_t n = s.omega_names.size();
   s.nominal = outcome_from(f.object("nominal"), n);

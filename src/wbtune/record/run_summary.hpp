@@ -10,7 +10,8 @@
 //   scenario, scenario_file, scene_model, robot_model, robot_description (only when the
 //   scenario has one), omega_names, omega_units, bounds {lower, upper}, snapshot_times,
 //   camera {lookat, distance, azimuth, elevation: each only when the scenario gives it},
-//   preset, optimizer, goal (null: unknown), nominal, optimized {trial, success, goal_error_m,
+//   preset, optimizer, trials_run_by (only for trials run outside wbtune: "command",
+//   "function", "http"), goal (null: unknown), nominal, optimized {trial, success, goal_error_m,
 //   omega, cost, fell}, trials, trials_to_success (null: none succeeded), failed_trials
 //   {before_first_success, over_run: {falls, qp_failures, other_failures}} (failed_trials.hpp;
 //   absent in summaries written before it), confidence (null), converged, sim_s, rollout_wall_s, rollout_realtime_factor, wall_s;
@@ -91,6 +92,7 @@ struct RunSummary {
   // preset: a BO run's preset ("paper", "default"), "" for every other optimiser and for a
   // rollout; optimizer: the optimiser's own name ("bo-paper", "random", ...; "rollout").
   std::string preset, optimizer;
+  std::string trials_run_by;  // empty: wbtune's own rollouts (execution/trial_executor.hpp route())
   std::optional<std::array<double, 3>> goal;  // the task's goal, world coordinates
 
   TrialOutcome nominal;

@@ -191,6 +191,10 @@ std::string render_html(const Summary& s, const TrialHistory& log, const std::ve
   h << "<dt>preset</dt><dd>" << html_escape(s.preset.empty() ? "-" : s.preset) << "</dd>\n"
     << "<dt>optimizer</dt><dd>" << html_escape(s.optimizer.empty() ? "-" : s.optimizer) << "</dd>\n";
   if (s.optimisation) h << "<dt>seed</dt><dd>" << s.optimisation->seed << "</dd>\n";
+  h << "<dt>trials run by</dt><dd>"
+    << (s.trials_run_by.empty() ? "wbtune's own MuJoCo rollout"
+                                : "a program outside wbtune (" + html_escape(s.trials_run_by) + " route): the logs it gave back, scored by wbtune")
+    << "</dd>\n";
   h << "<dt>parameters</dt><dd>";
   for (std::size_t i = 0; i < s.omega_names.size(); ++i) {
     h << (i ? ", " : "") << html_escape(s.omega_names[i]);
