@@ -19,12 +19,6 @@ void write_header(std::ostream& out, const scenario::TrialReference& r, const st
   out << "\n";
 }
 
-double goal_error(const scenario::ScoringGeometry& g, const Eigen::Vector3d& goal_actual) {
-  Eigen::Vector3d e = Eigen::Vector3d::Zero();
-  for (int a : g.goal_axes) e(a) = g.goal(a) - goal_actual(a);
-  return e.norm();
-}
-
 }  // namespace
 
 std::string executed_series_csv(const scenario::TrialReference& r, const scenario::ExecutedTrial& log, int rows) {
@@ -38,7 +32,7 @@ std::string executed_series_csv(const scenario::TrialReference& r, const scenari
     out << s.t;
     for (int i = 0; i < 3; ++i) out << "," << reference(i);
     for (int i = 0; i < 3; ++i) out << "," << s.actual(i);
-    out << "," << goal_error(r.geometry, s.goal_actual);
+    out << "," << scenario::goal_distance(r.geometry, s.goal_actual);
     for (Eigen::Index i = 0; i < s.tau.size(); ++i) out << "," << s.tau(i);
     for (Eigen::Index c = 0; c < log.task_errors.cols(); ++c) out << "," << log.task_errors(k, c);
     out << "\n";

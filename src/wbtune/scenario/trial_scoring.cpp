@@ -23,6 +23,10 @@ std::string mujoco_warnings(const mjData& d) {
 
 }  // namespace
 
+double goal_distance(const ScoringGeometry& geometry, const Eigen::Vector3d& goal_actual) {
+  return select_axes(geometry.goal - goal_actual, geometry.goal_axes).norm();
+}
+
 ScoringGeometry scoring_geometry(const TrialTasks& tasks) {
   ScoringGeometry g;
   g.scored_axes = tasks.scored().task->axes();
@@ -37,11 +41,12 @@ TrialScoring::TrialScoring(const Scenario& s, ScoringGeometry geometry)
     : scenario_(s), geometry_(std::move(geometry)), accumulator_(geometry_.goal_time, s.cost.goal_error) {}
 
 void TrialScoring::add_step(const ScoredStep& step) {
-  if (step.degraded && degraded_steps_++ == 0) first_degraded_ = "first at t = " + number_text(step.t) + " s: " + step.why_degraded;
+  if (step.degraded && degraded_steps_++ == 0)
+    first_degraded_ = "first at t = " + number_text(step.t) + " s: " + std::string(step.why_degraded);
   const std::vector<int>& axes = geometry_.scored_axes;
   accumulator_.add_step(step.t, select_axes(step.reference, axes), select_axes(step.actual, axes),
                         select_axes(geometry_.scored_goal, axes), *step.tau);
-  goal_error_ = select_axes(geometry_.goal - step.goal_actual, geometry_.goal_axes).norm();
+  goal_error_ = goal_distance(geometry_, step.goal_actual);
   last_time_ = step.t;
 }
 

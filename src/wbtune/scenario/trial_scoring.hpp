@@ -14,6 +14,7 @@
 #include "wbtune/simulation/simulator.hpp"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace wbtune::scenario {
@@ -37,8 +38,11 @@ struct ScoredStep {
   Eigen::Vector3d goal_actual;       // the goal task's point
   const Eigen::VectorXd* tau = nullptr;  // every joint torque of the step (not null)
   bool degraded = false;             // the controller left its full QP at this step
-  std::string why_degraded;          // its words for it (may be empty)
+  std::string_view why_degraded;     // its words for it (may be empty; read during add_step only)
 };
+
+// The goal task's distance to its goal on its controlled axes (m): what decides success.
+double goal_distance(const ScoringGeometry& geometry, const Eigen::Vector3d& goal_actual);
 
 class TrialScoring {
  public:
