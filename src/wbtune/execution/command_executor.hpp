@@ -32,7 +32,6 @@ class CommandExecutor : public ExternalExecutor {
  public:
   // Throws Error for an empty command, an unknown placeholder, a timeout <= 0 or attempts < 1.
   explicit CommandExecutor(CommandSettings settings);
-  const CommandSettings& settings() const { return settings_; }
   std::string route() const override { return "command"; }
 
  protected:

@@ -82,11 +82,7 @@ bool RemoteExecutor::wait_for_pending(double wait_s) {
 
 TellVerdict RemoteExecutor::tell(const std::string& trial_id, std::string log_text, std::string qpos_text) {
   std::unique_lock lock(mutex_);
-  if (told_.count(trial_id)) {
-    TellRefused e("trial " + trial_id + " was told already and its log accepted; a trial is told once");
-    e.already_told = true;
-    throw e;
-  }
+  if (told_.count(trial_id)) throw TellRefused("trial " + trial_id + " was told already and its log accepted; a trial is told once");
   if (judging_ && judging_id_ == trial_id) throw TellRefused("a log for trial " + trial_id + " is being judged; wait for its verdict");
   if (!pending_ || pending_->asked.trial_id != trial_id)
     throw TellRefused("trial " + trial_id + " was not asked" +

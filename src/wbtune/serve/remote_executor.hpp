@@ -52,7 +52,6 @@ class RemoteExecutor : public execution::ExternalExecutor {
   // trial is pending: never asked, told already, or being judged.
   struct TellRefused : Error {
     using Error::Error;
-    bool already_told = false;
   };
   TellVerdict tell(const std::string& trial_id, std::string log_text, std::string qpos_text);
   void close();  // every wait ends (also when the loop has ended); the loop's next attempt throws Interrupted
