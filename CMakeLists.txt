@@ -61,7 +61,7 @@ endif()
 
 # Modules in data-flow order; each folder has its own CMakeLists.txt ("models" has only tests:
 # the MJCF files under models/).
-set(WBTUNE_MODULES common io models model trajectory qp control simulation cost bo record optimizers parallel optim scenario execution serve report evaluation bench cli)
+set(WBTUNE_MODULES common io models model trajectory qp control simulation cost bo record optimizers experience parallel optim scenario execution serve report evaluation bench cli)
 foreach(module IN LISTS WBTUNE_MODULES)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/wbtune/${module}/CMakeLists.txt)
     add_subdirectory(src/wbtune/${module})

@@ -99,6 +99,14 @@ disturbances:
     frame: r_hand                      # the cube's centre: 4 cm along the palm normal of
     offset: [-0.057654, -0.045557, 0.013694]   # site r_hand, in the r_hand body frame
 
+# The instance: the cube's mass and where it goes (the weight family draws them: the mass, and
+# the target within 3 cm per axis; docs/experience.md).
+context:
+  - {name: payload_mass_kg, field: "disturbances[payload].mass", range: [0.6, 1.7]}
+  - {name: target_x_m, field: "tasks[right_hand].trajectory.waypoints[-1][0]", range: [0.11, 0.19]}
+  - {name: target_y_m, field: "tasks[right_hand].trajectory.waypoints[-1][1]", range: [0.21, 0.29]}
+  - {name: target_z_m, field: "tasks[right_hand].trajectory.waypoints[-1][2]", range: [-0.04, 0.04]}
+
 # The goal term scores the closest approach so far, not the paper's instantaneous goal error.
 # A failed trial runs to 15 s, far past the last waypoint (6.3 s), where the paper's weight
 # (t / 6.3)^10 reaches about 5800: its goal term is then set by the final sag, the same

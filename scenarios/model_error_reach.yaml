@@ -83,6 +83,11 @@ disturbances:
     bodies: [r_forearm, r_wrist_1, r_hand]
     mass_scale: 1.5                     # inertia scaled with it (same shape, denser)
 
+# How much heavier the forearm and hand are than the controller's model (the model_error
+# family draws it; docs/experience.md).
+context:
+  - {name: mass_scale, field: "disturbances[model_error].mass_scale", range: [1.2, 1.9]}
+
 # Closest approach so far, as in heavy_weight.yaml (a failed trial runs on far past the last waypoint).
 cost:
   goal_error: closest_so_far

@@ -65,6 +65,13 @@ disturbances:
     relative_to_task: right_hand
     offset: [0.0, 0.0, 0.12]             # plate centre 12 cm above the hand's start
 
+# The plate's instance (the obstacle and obstacle_early families of `wbtune bench
+# sample-efficiency` draw these): runs on other instances share what they learned through an
+# experience store (docs/experience.md).
+context:
+  - {name: plate_height_m, field: "disturbances[obstacle].offset[2]", range: [0.06, 0.18]}
+  - {name: plate_time_s, field: "disturbances[obstacle].time", range: [0.4, 1.4]}
+
 termination:
   goal_tolerance: 0.03
   time_limit: 10.0

@@ -73,6 +73,11 @@ disturbances:
     relative_to_task: right_hand
     offset: [0.0, -0.22, 0.24]
 
+# The plates' heights above the hand's start (the course family draws them; docs/experience.md).
+context:
+  - {name: low_plate_height_m, field: "disturbances[0].offset[2]", range: [0.05, 0.11]}
+  - {name: high_plate_height_m, field: "disturbances[1].offset[2]", range: [0.20, 0.28]}
+
 termination:
   goal_tolerance: 0.03
   time_limit: 10.0

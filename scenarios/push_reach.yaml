@@ -90,6 +90,12 @@ disturbances:
     time: 1.5                           # s of trial time
     duration: 13.5                      # to the end of the trial
 
+# The push's size (its force's length; setting it keeps the direction) and start (the push
+# family draws them and stretches the push to the trial's end; docs/experience.md).
+context:
+  - {name: push_force_n, field: "disturbances[push].force", range: [3.0, 5.5]}
+  - {name: push_time_s, field: "disturbances[push].time", range: [0.5, 2.5]}
+
 # Closest approach so far, as in heavy_weight.yaml (a failed trial runs on far past the last waypoint).
 cost:
   goal_error: closest_so_far

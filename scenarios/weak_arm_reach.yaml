@@ -85,6 +85,11 @@ disturbances:
     joints: [r_shoulder_pitch, r_shoulder_roll, r_shoulder_yaw, r_elbow]
     torque_scale: 0.8                   # the fraction of the command that reaches the joint
 
+# The fraction of the commanded torque that reaches the arm's joints (the actuator family
+# draws it; docs/experience.md).
+context:
+  - {name: torque_scale, field: "disturbances[actuator].torque_scale", range: [0.65, 0.95]}
+
 # Closest approach so far, as in heavy_weight.yaml (a failed trial runs on far past the last waypoint).
 cost:
   goal_error: closest_so_far

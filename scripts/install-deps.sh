@@ -17,6 +17,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module (python/) and its tests
   libopenmpi-dev openmpi-bin           # optional: sweeps over MPI ranks (mpirun; CMake option WBTUNE_MPI)
   libcpp-httplib-dev                  # `wbtune serve`: trials over HTTP from a robot computer
+  libsqlite3-dev                      # experience stores: trials shared by runs, processes and MPI ranks
   clang libclang-rt-14-dev            # the scenario-loader fuzzer: clang with libFuzzer (scripts/run-fuzz.sh)
 )
 

@@ -261,8 +261,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCommand{"unknown_command", [](const Places&) { return Args{"frobnicate"}; },
                    [](const Places&) { return Args{"unknown command 'frobnicate'", "optimize"}; }},
         // Issue 27: CLI11 printed the top-level help and exited 0 for this.
-        BadCommand{"unknown_command_with_help", [](const Places&) { return Args{"recommend", "--help"}; },
-                   [](const Places&) { return Args{"unknown command 'recommend' (commands: ", "optimize"}; }},
+        BadCommand{"unknown_command_with_help", [](const Places&) { return Args{"suggest", "--help"}; },
+                   [](const Places&) { return Args{"unknown command 'suggest' (commands: ", "optimize"}; }},
         BadCommand{"unknown_benchmark", [](const Places&) { return Args{"bench", "frobnicate"}; },
                    [](const Places&) { return Args{"unknown command 'bench frobnicate' (bench commands: ", "sample-efficiency"}; }},
         BadCommand{"no_command", [](const Places&) { return Args{}; },

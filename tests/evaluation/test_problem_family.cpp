@@ -197,3 +197,49 @@ TEST(ProblemFamily, CourseInstancesMoveBothPlatesAndCarryTheWeaveAsTheirWitness)
 
 }  // namespace
 }  // namespace wbtune::evaluation
+
+namespace wbtune::evaluation {
+namespace {
+
+// Every instance carries its context (scenario/scenario_context.hpp), and writing those values
+// into the base file (with_context) gives the instance's disturbance: what the experience store
+// records as the context is what the trial ran in.
+TEST(ProblemFamily, InstancesCarryTheirContextAndTheFileWithItIsTheSameInstance) {
+  for (const Family family : {Family::obstacle, Family::obstacle_early, Family::weight, Family::push, Family::model_error,
+                              Family::actuator, Family::course}) {
+    const scenario::Scenario shipped = base(family);
+    for (const ProblemInstance& instance : generate_instances(family, shipped, 5, 3)) {
+      const scenario::ScenarioContext& c = instance.scenario.context;
+      ASSERT_TRUE(c.declared()) << family_name(family);
+      EXPECT_EQ(c.identity, shipped.context.identity);
+      EXPECT_NE(c.values, shipped.context.values) << family_name(family) << " #" << instance.index;
+      const scenario::Scenario written = scenario::with_context(shipped, c.values);
+      const auto& d = written.disturbances;
+      const auto& e = instance.scenario.disturbances;
+      for (std::size_t k = 0; k < d.of_type<scenario::ObstacleSpec>().size(); ++k) {
+        EXPECT_EQ(d.of_type<scenario::ObstacleSpec>()[k]->offset, e.of_type<scenario::ObstacleSpec>()[k]->offset);
+        EXPECT_EQ(d.of_type<scenario::ObstacleSpec>()[k]->time, e.of_type<scenario::ObstacleSpec>()[k]->time);
+      }
+      if (!d.of_type<scenario::PayloadSpec>().empty()) {
+        EXPECT_EQ(d.of_type<scenario::PayloadSpec>().front()->mass, e.of_type<scenario::PayloadSpec>().front()->mass);
+        const auto& target = [](const scenario::Scenario& s) { return s.task(s.optimisation.task).trajectory->points; };
+        EXPECT_EQ(target(written).row(2), target(instance.scenario).row(2));
+      }
+      if (!d.of_type<scenario::PushSpec>().empty()) {
+        EXPECT_TRUE(d.of_type<scenario::PushSpec>().front()->force.isApprox(e.of_type<scenario::PushSpec>().front()->force, 1e-15));
+        EXPECT_EQ(d.of_type<scenario::PushSpec>().front()->time, e.of_type<scenario::PushSpec>().front()->time);
+      }
+      if (!d.of_type<scenario::ModelErrorSpec>().empty()) {
+        EXPECT_EQ(d.of_type<scenario::ModelErrorSpec>().front()->mass_scale, e.of_type<scenario::ModelErrorSpec>().front()->mass_scale);
+        EXPECT_EQ(d.of_type<scenario::ModelErrorSpec>().front()->inertia_scale, e.of_type<scenario::ModelErrorSpec>().front()->inertia_scale);
+      }
+      if (!d.of_type<scenario::ActuatorFaultSpec>().empty()) {
+        EXPECT_EQ(d.of_type<scenario::ActuatorFaultSpec>().front()->torque_scale,
+                  e.of_type<scenario::ActuatorFaultSpec>().front()->torque_scale);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace wbtune::evaluation

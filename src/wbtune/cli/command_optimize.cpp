@@ -34,6 +34,8 @@ struct OptimizeArgs {
   std::string trial_command;
   double trial_timeout = 600.0;
   int trial_attempts = 3;
+  std::string experience;
+  bool experience_read_only = false;
 };
 
 // The first SIGINT, SIGTERM or SIGHUP: the trial under way ends at its next control period and
@@ -131,6 +133,10 @@ void add_optimize_options(CLI::App& app, OptimizeArgs& args) {
   app.add_option("--trial-attempts", args.trial_attempts,
                  "Runs of a trial whose program fails or whose log is refused, in all, before the run stops (default 3)")
       ->check(wbtune::cli::whole_number(1, 100));
+  app.add_option("--experience", args.experience,
+                 "Experience store (SQLite, created when absent): start from what earlier runs of this scenario learned in other "
+                 "contexts, and add this run's trials to it (docs/experience.md)");
+  app.add_flag("--experience-read-only", args.experience_read_only, "Learn from --experience but do not add this run's trials");
 }
 
 // Under mpirun every rank runs this command: rank 0 optimises, the others run its trials.
@@ -158,6 +164,8 @@ wbtune::optim::TaskOptimizationOptions task_options(const OptimizeArgs& args, wb
   options.progress = &std::cout;
   options.resume = args.resume;
   options.overwrite = args.overwrite;
+  if (args.experience_read_only && args.experience.empty()) throw wbtune::Error("--experience-read-only needs --experience FILE");
+  if (!args.experience.empty()) options.experience = wbtune::optim::ExperienceOptions{args.experience, !args.experience_read_only, {}};
   return options;
 }
 

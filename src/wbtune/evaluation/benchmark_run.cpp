@@ -97,7 +97,7 @@ void check_optimizer_fits(const scenario::TrialRunner& runner, const std::string
 }
 
 BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& optimizer, int budget, std::uint64_t seed,
-                           bool full_budget, int batch, bool reflect) {
+                           bool full_budget, int batch, bool reflect, const OptimizerWrap& wrap) {
   check_run_arguments(optimizer, budget, batch);
   const auto start = Clock::now();
   const scenario::TrialRunner runner(instance.scenario);
@@ -108,7 +108,8 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
   // The optimiser's coordinates and the trial's: the same point seen in the reflected box.
   const auto flipped = [&](const Eigen::VectorXd& x) { return evaluation::reflect(x, axes, lower, upper); };
   const Eigen::VectorXd nominal_seen = flipped(runner.default_omega());
-  const std::unique_ptr<optimizers::Optimizer> opt = optimizers::make_optimizer(benchmark_request(runner, optimizer, seed, nominal_seen));
+  std::unique_ptr<optimizers::Optimizer> opt = optimizers::make_optimizer(benchmark_request(runner, optimizer, seed, nominal_seen));
+  if (wrap) opt = wrap(std::move(opt), runner, axes);
 
   BenchmarkRun run = empty_run(instance.index, optimizer, seed, budget);
   if (reflect) run.reflected_axes = axes;
@@ -136,6 +137,7 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
   const auto observe = [&](std::size_t k) {
     const record::TrialRecord& t = run.trials[k];
     opt->observe_trial(seen[k], t.cost.objective, t.failure.has_value());
+    opt->observe_facts(seen[k], {t.success, t.failure.has_value(), t.closest_goal_error_m});
   };
   // Batch 0: the nominal trial, with what the optimiser proposes beside it (as optimize --parallel).
   std::vector<optimizers::Suggestion> beside = batch > 1 ? opt->suggest_alongside(nominal_seen, std::min(batch - 1, budget))

@@ -10,7 +10,11 @@
 #include "wbtune/evaluation/problem_family.hpp"
 #include "wbtune/record/benchmark_run_record.hpp"
 
+#include "wbtune/optimizers/optimizer.hpp"
+
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,8 +48,12 @@ using record::BenchmarkRun;
 // trial omega = reflect(x) and it observes the outcome at x; the trials keep the omega that
 // ran and run.reflected_axes says which axes were flipped. A draw that flips nothing gives the
 // unreflected run.
+// wrap: when set, the optimiser the run uses is wrap(the one built, the instance's runner, the
+// reflected axes): a warm start from experience (experience/warm_start_optimizer.hpp).
+using OptimizerWrap = std::function<std::unique_ptr<optimizers::Optimizer>(
+    std::unique_ptr<optimizers::Optimizer>, const scenario::TrialRunner&, const std::vector<int>& reflected_axes)>;
 BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& optimizer, int budget, std::uint64_t seed,
-                           bool full_budget = false, int batch = 1, bool reflect = false);
+                           bool full_budget = false, int batch = 1, bool reflect = false, const OptimizerWrap& wrap = {});
 
 // Lowest objective among trials 0..k for k = 0..budget; a run that ended earlier keeps its
 // last value (the best it had found when it stopped).

@@ -18,6 +18,26 @@ namespace {
 
 std::uint64_t instance_seed(std::uint64_t seed, int index) { return mix64(mix64(seed) ^ static_cast<std::uint64_t>(index)); }
 
+// The instance's context values (scenario/scenario_context.hpp), by the names the family gives
+// what it drew; nothing for a base scenario that declares no context. Its declared names must be
+// the family's, and each value within its declared range.
+void fill_context(ProblemInstance& instance, const std::vector<std::pair<std::string, double>>& drawn) {
+  scenario::ScenarioContext& context = instance.scenario.context;
+  if (!context.declared()) return;
+  std::vector<std::string> names;
+  for (const auto& [name, value] : drawn) names.push_back(name);
+  if (context.entries.size() != drawn.size())
+    throw Error(instance.scenario.file + ": the " + family_name(instance.family) + " family fills the context " + joined(names) +
+                "; the scenario declares " + joined(context.names()));
+  for (const auto& [name, value] : drawn) {
+    const scenario::ContextEntry& entry = context.entries[static_cast<std::size_t>(context.index(name))];
+    if (value < entry.low || value > entry.high)
+      throw Error(entry.where + ": " + name + ": the " + family_name(instance.family) + " family drew " + number_text(value) +
+                  ", outside the declared range [" + number_text(entry.low) + ", " + number_text(entry.high) + "]");
+    context.values(context.index(name)) = value;
+  }
+}
+
 // The scenario's one plate moved to a height and an appearance time drawn from `ranges`.
 ProblemInstance plate_instance(const scenario::Scenario& base, int index, Family family, bo::Random& random,
                                const PlateRanges& ranges) {
@@ -33,6 +53,7 @@ ProblemInstance plate_instance(const scenario::Scenario& base, int index, Family
   plate.offset.z() = random.uniform(ranges.height_min, ranges.height_max);
   plate.time = random.uniform(ranges.time_min, ranges.time_max);
   instance.parameters.values = {{"plate_height_m", plate.offset.z()}, {"plate_time_s", plate.time}};
+  fill_context(instance, {{"plate_height_m", plate.offset.z()}, {"plate_time_s", plate.time}});
   return instance;
 }
 
@@ -67,6 +88,7 @@ ProblemInstance weight_instance(const scenario::Scenario& base, int index, bo::R
   instance.parameters.values = {{"payload_mass_kg", payload.mass},
                                 {"target_offset_m", std::vector<double>{offset.x(), offset.y(), offset.z()}},
                                 {"target_m", std::vector<double>{target.x(), target.y(), target.z()}}};
+  fill_context(instance, {{"payload_mass_kg", payload.mass}, {"target_x_m", target.x()}, {"target_y_m", target.y()}, {"target_z_m", target.z()}});
   return instance;
 }
 
@@ -97,6 +119,7 @@ ProblemInstance push_instance(const scenario::Scenario& base, int index, bo::Ran
   push.time = random.uniform(r.push_time_min, r.push_time_max);
   push.duration = std::max(push.duration, base.termination.time_limit - push.time);  // to the end, as shipped
   instance.parameters.values = {{"push_force_n", force}, {"push_time_s", push.time}};
+  fill_context(instance, {{"push_force_n", force}, {"push_time_s", push.time}});
   return instance;
 }
 
@@ -107,6 +130,7 @@ ProblemInstance model_error_instance(const scenario::Scenario& base, int index, 
   error.mass_scale = random.uniform(r.mass_scale_min, r.mass_scale_max);
   error.inertia_scale = error.mass_scale;
   instance.parameters.values = {{"mass_scale", error.mass_scale}};
+  fill_context(instance, {{"mass_scale", error.mass_scale}});
   return instance;
 }
 
@@ -115,6 +139,7 @@ ProblemInstance actuator_instance(const scenario::Scenario& base, int index, bo:
   scenario::ActuatorFaultSpec& fault = only_disturbance<scenario::ActuatorFaultSpec>(instance, "actuator", "actuator");
   fault.torque_scale = random.uniform(r.torque_scale_min, r.torque_scale_max);
   instance.parameters.values = {{"torque_scale", fault.torque_scale}};
+  fill_context(instance, {{"torque_scale", fault.torque_scale}});
   return instance;
 }
 
@@ -138,6 +163,7 @@ ProblemInstance course_instance(const scenario::Scenario& base, int index, bo::R
   low.offset.z() = random.uniform(r.low_plate_height_min, r.low_plate_height_max);
   high.offset.z() = random.uniform(r.high_plate_height_min, r.high_plate_height_max);
   instance.parameters.values = {{"low_plate_height_m", low.offset.z()}, {"high_plate_height_m", high.offset.z()}};
+  fill_context(instance, {{"low_plate_height_m", low.offset.z()}, {"high_plate_height_m", high.offset.z()}});
   const double between = 0.5 * (low.offset.z() + high.offset.z()) + 0.01;
   const std::vector<double>& t = o.insert_times;
   Eigen::VectorXd weave(12);

@@ -91,6 +91,15 @@ record::RunSummary optimize_task(const scenario::TrialRunner& runner, const Task
   } catch (const Error& e) {
     throw Error(s.file + ": " + e.what());
   }
+  // The store next: one refused (another scenario's, damaged, locked) leaves --out untouched.
+  std::optional<ExperienceLink> experience;
+  if (options.experience) {
+    if (options.resume)
+      throw Error("--experience cannot continue a run (--resume): the store may have grown since it began, so the optimiser would "
+                  "not suggest what the run logged; resume without --experience, or start a new run");
+    experience.emplace(*options.experience, runner, request.seed, options.progress);
+    optimizer = experience->wrap(std::move(optimizer));
+  }
   const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, input_files(s)});
 
   // A resumed run replays its finished trials instead of running them again.
@@ -100,7 +109,18 @@ record::RunSummary optimize_task(const scenario::TrialRunner& runner, const Task
   summary.preset = request.identity.preset;
   summary.optimizer = request.identity.name();
   summary.trials_run_by = executor_of(options).route();
-  const std::vector<record::TrialRecord> trials = run_trial_loop(runner, options, *optimizer, finished, max_trials, summary);
+  TaskOptimizationOptions loop_options = options;
+  if (experience) {
+    experience->begin({fs::path(options.out_dir).filename().string(), request.identity.name(), request.seed,
+                       {s.context.values.data(), s.context.values.data() + s.context.values.size()},
+                       fs::absolute(options.out_dir).lexically_normal().string()});
+    loop_options.on_trial = [&experience, &options](const record::TrialRecord& trial) {
+      experience->keep(trial);
+      if (options.on_trial) options.on_trial(trial);
+    };
+  }
+  const std::vector<record::TrialRecord> trials = run_trial_loop(runner, loop_options, *optimizer, finished, max_trials, summary);
+  if (experience && options.progress && !experience->missed_warning().empty()) *options.progress << experience->missed_warning() << "\n";
   summary.optimisation->seed = request.seed;
   if (!trials.front().success) {
     const std::vector<double>& best = best_observed(trials).omega;

@@ -20,6 +20,7 @@
 // checked (an Error names the file and the system's reason). The loop itself is
 // trial_loop.hpp, the files beside the trials run_output.hpp; `wbtune rollout` is rollout_task.hpp.
 #include "wbtune/execution/trial_executor.hpp"
+#include "wbtune/optim/experience_link.hpp"
 #include "wbtune/record/run_summary.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/scenario/fault_injection.hpp"
@@ -66,6 +67,11 @@ struct TaskOptimizationOptions {
   // Called with the trials.jsonl record of each trial run (not of those --resume reads back),
   // once it is logged; an exception it throws ends the run and propagates (the Python module).
   std::function<void(const record::TrialRecord& trial)> on_trial;
+  // Learn from and add to an experience store (experience_link.hpp): the optimiser is warm-
+  // started from the store's earlier trials, and the run's trials are appended as they finish.
+  // Not with resume (the store may have grown since the run began, so the replayed suggestions
+  // would not be the ones logged).
+  std::optional<ExperienceOptions> experience;
 };
 
 // The executor the options name, the in-process one when none.

@@ -249,7 +249,11 @@ scenario::TrialOutcome run_trial_logs(const scenario::TrialRunner& runner, const
 record::TrialRecord score_into_record(const scenario::TrialRunner& runner, int index, scenario::TrialOutcome& outcome,
                                       cost::CostNormaliser& normaliser) {
   const TrialScore score = score_trial(outcome, normaliser, runner.scenario().termination.failure_cost);
-  return make_trial_record(index, outcome, score, runner.variable_names());
+  record::TrialRecord record = make_trial_record(index, outcome, score, runner.variable_names());
+  const scenario::ScenarioContext& context = runner.scenario().context;
+  for (std::size_t i = 0; i < context.entries.size(); ++i)
+    record.context.emplace(context.entries[i].name, context.values(static_cast<Eigen::Index>(i)));
+  return record;
 }
 
 record::TrialRecord run_trial(const scenario::TrialRunner& runner, const Eigen::VectorXd& omega, int index,

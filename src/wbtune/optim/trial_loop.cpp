@@ -225,6 +225,7 @@ class TrialLoop {
     for (; observed_ < trials_.size(); ++observed_) {
       const TrialRecord& t = trials_[observed_];
       optimizer_.observe_trial(as_vector(t.omega), t.cost.objective, failed(t));
+      optimizer_.observe_facts(as_vector(t.omega), {t.success, failed(t), t.closest_goal_error_m});
       if (t.success && !trials_to_success_) trials_to_success_ = t.trial;
     }
   }

@@ -20,6 +20,14 @@ struct Suggestion {
   std::optional<double> confidence;  // BO's in this point (percent), none for other optimisers
 };
 
+// What a trial showed beyond its cost, for an optimiser that learns from it across disturbance
+// instances (experience/warm_start_optimizer.hpp); the others ignore it.
+struct TrialFacts {
+  bool success = false;
+  bool failed = false;                         // fell, QP failure, diverged
+  std::optional<double> closest_goal_error_m;  // none: ended before its first control step
+};
+
 class Optimizer {
  public:
   virtual ~Optimizer() = default;
@@ -49,6 +57,8 @@ class Optimizer {
     else
       observe(omega, cost);
   }
+  // Called after observe()/observe_failed() for the same omega, with what else the trial showed.
+  virtual void observe_facts(const Eigen::VectorXd& /*omega*/, const TrialFacts& /*facts*/) {}
   // Empty while the optimiser wants more trials; otherwise why it is done.
   virtual std::string stop_reason() const { return {}; }
   // Asked after suggest(): non-empty when the point just suggested should not be run, and the

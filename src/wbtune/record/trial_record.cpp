@@ -85,6 +85,7 @@ nlohmann::json to_json(const TrialRecord& r) {
   if (r.safety_bound_met) j["safety_bound_met"] = *r.safety_bound_met;
   j["replay"] = r.replay;
   if (r.batch) j["batch"] = *r.batch;
+  if (!r.context.empty()) j["context"] = r.context;
   j["cost_scalings"] = {{"first_trial_max_energy", nullable(r.cost_scalings.first_trial_max_energy)},
                         {"first_trial_total", nullable(r.cost_scalings.first_trial_total)}};
   return j;
@@ -118,6 +119,9 @@ TrialRecord from_json(const nlohmann::json& j, const std::string& where) {
   // Only trials of a run with --parallel N > 1 have it.
   r.batch = f.optional_integer("batch");
   if (r.batch && *r.batch < 0) throw Error(where + ": field 'batch' is " + std::to_string(*r.batch) + ", expected a whole number >= 0");
+  // Only scenarios that declare a context have it.
+  if (const std::optional<JsonFields> context = f.optional_object("context"))
+    for (const auto& item : context->json().items()) r.context.emplace(item.key(), context->number(item.key()));
   const JsonFields scalings = f.object("cost_scalings");
   r.cost_scalings.first_trial_max_energy = scalings.nullable_number("first_trial_max_energy");
   r.cost_scalings.first_trial_total = scalings.nullable_number("first_trial_total");

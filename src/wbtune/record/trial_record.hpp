@@ -15,7 +15,7 @@
 //   success, goal_error_m, closest_goal_error_m, goal_m, fell, failure, degraded_control_steps,
 //   sim_s, rollout_wall_s, bo_update_s, confidence, predicted_failure_probability and
 //   safety_bound_met (trials chosen with a failure classifier only), replay, batch (--parallel
-//   runs only),
+//   runs only), context {NAME: value} (scenarios that declare one only),
 //   cost_scalings {first_trial_max_energy, first_trial_total}
 // Reading is strict: a missing required field or a value of the wrong type is an Error naming
 // the field, and, through read_trial_log, the file and the line. The only fields a log may
@@ -24,6 +24,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,6 +69,9 @@ struct TrialRecord {
   // one batch ran at the same time). nullopt (absent from the JSON) when trials ran one by one.
   std::optional<int> batch;
   CostScalings cost_scalings;
+  // The scenario's context values (scenario/scenario_context.hpp) by name: the disturbance
+  // instance the trial ran in. Empty (absent from the JSON) when the scenario declares none.
+  std::map<std::string, double> context;
 };
 
 nlohmann::json to_json(const TrialRecord& record);

@@ -9,6 +9,7 @@
 #include "wbtune/optimizers/optimizer_identity.hpp"
 #include "wbtune/record/camera_settings.hpp"
 #include "wbtune/scenario/disturbance.hpp"
+#include "wbtune/scenario/scenario_context.hpp"
 #include "wbtune/scenario/task_spec.hpp"
 #include "wbtune/trajectory/optimizable_trajectory.hpp"
 
@@ -77,6 +78,7 @@ struct Scenario {
   TerminationSpec termination;
   cost::CostOptions cost;
   ReportSpec report;
+  ScenarioContext context;  // the numbers that tell its disturbance instance (scenario_context.hpp)
 
   const TaskSpec& task(const std::string& name) const;  // throws Error listing the task names
 };

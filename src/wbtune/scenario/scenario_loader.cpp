@@ -352,6 +352,9 @@ Scenario read_scenario(const io::YamlMap& root, const std::string& file, const f
 
   if (auto cost = root.map_if("cost")) read_cost(*cost, s.cost);
   if (auto report = root.map_if("report")) read_report(*report, s);
+  std::vector<std::string> identity_files{s.robot_model, s.scene};
+  if (!s.robot_description.empty()) identity_files.insert(identity_files.begin(), s.robot_description);
+  s.context = read_context(root, YAML::Dump(root.node()), base.string(), identity_files);
   root.reject_unknown_keys();
   return s;
 }
@@ -368,6 +371,14 @@ Scenario load_scenario(const std::string& path) {
 
 Scenario parse_scenario(const std::string& text, const std::string& display_name, const std::string& base_dir) {
   return read_scenario(io::YamlMap::parse(text, display_name), display_name, fs::path(base_dir));
+}
+
+Scenario with_context(const Scenario& scenario, const Eigen::VectorXd& values) {
+  const std::string text = text_with_context(scenario.context, values, scenario.file);
+  Scenario edited = parse_scenario(text, scenario.file + " (context " + context_text(scenario.context, values) + ")",
+                                   scenario.context.base_dir);
+  edited.file = scenario.file;
+  return edited;
 }
 
 }  // namespace wbtune::scenario

@@ -12,5 +12,9 @@ Scenario load_scenario(const std::string& path);
 // The same from text in memory (e.g. the fuzzer, tests/fuzz): `display_name` stands for the
 // file in messages and in Scenario::file; relative model paths resolve against `base_dir`.
 Scenario parse_scenario(const std::string& text, const std::string& display_name, const std::string& base_dir);
+// The scenario with its context (scenario_context.hpp) set to `values`, one per declared entry:
+// its file's text with those fields edited, read again (so every check of a file applies), with
+// the same `file`. Throws Error for a value outside its range or a count that differs.
+Scenario with_context(const Scenario& scenario, const Eigen::VectorXd& values);
 
 }  // namespace wbtune::scenario
