@@ -8,6 +8,7 @@
 
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
+#include "wbtune/optim/experience_link.hpp"
 #include "wbtune/optim/task_optimization.hpp"
 #include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/record/run_summary.hpp"
@@ -79,12 +80,14 @@ std::vector<std::string> write_movie_and_report(const std::string& out, bool mov
 
 py::object optimize(const PyScenario& scenario, const py::object& out_value, const py::object& optimizer, const py::object& preset,
                     const py::object& max_trials, const py::object& seed, const py::object& parallel, const py::object& on_trial,
-                    bool report, bool movie, bool progress, bool resume, const py::object& run_trial, const py::object& trial_attempts) {
+                    bool report, bool movie, bool progress, bool resume, const py::object& run_trial, const py::object& trial_attempts,
+                    const py::object& experience, bool experience_read_only) {
   const std::string out = to_path(out_value, "out");
   if (!on_trial.is_none() && !PyCallable_Check(on_trial.ptr()))
     throw py::type_error("on_trial: expected a callable taking one dict, got " + std::string(py::str(on_trial.get_type().attr("__name__"))));
   optim::TaskOptimizationOptions options = options_from(optimizer, preset, max_trials, seed, parallel, out, resume);
   if (progress) options.progress = &std::cout;
+  if (!experience.is_none()) options.experience = optim::ExperienceOptions{to_path(experience, "experience"), !experience_read_only, {}};
   std::exception_ptr raised;
   std::unique_ptr<execution::FunctionExecutor> executor;
   if (!run_trial.is_none()) {
@@ -144,6 +147,30 @@ py::object movie(const py::object& dir_value, const py::object& out_value, const
   return d;
 }
 
+// recommend(scenario, experience): what the store says to try first, as `wbtune recommend`.
+py::object recommend(const PyScenario& scenario, const py::object& experience_value) {
+  const std::string store_path = to_path(experience_value, "experience");
+  experience::Recommendation r;
+  std::size_t trials = 0;
+  {
+    py::gil_scoped_release release;
+    const experience::ExperienceStore store =
+        experience::ExperienceStore::open(store_path, optim::store_identity(*scenario.runner), experience::OpenMode::read_only);
+    const std::vector<experience::StoredTrial> stored = store.trials();
+    trials = stored.size();
+    const std::optional<experience::ContextualModel> model = optim::experience_model(*scenario.runner, stored);
+    if (!model) throw Error(store_path + ": holds " + std::to_string(trials) + " trials, none with a goal error to learn from");
+    r = model->best(scenario.runner->scenario().context.values);
+  }
+  py::dict d;
+  d["omega"] = to_numpy(r.omega);
+  d["omega_names"] = scenario.runner->variable_names();
+  d["success_probability"] = r.success_probability;
+  d["predicted_goal_error_m"] = r.goal_error_m;
+  d["trials"] = trials;
+  return d;
+}
+
 }  // namespace
 
 void bind_optimize(py::module_& m) {
@@ -151,6 +178,7 @@ void bind_optimize(py::module_& m) {
         py::arg("preset") = py::none(), py::arg("max_trials") = py::none(), py::arg("seed") = py::none(),
         py::arg("parallel") = 1, py::arg("on_trial") = py::none(), py::arg("report") = true, py::arg("movie") = true, py::arg("progress") = false,
         py::arg("resume") = false, py::arg("run_trial") = py::none(), py::arg("trial_attempts") = 3,
+        py::arg("experience") = py::none(), py::arg("experience_read_only") = false,
         "Optimises the scenario's waypoints (paper Algorithm 1) like `wbtune optimize`, writing the same files into\n"
         "`out` (trials.jsonl, trial_NNNN*.csv, run.json, summary.json, surrogate.json, nominal_vs_optimised.mp4 unless\n"
         "movie=False, report.html unless report=False). optimizer, preset, max_trials, seed override the scenario's;\n"
@@ -163,7 +191,13 @@ void bind_optimize(py::module_& m) {
         "control time as arrays, the log's required columns) and returns the executed log as a dict of 1-D arrays\n"
         "(t, act_x, act_y, act_z, tau_<joint>..., optionally fell, stopped, degraded, and \"qpos\": a dict for the\n"
         "report's frames). A log that is refused is asked for again, up to trial_attempts times in all\n"
-        "(docs/external-trials.md).");
+        "(docs/external-trials.md).\n"
+        "experience=FILE warm-starts the run from an experience store of this scenario and adds its trials to it\n"
+        "(unless experience_read_only=True; docs/experience.md).");
+  m.def("recommend", &recommend, py::arg("scenario"), py::kw_only(), py::arg("experience"),
+        "The omega an experience store finds most likely to succeed in the scenario's context (scenario.with_context\n"
+        "picks another), without running anything: a dict with omega, omega_names, success_probability,\n"
+        "predicted_goal_error_m and trials (the store's).");
   m.def("movie", &movie, py::arg("dir"), py::arg("out"), py::arg("trials") = py::none(), py::arg("speed") = py::none(),
         "Renders trials of a results directory side by side into an MP4 like `wbtune movie` (needs ffmpeg on PATH);\n"
         "trials default to the nominal and the optimised one. Returns what was written (frames, size, timings).");

@@ -130,6 +130,35 @@ py::object PyScenario::rollout(const py::object& omega_value, const py::object& 
   return rollout_result(trial, table, out);
 }
 
+namespace {
+
+// The context as a dict, name -> value, in declared order.
+py::dict context_dict(const scenario::Scenario& s) {
+  py::dict d;
+  for (std::size_t i = 0; i < s.context.entries.size(); ++i) d[py::str(s.context.entries[i].name)] = s.context.values(static_cast<Eigen::Index>(i));
+  return d;
+}
+
+// with_context(values=None, **named): the scenario with those context values set.
+PyScenario scenario_with_context(const PyScenario& s, const py::object& values, const py::kwargs& named) {
+  const scenario::Scenario& base = s.runner->scenario();
+  Eigen::VectorXd v = base.context.values;
+  const auto set = [&](const py::handle& key, const py::handle& value) {
+    if (!py::isinstance<py::str>(key)) throw py::type_error("with_context: context names are strings");
+    const std::string name = py::cast<std::string>(key);
+    v(base.context.index(name)) = to_number(value, name);
+  };
+  if (!values.is_none()) {
+    if (!py::isinstance<py::dict>(values)) throw py::type_error("with_context: expected a dict of name: value");
+    for (const auto& item : py::reinterpret_borrow<py::dict>(values)) set(item.first, item.second);
+  }
+  for (const auto& item : named) set(item.first, item.second);
+  py::gil_scoped_release release;
+  return PyScenario{std::make_shared<const scenario::TrialRunner>(scenario::with_context(base, v))};
+}
+
+}  // namespace
+
 void bind_scenario(py::module_& m) {
   py::class_<PyScenario>(m, "Scenario", "A scenario YAML file, loaded (scenarios/README.md describes the format).")
       .def_static(
@@ -153,6 +182,17 @@ void bind_scenario(py::module_& m) {
       }, "(lower, upper) of omega, real units.")
       .def_property_readonly("nominal_omega", [](const PyScenario& s) { return to_numpy(s.runner->default_omega()); })
       .def_property_readonly("grid_steps", [](const PyScenario& s) { return to_numpy(s.runner->grid_steps()); })
+      .def_property_readonly("context", [](const PyScenario& s) { return context_dict(s.runner->scenario()); },
+                             "The context values (the file's context: section), name -> value; empty when it declares none.")
+      .def_property_readonly("context_ranges", [](const PyScenario& s) {
+        py::dict d;
+        for (const scenario::ContextEntry& e : s.runner->scenario().context.entries) d[py::str(e.name)] = py::make_tuple(e.low, e.high);
+        return d;
+      }, "name -> (low, high) of each context entry.")
+      .def("with_context", &scenario_with_context, py::arg("values") = py::none(),
+           "The same scenario in another instance: with_context({'payload_mass_kg': 1.3}) or with_context(payload_mass_kg=1.3);\n"
+           "the names not given keep their values. Raises wbtune.Error for a name the scenario does not declare or a value\n"
+           "outside its range (docs/experience.md).")
       .def("play_trial", &play_trial, py::arg("reference"),
            "Plays the robot for a trial reference (as optimize's run_trial is given it) with wbtune's own rollout of its\n"
            "omega: returns the executed log as run_trial returns it, a dict of column arrays with \"qpos\".")

@@ -467,7 +467,30 @@ INSTANTIATE_TEST_SUITE_P(
                    [](const Places& p) { return Args{"bench", "sample-efficiency", "--out", p.out(), "--failure-cost", "nan"}; },
                    [](const Places&) { return Args{"--failure-cost", "'nan'", "finite number > 0"}; }},
         BadCommand{"report_missing_dir", [](const Places& p) { return Args{"report", (p.dir / "nowhere").string()}; },
-                   [](const Places& p) { return Args{(p.dir / "nowhere").string(), "does not exist"}; }}),
+                   [](const Places& p) { return Args{(p.dir / "nowhere").string(), "does not exist"}; }},
+        // Experience (docs/experience.md): the store, the scenario's context and --context.
+        BadCommand{"recommend_missing_store",
+                   [](const Places& p) { return Args{"recommend", kObstacle, "--experience", (p.dir / "none.sqlite").string()}; },
+                   [](const Places& p) { return Args{(p.dir / "none.sqlite").string(), "does not exist"}; }},
+        BadCommand{"recommend_store_that_is_text",
+                   [](const Places& p) { return Args{"recommend", kObstacle, "--experience", p.file()}; },
+                   [](const Places& p) { return Args{p.file(), "is not an SQLite database or is damaged"}; }},
+        BadCommand{"experience_without_context",
+                   [](const Places& p) {
+                     return Args{"optimize", std::string(WBTUNE_SOURCE_DIR) + "/scenarios/strider_reach.yaml", "--out", p.out(),
+                                 "--experience", (p.dir / "s.sqlite").string()};
+                   },
+                   [](const Places&) { return Args{"strider_reach.yaml", "declares no context: section"}; }},
+        BadCommand{"context_without_a_number",
+                   [](const Places& p) { return Args{"rollout", kObstacle, "--out", p.out(), "--context", "plate_height_m=high"}; },
+                   [](const Places&) { return Args{"--context 'plate_height_m=high'", "expected NAME=NUMBER"}; }},
+        BadCommand{"context_name_not_declared",
+                   [](const Places& p) { return Args{"rollout", kObstacle, "--out", p.out(), "--context", "plate_mass=1"}; },
+                   [](const Places&) { return Args{"--context 'plate_mass=1'", "obstacle_avoidance.yaml", "'plate_mass' is not declared",
+                                                   "plate_height_m, plate_time_s"}; }},
+        BadCommand{"context_outside_its_range",
+                   [](const Places& p) { return Args{"rollout", kObstacle, "--out", p.out(), "--context", "plate_time_s=3"}; },
+                   [](const Places&) { return Args{"plate_time_s = 3 is outside its range [0.4, 1.4]"}; }}),
     [](const ::testing::TestParamInfo<BadCommand>& info) { return std::string(info.param.name); });
 
 }  // namespace

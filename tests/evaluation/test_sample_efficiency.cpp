@@ -9,6 +9,8 @@
 #include "wbtune/evaluation/benchmark_run.hpp"
 #include "wbtune/evaluation/instance_check.hpp"
 #include "wbtune/evaluation/sample_efficiency.hpp"
+#include "wbtune/experience/experience_store.hpp"
+#include "wbtune/optim/experience_link.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
@@ -229,6 +231,51 @@ TEST(InstanceCheck, CourseWitnessSucceedsWhereTheNominalTrialIsBlocked) {
   const scenario::TrialOutcome outcome = runner.run(instance.witnesses.front());
   EXPECT_TRUE(outcome.success);
   EXPECT_LE(outcome.goal_error, instance.scenario.termination.goal_tolerance);
+}
+
+// Experience in the sweep (experience_runs.hpp): the tuning range's runs fill a store from two
+// worker processes at once, then every held-out run also runs warm from it as bo+experience, on
+// the same seeds, with the same statistics; a store of another scenario is refused first.
+TEST(SampleEfficiency, TheTuningRangeFillsAStoreAndTheHeldOutRangeRunsColdAndWarmFromIt) {
+  const fs::path out = temp_dir("experience");
+  const std::string store = (out / "obstacle.sqlite").string();
+  fs::create_directories(out);
+  SampleEfficiencyOptions tuning;
+  tuning.family = Family::obstacle;
+  tuning.instances = 3;
+  tuning.budget = 8;
+  tuning.optimizers = {"bo"};
+  tuning.jobs = 2;
+  tuning.check_levels = 2;
+  tuning.out_dir = (out / "tuning").string();
+  tuning.learn_into = store;
+  const record::BenchmarkSummary built = run_sample_efficiency(tuning);
+  const std::vector<nlohmann::json> tuning_runs = read_json_lines(out / "tuning" / "runs.jsonl");
+  std::size_t trials = 0;
+  for (const nlohmann::json& r : tuning_runs) trials += r["trials"].size();
+  const scenario::TrialRunner base(scenario::load_scenario(default_family_scenario(Family::obstacle)));
+  EXPECT_EQ(experience::ExperienceStore::open(store, optim::store_identity(base), experience::OpenMode::read_only).trial_count(), trials);
+
+  SampleEfficiencyOptions held = tuning;
+  held.held_out = true;
+  held.learn_into.clear();
+  held.warm_from = store;
+  held.out_dir = (out / "held").string();
+  const record::BenchmarkSummary summary = run_sample_efficiency(held);
+  ASSERT_EQ(summary.optimizers, (std::vector<std::string>{"bo", "bo+experience"}));
+  const std::vector<nlohmann::json> runs = read_json_lines(out / "held" / "runs.jsonl");
+  ASSERT_EQ(runs.size(), static_cast<std::size_t>(2 * summary.instances_valid));
+  for (std::size_t k = 0; k + 1 < runs.size(); k += 2) {
+    EXPECT_EQ(runs[k]["seed"], runs[k + 1]["seed"]) << "cold and warm on the same run";
+    EXPECT_EQ(runs[k + 1]["optimizer"], "bo+experience");
+    EXPECT_EQ(runs[k]["trials"][0]["omega"], runs[k + 1]["trials"][0]["omega"]) << "both begin with the nominal trial";
+  }
+  (void)built;
+
+  SampleEfficiencyOptions foreign = held;
+  foreign.family = Family::push;
+  foreign.out_dir = (out / "push").string();
+  EXPECT_THROW(run_sample_efficiency(foreign), experience::StoreRefused);
 }
 
 }  // namespace

@@ -156,3 +156,53 @@ TEST(ExperienceRuns, ASecondRunWarmFromTheFirstSucceedsAtItsFirstTrialAndAnother
 
 }  // namespace
 }  // namespace wbtune::experience
+
+namespace wbtune::experience {
+namespace {
+
+struct StopHere {};
+
+// A run stopped after its first optimisation trial and resumed after another run has grown the
+// store learns from the trials it began with, so it suggests what it logged (the resume checks
+// that) and completes its own row of the store.
+TEST(ExperienceRuns, AResumedRunLearnsFromTheTrialsItBeganWithAndCompletesItsRow) {
+  const auto dir = std::filesystem::temp_directory_path() / ("wbtune-experience-tests-" + std::to_string(::getpid())) / "resume";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string store = (dir / "store.sqlite").string();
+  const scenario::Scenario file = scenario::load_scenario(std::string(WBTUNE_SOURCE_DIR) + "/scenarios/obstacle_avoidance.yaml");
+  const auto run = [&](const Eigen::Vector2d& context, const std::string& out, bool resume, int stop_after) {
+    const scenario::TrialRunner runner(scenario::with_context(file, context));
+    optim::TaskOptimizationOptions options;
+    options.experience = optim::ExperienceOptions{store, true, {}};
+    options.out_dir = (dir / out).string();
+    options.resume = resume;
+    options.max_trials = 6;
+    options.on_trial = [stop_after](const record::TrialRecord& t) {
+      if (t.trial == stop_after) throw StopHere{};
+    };
+    return optim::optimize_task(runner, options);
+  };
+  run(Eigen::Vector2d(0.12, 1.0), "first", false, -1);
+  EXPECT_THROW(run(Eigen::Vector2d(0.10, 0.9), "stopped", false, 1), StopHere);
+  const record::RunInfo began = record::read_run_info(dir / "stopped" / "run.json");
+  ASSERT_TRUE(began.experience);
+  run(Eigen::Vector2d(0.15, 1.2), "between", false, -1);
+  const record::RunSummary resumed = run(Eigen::Vector2d(0.10, 0.9), "stopped", true, -1);
+  EXPECT_EQ(record::read_run_info(dir / "stopped" / "run.json").experience, began.experience);
+  const ExperienceStore read = ExperienceStore::open(store, optim::store_identity(scenario::TrialRunner(file)), OpenMode::read_only);
+  std::size_t in_row = 0;
+  for (const StoredTrial& t : read.trials()) in_row += t.run_id == began.experience->run ? 1 : 0;
+  EXPECT_EQ(in_row, static_cast<std::size_t>(resumed.trials)) << "every trial of the resumed run, once, in its own row";
+  EXPECT_EQ(read.runs().size(), 3u);
+  expect_error_mentioning([&] {
+    const scenario::TrialRunner runner(scenario::with_context(file, Eigen::Vector2d(0.10, 0.9)));
+    optim::TaskOptimizationOptions options;
+    options.out_dir = (dir / "stopped").string();
+    options.resume = true;
+    (void)optim::optimize_task(runner, options);
+  }, {"run.json", "experience"});
+}
+
+}  // namespace
+}  // namespace wbtune::experience

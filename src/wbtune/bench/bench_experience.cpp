@@ -15,9 +15,9 @@
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/evaluation/benchmark_run.hpp"
+#include "wbtune/evaluation/experience_runs.hpp"
 #include "wbtune/evaluation/problem_family.hpp"
 #include "wbtune/evaluation/sample_efficiency.hpp"
-#include "wbtune/experience/warm_start_optimizer.hpp"
 #include "wbtune/optim/experience_link.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
@@ -56,18 +56,6 @@ std::vector<ex::StoredTrial> stored(const wbtune::record::BenchmarkRun& run, con
   for (const wbtune::record::TrialRecord& t : run.trials)
     out.push_back(wbtune::optim::stored_trial(id, t, instance.scenario.context.values));
   return out;
-}
-
-ev::OptimizerWrap warm_from(const std::vector<ex::StoredTrial>& experience) {
-  return [&experience](std::unique_ptr<wbtune::optimizers::Optimizer> inner, const wbtune::scenario::TrialRunner& runner,
-                       const std::vector<int>& axes) -> std::unique_ptr<wbtune::optimizers::Optimizer> {
-    std::optional<ex::ContextualModel> model = wbtune::optim::experience_model(runner, experience);
-    if (!model) return inner;
-    std::vector<bool> reflected(static_cast<std::size_t>(runner.default_omega().size()), false);
-    for (int a : axes) reflected[static_cast<std::size_t>(a)] = true;
-    return std::make_unique<ex::WarmStartOptimizer>(std::move(inner), std::move(*model), runner.scenario().context.values,
-                                                    ex::WarmStartSettings{}, reflected);
-  };
 }
 
 // The model's time per warm iteration with `count` trials in it: the store's trials again at
@@ -135,7 +123,7 @@ void run(const ExperienceBenchArgs& a) {
   for (std::size_t k = 0; k < held.size(); ++k) {
     const std::uint64_t run_seed = ev::run_seed(seed, true, static_cast<int>(k));
     const wbtune::record::BenchmarkRun c = ev::run_benchmark(held[k], a.optimizer, a.budget, run_seed);
-    const wbtune::record::BenchmarkRun w = ev::run_benchmark(held[k], a.optimizer, a.budget, run_seed, false, 1, false, warm_from(all));
+    const wbtune::record::BenchmarkRun w = ev::run_benchmark(held[k], a.optimizer, a.budget, run_seed, false, 1, false, ev::warm_start_with(all));
     cold.add(c, a.budget);
     warm.add(w, a.budget);
     const wbtune::scenario::TrialRunner runner(held[k].scenario);
@@ -145,7 +133,7 @@ void run(const ExperienceBenchArgs& a) {
     std::cout << "held-out " << held[k].scenario.name << ": cold " << c.trials.size() - 1 << " trials, warm " << w.trials.size() - 1
               << ", recommendation " << (recommended ? "succeeds" : "fails") << " (predicted " << r.success_probability << ")";
     if (held[k].scenario.context.values(0) > median_context) {
-      const wbtune::record::BenchmarkRun e = ev::run_benchmark(held[k], a.optimizer, a.budget, run_seed, false, 1, false, warm_from(low_end));
+      const wbtune::record::BenchmarkRun e = ev::run_benchmark(held[k], a.optimizer, a.budget, run_seed, false, 1, false, ev::warm_start_with(low_end));
       one_end_cold.add(c, a.budget);
       one_end_warm.add(e, a.budget);
       std::cout << ", warm from the other end " << e.trials.size() - 1;

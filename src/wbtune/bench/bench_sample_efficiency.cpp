@@ -34,6 +34,7 @@ struct Args {
   double failure_cost = 0.0;  // 0: the scenario's
   std::string reuse_checks;
   std::string bo_overrides;
+  std::string learn_into, experience;
   bool json = false;
 };
 
@@ -62,6 +63,8 @@ void run(const Args& args) {
   if (args.failure_cost > 0.0) options.failure_cost = args.failure_cost;
   options.reuse_checks = args.reuse_checks;
   options.bo_overrides = args.bo_overrides;  // JSON text, checked by run_sample_efficiency
+  options.learn_into = args.learn_into;
+  options.warm_from = args.experience;
   options.progress = &std::cout;
   const wbtune::record::BenchmarkSummary summary = wbtune::evaluation::run_sample_efficiency(options);
   std::ifstream table(std::filesystem::path(args.out) / "summary.md");
@@ -126,6 +129,11 @@ const wbtune::cli::RegisterCommand reg{
        app.add_option("--batch", args.batch,
                       "Points each optimiser proposes at a time, as optimize --parallel N would (trials still count one by one)")
            ->check(wbtune::cli::whole_number(1, 100000));
+       app.add_option("--learn-into", args.learn_into,
+                      "Experience store (SQLite, created when absent) every run appends its trials to: run the tuning range "
+                      "with it, then the held-out range with --experience (docs/experience.md)");
+       app.add_option("--experience", args.experience,
+                      "Experience store: every optimiser also runs warm-started from it, as NAME+experience, on the same runs");
        app.add_flag("--json", args.json, "print the summary as one JSON object on the last line");
        app.callback([] { run(args); });
      }}};

@@ -1,5 +1,6 @@
 // `wbtune optimize SCENARIO --out DIR`: the paper's Algorithm 1 on a scenario, then the report.
 #include "wbtune/cli/command_registry.hpp"
+#include "wbtune/cli/context_flags.hpp"
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
@@ -36,6 +37,8 @@ struct OptimizeArgs {
   int trial_attempts = 3;
   std::string experience;
   bool experience_read_only = false;
+  int warm_trials = wbtune::experience::WarmStartSettings{}.max_warm_trials;
+  std::vector<std::string> context;
 };
 
 // The first SIGINT, SIGTERM or SIGHUP: the trial under way ends at its next control period and
@@ -137,6 +140,10 @@ void add_optimize_options(CLI::App& app, OptimizeArgs& args) {
                  "Experience store (SQLite, created when absent): start from what earlier runs of this scenario learned in other "
                  "contexts, and add this run's trials to it (docs/experience.md)");
   app.add_flag("--experience-read-only", args.experience_read_only, "Learn from --experience but do not add this run's trials");
+  app.add_option("--warm-trials", args.warm_trials,
+                 "Trials the experience model proposes before the optimiser takes over, if none succeeds (default 5)")
+      ->check(wbtune::cli::whole_number(0, 1000));
+  wbtune::cli::add_context_option(app, args.context);
 }
 
 // Under mpirun every rank runs this command: rank 0 optimises, the others run its trials.
@@ -165,7 +172,8 @@ wbtune::optim::TaskOptimizationOptions task_options(const OptimizeArgs& args, wb
   options.resume = args.resume;
   options.overwrite = args.overwrite;
   if (args.experience_read_only && args.experience.empty()) throw wbtune::Error("--experience-read-only needs --experience FILE");
-  if (!args.experience.empty()) options.experience = wbtune::optim::ExperienceOptions{args.experience, !args.experience_read_only, {}};
+  if (!args.experience.empty())
+    options.experience = wbtune::optim::ExperienceOptions{args.experience, !args.experience_read_only, {args.warm_trials, 0.05}};
   return options;
 }
 
@@ -177,7 +185,7 @@ std::unique_ptr<wbtune::execution::TrialExecutor> trial_executor(const OptimizeA
 }
 
 void run_optimize(const OptimizeArgs& args) {
-  const wbtune::scenario::TrialRunner runner(wbtune::scenario::load_scenario(args.scenario));
+  const wbtune::scenario::TrialRunner runner(wbtune::cli::load_in_context(args.scenario, args.context));
   const std::unique_ptr<wbtune::execution::TrialExecutor> executor = trial_executor(args);
   const std::unique_ptr<wbtune::parallel::MpiWorld> world = join_mpi(args);
   if (world && world->rank() != 0) {

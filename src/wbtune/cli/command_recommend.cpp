@@ -59,7 +59,9 @@ void recommend(const RecommendArgs& args) {
   std::cout << "recommend: predicted success probability " << wbtune::number_text(r.success_probability)
             << ", closest goal error " << wbtune::number_text(r.goal_error_m) << " m (tolerance "
             << wbtune::number_text(s.termination.goal_tolerance) << " m); " << wbtune::number_text(seconds) << " s\n";
-  std::cout << "recommend: try it with `wbtune rollout " << args.scenario << " --omega "
+  std::string context_flags;
+  for (const std::string& assignment : args.context) context_flags += " --context " + assignment;
+  std::cout << "recommend: try it with `wbtune rollout " << args.scenario << context_flags << " --omega "
             << wbtune::joined(std::vector<double>(r.omega.data(), r.omega.data() + r.omega.size()),
                               [](double v) { return wbtune::number_text(v); }, ",")
             << " --out DIR`\n";

@@ -1,5 +1,6 @@
 // `wbtune rollout SCENARIO [--omega a,b,...] --out DIR`: one trial, logged like an optimisation trial.
 #include "wbtune/cli/command_registry.hpp"
+#include "wbtune/cli/context_flags.hpp"
 #include "wbtune/cli/flag_checks.hpp"
 #include "wbtune/common/error.hpp"
 #include "wbtune/common/text.hpp"
@@ -12,6 +13,7 @@ namespace {
 
 struct RolloutArgs {
   std::string scenario, out, omega;
+  std::vector<std::string> context;
   bool overwrite = false;
 };
 
@@ -22,11 +24,12 @@ const wbtune::cli::RegisterCommand rollout_command{{
       app.add_option("scenario", args.scenario, "Scenario YAML file")->required();
       app.add_option("--omega", args.omega, "Optimisation variables in real units, comma separated");
       app.add_option("--out", args.out, "Output directory (a non-empty one is refused unless --overwrite)")->required();
+      wbtune::cli::add_context_option(app, args.context);
       app.add_flag("--overwrite", args.overwrite, "Clear the previous results in --out first");
       app.callback([] {
         std::optional<Eigen::VectorXd> omega;
         if (!args.omega.empty()) omega = wbtune::cli::parse_number_list("--omega", args.omega);
-        const wbtune::scenario::TrialRunner runner(wbtune::scenario::load_scenario(args.scenario));
+        const wbtune::scenario::TrialRunner runner(wbtune::cli::load_in_context(args.scenario, args.context));
         if (omega) {
           const std::vector<std::string> names = runner.variable_names();
           if (omega->size() != static_cast<Eigen::Index>(names.size()))

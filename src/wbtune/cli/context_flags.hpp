@@ -1,8 +1,9 @@
 #pragma once
-// --context NAME=VALUE (repeatable): a disturbance instance other than the file's, for commands
-// that run nothing of it afterwards (`recommend`): it sets the scenario's declared context
-// entries (scenario/scenario_context.hpp), the others keep the file's values. Not for
-// `optimize`, whose report and movie replay the scenario file: edit the file there.
+// --context NAME=VALUE (repeatable) for `optimize`, `rollout` and `recommend`: a disturbance instance other
+// than the file's. It sets the scenario's declared context entries (scenario/scenario_context.hpp),
+// the others keep the file's values. A run records its context in run.json (--resume must give
+// the same) and every trial in trials.jsonl; its frames and movie replay the logged poses,
+// obstacles included, so they show the instance that ran.
 #include "wbtune/common/error.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 

@@ -5,6 +5,7 @@
 #include "wbtune/evaluation/benchmark_run.hpp"
 #include "wbtune/evaluation/box_reflection.hpp"
 #include "wbtune/evaluation/check_cache.hpp"
+#include "wbtune/evaluation/experience_runs.hpp"
 #include "wbtune/evaluation/instance_check.hpp"
 #include "wbtune/evaluation/sweep_setup.hpp"
 #include "wbtune/evaluation/sweep_summary.hpp"
@@ -78,7 +79,7 @@ std::map<std::string, std::vector<BenchmarkRun>> run_runs(const Sweep& sweep, co
   std::vector<std::string> texts;
   for (int instance : valid)
     for (int repeat = 0; repeat < options.repeats; ++repeat)
-      for (const std::string& optimizer : options.optimizers) {
+      for (const std::string& optimizer : swept_optimizers(options.optimizers, options.warm_from)) {
         items.push_back(run_item(sweep, instance, optimizer, run_seed(options.seed, options.held_out, instance, repeat)));
         if (options.repeats > 1) items.back().repeat = repeat;  // one run per instance: the lines as they always were
         texts.push_back(record::to_text(items.back()));
@@ -137,7 +138,9 @@ record::BenchmarkSummary run_sample_efficiency(const SampleEfficiencyOptions& op
   fs::remove_all(scratch, ec);
   world.reset();  // the other ranks stop; MPI_Finalize
 
-  record::BenchmarkSummary summary = write_summaries(sweep, options, static_cast<int>(valid.size()), dropped_instances(sweep, checks), runs);
+  SampleEfficiencyOptions swept = options;  // the warm variants are rows of their own
+  swept.optimizers = swept_optimizers(options.optimizers, options.warm_from);
+  record::BenchmarkSummary summary = write_summaries(sweep, swept, static_cast<int>(valid.size()), dropped_instances(sweep, checks), runs);
   summary.wall_s = seconds_since(wall_start);
   record::write_benchmark_summary(out / "summary.json", summary);
   return summary;

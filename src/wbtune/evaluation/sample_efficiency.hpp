@@ -69,6 +69,8 @@ struct SampleEfficiencyOptions {
   std::string bo_overrides;              // JSON text of an object merged into the scenario's bo block (every BO run); empty: none
   std::optional<double> failure_cost;   // replaces the scenario's termination.failure_cost
   std::string reuse_checks;              // an earlier instances.jsonl; empty: run every check
+  std::string learn_into;                // experience store every run appends to (experience_runs.hpp); empty: none
+  std::string warm_from;                 // experience store: every optimiser also runs warm from it, as NAME+experience
   std::string gnuplot = "gnuplot";
   std::ostream* progress = nullptr;      // one line per finished check and run
 };

@@ -4,6 +4,7 @@
 #include "wbtune/common/text.hpp"
 #include "wbtune/evaluation/benchmark_run.hpp"
 #include "wbtune/evaluation/instance_check.hpp"
+#include "wbtune/evaluation/experience_runs.hpp"
 #include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/scenario/scenario_loader.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
@@ -86,6 +87,7 @@ Sweep prepare_sweep(const SampleEfficiencyOptions& options) {
     const scenario::TrialRunner runner(sweep.base);
     for (const std::string& name : options.optimizers) check_optimizer_fits(runner, name);
   }
+  check_experience_stores(sweep.base, options.learn_into, options.warm_from);
   sweep.instances = generate_instances(options.family, sweep.base, instance_stream_seed(options.seed, options.held_out), options.instances);
   sweep.levels = options.check_levels ? options.check_levels : check_levels(options.family);
   if (options.check_levels && check_levels(options.family) == 0)

@@ -1,6 +1,7 @@
 #include "wbtune/evaluation/work_items.hpp"
 
 #include "wbtune/common/error.hpp"
+#include "wbtune/evaluation/experience_runs.hpp"
 
 #include <optional>
 
@@ -61,8 +62,13 @@ std::string compute_item(const Sweep& sweep, const SampleEfficiencyOptions& opti
   const SweepItem item = record::sweep_item_from_text(text, kItem);
   const ProblemInstance& instance = instance_of(sweep, item);
   if (item.kind == SweepItem::Kind::check) return record::to_text(check_instance(instance, sweep.levels));
-  BenchmarkRun run = run_benchmark(instance, item.optimizer, options.budget, item.seed, options.full_budget, options.batch, options.reflect);
+  const bool warm = is_warm_variant(item.optimizer);
+  BenchmarkRun run = run_benchmark(instance, cold_optimizer(item.optimizer), options.budget, item.seed, options.full_budget,
+                                   options.batch, options.reflect, warm ? warm_start_from(options.warm_from) : OptimizerWrap{});
+  run.optimizer = item.optimizer;
   run.repeat = item.repeat;
+  // Before the text, which keeps of each trial what the summaries need only.
+  if (!options.learn_into.empty()) learn_run(options.learn_into, instance, run);
   return record::to_text(run);
 }
 

@@ -65,16 +65,23 @@ Eigen::VectorXd ContextualModel::unit_input(const Eigen::VectorXd& omega, const 
   return unit;
 }
 
-void ContextualModel::fit_hyperparameters() {
-  std::vector<Eigen::Index> rows;
+void ContextualModel::goal_samples(Eigen::MatrixXd& x, Eigen::VectorXd& y) const {
+  std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < samples_.size(); ++i)
-    if (samples_[i].closest_goal_error_m) rows.push_back(static_cast<Eigen::Index>(i));
-  Eigen::MatrixXd x(static_cast<Eigen::Index>(rows.size()), gp_.dimension());
-  Eigen::VectorXd y(x.rows());
+    if (samples_[i].closest_goal_error_m) rows.push_back(i);
+  x.resize(static_cast<Eigen::Index>(rows.size()), gp_.dimension());
+  y.resize(x.rows());
   for (Eigen::Index r = 0; r < x.rows(); ++r) {
-    x.row(r) = inputs_.row(rows[static_cast<std::size_t>(r)]);
-    y(r) = goal_target(*samples_[static_cast<std::size_t>(rows[static_cast<std::size_t>(r)])].closest_goal_error_m, boxes_.goal_tolerance);
+    const std::size_t i = rows[static_cast<std::size_t>(r)];
+    x.row(r) = inputs_.row(static_cast<Eigen::Index>(i));
+    y(r) = goal_target(*samples_[i].closest_goal_error_m, boxes_.goal_tolerance);
   }
+}
+
+void ContextualModel::fit_hyperparameters() {
+  Eigen::MatrixXd x;
+  Eigen::VectorXd y;
+  goal_samples(x, y);
   const double centre = y.mean();
   const double variance = std::max((y.array() - centre).square().mean(), 1e-4);
   bo::LikelihoodFitSettings settings;
@@ -97,16 +104,9 @@ void ContextualModel::fit_hyperparameters() {
 }
 
 void ContextualModel::refit_posteriors() {
-  std::vector<Eigen::Index> rows;
-  for (std::size_t i = 0; i < samples_.size(); ++i)
-    if (samples_[i].closest_goal_error_m) rows.push_back(static_cast<Eigen::Index>(i));
-  Eigen::MatrixXd x(static_cast<Eigen::Index>(rows.size()), gp_.dimension());
-  Eigen::VectorXd y(x.rows());
-  for (Eigen::Index r = 0; r < x.rows(); ++r) {
-    const std::size_t i = static_cast<std::size_t>(rows[static_cast<std::size_t>(r)]);
-    x.row(r) = inputs_.row(static_cast<Eigen::Index>(i));
-    y(r) = goal_target(*samples_[i].closest_goal_error_m, boxes_.goal_tolerance);
-  }
+  Eigen::MatrixXd x;
+  Eigen::VectorXd y;
+  goal_samples(x, y);
   gp_.set_samples(x, y);
   mean_ = gp_.generalized_least_squares_mean();
   gp_.set_targets(y, mean_);

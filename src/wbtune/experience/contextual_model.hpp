@@ -75,6 +75,8 @@ class ContextualModel {
 
  private:
   Eigen::VectorXd unit_input(const Eigen::VectorXd& omega, const Eigen::VectorXd& context, const char* what) const;
+  // The unit inputs and g of the samples that have a goal error (the GP's data).
+  void goal_samples(Eigen::MatrixXd& x, Eigen::VectorXd& y) const;
   void fit_hyperparameters();
   void refit_posteriors();
   void refit_classifier();

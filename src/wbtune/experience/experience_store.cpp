@@ -39,6 +39,9 @@ constexpr const char* kInsertTrial =
 constexpr const char* kSelectTrials =
     "SELECT run_id, trial, context, omega, objective, j_t, success, fell, failure, goal_error_m, "
     "closest_goal_error_m FROM trials ORDER BY run_id, trial";
+constexpr const char* kSelectTrialsUpTo =
+    "SELECT run_id, trial, context, omega, objective, j_t, success, fell, failure, goal_error_m, "
+    "closest_goal_error_m FROM trials WHERE rowid <= ?1 ORDER BY run_id, trial";
 
 std::string store_prefix(const std::string& path) { return "experience store " + path + ": "; }
 
@@ -532,6 +535,23 @@ std::vector<StoredRun> ExperienceStore::runs() const {
     run.started_utc = row.text(6, "started_utc");
     out.push_back(std::move(run));
   }
+  return out;
+}
+
+std::int64_t ExperienceStore::last_trial_mark() const {
+  const Connection c = connection_of(db_.get(), path_, busy_timeout_);
+  Statement select(c, "SELECT coalesce(max(rowid), 0) FROM trials", "reading table trials");
+  select.step();
+  return sqlite3_column_int64(select.get(), 0);
+}
+
+std::vector<StoredTrial> ExperienceStore::trials_up_to(std::int64_t mark) const {
+  const Connection c = connection_of(db_.get(), path_, busy_timeout_);
+  const std::string head = store_prefix(path_);
+  Statement select(c, kSelectTrialsUpTo, "reading table trials");
+  select.bind_int(1, mark);
+  std::vector<StoredTrial> out;
+  while (select.step()) out.push_back(trial_from_row(select.get(), head, identity_));
   return out;
 }
 

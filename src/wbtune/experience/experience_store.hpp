@@ -142,6 +142,11 @@ class ExperienceStore {
   // and nothing is written.
   void append(const StoredTrial& trial);
   std::vector<StoredTrial> trials() const;  // all, ordered by run id then trial
+  // The store as it was at a moment, for a run that must see the same experience when resumed:
+  // a mark (SQLite's rowid of the last trial appended, 0 for none; rowids only grow, as the
+  // store never deletes) and the trials appended up to it, ordered as trials().
+  std::int64_t last_trial_mark() const;
+  std::vector<StoredTrial> trials_up_to(std::int64_t mark) const;
   std::vector<StoredRun> runs() const;      // all, ordered by id
   std::size_t trial_count() const;
 

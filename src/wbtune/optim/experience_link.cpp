@@ -72,13 +72,15 @@ experience::StoredTrial stored_trial(std::int64_t run_id, const record::TrialRec
 }
 
 ExperienceLink::ExperienceLink(const ExperienceOptions& options, const scenario::TrialRunner& runner, std::uint64_t seed,
-                               std::ostream* progress)
+                               std::ostream* progress, const std::optional<record::RunExperience>& resumed)
     : options_(options),
       runner_(runner),
       progress_(progress),
       store_(experience::ExperienceStore::open(options.store, store_identity(runner),
-                                               options.learn ? experience::OpenMode::read_write : experience::OpenMode::read_only)) {
-  const std::vector<experience::StoredTrial> trials = store_.trials();
+                                               options.learn ? experience::OpenMode::read_write : experience::OpenMode::read_only)),
+      resumed_(resumed) {
+  mark_ = resumed ? resumed->trials_up_to : store_.last_trial_mark();
+  const std::vector<experience::StoredTrial> trials = store_.trials_up_to(mark_);
   model_ = experience_model(runner, trials, seed);
   used_ = model_ ? trials.size() : 0;
   if (progress_)
@@ -86,8 +88,12 @@ ExperienceLink::ExperienceLink(const ExperienceOptions& options, const scenario:
                << (model_ ? ", warm start" : ", nothing to learn from yet: cold start") << "\n";
 }
 
-void ExperienceLink::begin(const experience::RunInfo& run) {
-  if (options_.learn) run_id_ = store_.begin_run(run);
+record::RunExperience ExperienceLink::begin(const experience::RunInfo& run) {
+  if (resumed_)
+    run_id_ = resumed_->run;
+  else if (options_.learn)
+    run_id_ = store_.begin_run(run);
+  return {options_.store, mark_, run_id_};
 }
 
 std::string ExperienceLink::missed_warning() const {

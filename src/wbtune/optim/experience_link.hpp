@@ -5,13 +5,15 @@
 //   optimize --experience FILE        use and extend it
 //   recommend SCENARIO --experience   use it, run nothing
 // A scenario without a `context:` section is refused (there is nothing to tell its instances
-// apart), as is a store of another scenario (StoreRefused, naming what differs). A store that
+// apart), as is a store of another scenario (StoreRefused, naming what differs). A resumed run
+// learns from the trials its run.json says it began with and appends to its own row again. A store that
 // cannot take a trial later (locked past its timeout, disk full) does not stop the run: the
 // trial stays in trials.jsonl, and a warning says so (once) and, at the end, how many it missed.
 #include "wbtune/experience/contextual_model.hpp"
 #include "wbtune/experience/experience_store.hpp"
 #include "wbtune/experience/warm_start_optimizer.hpp"
 #include "wbtune/optimizers/optimizer.hpp"
+#include "wbtune/record/run_info.hpp"
 #include "wbtune/record/trial_record.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
 
@@ -43,11 +45,15 @@ experience::StoredTrial stored_trial(std::int64_t run_id, const record::TrialRec
 
 class ExperienceLink {
  public:
-  // Opens (or creates) the store and reads its trials; `progress` gets one line saying what
-  // the run starts from. `seed` makes the model's fit reproducible.
-  ExperienceLink(const ExperienceOptions& options, const scenario::TrialRunner& runner, std::uint64_t seed, std::ostream* progress);
-  // The run's row in the store (learn only), before its first trial.
-  void begin(const experience::RunInfo& run);
+  // Opens (or creates) the store and reads its trials: all of them for a new run, those up to
+  // `resumed`'s mark for a resumed one (the same the run learned from when it began, whatever
+  // was added since). `progress` gets one line saying what the run starts from. `seed` makes
+  // the model's fit reproducible.
+  ExperienceLink(const ExperienceOptions& options, const scenario::TrialRunner& runner, std::uint64_t seed, std::ostream* progress,
+                 const std::optional<record::RunExperience>& resumed = std::nullopt);
+  // The run's row in the store (a new row for a new run that learns, the row a resumed run
+  // began with), before its first trial; what run.json records of it.
+  record::RunExperience begin(const experience::RunInfo& run);
 
   // `inner` warm-started when the store had trials to learn from, else `inner` itself.
   std::unique_ptr<optimizers::Optimizer> wrap(std::unique_ptr<optimizers::Optimizer> inner) const;
@@ -55,6 +61,7 @@ class ExperienceLink {
   void keep(const record::TrialRecord& record);
 
   std::size_t trials_used() const { return used_; }
+  bool resumed() const { return resumed_.has_value(); }
   std::size_t trials_missed() const { return missed_; }
   // The warning for trials the store missed; empty when it took them all.
   std::string missed_warning() const;
@@ -65,6 +72,8 @@ class ExperienceLink {
   std::ostream* progress_;
   experience::ExperienceStore store_;
   std::int64_t run_id_ = 0;
+  std::int64_t mark_ = 0;  // the last trial learned from
+  std::optional<record::RunExperience> resumed_;
   std::size_t used_ = 0;
   std::size_t missed_ = 0;
   std::optional<experience::ContextualModel> model_;

@@ -36,6 +36,7 @@ record::RunInfo run_identity(const scenario::TrialRunner& runner, const optimize
   identity.omega_names = runner.variable_names();
   identity.parallel = parallel;
   identity.trials_run_by = executor.route();
+  identity.context = runner.scenario().context.by_name();
   return identity;
 }
 
@@ -57,13 +58,26 @@ optimizers::OptimizerRequest optimizer_request(const scenario::TrialRunner& runn
 // had finished (then there is nothing to do). Otherwise records what the run is started with.
 std::optional<record::RunSummary> start_or_resume(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options,
                                                   const optimizers::OptimizerRequest& request, int max_trials,
-                                                  record::TrialLogFile& finished) {
+                                                  record::TrialLogFile& finished,
+                                                  const std::optional<record::RunExperience>& experience) {
   record::RunInfo identity = run_identity(runner, request, options.parallel, executor_of(options));
   identity.inputs = input_hashes(runner.scenario());
+  identity.experience = experience;
   if (options.resume)
     return read_run_to_resume({options.out_dir, options.progress}, runner.scenario(), identity, max_trials, finished);
   record::write_run_info(fs::path(options.out_dir) / "run.json", identity);
   return std::nullopt;
+}
+
+// What run.json says of the store a resumed run began with; none for a new run. A run begun
+// without --experience, or with another store, is refused by the identity check that follows.
+std::optional<record::RunExperience> resumed_experience(const TaskOptimizationOptions& options) {
+  if (!options.resume) return std::nullopt;
+  const fs::path run_file = fs::path(options.out_dir) / "run.json";
+  if (!fs::exists(run_file)) return std::nullopt;  // nothing to resume: the results folder says so
+  const record::RunInfo started = record::read_run_info(run_file);
+  if (!started.experience || started.experience->store != options.experience->store) return std::nullopt;
+  return started.experience;
 }
 
 }  // namespace
@@ -94,26 +108,31 @@ record::RunSummary optimize_task(const scenario::TrialRunner& runner, const Task
   // The store next: one refused (another scenario's, damaged, locked) leaves --out untouched.
   std::optional<ExperienceLink> experience;
   if (options.experience) {
-    if (options.resume)
-      throw Error("--experience cannot continue a run (--resume): the store may have grown since it began, so the optimiser would "
-                  "not suggest what the run logged; resume without --experience, or start a new run");
-    experience.emplace(*options.experience, runner, request.seed, options.progress);
+    experience.emplace(*options.experience, runner, request.seed, options.progress, resumed_experience(options));
     optimizer = experience->wrap(std::move(optimizer));
   }
   const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, input_files(s)});
+  std::optional<record::RunExperience> run_experience;
+  // A resume whose run.json names no such store gets no row: the identity check refuses it next.
+  if (experience && (!options.resume || experience->resumed()))
+    run_experience = experience->begin({fs::path(options.out_dir).lexically_normal().filename().string(), request.identity.name(),
+                                        request.seed, {s.context.values.data(), s.context.values.data() + s.context.values.size()},
+                                        fs::absolute(options.out_dir).lexically_normal().string()});
+  else if (experience)
+    run_experience = record::RunExperience{options.experience->store, 0, 0};
 
   // A resumed run replays its finished trials instead of running them again.
   record::TrialLogFile finished;
-  if (std::optional<record::RunSummary> done = start_or_resume(runner, options, request, max_trials, finished)) return *done;
+  if (std::optional<record::RunSummary> done = start_or_resume(runner, options, request, max_trials, finished, run_experience))
+    return *done;
   record::RunSummary summary = base_summary(runner);
   summary.preset = request.identity.preset;
   summary.optimizer = request.identity.name();
   summary.trials_run_by = executor_of(options).route();
+  summary.context = s.context.by_name();
+  if (experience) summary.experience = record::RunSummary::Experience{options.experience->store, static_cast<int>(experience->trials_used())};
   TaskOptimizationOptions loop_options = options;
   if (experience) {
-    experience->begin({fs::path(options.out_dir).filename().string(), request.identity.name(), request.seed,
-                       {s.context.values.data(), s.context.values.data() + s.context.values.size()},
-                       fs::absolute(options.out_dir).lexically_normal().string()});
     loop_options.on_trial = [&experience, &options](const record::TrialRecord& trial) {
       experience->keep(trial);
       if (options.on_trial) options.on_trial(trial);

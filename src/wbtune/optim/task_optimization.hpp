@@ -69,8 +69,8 @@ struct TaskOptimizationOptions {
   std::function<void(const record::TrialRecord& trial)> on_trial;
   // Learn from and add to an experience store (experience_link.hpp): the optimiser is warm-
   // started from the store's earlier trials, and the run's trials are appended as they finish.
-  // Not with resume (the store may have grown since the run began, so the replayed suggestions
-  // would not be the ones logged).
+  // run.json records the store, the trials learned from and the run's row, so that --resume
+  // learns from the same trials (the store may have grown since) and replays the same suggestions.
   std::optional<ExperienceOptions> experience;
 };
 

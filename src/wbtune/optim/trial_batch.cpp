@@ -250,9 +250,7 @@ record::TrialRecord score_into_record(const scenario::TrialRunner& runner, int i
                                       cost::CostNormaliser& normaliser) {
   const TrialScore score = score_trial(outcome, normaliser, runner.scenario().termination.failure_cost);
   record::TrialRecord record = make_trial_record(index, outcome, score, runner.variable_names());
-  const scenario::ScenarioContext& context = runner.scenario().context;
-  for (std::size_t i = 0; i < context.entries.size(); ++i)
-    record.context.emplace(context.entries[i].name, context.values(static_cast<Eigen::Index>(i)));
+  record.context = runner.scenario().context.by_name();
   return record;
 }
 

@@ -3,6 +3,7 @@
 #include "wbtune/common/error.hpp"
 #include "wbtune/record/json_fields.hpp"
 
+#include <cstdint>
 #include <fstream>
 
 namespace wbtune::record {
@@ -15,6 +16,9 @@ nlohmann::json to_json(const RunInfo& r) {
                       {"omega_names", r.omega_names}};
   if (r.parallel > 1) j["parallel"] = r.parallel;
   if (!r.trials_run_by.empty()) j["trials_run_by"] = r.trials_run_by;
+  if (!r.context.empty()) j["context"] = r.context;
+  if (r.experience)
+    j["experience"] = {{"store", r.experience->store}, {"trials_up_to", r.experience->trials_up_to}, {"run", r.experience->run}};
   if (r.inputs) {
     nlohmann::json inputs = nlohmann::json::object();
     for (const auto& [role, input] : *r.inputs) inputs[role] = {{"file", input.file}, {"hash", input.hash}};
@@ -33,6 +37,16 @@ RunInfo run_info_from_json(const nlohmann::json& j, const std::string& where) {
   r.omega_names = f.strings("omega_names");
   r.parallel = f.optional_integer("parallel").value_or(1);
   r.trials_run_by = f.optional_string("trials_run_by").value_or("");
+  if (const std::optional<JsonFields> context = f.optional_object("context"))
+    for (const auto& item : context->json().items()) r.context.emplace(item.key(), context->number(item.key()));
+  if (const std::optional<JsonFields> experience = f.optional_object("experience")) {
+    const auto whole = [&](const char* key) {
+      const std::uint64_t value = experience->unsigned_integer(key);
+      if (value > static_cast<std::uint64_t>(INT64_MAX)) throw Error(where + ": field 'experience." + key + "' is too large");
+      return static_cast<std::int64_t>(value);
+    };
+    r.experience = RunExperience{experience->string("store"), whole("trials_up_to"), whole("run")};
+  }
   if (r.parallel < 2 && f.has("parallel"))
     throw Error(where + ": field 'parallel' is " + std::to_string(r.parallel) + ", expected a width > 1 (absent for 1)");
   if (const std::optional<JsonFields> inputs = f.optional_object("inputs")) {

@@ -164,6 +164,8 @@ nlohmann::json to_json(const RunSummary& s) {
   j["preset"] = s.preset;
   j["optimizer"] = s.optimizer;
   if (!s.trials_run_by.empty()) j["trials_run_by"] = s.trials_run_by;
+  if (!s.context.empty()) j["context"] = s.context;
+  if (s.experience) j["experience"] = {{"store", s.experience->store}, {"trials_learned_from", s.experience->trials_learned_from}};
   j["goal"] = nullable(s.goal);
   j["nominal"] = outcome_json(s.nominal);
   j["optimized"] = outcome_json(s.optimized);
@@ -193,6 +195,10 @@ RunSummary run_summary_from_json(const nlohmann::json& j, const std::string& whe
   s.preset = f.string("preset");
   s.optimizer = f.string("optimizer");
   s.trials_run_by = f.optional_string("trials_run_by").value_or("");
+  if (const std::optional<JsonFields> context = f.optional_object("context"))
+    for (const auto& item : context->json().items()) s.context.emplace(item.key(), context->number(item.key()));
+  if (const std::optional<JsonFields> experience = f.optional_object("experience"))
+    s.experience = RunSummary::Experience{experience->string("store"), experience->integer("trials_learned_from")};
   s.goal = point_from(f, "goal");  // fallback of older summaries: absent, like null (unknown)
   const std::size_t n = s.omega_names.size();
   s.nominal = outcome_from(f.object("nominal"), n);

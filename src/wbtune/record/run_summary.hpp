@@ -11,7 +11,8 @@
 //   scenario has one), omega_names, omega_units, bounds {lower, upper}, snapshot_times,
 //   camera {lookat, distance, azimuth, elevation: each only when the scenario gives it},
 //   preset, optimizer, trials_run_by (only for trials run outside wbtune: "command",
-//   "function", "http"), goal (null: unknown), nominal, optimized {trial, success, goal_error_m,
+//   "function", "http"), context {NAME: value} (scenarios that declare one only), experience
+//   {store, trials_learned_from} (runs with --experience only), goal (null: unknown), nominal, optimized {trial, success, goal_error_m,
 //   omega, cost, fell}, trials, trials_to_success (null: none succeeded), failed_trials
 //   {before_first_success, over_run: {falls, qp_failures, other_failures}} (failed_trials.hpp;
 //   absent in summaries written before it), confidence (null), converged, sim_s, rollout_wall_s, rollout_realtime_factor, wall_s;
@@ -33,6 +34,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -93,6 +95,14 @@ struct RunSummary {
   // rollout; optimizer: the optimiser's own name ("bo-paper", "random", ...; "rollout").
   std::string preset, optimizer;
   std::string trials_run_by;  // empty: wbtune's own rollouts (execution/trial_executor.hpp route())
+  std::map<std::string, double> context;  // the instance (scenario/scenario_context.hpp); empty: none declared
+  // The experience store the run learned from and added to, and how many of its trials it
+  // learned from (0: a cold start); none without --experience.
+  struct Experience {
+    std::string store;
+    int trials_learned_from = 0;
+  };
+  std::optional<Experience> experience;
   std::optional<std::array<double, 3>> goal;  // the task's goal, world coordinates
 
   TrialOutcome nominal;

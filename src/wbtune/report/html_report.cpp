@@ -1,6 +1,7 @@
 #include "wbtune/report/html_report.hpp"
 
 #include "wbtune/common/markup_escape.hpp"
+#include "wbtune/common/text.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -195,6 +196,20 @@ std::string render_html(const Summary& s, const TrialHistory& log, const std::ve
     << (s.trials_run_by.empty() ? "wbtune's own MuJoCo rollout"
                                 : "a program outside wbtune (" + html_escape(s.trials_run_by) + " route): the logs it gave back, scored by wbtune")
     << "</dd>\n";
+  if (!s.context.empty()) {
+    h << "<dt>context</dt><dd>";
+    bool first = true;
+    for (const auto& [name, value] : s.context) {
+      h << (first ? "" : ", ") << html_escape(name) << " = " << number_text(value);
+      first = false;
+    }
+    h << "</dd>\n";
+  }
+  if (s.experience)
+    h << "<dt>experience</dt><dd><code>" << html_escape(s.experience->store) << "</code>: "
+      << (s.experience->trials_learned_from > 0 ? "warm start from " + std::to_string(s.experience->trials_learned_from) + " earlier trials"
+                                                 : std::string("nothing to learn from yet (cold start)"))
+      << "; this run's trials added</dd>\n";
   h << "<dt>parameters</dt><dd>";
   for (std::size_t i = 0; i < s.omega_names.size(); ++i) {
     h << (i ? ", " : "") << html_escape(s.omega_names[i]);

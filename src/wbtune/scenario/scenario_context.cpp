@@ -202,6 +202,12 @@ std::vector<std::string> ScenarioContext::names() const {
   return out;
 }
 
+std::map<std::string, double> ScenarioContext::by_name() const {
+  std::map<std::string, double> out;
+  for (std::size_t i = 0; i < entries.size(); ++i) out.emplace(entries[i].name, values(static_cast<Eigen::Index>(i)));
+  return out;
+}
+
 int ScenarioContext::index(const std::string& name) const {
   for (std::size_t i = 0; i < entries.size(); ++i)
     if (entries[i].name == name) return static_cast<int>(i);

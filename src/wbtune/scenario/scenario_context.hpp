@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,8 @@ struct ScenarioContext {
 
   bool declared() const { return !entries.empty(); }
   std::vector<std::string> names() const;
+  // The values by name (for records: trials.jsonl, run.json, summary.json).
+  std::map<std::string, double> by_name() const;
   // The entry's index by name; throws Error naming the scenario and the declared names.
   int index(const std::string& name) const;
 };
