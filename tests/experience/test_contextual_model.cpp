@@ -103,6 +103,8 @@ TEST(WarmStartOptimizer, ProposesTheModelsBestUntilASuccessThenHandsOver) {
   tell(Eigen::VectorXd::Constant(1, 0.9));  // the nominal trial fails
   const Eigen::VectorXd first = warm.suggest();
   EXPECT_LT(std::abs(first(0) - 0.35), 0.1);
+  EXPECT_EQ(warm.suggest(), first) << "asked again before the trial is told: the same point";
+  EXPECT_EQ(warm.warm_trials(), 1);
   EXPECT_EQ(inner.suggested, 0);
   EXPECT_FALSE(warm.confidence().has_value());
   tell(first);

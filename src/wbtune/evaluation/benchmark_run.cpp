@@ -4,6 +4,7 @@
 #include "wbtune/common/text.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
 #include "wbtune/evaluation/box_reflection.hpp"
+#include "wbtune/experience/warm_start_optimizer.hpp"
 #include "wbtune/optim/trial_score.hpp"
 #include "wbtune/optimizers/optimizer_registry.hpp"
 #include "wbtune/scenario/trial_runner.hpp"
@@ -137,7 +138,7 @@ BenchmarkRun run_benchmark(const ProblemInstance& instance, const std::string& o
   const auto observe = [&](std::size_t k) {
     const record::TrialRecord& t = run.trials[k];
     opt->observe_trial(seen[k], t.cost.objective, t.failure.has_value());
-    opt->observe_facts(seen[k], {t.success, t.failure.has_value(), t.closest_goal_error_m});
+    opt->observe_facts(seen[k], experience::trial_facts(t));
   };
   // Batch 0: the nominal trial, with what the optimiser proposes beside it (as optimize --parallel).
   std::vector<optimizers::Suggestion> beside = batch > 1 ? opt->suggest_alongside(nominal_seen, std::min(batch - 1, budget))

@@ -32,6 +32,7 @@ Eigen::VectorXd WarmStartOptimizer::crossed(const Eigen::VectorXd& x) const {
 }
 
 std::optional<Eigen::VectorXd> WarmStartOptimizer::warm_point() {
+  if (pending_) return pending_;
   if (!warm()) return std::nullopt;
   last_ = model_.best(context_);
   if (last_->success_probability < settings_.min_success_probability) {
@@ -39,7 +40,8 @@ std::optional<Eigen::VectorXd> WarmStartOptimizer::warm_point() {
     return std::nullopt;
   }
   ++warm_trials_;
-  return crossed(last_->omega).cwiseMax(model_.boxes().omega_low).cwiseMin(model_.boxes().omega_high);
+  pending_ = crossed(last_->omega).cwiseMax(model_.boxes().omega_low).cwiseMin(model_.boxes().omega_high);
+  return pending_;
 }
 
 Eigen::VectorXd WarmStartOptimizer::suggest() {

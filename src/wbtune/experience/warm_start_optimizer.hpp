@@ -6,6 +6,7 @@
 // with probability `min_success_probability`, the wrapped optimiser takes over. The wrapped
 // optimiser observes every trial from the start, so it continues from all the run's data.
 // Batches: while warm, one point (the model's best) per batch, beside the nominal trial too.
+// Asked again before the point it handed out is observed, it hands out the same point.
 // `reflected_axes` (the benchmark's box reflections): the wrapped optimiser works in reflected
 // coordinates, the model in real ones; points cross with lo + hi - x on those axes.
 #include "wbtune/experience/contextual_model.hpp"
@@ -32,8 +33,14 @@ class WarmStartOptimizer final : public optimizers::Optimizer {
   Eigen::VectorXd suggest() override;
   std::vector<optimizers::Suggestion> suggest_batch(int n) override;
   std::vector<optimizers::Suggestion> suggest_alongside(const Eigen::VectorXd& running, int n) override;
-  void observe(const Eigen::VectorXd& omega, double cost) override { inner_->observe(omega, cost); }
-  void observe_failed(const Eigen::VectorXd& omega, double cost) override { inner_->observe_failed(omega, cost); }
+  void observe(const Eigen::VectorXd& omega, double cost) override {
+    pending_.reset();
+    inner_->observe(omega, cost);
+  }
+  void observe_failed(const Eigen::VectorXd& omega, double cost) override {
+    pending_.reset();
+    inner_->observe_failed(omega, cost);
+  }
   void observe_facts(const Eigen::VectorXd& omega, const optimizers::TrialFacts& facts) override;
   std::string stop_reason() const override { return warm() ? std::string() : inner_->stop_reason(); }
   std::string stop_before_running() const override { return last_was_warm_ ? std::string() : inner_->stop_before_running(); }
@@ -68,6 +75,7 @@ class WarmStartOptimizer final : public optimizers::Optimizer {
   bool last_was_warm_ = false;
   int warm_trials_ = 0;
   std::optional<Recommendation> last_;
+  std::optional<Eigen::VectorXd> pending_;  // handed out, not observed yet: asked again, the same point
 };
 
 // What the trial record says beyond the cost, for observe_facts.

@@ -80,6 +80,29 @@ std::optional<record::RunExperience> resumed_experience(const TaskOptimizationOp
   return started.experience;
 }
 
+// The run's row in the store and what run.json records of it. A resume whose run.json names
+// no such store gets no row: the identity check refuses it next, naming the store.
+std::optional<record::RunExperience> record_experience(ExperienceLink* experience, const TaskOptimizationOptions& options,
+                                                       const optimizers::OptimizerRequest& request, const scenario::Scenario& s) {
+  if (!experience) return std::nullopt;
+  if (options.resume && !experience->resumed()) return record::RunExperience{options.experience->store, 0, 0};
+  const fs::path out = fs::path(options.out_dir).lexically_normal();
+  return experience->begin({out.filename().string(), request.identity.name(), request.seed,
+                            {s.context.values.data(), s.context.values.data() + s.context.values.size()},
+                            fs::absolute(out).lexically_normal().string()});
+}
+
+// The options the trial loop runs with: with a store, each finished trial goes to it first.
+TaskOptimizationOptions with_store_sink(const TaskOptimizationOptions& options, ExperienceLink* experience) {
+  TaskOptimizationOptions loop_options = options;
+  if (experience)
+    loop_options.on_trial = [experience, user = options.on_trial](const record::TrialRecord& trial) {
+      experience->keep(trial);
+      if (user) user(trial);
+    };
+  return loop_options;
+}
+
 }  // namespace
 
 record::RunSummary optimize_task(const scenario::TrialRunner& runner, const TaskOptimizationOptions& options) {
@@ -112,14 +135,8 @@ record::RunSummary optimize_task(const scenario::TrialRunner& runner, const Task
     optimizer = experience->wrap(std::move(optimizer));
   }
   const ResultsFolder folder({options.out_dir, "--out", options.resume, options.overwrite, input_files(s)});
-  std::optional<record::RunExperience> run_experience;
-  // A resume whose run.json names no such store gets no row: the identity check refuses it next.
-  if (experience && (!options.resume || experience->resumed()))
-    run_experience = experience->begin({fs::path(options.out_dir).lexically_normal().filename().string(), request.identity.name(),
-                                        request.seed, {s.context.values.data(), s.context.values.data() + s.context.values.size()},
-                                        fs::absolute(options.out_dir).lexically_normal().string()});
-  else if (experience)
-    run_experience = record::RunExperience{options.experience->store, 0, 0};
+  ExperienceLink* link = experience ? &*experience : nullptr;
+  const std::optional<record::RunExperience> run_experience = record_experience(link, options, request, s);
 
   // A resumed run replays its finished trials instead of running them again.
   record::TrialLogFile finished;
@@ -131,14 +148,8 @@ record::RunSummary optimize_task(const scenario::TrialRunner& runner, const Task
   summary.trials_run_by = executor_of(options).route();
   summary.context = s.context.by_name();
   if (experience) summary.experience = record::RunSummary::Experience{options.experience->store, static_cast<int>(experience->trials_used())};
-  TaskOptimizationOptions loop_options = options;
-  if (experience) {
-    loop_options.on_trial = [&experience, &options](const record::TrialRecord& trial) {
-      experience->keep(trial);
-      if (options.on_trial) options.on_trial(trial);
-    };
-  }
-  const std::vector<record::TrialRecord> trials = run_trial_loop(runner, loop_options, *optimizer, finished, max_trials, summary);
+  const std::vector<record::TrialRecord> trials =
+      run_trial_loop(runner, with_store_sink(options, link), *optimizer, finished, max_trials, summary);
   if (experience && options.progress && !experience->missed_warning().empty()) *options.progress << experience->missed_warning() << "\n";
   summary.optimisation->seed = request.seed;
   if (!trials.front().success) {

@@ -5,6 +5,7 @@
 #include "wbtune/common/stop_request.hpp"
 #include "wbtune/common/text.hpp"
 #include "wbtune/cost/cost_normaliser.hpp"
+#include "wbtune/experience/warm_start_optimizer.hpp"
 #include "wbtune/optim/run_output.hpp"
 #include "wbtune/optim/run_resume.hpp"
 #include "wbtune/optim/trial_batch.hpp"
@@ -225,7 +226,7 @@ class TrialLoop {
     for (; observed_ < trials_.size(); ++observed_) {
       const TrialRecord& t = trials_[observed_];
       optimizer_.observe_trial(as_vector(t.omega), t.cost.objective, failed(t));
-      optimizer_.observe_facts(as_vector(t.omega), {t.success, failed(t), t.closest_goal_error_m});
+      optimizer_.observe_facts(as_vector(t.omega), experience::trial_facts(t));
       if (t.success && !trials_to_success_) trials_to_success_ = t.trial;
     }
   }
