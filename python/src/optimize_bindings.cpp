@@ -150,24 +150,18 @@ py::object movie(const py::object& dir_value, const py::object& out_value, const
 // recommend(scenario, experience): what the store says to try first, as `wbtune recommend`.
 py::object recommend(const PyScenario& scenario, const py::object& experience_value) {
   const std::string store_path = to_path(experience_value, "experience");
-  experience::Recommendation r;
-  std::size_t trials = 0;
+  optim::StoreAdvice advice;
   {
     py::gil_scoped_release release;
-    const experience::ExperienceStore store =
-        experience::ExperienceStore::open(store_path, optim::store_identity(*scenario.runner), experience::OpenMode::read_only);
-    const std::vector<experience::StoredTrial> stored = store.trials();
-    trials = stored.size();
-    const std::optional<experience::ContextualModel> model = optim::experience_model(*scenario.runner, stored);
-    if (!model) throw Error(store_path + ": holds " + std::to_string(trials) + " trials, none with a goal error to learn from");
-    r = model->best(scenario.runner->scenario().context.values);
+    advice = optim::store_advice(*scenario.runner, store_path);
   }
+  const experience::Recommendation& r = advice.recommendation;
   py::dict d;
   d["omega"] = to_numpy(r.omega);
   d["omega_names"] = scenario.runner->variable_names();
   d["success_probability"] = r.success_probability;
   d["predicted_goal_error_m"] = r.goal_error_m;
-  d["trials"] = trials;
+  d["trials"] = advice.trials;
   return d;
 }
 

@@ -26,14 +26,8 @@ void recommend(const RecommendArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   const wbtune::scenario::TrialRunner runner(wbtune::cli::load_in_context(args.scenario, args.context));
   const wbtune::scenario::Scenario& s = runner.scenario();
-  const wbtune::experience::ExperienceStore store = wbtune::experience::ExperienceStore::open(
-      args.experience, wbtune::optim::store_identity(runner), wbtune::experience::OpenMode::read_only);
-  const std::vector<wbtune::experience::StoredTrial> trials = store.trials();
-  const std::optional<wbtune::experience::ContextualModel> model = wbtune::optim::experience_model(runner, trials);
-  if (!model)
-    throw wbtune::Error(args.experience + ": holds " + std::to_string(trials.size()) +
-                        " trials, none with a goal error to learn from: run `optimize --experience` on some instances first");
-  const wbtune::experience::Recommendation r = model->best(s.context.values);
+  const wbtune::optim::StoreAdvice advice = wbtune::optim::store_advice(runner, args.experience);
+  const wbtune::experience::Recommendation& r = advice.recommendation;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::vector<std::string> names = runner.variable_names();
   if (args.json) {
@@ -45,15 +39,15 @@ void recommend(const RecommendArgs& args) {
     j["omega_names"] = names;
     j["success_probability"] = r.success_probability;
     j["predicted_goal_error_m"] = r.goal_error_m;
-    j["trials"] = trials.size();
-    j["runs"] = store.runs().size();
-    j["length_scales"] = std::vector<double>(model->length_scales().data(), model->length_scales().data() + model->length_scales().size());
+    j["trials"] = advice.trials;
+    j["runs"] = advice.runs;
+    j["length_scales"] = std::vector<double>(advice.length_scales.data(), advice.length_scales.data() + advice.length_scales.size());
     j["wall_s"] = seconds;
     std::cout << j.dump() << std::endl;
     return;
   }
   std::cout << "recommend: " << s.file << " in context " << wbtune::scenario::context_text(s.context, s.context.values) << "\n"
-            << "recommend: from " << trials.size() << " trials of " << store.runs().size() << " runs in " << args.experience << "\n";
+            << "recommend: from " << advice.trials << " trials of " << advice.runs << " runs in " << args.experience << "\n";
   for (Eigen::Index i = 0; i < r.omega.size(); ++i)
     std::cout << "  " << names[static_cast<std::size_t>(i)] << " = " << wbtune::number_text(r.omega(i)) << "\n";
   std::cout << "recommend: predicted success probability " << wbtune::number_text(r.success_probability)

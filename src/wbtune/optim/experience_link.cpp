@@ -55,6 +55,16 @@ std::optional<experience::ContextualModel> experience_model(const scenario::Tria
   return experience::ContextualModel(model_boxes(runner), samples, seed);
 }
 
+StoreAdvice store_advice(const scenario::TrialRunner& runner, const std::string& store) {
+  const experience::ExperienceStore opened = experience::ExperienceStore::open(store, store_identity(runner), experience::OpenMode::read_only);
+  const std::vector<experience::StoredTrial> trials = opened.trials();
+  const std::optional<experience::ContextualModel> model = experience_model(runner, trials);
+  if (!model)
+    throw Error(store + ": holds " + std::to_string(trials.size()) +
+                " trials, none with a goal error to learn from: run `optimize --experience` on some instances first");
+  return {model->best(runner.scenario().context.values), trials.size(), opened.runs().size(), model->length_scales()};
+}
+
 experience::StoredTrial stored_trial(std::int64_t run_id, const record::TrialRecord& record, const Eigen::VectorXd& context) {
   experience::StoredTrial t;
   t.run_id = run_id;

@@ -40,6 +40,16 @@ experience::ContextualSample contextual_sample(const experience::StoredTrial& tr
 // The model of the store's trials, none when it holds no trial with a goal error yet.
 std::optional<experience::ContextualModel> experience_model(const scenario::TrialRunner& runner,
                                                             const std::vector<experience::StoredTrial>& trials, std::uint64_t seed = 1);
+// What a store says to try first on the runner's instance (`recommend`, the Python module's
+// recommend()): the model's best omega in the scenario's context, and what it learned from.
+// Throws StoreRefused as ExperienceStore::open does, and Error for a store without a trial
+// with a goal error.
+struct StoreAdvice {
+  experience::Recommendation recommendation;
+  std::size_t trials = 0, runs = 0;
+  Eigen::VectorXd length_scales;  // the model's, unit cube: omega's, then the context's
+};
+StoreAdvice store_advice(const scenario::TrialRunner& runner, const std::string& store);
 // The store's form of one trial of a run in `context`.
 experience::StoredTrial stored_trial(std::int64_t run_id, const record::TrialRecord& record, const Eigen::VectorXd& context);
 

@@ -107,14 +107,16 @@ bool scalar_number(const YAML::Node& node, double& value) {
 double field_value(const YAML::Node& node, const std::string& path, const std::string& where) {
   double value = 0.0;
   if (scalar_number(node, value)) return value;
-  if (node.IsSequence() && node.size() > 0) {
+  const auto holds_numbers = [](const YAML::Node& list) {
+    double item_value = 0.0;
+    for (const YAML::Node& item : list)
+      if (!scalar_number(item, item_value)) return false;
+    return list.size() > 0;
+  };
+  if (node.IsSequence() && holds_numbers(node)) {
     double squares = 0.0;
-    for (const YAML::Node& item : node) {
-      if (!scalar_number(item, value)) break;
-      squares += value * value;
-      value = std::nan("");
-    }
-    if (std::isnan(value)) return std::sqrt(squares);
+    for (const YAML::Node& item : node) squares += item.as<double>() * item.as<double>();
+    return std::sqrt(squares);
   }
   throw Error(where + ": field '" + path + "' holds neither a number nor a list of numbers");
 }
@@ -129,7 +131,7 @@ void set_field(YAML::Node node, double value, const std::string& path, const std
   for (std::size_t i = 0; i < node.size(); ++i) node[i] = node[i].as<double>() * (value / length);
 }
 
-ContextEntry read_entry(const io::YamlMap& map, int index) {
+ContextEntry read_entry(const io::YamlMap& map) {
   ContextEntry entry;
   entry.where = map.where();
   if (!entry.where.empty() && entry.where.back() == ' ') entry.where.pop_back();
@@ -143,7 +145,6 @@ ContextEntry read_entry(const io::YamlMap& map, int index) {
   entry.high = range(1);
   if (!(entry.low < entry.high)) map.fail("range", "must be [low, high] with low < high, got [" + number_text(entry.low) + ", " + number_text(entry.high) + "]");
   map.reject_unknown_keys();
-  (void)index;
   return entry;
 }
 
@@ -222,10 +223,9 @@ ScenarioContext read_context(const io::YamlMap& root, const std::string& source_
   context.base_dir = base_dir;
   if (root.has("context")) {
     root.limit_entries("context", 64, "each is a dimension of the experience model");
-    int index = 0;
     std::set<std::string> seen;
     for (const io::YamlMap& map : root.maps("context")) {
-      ContextEntry entry = read_entry(map, index++);
+      ContextEntry entry = read_entry(map);
       if (!seen.insert(entry.name).second) map.fail("name", "'" + entry.name + "' is declared twice");
       context.entries.push_back(std::move(entry));
     }
